@@ -1,0 +1,241 @@
+//! The plain Rust side of the export layer: what a model implements.
+//!
+//! A model is a struct that implements [`Fmi2Model`]. It sees SI values and returns
+//! `Result`s; it never sees a C pointer, an `fmi2Status` or the FMI state machine. The
+//! export layer (see [`crate::export_fmi2!`]) owns all of that and only calls a model
+//! method when the FMI 2.0 standard allows the call in the current state and the value
+//! reference names a variable of the right type whose causality/variability permits it.
+//!
+//! Value references are per type (FMI 2.0 §2.2.7): a Real and an Integer may share a
+//! number. The table [`Fmi2Model::VARIABLES`] is the single source of truth in code; the
+//! hand-written `model-descriptions/<id>.xml` is checked against it by tests.
+
+use std::path::PathBuf;
+
+/// An FMI 2.0 value reference.
+pub type ValueRef = u32;
+
+/// Scalar type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum ScalarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute (`None` in a [`VariableSpec`] means the attribute is omitted).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// Start value of a variable, as written in modelDescription.xml.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    None,
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+}
+
+/// One row of a model's variable table.
+#[derive(Debug, Clone, Copy)]
+pub struct VariableSpec {
+    pub name: &'static str,
+    pub value_reference: ValueRef,
+    pub scalar_type: ScalarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub start: Start,
+    /// Unit name declared in `<UnitDefinitions>` (Real variables only).
+    pub unit: Option<&'static str>,
+    /// Inclusive bounds; the layer rejects a set outside them with fmi2Error.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+}
+
+impl VariableSpec {
+    /// A Real variable with no bounds and no unit; refine with the builder methods.
+    pub const fn real(
+        name: &'static str,
+        value_reference: ValueRef,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        start: Start,
+        description: &'static str,
+    ) -> Self {
+        Self {
+            name,
+            value_reference,
+            scalar_type: ScalarType::Real,
+            causality,
+            variability,
+            initial,
+            start,
+            unit: None,
+            min: None,
+            max: None,
+            description,
+        }
+    }
+
+    pub const fn with_type(mut self, scalar_type: ScalarType) -> Self {
+        self.scalar_type = scalar_type;
+        self
+    }
+
+    pub const fn with_unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+
+    pub const fn with_min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+
+    pub const fn with_max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+}
+
+/// An error from a model: the layer logs `message` through the importer's logger and
+/// returns fmi2Error (or fmi2Fatal when `fatal` is set, after which the instance refuses
+/// every call but `fmi2FreeInstance`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelError {
+    pub message: String,
+    pub fatal: bool,
+}
+
+impl ModelError {
+    pub fn new(message: impl Into<String>) -> Self {
+        Self {
+            message: message.into(),
+            fatal: false,
+        }
+    }
+
+    pub fn fatal(message: impl Into<String>) -> Self {
+        Self {
+            message: message.into(),
+            fatal: true,
+        }
+    }
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+pub type ModelResult<T> = Result<T, ModelError>;
+
+/// What the layer knows at `fmi2Instantiate`, handed to [`Fmi2Model::instantiate`].
+#[derive(Debug, Clone)]
+pub struct InstantiateContext {
+    pub instance_name: String,
+    /// The decoded resource folder, when the importer passed a `file:` URI.
+    pub resource_dir: Option<PathBuf>,
+    pub logging_on: bool,
+}
+
+/// Experiment settings from `fmi2SetupExperiment`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+/// A model exported as an FMI 2.0 Co-Simulation FMU.
+///
+/// Call order guaranteed by the layer: `instantiate` → (`set_*` of parameters and inputs)
+/// → `setup_experiment` → `enter_initialization` → (`set_*`, `get_*`) →
+/// `exit_initialization` → loop { `set_*` inputs and tunable parameters; `do_step`;
+/// `get_*` } → `terminate`. `fmi2Reset` drops the model and calls `instantiate` again.
+/// Every `set_*` value is finite and inside the table's bounds; every value reference is in
+/// the table with the matching type.
+pub trait Fmi2Model: Sized + 'static {
+    const MODEL_IDENTIFIER: &'static str;
+    /// The GUID exactly as in modelDescription.xml, braces included.
+    const GUID: &'static str;
+    const VARIABLES: &'static [VariableSpec];
+
+    /// Create the model with every variable at its start value.
+    fn instantiate(ctx: &InstantiateContext) -> ModelResult<Self>;
+
+    fn setup_experiment(&mut self, _experiment: &Experiment) -> ModelResult<()> {
+        Ok(())
+    }
+
+    fn enter_initialization(&mut self) -> ModelResult<()> {
+        Ok(())
+    }
+
+    /// Validate the parameters and compute the initial state and outputs.
+    fn exit_initialization(&mut self) -> ModelResult<()>;
+
+    /// Advance from `t` to `t + h` (h > 0, finite) with the inputs held at their set values.
+    fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()>;
+
+    fn terminate(&mut self) -> ModelResult<()> {
+        Ok(())
+    }
+
+    fn get_real(&self, vr: ValueRef) -> ModelResult<f64>;
+    fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()>;
+
+    fn get_integer(&self, vr: ValueRef) -> ModelResult<i32> {
+        Err(ModelError::new(format!("no Integer variable with value reference {vr}")))
+    }
+    fn set_integer(&mut self, vr: ValueRef, _value: i32) -> ModelResult<()> {
+        Err(ModelError::new(format!("no Integer variable with value reference {vr}")))
+    }
+
+    fn get_boolean(&self, vr: ValueRef) -> ModelResult<bool> {
+        Err(ModelError::new(format!("no Boolean variable with value reference {vr}")))
+    }
+    fn set_boolean(&mut self, vr: ValueRef, _value: bool) -> ModelResult<()> {
+        Err(ModelError::new(format!("no Boolean variable with value reference {vr}")))
+    }
+
+    fn get_string(&self, vr: ValueRef) -> ModelResult<&str> {
+        Err(ModelError::new(format!("no String variable with value reference {vr}")))
+    }
+    fn set_string(&mut self, vr: ValueRef, _value: &str) -> ModelResult<()> {
+        Err(ModelError::new(format!("no String variable with value reference {vr}")))
+    }
+}
