@@ -5,6 +5,7 @@
 //! functions of FMI 2.0 (common + Co-Simulation) for it. This crate is the only place in
 //! the workspace with `extern "C"`.
 
+pub mod ffi;
 pub mod model;
 
 pub use model::*;
