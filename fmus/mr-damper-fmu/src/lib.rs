@@ -1,0 +1,1 @@
+//! The `mr_damper` FMU.

@@ -1,0 +1,1 @@
+//! MR damper models (thesis §2.2.2).
