@@ -253,3 +253,44 @@ pub const FMI2_CS_FUNCTION_NAMES: [&str; 34] = [
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
 ];
+
+/// All 34 functions of one FMI 2.0 CS binary, resolved. The importer fills it from a
+/// shared library (`orchestrator::import`); in-process tests fill it from the symbols a
+/// crate exports with [`crate::export_fmi2!`].
+#[derive(Clone, Copy)]
+pub struct Fmi2Functions {
+    pub get_types_platform: fmi2GetTypesPlatformTYPE,
+    pub get_version: fmi2GetVersionTYPE,
+    pub set_debug_logging: fmi2SetDebugLoggingTYPE,
+    pub instantiate: fmi2InstantiateTYPE,
+    pub free_instance: fmi2FreeInstanceTYPE,
+    pub setup_experiment: fmi2SetupExperimentTYPE,
+    pub enter_initialization_mode: fmi2EnterInitializationModeTYPE,
+    pub exit_initialization_mode: fmi2ExitInitializationModeTYPE,
+    pub terminate: fmi2TerminateTYPE,
+    pub reset: fmi2ResetTYPE,
+    pub get_real: fmi2GetRealTYPE,
+    pub get_integer: fmi2GetIntegerTYPE,
+    pub get_boolean: fmi2GetBooleanTYPE,
+    pub get_string: fmi2GetStringTYPE,
+    pub set_real: fmi2SetRealTYPE,
+    pub set_integer: fmi2SetIntegerTYPE,
+    pub set_boolean: fmi2SetBooleanTYPE,
+    pub set_string: fmi2SetStringTYPE,
+    pub get_fmu_state: fmi2GetFMUstateTYPE,
+    pub set_fmu_state: fmi2SetFMUstateTYPE,
+    pub free_fmu_state: fmi2FreeFMUstateTYPE,
+    pub serialized_fmu_state_size: fmi2SerializedFMUstateSizeTYPE,
+    pub serialize_fmu_state: fmi2SerializeFMUstateTYPE,
+    pub de_serialize_fmu_state: fmi2DeSerializeFMUstateTYPE,
+    pub get_directional_derivative: fmi2GetDirectionalDerivativeTYPE,
+    pub set_real_input_derivatives: fmi2SetRealInputDerivativesTYPE,
+    pub get_real_output_derivatives: fmi2GetRealOutputDerivativesTYPE,
+    pub do_step: fmi2DoStepTYPE,
+    pub cancel_step: fmi2CancelStepTYPE,
+    pub get_status: fmi2GetStatusTYPE,
+    pub get_real_status: fmi2GetRealStatusTYPE,
+    pub get_integer_status: fmi2GetIntegerStatusTYPE,
+    pub get_boolean_status: fmi2GetBooleanStatusTYPE,
+    pub get_string_status: fmi2GetStringStatusTYPE,
+}
