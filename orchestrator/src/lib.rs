@@ -1,1 +1,5 @@
-//! The co-simulation master.
+//! The co-simulation master `cosim`: parse, validate, unpack, load, run and pack FMI 2.0
+//! Co-Simulation FMUs.
+#![warn(missing_docs)]
+
+pub mod model_description;
