@@ -2,4 +2,6 @@
 //! Co-Simulation FMUs.
 #![warn(missing_docs)]
 
+pub mod archive;
 pub mod model_description;
+pub mod validate;
