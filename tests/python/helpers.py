@@ -1,0 +1,244 @@
+"""Helpers shared by the cross-tool tests and bench_fmpy.py: run one FMU with an input table in
+our master (`cosim run`), in fmpy and in libcosimpy, on one and the same time grid.
+
+Input alignment (the same in all three masters, checked in test_cross_tool.py):
+  * the communication points are t_k = t0 + k*h, k = 0..N;
+  * the input table is a structured array (fmpy's `input=` format: a `time` column plus one
+    column per input); real inputs are linearly interpolated, and a repeated time is a step
+    (the right-hand value applies from that time on);
+  * the inputs of step k are the table evaluated at t_k and set *before* fmi2DoStep(t_k, h)
+    (fmpy: Input.apply(time) at the top of its loop; cosim: "applied at the start of each step";
+    libcosimpy: an override set before `execution.step()` is written to the slave at the start
+    of that step);
+  * a result row labelled t_k holds the outputs read after the step that ends at t_k, plus a
+    row at t0 read after initialisation (fmpy and cosim; libcosim's last-value observer has
+    no row before the first step, so its rows start at t_1).
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import subprocess
+import sys
+import sysconfig
+from pathlib import Path
+
+import numpy as np
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+NS = 1_000_000_000  # libcosim counts time in integer nanoseconds
+
+
+# ---------------------------------------------------------------------------------------------
+# Input tables
+# ---------------------------------------------------------------------------------------------
+def make_table(columns: dict[str, np.ndarray], time: np.ndarray) -> np.ndarray:
+    """Structured array with a `time` column first, as fmpy's simulate_fmu(input=...) wants."""
+    dtype = [("time", np.float64)] + [(name, np.float64) for name in columns]
+    table = np.zeros(len(time), dtype=dtype)
+    table["time"] = time
+    for name, values in columns.items():
+        table[name] = values
+    return table
+
+
+def write_input_csv(path: Path, table: np.ndarray) -> Path:
+    """The input CSV of `cosim run`: header `time,<input names>`, values in round-trip precision."""
+    names = table.dtype.names
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(names)
+        for row in table:
+            w.writerow([repr(float(row[n])) for n in names])
+    return path
+
+
+def interpolate_like_fmpy(table: np.ndarray, t: float) -> dict[str, float]:
+    """The value fmpy's Input.apply(t) would set: fmpy's own interpolation routine, called on
+    the same table, so that the inputs given to libcosimpy are bit-identical to fmpy's."""
+    from fmpy.simulation import Input
+
+    names = [n for n in table.dtype.names if n != "time"]
+    values = np.stack([table[n] for n in names])
+    v, _ = Input.interpolate(time=t, t=table["time"], table=values, discrete=False, after_event=True)
+    return {n: float(x) for n, x in zip(names, np.ravel(v))}
+
+
+# ---------------------------------------------------------------------------------------------
+# Results
+# ---------------------------------------------------------------------------------------------
+def read_result_csv(path: Path) -> np.ndarray:
+    """Read a result CSV in fmpy's write_csv format (quoted or plain header) as a structured array."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        raise AssertionError(f"{path} is empty")
+    header = [h.strip().strip('"') for h in rows[0]]
+    data = [[float(x) for x in r] for r in rows[1:] if r]
+    if not data:
+        raise AssertionError(f"{path} has a header but no rows")
+    arr = np.array(data, dtype=np.float64)
+    if arr.shape[1] != len(header):
+        raise AssertionError(f"{path}: {len(header)} columns in the header, {arr.shape[1]} in the rows")
+    out = np.zeros(len(arr), dtype=[(h, np.float64) for h in header])
+    for j, h in enumerate(header):
+        out[h] = arr[:, j]
+    return out
+
+
+def rel_peak_diff(a: np.ndarray, b: np.ndarray) -> float:
+    """max_k |a_k - b_k| / max_k |a_k|: the row-by-row difference relative to the peak."""
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    assert a.shape == b.shape, f"different lengths: {a.shape} vs {b.shape}"
+    peak = float(np.max(np.abs(a)))
+    assert peak > 0.0, "the reference signal is identically zero; nothing to compare"
+    return float(np.max(np.abs(a - b))) / peak
+
+
+# ---------------------------------------------------------------------------------------------
+# The three masters
+# ---------------------------------------------------------------------------------------------
+def find_libpython() -> Path | None:
+    """The shared libpython of the running interpreter (a venv's base interpreter)."""
+    libdir = sysconfig.get_config_var("LIBDIR")
+    ldlib = sysconfig.get_config_var("LDLIBRARY")
+    candidates = []
+    if libdir and ldlib and ldlib.endswith(".so"):
+        candidates.append(Path(libdir) / ldlib)
+    ver = f"{sys.version_info.major}.{sys.version_info.minor}"
+    if libdir:
+        candidates += [Path(libdir) / f"libpython{ver}.so.1.0", Path(libdir) / f"libpython{ver}.so"]
+    for c in candidates:
+        if c.is_file():
+            return c.resolve()
+    return None
+
+
+def cosim_exe() -> Path:
+    return REPO_ROOT / "target" / "release" / "cosim"
+
+
+def run_cosim(args: list[str], env: dict | None = None, timeout: float = 600, check: bool = True):
+    """Run target/release/cosim with args; on a non-zero exit raise with its stdout/stderr."""
+    cmd = [str(cosim_exe())] + [str(a) for a in args]
+    full_env = dict(os.environ)
+    if env:
+        full_env.update(env)
+    p = subprocess.run(cmd, capture_output=True, text=True, env=full_env, timeout=timeout)
+    if check and p.returncode != 0:
+        raise AssertionError(
+            f"`{' '.join(cmd)}` exited {p.returncode}\n--- stdout\n{p.stdout}\n--- stderr\n{p.stderr}"
+        )
+    return p
+
+
+def cosim_run(
+    fmu: Path,
+    table: np.ndarray,
+    work: Path,
+    stop_time: float,
+    step: float,
+    outputs: list[str],
+    params: dict | None = None,
+    start_time: float = 0.0,
+    env: dict | None = None,
+    tag: str = "cosim",
+) -> np.ndarray:
+    """`cosim run FMU --input in.csv ...` and its output CSV as a structured array."""
+    inp = write_input_csv(work / f"{tag}-input.csv", table)
+    out = work / f"{tag}-output.csv"
+    args = [
+        "run", fmu, "--input", inp,
+        "--start-time", repr(start_time), "--stop-time", repr(stop_time), "--step", repr(step),
+        "--output", out, "--outputs", ",".join(outputs),
+    ]
+    for name, value in (params or {}).items():
+        args += ["--param", f"{name}={value}"]
+    run_cosim(args, env=env)
+    return read_result_csv(out)
+
+
+def fmpy_run(
+    fmu: Path,
+    table: np.ndarray,
+    stop_time: float,
+    step: float,
+    outputs: list[str],
+    params: dict | None = None,
+    start_time: float = 0.0,
+) -> np.ndarray:
+    from fmpy import simulate_fmu
+
+    return simulate_fmu(
+        str(fmu),
+        start_time=start_time,
+        stop_time=stop_time,
+        output_interval=step,  # the co-simulation communication step of fmpy
+        start_values=dict(params or {}),
+        input=table,
+        output=list(outputs),
+        fmi_type="CoSimulation",
+    )
+
+
+def libcosim_run(
+    fmu: Path,
+    table: np.ndarray,
+    stop_time: float,
+    step: float,
+    outputs: list[str],
+    params: dict | None = None,
+    integer_params: set[str] = frozenset(),
+) -> np.ndarray:
+    """Step libcosim one communication step at a time; before step k the inputs are overridden
+    with the table evaluated at t_k exactly as fmpy does, then the outputs are read from a
+    last-value observer. Returns rows t_1..t_N (see the module docstring)."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    h_ns = round(step * NS)
+    assert abs(h_ns / NS - step) < 1e-15, "the step must be a whole number of nanoseconds"
+    n_steps = round(stop_time / step)
+    ex = CosimExecution.from_step_size(step_size=h_ns)
+    idx = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu), instance_name="dut"))
+    assert idx >= 0, f"libcosim could not load {fmu}"
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
+    for name, value in (params or {}).items():
+        if name in integer_params:
+            assert ex.integer_initial_value(idx, vr[name], int(value)), name
+        else:
+            assert ex.real_initial_value(idx, vr[name], float(value)), name
+    input_names = [n for n in table.dtype.names if n != "time"]
+    # initial values of the inputs = the table at t0, as fmpy sets them during initialisation
+    for name, value in interpolate_like_fmpy(table, 0.0).items():
+        assert ex.real_initial_value(idx, vr[name], value), name
+    obs = CosimObserver.create_last_value()
+    assert ex.add_observer(obs)
+    man = CosimManipulator.create_override()
+    assert ex.add_manipulator(man)
+
+    in_vrs = [vr[n] for n in input_names]
+    out_vrs = [vr[n] for n in outputs]
+    rows = []
+    for k in range(n_steps):
+        t_k = k * step  # the same float as fmpy's time = start_time + n_steps * output_interval
+        values = interpolate_like_fmpy(table, t_k)
+        assert man.slave_real_values(idx, in_vrs, [values[n] for n in input_names])
+        assert ex.step(), f"libcosim step {k} failed"
+        t_ns = ex.status().current_time
+        assert t_ns == (k + 1) * h_ns, f"libcosim time {t_ns} ns after step {k}"
+        rows.append((t_ns / NS, *obs.last_real_values(idx, out_vrs)))
+    result = np.array(rows, dtype=[("time", np.float64)] + [(n, np.float64) for n in outputs])
+    return result
+
+
+def pythonfmu_env(libpython: Path) -> dict:
+    """Environment for running a pythonfmu FMU in `cosim`: the master loads COSIM_PRELOAD with
+    RTLD_GLOBAL before it opens the FMU binary, so the binary's libpython symbols resolve."""
+    return {"COSIM_PRELOAD": str(libpython)}

@@ -1,0 +1,117 @@
+#!/usr/bin/env bash
+# The project's test command (see README.md):   bash tests/run-all.sh
+#
+# Stages, in order:
+#   1. python venv   create .venv if missing, install tests/python/requirements.txt
+#   2. cargo build   cargo build --release --workspace
+#   3. pack          target/release/cosim pack --out dist   (packs and validates every FMU)
+#   4. cargo test    cargo test --release --workspace
+#   5. pytest        cross-tool tests in tests/python (fmpy, libcosimpy, fmutool, pythonfmu)
+#
+# Stages 1-3 are prerequisites: if one fails the run stops. Stages 4 and 5 both run, and the
+# script exits non-zero if either failed. pytest's "no tests collected" (exit 5) is a failure,
+# and so is a skipped test (tests/python/conftest.py turns skips into failures).
+#
+# Environment: PYTHON (default python3, must be 3.11+ built with a shared libpython, as pyenv
+# and Debian builds are) picks the interpreter for .venv; extra arguments are passed to pytest.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+ROOT=$PWD
+PYTHON=${PYTHON:-python3}
+VENV=$ROOT/.venv
+REQ=$ROOT/tests/python/requirements.txt
+export PIP_DISABLE_PIP_VERSION_CHECK=1
+export PYTHONDONTWRITEBYTECODE=1
+
+RUN_START=$(date +%s)
+STAGE_NAMES=()
+STAGE_RESULTS=()
+STAGE_TIMES=()
+FAILED=0
+
+print_summary() {
+    local total=$(( $(date +%s) - RUN_START ))
+    echo
+    echo "================================ run-all summary ================================"
+    local i
+    for i in "${!STAGE_NAMES[@]}"; do
+        printf '  %-5s %-14s %5d s\n' "${STAGE_RESULTS[$i]}" "${STAGE_NAMES[$i]}" "${STAGE_TIMES[$i]}"
+    done
+    printf '  total %d min %02d s\n' $(( total / 60 )) $(( total % 60 ))
+    if [ "$FAILED" -eq 0 ]; then
+        echo "  RESULT: every stage passed"
+    else
+        echo "  RESULT: FAILURE (see the stages marked FAIL above)"
+    fi
+    echo "================================================================================="
+}
+
+# stage NAME COMMAND... : run one stage, record its result and time; never exits by itself.
+# Note: a command run here is in a `||` context, where `set -e` does not apply, so the
+# multi-command stage functions below check every step themselves (`|| return 1`).
+stage() {
+    local name=$1; shift
+    echo
+    echo "---------------------------------------------------------------------------------"
+    echo ">>> [$name] $*"
+    echo "---------------------------------------------------------------------------------"
+    local t0 rc=0
+    t0=$(date +%s)
+    "$@" || rc=$?
+    STAGE_NAMES+=("$name")
+    STAGE_TIMES+=($(( $(date +%s) - t0 )))
+    if [ "$rc" -eq 0 ]; then
+        STAGE_RESULTS+=("PASS")
+    else
+        STAGE_RESULTS+=("FAIL")
+        FAILED=1
+        echo ">>> [$name] failed with exit code $rc"
+    fi
+    return "$rc"
+}
+
+# A prerequisite stage: on failure print the summary and stop.
+required() {
+    if ! stage "$@"; then
+        print_summary
+        exit 1
+    fi
+}
+
+setup_venv() {
+    if ! "$PYTHON" -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else 1)'; then
+        echo "error: $PYTHON is not Python 3.11 or newer" >&2
+        return 1
+    fi
+    if [ ! -x "$VENV/bin/python" ]; then
+        echo "creating $VENV"
+        "$PYTHON" -m venv "$VENV" || return 1
+    fi
+    # Reinstall only when requirements.txt changed since the last successful install.
+    local stamp=$VENV/.requirements.sha256 want have=""
+    want=$(sha256sum "$REQ" | cut -d' ' -f1)
+    [ -f "$stamp" ] && have=$(cat "$stamp")
+    if [ "$want" != "$have" ]; then
+        "$VENV/bin/python" -m pip install --quiet -r "$REQ" || return 1
+        echo "$want" > "$stamp" || return 1
+    fi
+    "$VENV/bin/python" -m pip freeze | grep -i -E '^(fmpy|libcosimpy|fmu.manipulation.toolbox|pythonfmu|numpy|scipy|pytest)=' || true
+}
+
+run_pytest() {
+    # -p no:cacheprovider: no .pytest_cache, no "last failed" reordering between runs.
+    "$VENV/bin/python" -m pytest "$ROOT/tests/python" -v -p no:cacheprovider "$@"
+}
+
+echo "run-all: repository $ROOT (CI=${CI:-false})"
+command -v cargo >/dev/null || { echo "error: cargo not found (install Rust)" >&2; exit 1; }
+
+required "python venv" setup_venv
+required "cargo build"  cargo build --release --workspace
+required "pack"         "$ROOT/target/release/cosim" pack --out "$ROOT/dist"
+stage    "cargo test"   cargo test --release --workspace || true
+stage    "pytest"       run_pytest "$@" || true
+
+print_summary
+exit "$FAILED"
