@@ -3,5 +3,6 @@
 #![warn(missing_docs)]
 
 pub mod archive;
+pub mod import;
 pub mod model_description;
 pub mod validate;

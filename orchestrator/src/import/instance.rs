@@ -1,0 +1,237 @@
+//! A safe co-simulation instance (libcosim: "slave"): one `fmi2Component`, freed on drop.
+
+use super::logger::{callbacks, LogSink};
+use super::Fmu;
+use fmi2_export::ffi::*;
+use std::ffi::CString;
+use std::sync::Arc;
+
+/// An fmi2 call that returned Error, Fatal, Discard or Pending.
+#[derive(Debug, Clone)]
+pub struct FmuError {
+    /// Instance name.
+    pub instance: String,
+    /// The fmi2 function (e.g. "fmi2DoStep").
+    pub function: &'static str,
+    /// The returned `fmi2Status`.
+    pub status: fmi2Status,
+    /// The FMU's last logged Warning-or-worse message, if any.
+    pub last_message: Option<String>,
+}
+
+impl std::fmt::Display for FmuError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+            .get(self.status as usize)
+            .unwrap_or(&"?");
+        write!(f, "{}: {} returned fmi2{s}", self.instance, self.function)?;
+        if let Some(m) = &self.last_message {
+            write!(f, " ({m})")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for FmuError {}
+
+/// One instance of an [`Fmu`]. Holds the Fmu alive; `fmi2FreeInstance` on drop.
+pub struct Instance {
+    fmu: Arc<Fmu>,
+    c: fmi2Component,
+    f: Fmi2Functions,
+    name: String,
+    // Both must outlive `c`: the FMU keeps pointers to them.
+    _callbacks: Box<fmi2CallbackFunctions>,
+    sink: Box<LogSink>,
+}
+
+impl Instance {
+    /// `fmi2Instantiate` as Co-Simulation, with the resource location of `fmu`.
+    pub fn new(fmu: &Arc<Fmu>, name: &str, verbose: bool) -> Result<Instance, String> {
+        let f = fmu.binary.functions;
+        let sink = Box::new(LogSink {
+            verbose,
+            ..Default::default()
+        });
+        let cbs = Box::new(callbacks(&*sink));
+        let cname = CString::new(name).map_err(|_| "instance name contains NUL")?;
+        let guid =
+            CString::new(fmu.model_description.guid.as_str()).map_err(|_| "GUID contains NUL")?;
+        let res =
+            CString::new(fmu.resource_uri.as_str()).map_err(|_| "resource URI contains NUL")?;
+        // SAFETY: all pointers are valid NUL-terminated strings / a callback table that
+        // lives as long as the instance.
+        let c = unsafe {
+            (f.instantiate)(
+                cname.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                res.as_ptr(),
+                &*cbs,
+                fmi2False,
+                fmi2_bool(verbose),
+            )
+        };
+        if c.is_null() {
+            let last = sink.last_error.lock().ok().and_then(|l| l.clone());
+            return Err(format!(
+                "fmi2Instantiate of {name} returned NULL{}",
+                last.map(|m| format!(" ({m})")).unwrap_or_default()
+            ));
+        }
+        Ok(Instance {
+            fmu: fmu.clone(),
+            c,
+            f,
+            name: name.into(),
+            _callbacks: cbs,
+            sink,
+        })
+    }
+
+    /// The FMU this is an instance of.
+    pub fn fmu(&self) -> &Arc<Fmu> {
+        &self.fmu
+    }
+
+    /// The raw component and function table, for benchmarks of the bare FMI calls.
+    pub fn raw(&self) -> (fmi2Component, &Fmi2Functions) {
+        (self.c, &self.f)
+    }
+
+    fn check(&self, function: &'static str, status: fmi2Status) -> Result<(), FmuError> {
+        if status == fmi2OK || status == fmi2Warning {
+            return Ok(());
+        }
+        Err(FmuError {
+            instance: self.name.clone(),
+            function,
+            status,
+            last_message: self.sink.last_error.lock().ok().and_then(|l| l.clone()),
+        })
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), FmuError> {
+        // SAFETY: c is a live component of this binary.
+        let s = unsafe {
+            (self.f.setup_experiment)(
+                self.c,
+                fmi2_bool(tolerance.is_some()),
+                tolerance.unwrap_or(0.0),
+                start,
+                fmi2_bool(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s)
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
+        // SAFETY: live component.
+        let s = unsafe { (self.f.enter_initialization_mode)(self.c) };
+        self.check("fmi2EnterInitializationMode", s)
+    }
+
+    /// `fmi2ExitInitializationMode`.
+    pub fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
+        // SAFETY: live component.
+        let s = unsafe { (self.f.exit_initialization_mode)(self.c) };
+        self.check("fmi2ExitInitializationMode", s)
+    }
+
+    /// `fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = true)`.
+    #[inline]
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmuError> {
+        // SAFETY: live component.
+        let s = unsafe { (self.f.do_step)(self.c, t, h, fmi2True) };
+        self.check("fmi2DoStep", s)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&mut self) -> Result<(), FmuError> {
+        // SAFETY: live component.
+        let s = unsafe { (self.f.terminate)(self.c) };
+        self.check("fmi2Terminate", s)
+    }
+
+    /// `fmi2SetReal`; `vrs` and `values` have the same length.
+    #[inline]
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: both slices have vrs.len() elements.
+        let s = unsafe { (self.f.set_real)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check("fmi2SetReal", s)
+    }
+
+    /// `fmi2GetReal` into `out` (same length as `vrs`).
+    #[inline]
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: both slices have vrs.len() elements.
+        let s = unsafe { (self.f.get_real)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetReal", s)
+    }
+
+    /// `fmi2SetInteger`.
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: both slices have vrs.len() elements.
+        let s = unsafe { (self.f.set_integer)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check("fmi2SetInteger", s)
+    }
+
+    /// `fmi2GetInteger`.
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: both slices have vrs.len() elements.
+        let s = unsafe { (self.f.get_integer)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetInteger", s)
+    }
+
+    /// `fmi2SetBoolean` (values as fmi2Boolean 0/1).
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: both slices have vrs.len() elements.
+        let s = unsafe { (self.f.set_boolean)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check("fmi2SetBoolean", s)
+    }
+
+    /// `fmi2GetBoolean`.
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32]) -> Result<(), FmuError> {
+        assert_eq!(vrs.len(), out.len());
+        // SAFETY: both slices have vrs.len() elements.
+        let s = unsafe { (self.f.get_boolean)(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetBoolean", s)
+    }
+
+    /// `fmi2SetString` for one variable.
+    pub fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmuError> {
+        let v = CString::new(value).unwrap_or_default();
+        let p = v.as_ptr();
+        // SAFETY: one vr, one valid string pointer.
+        let s = unsafe { (self.f.set_string)(self.c, &vr, 1, &p) };
+        self.check("fmi2SetString", s)
+    }
+}
+
+fn fmi2_bool(b: bool) -> fmi2Boolean {
+    if b {
+        fmi2True
+    } else {
+        fmi2False
+    }
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: c is live and freed exactly once.
+        unsafe { (self.f.free_instance)(self.c) };
+    }
+}

@@ -1,0 +1,101 @@
+//! Importing an FMI 2.0 Co-Simulation FMU: unpack ([`crate::archive`]), parse
+//! `modelDescription.xml`, load `binaries/linux64/<modelIdentifier>.so` ([`library`]), and
+//! drive instances through the safe [`Instance`] wrapper (`fmi2Status` → `Result` here, at
+//! the boundary).
+//!
+//! Call order an [`Instance`] supports (the one fmpy and libcosim use): instantiate →
+//! setup_experiment → [set parameters] → enter_initialization_mode → [set inputs] →
+//! exit_initialization_mode → loop { set inputs; do_step(t, h); get } → terminate → drop
+//! (fmi2FreeInstance).
+
+mod instance;
+pub mod library;
+mod logger;
+
+pub use instance::{FmuError, Instance};
+pub use library::{preload_from_env, preload_global, Binary, PRELOAD_ENV};
+pub use logger::LogSink;
+
+use crate::archive::{unpack, TempDir};
+use crate::model_description::ModelDescription;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// An unpacked, parsed and loaded FMU, shared by its instances.
+pub struct Fmu {
+    /// The parsed modelDescription.xml.
+    pub model_description: ModelDescription,
+    /// The loaded binary and its functions.
+    pub binary: Binary,
+    /// `file:///…/resources/` of the unpacked folder.
+    pub resource_uri: String,
+    /// The unpacked folder (removed when the Fmu is dropped, after the binary is unloaded).
+    pub dir: PathBuf,
+    _tmp: Option<TempDir>,
+}
+
+impl Fmu {
+    /// Unpack `path` (an .fmu) into a temp folder and load it.
+    pub fn load(path: &Path) -> Result<Arc<Fmu>, String> {
+        let tmp = unpack(path).map_err(|e| e.to_string())?;
+        let dir = tmp.path().to_path_buf();
+        Self::load_dir(&dir, Some(tmp))
+    }
+
+    /// Load an already unpacked FMU folder.
+    pub fn load_unpacked(dir: &Path) -> Result<Arc<Fmu>, String> {
+        Self::load_dir(dir, None)
+    }
+
+    fn load_dir(dir: &Path, tmp: Option<TempDir>) -> Result<Arc<Fmu>, String> {
+        let md = ModelDescription::from_file(&dir.join("modelDescription.xml"))
+            .map_err(|e| e.to_string())?;
+        let id = md
+            .model_identifier()
+            .ok_or("the FMU does not support Co-Simulation (no <CoSimulation>)")?
+            .to_string();
+        let so = dir
+            .join("binaries")
+            .join("linux64")
+            .join(format!("{id}.so"));
+        if !so.is_file() {
+            return Err(format!("the FMU has no binary binaries/linux64/{id}.so"));
+        }
+        let binary = Binary::load(&so)?;
+        let resource_uri = file_uri(&dir.join("resources"), true);
+        Ok(Arc::new(Fmu {
+            model_description: md,
+            binary,
+            resource_uri,
+            dir: dir.to_path_buf(),
+            _tmp: tmp,
+        }))
+    }
+}
+
+/// `file://` URI of an absolute path, percent-encoding everything but unreserved
+/// characters and `/` (RFC 3986); with `trailing_slash`, ends in `/`.
+pub fn file_uri(path: &Path, trailing_slash: bool) -> String {
+    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    let mut s = String::from("file://");
+    for &b in abs.as_os_str().as_encoded_bytes() {
+        if b.is_ascii_alphanumeric() || b"-._~/".contains(&b) {
+            s.push(b as char);
+        } else {
+            s.push_str(&format!("%{b:02X}"));
+        }
+    }
+    if trailing_slash && !s.ends_with('/') {
+        s.push('/');
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn uri_is_percent_encoded() {
+        let u = super::file_uri(std::path::Path::new("/tmp/a b/ü%"), true);
+        assert_eq!(u, "file:///tmp/a%20b/%C3%BC%25/");
+    }
+}
