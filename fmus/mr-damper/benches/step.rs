@@ -34,7 +34,11 @@ fn run(kind: ModelKind, freq: f64) -> (f64, f64) {
 }
 
 fn main() {
-    for kind in [ModelKind::ModifiedBoucWen, ModelKind::BoucWen, ModelKind::Bingham] {
+    for kind in [
+        ModelKind::ModifiedBoucWen,
+        ModelKind::BoucWen,
+        ModelKind::Bingham,
+    ] {
         for freq in [1.0, 2.0] {
             let (ns, evals) = run(kind, freq);
             println!(

@@ -29,7 +29,7 @@ use crate::models::{Hold, E, U, Y, Z};
 use crate::params::{ModelKind, Params};
 
 /// Default relative tolerance of the integrator.
-pub const DEFAULT_RTOL: f64 = 1e-8;
+pub const DEFAULT_RTOL: f64 = 1e-9;
 
 /// Inputs at a communication point.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
