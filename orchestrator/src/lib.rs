@@ -6,3 +6,4 @@ pub mod archive;
 pub mod import;
 pub mod model_description;
 pub mod validate;
+pub mod io;

@@ -1,0 +1,7 @@
+//! CSV input tables and result files, with fmpy's semantics and format.
+
+pub mod input;
+pub mod output;
+
+pub use input::{isclose, InputTable};
+pub use output::{format_g, CsvWriter};
