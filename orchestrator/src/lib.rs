@@ -7,3 +7,4 @@ pub mod import;
 pub mod model_description;
 pub mod validate;
 pub mod io;
+pub mod run;

@@ -1,0 +1,237 @@
+//! `cosim run`: one FMU, tabulated inputs, fixed communication step, CSV out — the same
+//! calls in the same order as fmpy's `simulateCS` for FMI 2.0:
+//!
+//! 1. `fmi2Instantiate`, `fmi2SetupExperiment(tolerance undefined, t0, stop time defined)`;
+//! 2. start values settable in *instantiated* (inputs, non-constant with initial exact or
+//!    approx: e.g. every parameter);
+//! 3. `fmi2EnterInitializationMode`; the remaining start values settable in initialisation
+//!    mode; inputs at t0 with `after_event = false`; `fmi2ExitInitializationMode`;
+//! 4. a row at t0; then for k = 0, 1, …: inputs at t_k (`after_event = true`),
+//!    `fmi2DoStep(t_k, t_{k+1} − t_k)`, a row at t_{k+1}, with t_k = t0 + k·h, while
+//!    t_{k+1} ≤ stop (`isclose`), as fmpy's loop;
+//! 5. `fmi2Terminate`, `fmi2FreeInstance`.
+//!
+//! Names are resolved to value references once ([`Simulation::new`]); the stepping loop
+//! only indexes arrays.
+
+use crate::import::{Fmu, Instance};
+use crate::io::{isclose, InputTable};
+use crate::model_description::{Causality, Initial, ScalarVariable, VarType, Variability};
+use std::sync::Arc;
+
+/// What to simulate.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// t0 [s].
+    pub start_time: f64,
+    /// Stop time [s].
+    pub stop_time: f64,
+    /// Communication step h [s].
+    pub step: f64,
+    /// `name=value` start values / parameters (type from the model description).
+    pub params: Vec<(String, String)>,
+    /// Variables to record (None: every output, in ModelVariables order).
+    pub outputs: Option<Vec<String>>,
+    /// Print every FMU log message.
+    pub verbose: bool,
+}
+
+/// One input column bound to a value reference.
+struct Binding {
+    column: usize,
+    vr: u32,
+    var_type: VarType,
+    continuous: bool,
+}
+
+/// A ready-to-run simulation: instance, resolved inputs and recorded variables.
+pub struct Simulation<'a> {
+    inst: Instance,
+    input: Option<&'a InputTable>,
+    bindings: Vec<Binding>,
+    real_in_vr: Vec<u32>,
+    real_in: Vec<f64>,
+    rec_names: Vec<String>,
+    rec: Vec<(VarType, u32)>,
+    opts: RunOptions,
+    row: Vec<f64>,
+}
+
+fn settable_in_instantiated(v: &ScalarVariable) -> bool {
+    v.causality == Causality::Input
+        || (v.variability != Variability::Constant && matches!(v.effective_initial(), Some(Initial::Exact | Initial::Approx)))
+}
+
+fn settable_in_initialization_mode(v: &ScalarVariable) -> bool {
+    v.causality == Causality::Input
+        || (v.causality != Causality::Parameter && v.variability == Variability::Tunable)
+        || (v.variability != Variability::Constant && v.effective_initial() == Some(Initial::Exact))
+}
+
+impl<'a> Simulation<'a> {
+    /// Instantiate `fmu` and resolve every name; errors name the unknown variable.
+    pub fn new(fmu: &Arc<Fmu>, input: Option<&'a InputTable>, opts: RunOptions) -> Result<Self, String> {
+        if !(opts.step > 0.0) || !opts.step.is_finite() {
+            return Err(format!("the step size must be > 0, not {}", opts.step));
+        }
+        if opts.stop_time < opts.start_time {
+            return Err("the stop time is before the start time".into());
+        }
+        let md = &fmu.model_description;
+        for (name, _) in &opts.params {
+            let v = md.variable(name).ok_or_else(|| format!("--param {name}: the FMU has no variable \"{name}\""))?;
+            if !settable_in_instantiated(v) && !settable_in_initialization_mode(v) {
+                return Err(format!("--param {name}: variable \"{name}\" ({}, {}) cannot be set", v.causality, v.variability));
+            }
+        }
+        let mut bindings = Vec::new();
+        if let Some(t) = input {
+            for (column, name) in t.names.iter().enumerate() {
+                let v = md.variable(name).ok_or_else(|| format!("input column \"{name}\": the FMU has no such variable"))?;
+                if v.causality != Causality::Input && v.variability != Variability::Tunable {
+                    return Err(format!("input column \"{name}\": the variable is neither an input nor tunable"));
+                }
+                let continuous = v.var_type == VarType::Real && !matches!(v.variability, Variability::Discrete | Variability::Tunable);
+                bindings.push(Binding { column, vr: v.value_reference, var_type: v.var_type, continuous });
+            }
+            for v in md.model_variables.iter().filter(|v| v.causality == Causality::Input) {
+                if !t.names.contains(&v.name) {
+                    eprintln!("warning: no input column for \"{}\" (it keeps its start value)", v.name);
+                }
+            }
+        }
+        let real_in_vr: Vec<u32> = bindings.iter().filter(|b| b.var_type == VarType::Real).map(|b| b.vr).collect();
+        let rec_vars: Vec<&ScalarVariable> = match &opts.outputs {
+            Some(names) => names
+                .iter()
+                .map(|n| md.variable(n).ok_or_else(|| format!("--outputs: the FMU has no variable \"{n}\"")))
+                .collect::<Result<_, _>>()?,
+            None => md.model_variables.iter().filter(|v| v.causality == Causality::Output).collect(),
+        };
+        if let Some(v) = rec_vars.iter().find(|v| v.var_type == VarType::String) {
+            return Err(format!("--outputs: \"{}\" is a String and cannot be written to CSV", v.name));
+        }
+        let rec_names = rec_vars.iter().map(|v| v.name.clone()).collect();
+        let rec: Vec<(VarType, u32)> = rec_vars.iter().map(|v| (v.var_type.vr_space(), v.value_reference)).collect();
+        let inst = Instance::new(fmu, md.model_identifier().unwrap_or("fmu"), opts.verbose)?;
+        Ok(Simulation {
+            inst,
+            input,
+            real_in: vec![0.0; real_in_vr.len()],
+            real_in_vr,
+            bindings,
+            row: vec![0.0; rec.len() + 1],
+            rec,
+            rec_names,
+            opts,
+        })
+    }
+
+    /// Column names of each row: `time` then the recorded variables.
+    pub fn columns(&self) -> Vec<String> {
+        std::iter::once("time".to_string()).chain(self.rec_names.iter().cloned()).collect()
+    }
+
+    fn set_params(&mut self, phase: fn(&ScalarVariable) -> bool, done: &mut [bool]) -> Result<(), String> {
+        let fmu = self.inst.fmu().clone();
+        for (i, (name, value)) in self.opts.params.iter().enumerate() {
+            let v = fmu.model_description.variable(name).expect("checked in new");
+            if done[i] || !phase(v) {
+                continue;
+            }
+            let bad = |t: &str| format!("--param {name}={value}: not {t}");
+            let vr = [v.value_reference];
+            match v.var_type {
+                VarType::Real => self.inst.set_real(&vr, &[value.trim().parse().map_err(|_| bad("a real number"))?]),
+                VarType::Integer | VarType::Enumeration => {
+                    self.inst.set_integer(&vr, &[value.trim().parse().map_err(|_| bad("an integer"))?])
+                }
+                VarType::Boolean => {
+                    let b = match value.trim().to_ascii_lowercase().as_str() {
+                        "true" | "1" => 1,
+                        "false" | "0" => 0,
+                        _ => return Err(bad("a boolean (true/false)")),
+                    };
+                    self.inst.set_boolean(&vr, &[b])
+                }
+                VarType::String => self.inst.set_string(v.value_reference, value),
+            }
+            .map_err(|e| e.to_string())?;
+            done[i] = true;
+        }
+        Ok(())
+    }
+
+    /// Set every bound input at `t`.
+    #[inline]
+    fn apply_inputs(&mut self, t: f64, after_event: bool) -> Result<(), String> {
+        let Some(table) = self.input else { return Ok(()) };
+        let mut r = 0;
+        for b in &self.bindings {
+            let x = table.value(b.column, t, !b.continuous, after_event);
+            match b.var_type {
+                VarType::Real => {
+                    self.real_in[r] = x;
+                    r += 1;
+                }
+                VarType::Boolean => self.inst.set_boolean(&[b.vr], &[(x != 0.0) as i32]).map_err(|e| e.to_string())?,
+                _ => self.inst.set_integer(&[b.vr], &[x as i32]).map_err(|e| e.to_string())?,
+            }
+        }
+        if !self.real_in_vr.is_empty() {
+            self.inst.set_real(&self.real_in_vr, &self.real_in).map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+
+    fn sample(&mut self, t: f64) -> Result<&[f64], String> {
+        self.row[0] = t;
+        for (i, &(ty, vr)) in self.rec.iter().enumerate() {
+            let x = match ty {
+                VarType::Real => {
+                    let mut o = [0.0];
+                    self.inst.get_real(&[vr], &mut o).map(|_| o[0])
+                }
+                VarType::Boolean => {
+                    let mut o = [0];
+                    self.inst.get_boolean(&[vr], &mut o).map(|_| f64::from(o[0] != 0))
+                }
+                _ => {
+                    let mut o = [0];
+                    self.inst.get_integer(&[vr], &mut o).map(|_| f64::from(o[0]))
+                }
+            };
+            self.row[i + 1] = x.map_err(|e| e.to_string())?;
+        }
+        Ok(&self.row)
+    }
+
+    /// Initialise, step to the stop time and terminate; `observe` gets every row.
+    pub fn run(mut self, mut observe: impl FnMut(&[f64]) -> Result<(), String>) -> Result<u64, String> {
+        let (t0, stop, h) = (self.opts.start_time, self.opts.stop_time, self.opts.step);
+        let e = |e: crate::import::FmuError| e.to_string();
+        self.inst.setup_experiment(None, t0, Some(stop)).map_err(e)?;
+        let mut done = vec![false; self.opts.params.len()];
+        self.set_params(settable_in_instantiated, &mut done)?;
+        self.inst.enter_initialization_mode().map_err(e)?;
+        self.set_params(settable_in_initialization_mode, &mut done)?;
+        self.apply_inputs(t0, false)?;
+        self.inst.exit_initialization_mode().map_err(e)?;
+        observe(self.sample(t0)?)?;
+        let mut k: u64 = 0;
+        let mut t = t0;
+        while !(t > stop || isclose(t, stop)) {
+            let next = t0 + (k + 1) as f64 * h;
+            if next > stop && !isclose(next, stop) {
+                break;
+            }
+            self.apply_inputs(t, true)?;
+            self.inst.do_step(t, next - t).map_err(e)?;
+            k += 1;
+            t = next;
+            observe(self.sample(t)?)?;
+        }
+        self.inst.terminate().map_err(e)?;
+        Ok(k)
+    }
+}
