@@ -4,8 +4,9 @@
 # Stages, in order:
 #   1. python venv   create .venv if missing, install tests/python/requirements.txt
 #   2. cargo build   cargo build --release --workspace
-#   3. pack          target/release/cosim pack --out dist   (packs and validates every FMU)
-#   4. cargo test    cargo test --release --workspace
+#   3. pack          target/release/cosim pack --out dist   (packs and validates every FMU;
+#                    dist/ is emptied first, and the stage checks that mr_damper.fmu was written)
+#   4. cargo test    cargo test --release --workspace --no-fail-fast
 #   5. pytest        cross-tool tests in tests/python (fmpy, libcosimpy, fmutool, pythonfmu)
 #
 # Stages 1-3 are prerequisites: if one fails the run stops. Stages 4 and 5 both run, and the
@@ -99,6 +100,17 @@ setup_venv() {
     "$VENV/bin/python" -m pip freeze | grep -i -E '^(fmpy|libcosimpy|fmu.manipulation.toolbox|pythonfmu|numpy|scipy|pytest)=' || true
 }
 
+pack_fmus() {
+    # Start from an empty dist/ so that no stale FMU from an earlier build is ever tested.
+    rm -rf "$ROOT/dist" || return 1
+    "$ROOT/target/release/cosim" pack --out "$ROOT/dist" || return 1
+    if [ ! -f "$ROOT/dist/mr_damper.fmu" ]; then
+        echo "error: cosim pack exited 0 but wrote no dist/mr_damper.fmu" >&2
+        return 1
+    fi
+    ls -l "$ROOT"/dist/*.fmu
+}
+
 run_pytest() {
     # -p no:cacheprovider: no .pytest_cache, no "last failed" reordering between runs.
     "$VENV/bin/python" -m pytest "$ROOT/tests/python" -v -p no:cacheprovider "$@"
@@ -109,8 +121,8 @@ command -v cargo >/dev/null || { echo "error: cargo not found (install Rust)" >&
 
 required "python venv" setup_venv
 required "cargo build"  cargo build --release --workspace
-required "pack"         "$ROOT/target/release/cosim" pack --out "$ROOT/dist"
-stage    "cargo test"   cargo test --release --workspace || true
+required "pack"         pack_fmus
+stage    "cargo test"   cargo test --release --workspace --no-fail-fast || true
 stage    "pytest"       run_pytest "$@" || true
 
 print_summary
