@@ -4,8 +4,31 @@
 //! `fmi2_export::export_fmi2!(MyModel);`, in a `cdylib` crate exports the 34 `fmi2*`
 //! functions of FMI 2.0 (common + Co-Simulation) for it. This crate is the only place in
 //! the workspace with `extern "C"`.
+//!
+//! Layers, one job each:
+//! - [`export`]: the macros [`export_fmi2!`] and [`fmi2_functions!`];
+//! - [`abi`]: the generic entry points the macro delegates to;
+//! - [`instance`]: the instance behind an `fmi2Component`, the call wrapper
+//!   (pointer check, state check, panic guard, `Result` → `fmi2Status`);
+//! - [`state`]: the state machine as one table of allowed states per function;
+//! - [`values`]: value-reference lookup, set rules, value checks;
+//! - [`clock`]: step counting and the communication-point check;
+//! - [`uri`]: resource-location parsing;
+//! - [`logging`]: the logger callback, categories;
+//! - [`guard`]: `catch_unwind` and the panic hook;
+//! - [`conformance`]: reusable misuse and random-sequence tests for any exported model.
 
+pub mod abi;
+pub mod clock;
+pub mod conformance;
+pub mod export;
 pub mod ffi;
+pub mod guard;
+pub mod instance;
+pub mod logging;
 pub mod model;
+pub mod state;
+pub mod uri;
+pub mod values;
 
 pub use model::*;

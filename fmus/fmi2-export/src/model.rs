@@ -219,23 +219,35 @@ pub trait Fmi2Model: Sized + 'static {
     fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()>;
 
     fn get_integer(&self, vr: ValueRef) -> ModelResult<i32> {
-        Err(ModelError::new(format!("no Integer variable with value reference {vr}")))
+        Err(ModelError::new(format!(
+            "no Integer variable with value reference {vr}"
+        )))
     }
     fn set_integer(&mut self, vr: ValueRef, _value: i32) -> ModelResult<()> {
-        Err(ModelError::new(format!("no Integer variable with value reference {vr}")))
+        Err(ModelError::new(format!(
+            "no Integer variable with value reference {vr}"
+        )))
     }
 
     fn get_boolean(&self, vr: ValueRef) -> ModelResult<bool> {
-        Err(ModelError::new(format!("no Boolean variable with value reference {vr}")))
+        Err(ModelError::new(format!(
+            "no Boolean variable with value reference {vr}"
+        )))
     }
     fn set_boolean(&mut self, vr: ValueRef, _value: bool) -> ModelResult<()> {
-        Err(ModelError::new(format!("no Boolean variable with value reference {vr}")))
+        Err(ModelError::new(format!(
+            "no Boolean variable with value reference {vr}"
+        )))
     }
 
     fn get_string(&self, vr: ValueRef) -> ModelResult<&str> {
-        Err(ModelError::new(format!("no String variable with value reference {vr}")))
+        Err(ModelError::new(format!(
+            "no String variable with value reference {vr}"
+        )))
     }
     fn set_string(&mut self, vr: ValueRef, _value: &str) -> ModelResult<()> {
-        Err(ModelError::new(format!("no String variable with value reference {vr}")))
+        Err(ModelError::new(format!(
+            "no String variable with value reference {vr}"
+        )))
     }
 }
