@@ -3,8 +3,12 @@
 #![warn(missing_docs)]
 
 pub mod archive;
+pub mod bench;
+pub mod demo;
 pub mod import;
-pub mod model_description;
-pub mod validate;
 pub mod io;
+pub mod model_description;
+pub mod pack;
+pub mod plot;
 pub mod run;
+pub mod validate;

@@ -1,1 +1,209 @@
-fn main() {}
+//! `cosim`: the co-simulation master's command line.
+
+use clap::{Parser, Subcommand};
+use orchestrator::import::{preload_from_env, preload_global, Fmu};
+use orchestrator::io::{CsvWriter, InputTable};
+use orchestrator::run::{RunOptions, Simulation};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "cosim",
+    version,
+    about = "FMI 2.0 Co-Simulation master: validate, run, pack"
+)]
+struct Cli {
+    /// Load these libraries (colon-separated) with RTLD_GLOBAL first, e.g. libpython for
+    /// pythonfmu FMUs (also: env COSIM_PRELOAD).
+    #[arg(long, global = true)]
+    preload: Option<String>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List every problem of FMUs or modelDescription.xml files; exit 1 if any.
+    Validate {
+        /// .fmu archives or .xml files.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+    /// Simulate one FMU with tabulated inputs and write fmpy-style CSV.
+    Run {
+        /// The .fmu.
+        fmu: PathBuf,
+        /// Input CSV: header time,<inputs>; repeated time = step.
+        #[arg(long)]
+        input: Option<PathBuf>,
+        /// Start time t0 [s].
+        #[arg(long, default_value_t = 0.0)]
+        start_time: f64,
+        /// Stop time [s].
+        #[arg(long)]
+        stop_time: f64,
+        /// Communication step h [s].
+        #[arg(long)]
+        step: f64,
+        /// name=value (repeatable).
+        #[arg(long = "param", value_name = "NAME=VALUE")]
+        params: Vec<String>,
+        /// Output CSV (default: stdout).
+        #[arg(long)]
+        output: Option<PathBuf>,
+        /// Comma-separated variables to record (default: all outputs).
+        #[arg(long, value_delimiter = ',')]
+        outputs: Option<Vec<String>>,
+        /// Print every FMU log message.
+        #[arg(long)]
+        verbose: bool,
+    },
+    /// Pack the workspace's FMUs into DIR/<id>.fmu and validate them.
+    Pack {
+        /// Output folder.
+        #[arg(long)]
+        out: PathBuf,
+        /// Cargo profile folder of the binaries.
+        #[arg(long, default_value = "release")]
+        profile: String,
+        /// Workspace root (default: where cosim was built).
+        #[arg(long)]
+        workspace: Option<PathBuf>,
+        /// Pack only this model identifier.
+        #[arg(long)]
+        only: Option<String>,
+    },
+    /// Demonstrations (`mr-damper`: force-displacement loops at 0, 2.5, 5, 7.5, 10 V).
+    Demo {
+        /// Which demo: mr-damper.
+        name: String,
+        /// The .fmu.
+        #[arg(long, default_value = "dist/mr_damper.fmu")]
+        fmu: PathBuf,
+        /// Output folder for CSV and PNG.
+        #[arg(long, default_value = "out/damper-demo")]
+        out: PathBuf,
+    },
+    /// Master overhead per step against bare DoStep calls.
+    Bench {
+        /// The .fmu.
+        #[arg(long, default_value = "dist/mr_damper.fmu")]
+        fmu: PathBuf,
+        /// Steps per measurement.
+        #[arg(long, default_value_t = 200_000)]
+        steps: u64,
+    },
+}
+
+fn run(cli: Cli) -> Result<ExitCode, String> {
+    preload_from_env()?;
+    if let Some(p) = &cli.preload {
+        preload_global(p)?;
+    }
+    match cli.command {
+        Command::Validate { files } => {
+            let mut bad = 0;
+            for f in &files {
+                let problems = orchestrator::validate::validate_path(f);
+                if problems.is_empty() {
+                    println!("{}: no problems found", f.display());
+                } else {
+                    bad += 1;
+                    println!("{}: {} problem(s)", f.display(), problems.len());
+                    for p in problems {
+                        println!("  {p}");
+                    }
+                }
+            }
+            Ok(if bad == 0 {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::FAILURE
+            })
+        }
+        Command::Run {
+            fmu,
+            input,
+            start_time,
+            stop_time,
+            step,
+            params,
+            output,
+            outputs,
+            verbose,
+        } => {
+            let params = params
+                .iter()
+                .map(|p| {
+                    p.split_once('=')
+                        .map(|(a, b)| (a.trim().to_string(), b.to_string()))
+                        .ok_or(format!("--param {p}: expected NAME=VALUE"))
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            let table = match &input {
+                Some(p) => Some(InputTable::parse_csv(
+                    &std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?,
+                )?),
+                None => None,
+            };
+            let fmu = Fmu::load(&fmu)?;
+            let opts = RunOptions {
+                start_time,
+                stop_time,
+                step,
+                params,
+                outputs,
+                verbose,
+            };
+            let sim = Simulation::new(&fmu, table.as_ref(), opts)?;
+            let cols = sim.columns();
+            let names: Vec<&str> = cols.iter().map(String::as_str).collect();
+            let sink: Box<dyn std::io::Write> = match &output {
+                Some(p) => Box::new(std::io::BufWriter::new(
+                    std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
+                )),
+                None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
+            };
+            let mut w = CsvWriter::new(sink, &names).map_err(|e| e.to_string())?;
+            let steps = sim.run(|row| w.row(row).map_err(|e| e.to_string()))?;
+            w.finish().map_err(|e| e.to_string())?;
+            if let Some(p) = output {
+                eprintln!("{steps} steps; wrote {}", p.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Pack {
+            out,
+            profile,
+            workspace,
+            only,
+        } => {
+            let o = orchestrator::pack::PackOptions::new(out, &profile, workspace);
+            for f in orchestrator::pack::pack_all(&o, only.as_deref())? {
+                println!("packed and validated {}", f.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Demo { name, fmu, out } => match name.as_str() {
+            "mr-damper" => orchestrator::demo::mr_damper(&fmu, &out).map(|_| ExitCode::SUCCESS),
+            other => Err(format!("unknown demo {other}; known: mr-damper")),
+        },
+        Command::Bench { fmu, steps } => {
+            orchestrator::bench::master_overhead(&fmu, steps).map(|r| {
+                println!("{r}");
+                ExitCode::SUCCESS
+            })
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

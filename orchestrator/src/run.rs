@@ -53,13 +53,20 @@ pub struct Simulation<'a> {
     real_in: Vec<f64>,
     rec_names: Vec<String>,
     rec: Vec<(VarType, u32)>,
+    rec_real_vr: Vec<u32>,
+    rec_real_pos: Vec<usize>,
+    rec_real: Vec<f64>,
     opts: RunOptions,
     row: Vec<f64>,
 }
 
 fn settable_in_instantiated(v: &ScalarVariable) -> bool {
     v.causality == Causality::Input
-        || (v.variability != Variability::Constant && matches!(v.effective_initial(), Some(Initial::Exact | Initial::Approx)))
+        || (v.variability != Variability::Constant
+            && matches!(
+                v.effective_initial(),
+                Some(Initial::Exact | Initial::Approx)
+            ))
 }
 
 fn settable_in_initialization_mode(v: &ScalarVariable) -> bool {
@@ -70,8 +77,12 @@ fn settable_in_initialization_mode(v: &ScalarVariable) -> bool {
 
 impl<'a> Simulation<'a> {
     /// Instantiate `fmu` and resolve every name; errors name the unknown variable.
-    pub fn new(fmu: &Arc<Fmu>, input: Option<&'a InputTable>, opts: RunOptions) -> Result<Self, String> {
-        if !(opts.step > 0.0) || !opts.step.is_finite() {
+    pub fn new(
+        fmu: &Arc<Fmu>,
+        input: Option<&'a InputTable>,
+        opts: RunOptions,
+    ) -> Result<Self, String> {
+        if opts.step.is_nan() || opts.step <= 0.0 || !opts.step.is_finite() {
             return Err(format!("the step size must be > 0, not {}", opts.step));
         }
         if opts.stop_time < opts.start_time {
@@ -79,40 +90,83 @@ impl<'a> Simulation<'a> {
         }
         let md = &fmu.model_description;
         for (name, _) in &opts.params {
-            let v = md.variable(name).ok_or_else(|| format!("--param {name}: the FMU has no variable \"{name}\""))?;
+            let v = md
+                .variable(name)
+                .ok_or_else(|| format!("--param {name}: the FMU has no variable \"{name}\""))?;
             if !settable_in_instantiated(v) && !settable_in_initialization_mode(v) {
-                return Err(format!("--param {name}: variable \"{name}\" ({}, {}) cannot be set", v.causality, v.variability));
+                return Err(format!(
+                    "--param {name}: variable \"{name}\" ({}, {}) cannot be set",
+                    v.causality, v.variability
+                ));
             }
         }
         let mut bindings = Vec::new();
         if let Some(t) = input {
             for (column, name) in t.names.iter().enumerate() {
-                let v = md.variable(name).ok_or_else(|| format!("input column \"{name}\": the FMU has no such variable"))?;
+                let v = md.variable(name).ok_or_else(|| {
+                    format!("input column \"{name}\": the FMU has no such variable")
+                })?;
                 if v.causality != Causality::Input && v.variability != Variability::Tunable {
-                    return Err(format!("input column \"{name}\": the variable is neither an input nor tunable"));
+                    return Err(format!(
+                        "input column \"{name}\": the variable is neither an input nor tunable"
+                    ));
                 }
-                let continuous = v.var_type == VarType::Real && !matches!(v.variability, Variability::Discrete | Variability::Tunable);
-                bindings.push(Binding { column, vr: v.value_reference, var_type: v.var_type, continuous });
+                let continuous = v.var_type == VarType::Real
+                    && !matches!(v.variability, Variability::Discrete | Variability::Tunable);
+                bindings.push(Binding {
+                    column,
+                    vr: v.value_reference,
+                    var_type: v.var_type,
+                    continuous,
+                });
             }
-            for v in md.model_variables.iter().filter(|v| v.causality == Causality::Input) {
+            for v in md
+                .model_variables
+                .iter()
+                .filter(|v| v.causality == Causality::Input)
+            {
                 if !t.names.contains(&v.name) {
-                    eprintln!("warning: no input column for \"{}\" (it keeps its start value)", v.name);
+                    eprintln!(
+                        "warning: no input column for \"{}\" (it keeps its start value)",
+                        v.name
+                    );
                 }
             }
         }
-        let real_in_vr: Vec<u32> = bindings.iter().filter(|b| b.var_type == VarType::Real).map(|b| b.vr).collect();
+        let real_in_vr: Vec<u32> = bindings
+            .iter()
+            .filter(|b| b.var_type == VarType::Real)
+            .map(|b| b.vr)
+            .collect();
         let rec_vars: Vec<&ScalarVariable> = match &opts.outputs {
             Some(names) => names
                 .iter()
-                .map(|n| md.variable(n).ok_or_else(|| format!("--outputs: the FMU has no variable \"{n}\"")))
+                .map(|n| {
+                    md.variable(n)
+                        .ok_or_else(|| format!("--outputs: the FMU has no variable \"{n}\""))
+                })
                 .collect::<Result<_, _>>()?,
-            None => md.model_variables.iter().filter(|v| v.causality == Causality::Output).collect(),
+            None => md
+                .model_variables
+                .iter()
+                .filter(|v| v.causality == Causality::Output)
+                .collect(),
         };
         if let Some(v) = rec_vars.iter().find(|v| v.var_type == VarType::String) {
-            return Err(format!("--outputs: \"{}\" is a String and cannot be written to CSV", v.name));
+            return Err(format!(
+                "--outputs: \"{}\" is a String and cannot be written to CSV",
+                v.name
+            ));
         }
         let rec_names = rec_vars.iter().map(|v| v.name.clone()).collect();
-        let rec: Vec<(VarType, u32)> = rec_vars.iter().map(|v| (v.var_type.vr_space(), v.value_reference)).collect();
+        let rec: Vec<(VarType, u32)> = rec_vars
+            .iter()
+            .map(|v| (v.var_type.vr_space(), v.value_reference))
+            .collect();
+        let rec_real_pos: Vec<usize> = (0..rec.len())
+            .filter(|&i| rec[i].0 == VarType::Real)
+            .collect();
+        let rec_real_vr: Vec<u32> = rec_real_pos.iter().map(|&i| rec[i].1).collect();
         let inst = Instance::new(fmu, md.model_identifier().unwrap_or("fmu"), opts.verbose)?;
         Ok(Simulation {
             inst,
@@ -121,6 +175,9 @@ impl<'a> Simulation<'a> {
             real_in_vr,
             bindings,
             row: vec![0.0; rec.len() + 1],
+            rec_real: vec![0.0; rec_real_vr.len()],
+            rec_real_vr,
+            rec_real_pos,
             rec,
             rec_names,
             opts,
@@ -129,23 +186,35 @@ impl<'a> Simulation<'a> {
 
     /// Column names of each row: `time` then the recorded variables.
     pub fn columns(&self) -> Vec<String> {
-        std::iter::once("time".to_string()).chain(self.rec_names.iter().cloned()).collect()
+        std::iter::once("time".to_string())
+            .chain(self.rec_names.iter().cloned())
+            .collect()
     }
 
-    fn set_params(&mut self, phase: fn(&ScalarVariable) -> bool, done: &mut [bool]) -> Result<(), String> {
+    fn set_params(
+        &mut self,
+        phase: fn(&ScalarVariable) -> bool,
+        done: &mut [bool],
+    ) -> Result<(), String> {
         let fmu = self.inst.fmu().clone();
         for (i, (name, value)) in self.opts.params.iter().enumerate() {
-            let v = fmu.model_description.variable(name).expect("checked in new");
+            let v = fmu
+                .model_description
+                .variable(name)
+                .expect("checked in new");
             if done[i] || !phase(v) {
                 continue;
             }
             let bad = |t: &str| format!("--param {name}={value}: not {t}");
             let vr = [v.value_reference];
             match v.var_type {
-                VarType::Real => self.inst.set_real(&vr, &[value.trim().parse().map_err(|_| bad("a real number"))?]),
-                VarType::Integer | VarType::Enumeration => {
-                    self.inst.set_integer(&vr, &[value.trim().parse().map_err(|_| bad("an integer"))?])
-                }
+                VarType::Real => self.inst.set_real(
+                    &vr,
+                    &[value.trim().parse().map_err(|_| bad("a real number"))?],
+                ),
+                VarType::Integer | VarType::Enumeration => self
+                    .inst
+                    .set_integer(&vr, &[value.trim().parse().map_err(|_| bad("an integer"))?]),
                 VarType::Boolean => {
                     let b = match value.trim().to_ascii_lowercase().as_str() {
                         "true" | "1" => 1,
@@ -165,7 +234,9 @@ impl<'a> Simulation<'a> {
     /// Set every bound input at `t`.
     #[inline]
     fn apply_inputs(&mut self, t: f64, after_event: bool) -> Result<(), String> {
-        let Some(table) = self.input else { return Ok(()) };
+        let Some(table) = self.input else {
+            return Ok(());
+        };
         let mut r = 0;
         for b in &self.bindings {
             let x = table.value(b.column, t, !b.continuous, after_event);
@@ -174,31 +245,48 @@ impl<'a> Simulation<'a> {
                     self.real_in[r] = x;
                     r += 1;
                 }
-                VarType::Boolean => self.inst.set_boolean(&[b.vr], &[(x != 0.0) as i32]).map_err(|e| e.to_string())?,
-                _ => self.inst.set_integer(&[b.vr], &[x as i32]).map_err(|e| e.to_string())?,
+                VarType::Boolean => self
+                    .inst
+                    .set_boolean(&[b.vr], &[(x != 0.0) as i32])
+                    .map_err(|e| e.to_string())?,
+                _ => self
+                    .inst
+                    .set_integer(&[b.vr], &[x as i32])
+                    .map_err(|e| e.to_string())?,
             }
         }
         if !self.real_in_vr.is_empty() {
-            self.inst.set_real(&self.real_in_vr, &self.real_in).map_err(|e| e.to_string())?;
+            self.inst
+                .set_real(&self.real_in_vr, &self.real_in)
+                .map_err(|e| e.to_string())?;
         }
         Ok(())
     }
 
     fn sample(&mut self, t: f64) -> Result<&[f64], String> {
         self.row[0] = t;
+        if !self.rec_real_vr.is_empty() {
+            self.inst
+                .get_real(&self.rec_real_vr, &mut self.rec_real)
+                .map_err(|e| e.to_string())?;
+            for (&i, &x) in self.rec_real_pos.iter().zip(&self.rec_real) {
+                self.row[i + 1] = x;
+            }
+        }
         for (i, &(ty, vr)) in self.rec.iter().enumerate() {
             let x = match ty {
-                VarType::Real => {
-                    let mut o = [0.0];
-                    self.inst.get_real(&[vr], &mut o).map(|_| o[0])
-                }
+                VarType::Real => continue,
                 VarType::Boolean => {
                     let mut o = [0];
-                    self.inst.get_boolean(&[vr], &mut o).map(|_| f64::from(o[0] != 0))
+                    self.inst
+                        .get_boolean(&[vr], &mut o)
+                        .map(|_| f64::from(o[0] != 0))
                 }
                 _ => {
                     let mut o = [0];
-                    self.inst.get_integer(&[vr], &mut o).map(|_| f64::from(o[0]))
+                    self.inst
+                        .get_integer(&[vr], &mut o)
+                        .map(|_| f64::from(o[0]))
                 }
             };
             self.row[i + 1] = x.map_err(|e| e.to_string())?;
@@ -207,10 +295,15 @@ impl<'a> Simulation<'a> {
     }
 
     /// Initialise, step to the stop time and terminate; `observe` gets every row.
-    pub fn run(mut self, mut observe: impl FnMut(&[f64]) -> Result<(), String>) -> Result<u64, String> {
+    pub fn run(
+        mut self,
+        mut observe: impl FnMut(&[f64]) -> Result<(), String>,
+    ) -> Result<u64, String> {
         let (t0, stop, h) = (self.opts.start_time, self.opts.stop_time, self.opts.step);
         let e = |e: crate::import::FmuError| e.to_string();
-        self.inst.setup_experiment(None, t0, Some(stop)).map_err(e)?;
+        self.inst
+            .setup_experiment(None, t0, Some(stop))
+            .map_err(e)?;
         let mut done = vec![false; self.opts.params.len()];
         self.set_params(settable_in_instantiated, &mut done)?;
         self.inst.enter_initialization_mode().map_err(e)?;

@@ -31,7 +31,9 @@ pub struct InputTable {
 
 fn unquote(s: &str) -> String {
     let s = s.trim();
-    if s.len() >= 2 && ((s.starts_with('"') && s.ends_with('"')) || (s.starts_with('\'') && s.ends_with('\''))) {
+    if s.len() >= 2
+        && ((s.starts_with('"') && s.ends_with('"')) || (s.starts_with('\'') && s.ends_with('\'')))
+    {
         s[1..s.len() - 1].replace("\"\"", "\"")
     } else {
         s.to_string()
@@ -41,17 +43,29 @@ fn unquote(s: &str) -> String {
 impl InputTable {
     /// Parse CSV text (comma separated; blank lines ignored).
     pub fn parse_csv(text: &str) -> Result<InputTable, String> {
-        let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty());
         let (_, header) = lines.next().ok_or("the input CSV is empty")?;
         let header: Vec<String> = header.split(',').map(unquote).collect();
         if header.len() < 2 {
             return Err("the input CSV needs a time column and at least one input column".into());
         }
-        let mut t = InputTable { time: Vec::new(), names: header[1..].to_vec(), columns: vec![Vec::new(); header.len() - 1] };
+        let mut t = InputTable {
+            time: Vec::new(),
+            names: header[1..].to_vec(),
+            columns: vec![Vec::new(); header.len() - 1],
+        };
         for (i, line) in lines {
             let cells: Vec<&str> = line.split(',').collect();
             if cells.len() != header.len() {
-                return Err(format!("input CSV line {}: {} values, the header has {}", i + 1, cells.len(), header.len()));
+                return Err(format!(
+                    "input CSV line {}: {} values, the header has {}",
+                    i + 1,
+                    cells.len(),
+                    header.len()
+                ));
             }
             let mut row = Vec::with_capacity(cells.len());
             for c in cells {
@@ -59,13 +73,19 @@ impl InputTable {
                 let v = match c.to_ascii_lowercase().as_str() {
                     "true" => 1.0,
                     "false" => 0.0,
-                    _ => c.parse::<f64>().map_err(|_| format!("input CSV line {}: \"{c}\" is not a number", i + 1))?,
+                    _ => c.parse::<f64>().map_err(|_| {
+                        format!("input CSV line {}: \"{c}\" is not a number", i + 1)
+                    })?,
                 };
                 row.push(v);
             }
             if let Some(&last) = t.time.last() {
                 if row[0] < last {
-                    return Err(format!("input CSV line {}: time {} is before the previous time {last}", i + 1, row[0]));
+                    return Err(format!(
+                        "input CSV line {}: time {} is before the previous time {last}",
+                        i + 1,
+                        row[0]
+                    ));
                 }
             }
             t.time.push(row[0]);
@@ -156,8 +176,14 @@ mod tests {
 
     #[test]
     fn bad_csv_is_reported_with_line() {
-        assert!(InputTable::parse_csv("time,u\n0,1\n1,x\n").unwrap_err().contains("line 3"));
-        assert!(InputTable::parse_csv("time,u\n1,1\n0,1\n").unwrap_err().contains("before"));
-        assert!(InputTable::parse_csv("time,u\n0,1,2\n").unwrap_err().contains("3 values"));
+        assert!(InputTable::parse_csv("time,u\n0,1\n1,x\n")
+            .unwrap_err()
+            .contains("line 3"));
+        assert!(InputTable::parse_csv("time,u\n1,1\n0,1\n")
+            .unwrap_err()
+            .contains("before"));
+        assert!(InputTable::parse_csv("time,u\n0,1,2\n")
+            .unwrap_err()
+            .contains("3 values"));
     }
 }

@@ -14,7 +14,11 @@ pub fn format_g(x: f64) -> String {
         return if x > 0.0 { "inf".into() } else { "-inf".into() };
     }
     if x == 0.0 {
-        return if x.is_sign_negative() { "-0".into() } else { "0".into() };
+        return if x.is_sign_negative() {
+            "-0".into()
+        } else {
+            "0".into()
+        };
     }
     // Round to 6 significant digits first; the exponent is the rounded one's.
     let e = format!("{x:.5e}");
@@ -50,7 +54,11 @@ impl<W: Write> CsvWriter<W> {
     pub fn new(mut out: W, names: &[&str]) -> std::io::Result<Self> {
         let header: Vec<String> = names.iter().map(|n| format!("\"{n}\"")).collect();
         writeln!(out, "{}", header.join(","))?;
-        Ok(CsvWriter { out, width: names.len(), line: String::new() })
+        Ok(CsvWriter {
+            out,
+            width: names.len(),
+            line: String::new(),
+        })
     }
 
     /// Write one row of `width` values.
@@ -81,10 +89,23 @@ mod tests {
     #[test]
     fn percent_g_like_c() {
         let cases = [
-            (0.0, "0"), (1.0, "1"), (0.005, "0.005"), (0.1 + 0.2, "0.3"), (123456.0, "123456"),
-            (1234567.0, "1.23457e+06"), (1e-5, "1e-05"), (0.0001, "0.0001"), (-2.5, "-2.5"),
-            (1e100, "1e+100"), (999999.5, "1e+06"), (3.14159265, "3.14159"), (-0.0, "-0"),
-            (f64::NAN, "nan"), (f64::INFINITY, "inf"), (1.5e-7, "1.5e-07"), (100.0, "100"),
+            (0.0, "0"),
+            (1.0, "1"),
+            (0.005, "0.005"),
+            (0.1 + 0.2, "0.3"),
+            (123456.0, "123456"),
+            (1234567.0, "1.23457e+06"),
+            (1e-5, "1e-05"),
+            (0.0001, "0.0001"),
+            (-2.5, "-2.5"),
+            (1e100, "1e+100"),
+            (999999.5, "1e+06"),
+            (1.23456789, "1.23457"),
+            (-0.0, "-0"),
+            (f64::NAN, "nan"),
+            (f64::INFINITY, "inf"),
+            (1.5e-7, "1.5e-07"),
+            (100.0, "100"),
         ];
         for (x, s) in cases {
             assert_eq!(format_g(x), s, "{x}");
