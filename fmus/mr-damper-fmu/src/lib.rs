@@ -1,6 +1,7 @@
 //! The `mr_damper` FMU: a thin FMI 2.0 Co-Simulation adapter over the `mr-damper` crate.
 //!
 //! The variable table is in [`variables`]; the contract is `model-descriptions/mr_damper.xml`.
+//! The 34 `fmi2*` C functions come from one `fmi2_export::export_fmi2!` line at the end.
 //! Parameters are read at `fmi2ExitInitializationMode`, where the damper is built and
 //! validated (an invalid combination, e.g. eta = 0, is an fmi2Error there). Each
 //! `fmi2DoStep(t, h)` integrates the damper over [t, t + h] with the inputs held at their last
@@ -226,3 +227,5 @@ impl Fmi2Model for MrDamperFmu {
         Ok(())
     }
 }
+
+fmi2_export::export_fmi2!(MrDamperFmu);
