@@ -89,8 +89,10 @@ fn a_run_through_the_trait_matches_the_physics_crate() {
             m.set_real(vr::ETA, 90.0).is_err(),
             "fixed after initialization"
         );
-        let mut p = Params::default();
-        p.eta = 80.0;
+        let p = Params {
+            eta: 80.0,
+            ..Params::default()
+        };
         let mut d = MrDamper::new(kind, p, 3).unwrap();
         let h = 0.005;
         for k in 0..600 {
