@@ -96,7 +96,7 @@ def dist_dir(repo_root) -> Path:
 
 @pytest.fixture(scope="session")
 def cosim(repo_root) -> Path:
-    exe = repo_root / "target" / "release" / "cosim"
+    exe = helpers.cosim_exe()
     if not exe.is_file():
         pytest.fail(f"the master {exe} is missing; {BUILD_HINT}", pytrace=False)
     return exe

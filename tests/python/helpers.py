@@ -88,13 +88,17 @@ def read_result_csv(path: Path) -> np.ndarray:
 
 
 def rel_peak_diff(a: np.ndarray, b: np.ndarray) -> float:
-    """max_k |a_k - b_k| / max_k |a_k|: the row-by-row difference relative to the peak."""
+    """max_k |a_k - b_k| / max_k |a_k|: the row-by-row difference relative to the peak of a.
+    Two identically zero signals agree (0.0); a non-zero signal against a zero one does not (inf)."""
     a = np.asarray(a, dtype=np.float64)
     b = np.asarray(b, dtype=np.float64)
     assert a.shape == b.shape, f"different lengths: {a.shape} vs {b.shape}"
+    assert np.all(np.isfinite(a)) and np.all(np.isfinite(b)), "non-finite values"
+    diff = float(np.max(np.abs(a - b)))
     peak = float(np.max(np.abs(a)))
-    assert peak > 0.0, "the reference signal is identically zero; nothing to compare"
-    return float(np.max(np.abs(a - b))) / peak
+    if peak == 0.0:
+        return 0.0 if diff == 0.0 else float("inf")
+    return diff / peak
 
 
 # ---------------------------------------------------------------------------------------------
@@ -117,7 +121,9 @@ def find_libpython() -> Path | None:
 
 
 def cosim_exe() -> Path:
-    return REPO_ROOT / "target" / "release" / "cosim"
+    """target/release/cosim, or the binary named by COSIM_BIN (to test another build)."""
+    override = os.environ.get("COSIM_BIN")
+    return Path(override) if override else REPO_ROOT / "target" / "release" / "cosim"
 
 
 def run_cosim(args: list[str], env: dict | None = None, timeout: float = 600, check: bool = True):

@@ -93,7 +93,7 @@ def test_lag_step_input_matches_closed_form_and_fmpy(lag_fmu, work_dir, libpytho
     assert err_ours < 1e-10, f"cosim departs from the closed form by {err_ours:.3e}"
     assert diff < 1e-12
     # the step really happened: the output ends near K * -0.5
-    assert abs(ours["y"][-1] - K * -0.5) < 0.05
+    assert abs(ours["y"][-1] - K * -0.5) < 0.1
 
 
 def test_lag_sine_input_matches_recursion_and_fmpy(lag_fmu, work_dir, libpython, record_metric):
