@@ -155,15 +155,20 @@ def cosim_run(
     """`cosim run FMU --input in.csv ...` and its output CSV as a structured array."""
     inp = write_input_csv(work / f"{tag}-input.csv", table)
     out = work / f"{tag}-output.csv"
+    cosim_run_files(fmu, inp, out, stop_time, step, outputs, params, start_time, env)
+    return read_result_csv(out)
+
+
+def cosim_run_files(fmu, input_csv, output_csv, stop_time, step, outputs, params=None, start_time=0.0, env=None):
+    """`cosim run` on an input CSV already written; the result is left in output_csv."""
     args = [
-        "run", fmu, "--input", inp,
+        "run", fmu, "--input", input_csv,
         "--start-time", repr(start_time), "--stop-time", repr(stop_time), "--step", repr(step),
-        "--output", out, "--outputs", ",".join(outputs),
+        "--output", output_csv, "--outputs", ",".join(outputs),
     ]
     for name, value in (params or {}).items():
         args += ["--param", f"{name}={value}"]
     run_cosim(args, env=env)
-    return read_result_csv(out)
 
 
 def fmpy_run(
