@@ -188,6 +188,19 @@ pub struct Experiment {
 /// `get_*` } → `terminate`. `fmi2Reset` drops the model and calls `instantiate` again.
 /// Every `set_*` value is finite and inside the table's bounds; every value reference is in
 /// the table with the matching type.
+///
+/// Details a model may rely on (see `fmi2_export::abi` and the modules it names):
+/// - `setup_experiment` is called exactly once per instantiation, just before
+///   `enter_initialization` (with start 0 and no stop time if the master never called
+///   `fmi2SetupExperiment`);
+/// - `get_*` may be called from `instantiate` on (the layer allows `fmi2Get*` in the
+///   Instantiated state), so the model must hold meaningful start values from the start;
+/// - `do_step(t, h)`: `t` is the layer's own time (`t0 + n·h` for constant steps), `h > 0`
+///   finite, and `t + h` does not pass the stop time;
+/// - an `Err` from `set_*`/`get_*` refuses the value (fmi2Error, state unchanged), except
+///   a fatal one; an `Err` from any other method puts the instance in the Error state
+///   (fmi2Error) or, if fatal, the Fatal state (fmi2Fatal); a panic is caught and treated
+///   as fatal.
 pub trait Fmi2Model: Sized + 'static {
     const MODEL_IDENTIFIER: &'static str;
     /// The GUID exactly as in modelDescription.xml, braces included.

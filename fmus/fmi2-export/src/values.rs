@@ -141,7 +141,7 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T],
     }
 }
 
-/// Mutable variant of [`slice`].
+/// Mutable variant of [`slice()`].
 ///
 /// # Safety
 /// A non-null `p` points to `n` writable elements.

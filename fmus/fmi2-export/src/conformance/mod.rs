@@ -31,6 +31,7 @@
 pub mod capture;
 pub mod harness;
 mod misuse;
+mod misuse_instantiate;
 mod misuse_time;
 mod misuse_values;
 pub mod oracle;

@@ -24,7 +24,7 @@ const TYPES: [ScalarType; 4] = [
     ScalarType::Boolean,
     ScalarType::String,
 ];
-const STEPS: [f64; 4] = [0.01, 0.009999999999999998, 1e-3, 0.05];
+pub(super) const STEPS: [f64; 4] = [0.01, 0.009999999999999998, 1e-3, 0.05];
 
 /// How a planned call is executed.
 pub(super) type Run<M> = Box<dyn FnOnce(&Harness<M>, fmi2Component) -> fmi2Status>;
@@ -182,8 +182,8 @@ fn plan_call<M: Fmi2Model>(h: &Harness<M>, rng: &mut Rng, o: &Oracle) -> Planned
         _ => *rng.pick(&Op::ALL),
     };
     match op {
-        Op::DoStep => plan_step(rng, o),
-        Op::SetupExperiment => plan_setup(rng),
+        Op::DoStep => super::random_calls::plan_step(rng, o),
+        Op::SetupExperiment => super::random_calls::plan_setup(rng),
         Op::SetReal | Op::SetInteger | Op::SetBoolean | Op::SetString => plan_set(h, rng, o, op),
         Op::GetReal | Op::GetInteger | Op::GetBoolean | Op::GetString => plan_get(h, rng, op),
         Op::GetStatus
@@ -205,112 +205,6 @@ fn plan_call<M: Fmi2Model>(h: &Harness<M>, rng: &mut Rng, o: &Oracle) -> Planned
                 run,
             }
         }
-    }
-}
-
-fn plan_step<M: Fmi2Model>(rng: &mut Rng, o: &Oracle) -> Planned<M> {
-    let mut h = *rng.pick(&STEPS);
-    let mut t = o.time;
-    let mut bad = None;
-    if let Some(stop) = o.stop {
-        // Keep good steps clear of the stop-time tolerance band; land exactly on it instead.
-        if o.time + h > stop - 1e-6 {
-            h = stop - o.time;
-        }
-    }
-    match rng.below(12) {
-        0 => {
-            t += h * 0.5;
-            bad = Some("wrong communication point");
-        }
-        1 => {
-            t -= 0.1;
-            bad = Some("past communication point");
-        }
-        2 => {
-            h = 0.0;
-            bad = Some("zero step");
-        }
-        3 => {
-            h = -0.01;
-            bad = Some("negative step");
-        }
-        4 => {
-            h = *rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
-            bad = Some("non-finite step");
-        }
-        5 if o.stop.is_some() => {
-            h = o.stop.unwrap_or(0.0) - o.time + 0.5;
-            bad = Some("step past the stop time");
-        }
-        _ => {}
-    }
-    if bad.is_none() && h <= 1e-6 {
-        // At the stop time: no good step is left.
-        bad = Some("no room before the stop time");
-        h = 0.01;
-    }
-    if bad.is_none() && o.passes_stop(h) {
-        bad = Some("step past the stop time");
-    }
-    Planned {
-        desc: format!("fmi2DoStep({t:?}, {h:?})"),
-        op: Op::DoStep,
-        bad: bad.map(String::from),
-        success: fmi2OK,
-        h,
-        setup: None,
-        // SAFETY: `c` is live.
-        run: Box::new(move |hs, c| unsafe { (hs.f.do_step)(c, t, h, fmi2True) }),
-    }
-}
-
-fn plan_setup<M: Fmi2Model>(rng: &mut Rng) -> Planned<M> {
-    let start = *rng.pick(&[0.0, 0.0, 1.0, -2.5]);
-    let stop = *rng.pick(&[
-        None,
-        None,
-        Some(start + 0.05),
-        Some(start + 0.5),
-        Some(start + 1.0),
-    ]);
-    let tol = *rng.pick(&[None, Some(1e-6)]);
-    let (mut start_arg, mut stop_arg, mut tol_arg) = (start, stop, tol);
-    let bad = match rng.below(8) {
-        0 => {
-            start_arg = f64::NAN;
-            Some("NaN start")
-        }
-        1 => {
-            stop_arg = Some(start - 1.0);
-            Some("stop before start")
-        }
-        2 => {
-            tol_arg = Some(-1.0);
-            Some("negative tolerance")
-        }
-        _ => None,
-    };
-    let desc =
-        format!("fmi2SetupExperiment(tol {tol_arg:?}, start {start_arg}, stop {stop_arg:?})");
-    Planned {
-        desc,
-        op: Op::SetupExperiment,
-        bad: bad.map(String::from),
-        success: fmi2OK,
-        h: 0.0,
-        setup: Some((start_arg, stop_arg)),
-        // SAFETY: `c` is live.
-        run: Box::new(move |hs, c| unsafe {
-            (hs.f.setup_experiment)(
-                c,
-                tol_arg.is_some() as fmi2Boolean,
-                tol_arg.unwrap_or(f64::NAN),
-                start_arg,
-                stop_arg.is_some() as fmi2Boolean,
-                stop_arg.unwrap_or(f64::NAN),
-            )
-        }),
     }
 }
 

@@ -1,12 +1,13 @@
-//! Generators for the smaller call kinds of [`super::random`]: status queries, debug
-//! logging, bad values.
+//! Generators for the call kinds of [`super::random`] that need no variable table:
+//! steps, experiment setup, status queries, debug logging; and bad values.
 
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
 use super::harness::Value;
 use super::oracle::Op;
-use super::random::{Planned, Run};
+use super::oracle::Oracle;
+use super::random::{Planned, Run, STEPS};
 use super::rng::Rng;
 use crate::ffi::*;
 use crate::model::{Fmi2Model, ScalarType, VariableSpec};
@@ -164,5 +165,111 @@ pub(super) fn bad_value(v: &VariableSpec, rng: &mut Rng) -> Option<(String, Valu
         }
         ScalarType::String => Some(("NULL string".into(), Value::Str(None))),
         ScalarType::Boolean => None,
+    }
+}
+
+pub(super) fn plan_step<M: Fmi2Model>(rng: &mut Rng, o: &Oracle) -> Planned<M> {
+    let mut h = *rng.pick(&STEPS);
+    let mut t = o.time;
+    let mut bad = None;
+    if let Some(stop) = o.stop {
+        // Keep good steps clear of the stop-time tolerance band; land exactly on it instead.
+        if o.time + h > stop - 1e-6 {
+            h = stop - o.time;
+        }
+    }
+    match rng.below(12) {
+        0 => {
+            t += h * 0.5;
+            bad = Some("wrong communication point");
+        }
+        1 => {
+            t -= 0.1;
+            bad = Some("past communication point");
+        }
+        2 => {
+            h = 0.0;
+            bad = Some("zero step");
+        }
+        3 => {
+            h = -0.01;
+            bad = Some("negative step");
+        }
+        4 => {
+            h = *rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY]);
+            bad = Some("non-finite step");
+        }
+        5 if o.stop.is_some() => {
+            h = o.stop.unwrap_or(0.0) - o.time + 0.5;
+            bad = Some("step past the stop time");
+        }
+        _ => {}
+    }
+    if bad.is_none() && h <= 1e-6 {
+        // At the stop time: no good step is left.
+        bad = Some("no room before the stop time");
+        h = 0.01;
+    }
+    if bad.is_none() && o.passes_stop(h) {
+        bad = Some("step past the stop time");
+    }
+    Planned {
+        desc: format!("fmi2DoStep({t:?}, {h:?})"),
+        op: Op::DoStep,
+        bad: bad.map(String::from),
+        success: fmi2OK,
+        h,
+        setup: None,
+        // SAFETY: `c` is live.
+        run: Box::new(move |hs, c| unsafe { (hs.f.do_step)(c, t, h, fmi2True) }),
+    }
+}
+
+pub(super) fn plan_setup<M: Fmi2Model>(rng: &mut Rng) -> Planned<M> {
+    let start = *rng.pick(&[0.0, 0.0, 1.0, -2.5]);
+    let stop = *rng.pick(&[
+        None,
+        None,
+        Some(start + 0.05),
+        Some(start + 0.5),
+        Some(start + 1.0),
+    ]);
+    let tol = *rng.pick(&[None, Some(1e-6)]);
+    let (mut start_arg, mut stop_arg, mut tol_arg) = (start, stop, tol);
+    let bad = match rng.below(8) {
+        0 => {
+            start_arg = f64::NAN;
+            Some("NaN start")
+        }
+        1 => {
+            stop_arg = Some(start - 1.0);
+            Some("stop before start")
+        }
+        2 => {
+            tol_arg = Some(-1.0);
+            Some("negative tolerance")
+        }
+        _ => None,
+    };
+    let desc =
+        format!("fmi2SetupExperiment(tol {tol_arg:?}, start {start_arg}, stop {stop_arg:?})");
+    Planned {
+        desc,
+        op: Op::SetupExperiment,
+        bad: bad.map(String::from),
+        success: fmi2OK,
+        h: 0.0,
+        setup: Some((start_arg, stop_arg)),
+        // SAFETY: `c` is live.
+        run: Box::new(move |hs, c| unsafe {
+            (hs.f.setup_experiment)(
+                c,
+                tol_arg.is_some() as fmi2Boolean,
+                tol_arg.unwrap_or(f64::NAN),
+                start_arg,
+                stop_arg.is_some() as fmi2Boolean,
+                stop_arg.unwrap_or(f64::NAN),
+            )
+        }),
     }
 }
