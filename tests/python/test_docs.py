@@ -43,3 +43,25 @@ def test_snippet_runs(doc, code, mr_damper_fmu, work_dir):
         m = re.search(r"peak force ([0-9.]+) kN", p.stdout)
         assert m, f"no peak force printed:\n{p.stdout}"
         assert float(m.group(1)) > 1.0, "the snippet's damper produced no force"
+
+
+def test_readme_variable_table_matches_the_fmu(mr_damper_fmu):
+    """Every variable of the packed FMU is in the README table with its causality and type,
+    and the table lists nothing the FMU does not have."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    with zipfile.ZipFile(mr_damper_fmu) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    fmu = {sv.get("name"): (sv.get("causality", "local"), next(iter(sv)).tag) for sv in root.iter("ScalarVariable")}
+    table = {}
+    for line in (helpers.REPO_ROOT / "README.md").read_text().splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 3 and cells[0].startswith("`") and cells[1] in ("input", "output", "parameter"):
+            for name in re.findall(r"`([^`]+)`", cells[0]):
+                table[name] = (cells[1], cells[2])
+    assert table, "no variable table found in README.md"
+    assert sorted(set(fmu) - set(table)) == [], "variables of the FMU missing from the README table"
+    assert sorted(set(table) - set(fmu)) == [], "README table lists variables the FMU does not have"
+    wrong = {n: (table[n], fmu[n]) for n in table if table[n] != fmu[n]}
+    assert not wrong, f"README (causality, type) differs from the FMU: {wrong}"
