@@ -355,3 +355,36 @@ fn strings_are_owned_copies() {
     assert_eq!(fmu.string(c, vr::LABEL), "lag");
     fmu.h.free(c);
 }
+
+#[test]
+fn a_failing_or_panicking_instantiate_returns_null_with_a_log_line() {
+    let fmu = Fmu::new();
+    for (name, status, text) in [
+        (
+            "panic-at-instantiate",
+            fmi2Fatal,
+            "asked to panic in instantiate",
+        ),
+        ("fail-at-instantiate", fmi2Error, "asked to fail"),
+    ] {
+        let n = CString::new(name).unwrap();
+        let c = fmu.h.instantiate_with(
+            Some(&n),
+            fmi2CoSimulation,
+            Some(&fmu.h.guid),
+            None,
+            fmu.h.callbacks(),
+        );
+        assert!(c.is_null(), "{name}");
+        if LogSink::supported() {
+            let r = fmu.h.sink.records();
+            let last = r.last().expect("a log line");
+            assert_eq!((last.status, last.instance_name.as_str()), (status, name));
+            assert!(last.message.contains(text), "{}", last.message);
+        }
+    }
+    // The binary is still usable.
+    let c = fmu.instantiate("lag", None, false);
+    fmu.initialize(c);
+    fmu.h.free(c);
+}

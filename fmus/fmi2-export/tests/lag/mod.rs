@@ -3,7 +3,8 @@
 //!
 //! It has one variable of every kind the layer distinguishes, and three trap doors in
 //! `do_step`: `u = 13` panics, `u = −13` returns a model error (with `%` in the message),
-//! `u = 666` returns a fatal model error.
+//! `u = 666` returns a fatal model error. Two instance names trap `instantiate`:
+//! `"panic-at-instantiate"` panics, `"fail-at-instantiate"` returns an error.
 
 use fmi2_export::{
     Causality as C, Fmi2Model, Initial, InstantiateContext, ModelError, ModelResult,
@@ -206,6 +207,11 @@ impl Fmi2Model for Lag {
     const VARIABLES: &'static [VariableSpec] = &VARIABLES;
 
     fn instantiate(ctx: &InstantiateContext) -> ModelResult<Self> {
+        match ctx.instance_name.as_str() {
+            "panic-at-instantiate" => panic!("lag: asked to panic in instantiate"),
+            "fail-at-instantiate" => return Err(ModelError::new("lag: asked to fail")),
+            _ => {}
+        }
         Ok(Self {
             t: 0.0,
             u: 0.0,
