@@ -1,1 +1,26 @@
-//! placeholder: see issue 3
+//! The 20-storey nonlinear benchmark building (Ohtori et al. 2004) as a plane-frame
+//! finite-element model of one N-S moment frame.
+//!
+//! - [`sections`]: A, I, Z from the nominal dimensions;
+//! - [`geometry`]: levels, member schedule, masses, DOF numbering;
+//! - [`element`] and [`hinge`]: the elastic beam-column with bilinear (kinematic hardening)
+//!   plastic hinges at both ends;
+//! - [`frame`]: assembly, P-Δ, the linear model (M, C, K, r, G, floor DOFs);
+//! - [`modal`]: undamped modes and Rayleigh damping;
+//! - [`banded`]: banded Cholesky;
+//! - [`newmark`]: Newmark average acceleration with Newton iterations;
+//! - [`response`]: the floor outputs and the running peaks and norms of J1–J10;
+//! - [`record`]: two-column ground-motion files and their interpolation.
+//!
+//! Conventions (DESIGN.md §1): SI units; floors 1…20; displacements relative to the
+//! ground; storey i carries the device force F_i as −F_i on floor i and +F_i on floor i−1.
+
+pub mod banded;
+pub mod element;
+pub mod frame;
+pub mod geometry;
+pub mod hinge;
+pub mod modal;
+pub mod sections;
+
+pub use frame::{Frame, LinearModel, Params};

@@ -1,0 +1,235 @@
+//! Symmetric banded matrices and their Cholesky factorisation `A = L Lᵀ`.
+//!
+//! Storage: the lower band, row by row. Row `i` holds `A[i][i-b] … A[i][i]` (entries left
+//! of column 0 are zero padding), so `A[i][j]` (i ≥ j, i − j ≤ b) lives at
+//! `i (b+1) + b − (i − j)`. The factor overwrites the same layout:
+//!
+//! ```text
+//! L[i][j] = (A[i][j] - Σ_{k=max(i,j)-b}^{j-1} L[i][k] L[j][k]) / L[j][j],   j < i
+//! L[i][i] = sqrt(A[i][i] - Σ_{k=i-b}^{i-1} L[i][k]²)
+//! ```
+//!
+//! Cost: about n b² / 2 multiply-adds to factor and 2 n b per solve (n = 291, b ≈ 26 here).
+
+use nalgebra::DMatrix;
+
+/// A symmetric matrix stored by its lower band of half-bandwidth `b`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BandMatrix {
+    n: usize,
+    b: usize,
+    data: Vec<f64>,
+}
+
+/// The factorisation failed: the leading minor of order `row + 1` is not positive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NotPositiveDefinite {
+    pub row: usize,
+}
+
+impl std::fmt::Display for NotPositiveDefinite {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "matrix not positive definite at row {}", self.row)
+    }
+}
+
+impl std::error::Error for NotPositiveDefinite {}
+
+impl BandMatrix {
+    pub fn zeros(n: usize, b: usize) -> Self {
+        Self {
+            n,
+            b,
+            data: vec![0.0; n * (b + 1)],
+        }
+    }
+
+    pub fn size(&self) -> usize {
+        self.n
+    }
+
+    pub fn half_bandwidth(&self) -> usize {
+        self.b
+    }
+
+    fn index(&self, i: usize, j: usize) -> usize {
+        let (i, j) = if i >= j { (i, j) } else { (j, i) };
+        assert!(i - j <= self.b, "({i}, {j}) outside the band {}", self.b);
+        i * (self.b + 1) + self.b - (i - j)
+    }
+
+    /// `A[i][j]` (symmetric; zero outside the band).
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        if i.abs_diff(j) > self.b {
+            0.0
+        } else {
+            self.data[self.index(i, j)]
+        }
+    }
+
+    /// Add `v` to `A[i][j]` (and so to `A[j][i]`); call once per symmetric pair.
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        let k = self.index(i, j);
+        self.data[k] += v;
+    }
+
+    /// `self += s · other` (same shape).
+    pub fn axpy_mut(&mut self, s: f64, other: &BandMatrix) {
+        assert_eq!((self.n, self.b), (other.n, other.b));
+        for (a, b) in self.data.iter_mut().zip(&other.data) {
+            *a += s * b;
+        }
+    }
+
+    /// `y = A x`.
+    pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        let w = self.b + 1;
+        for i in 0..self.n {
+            let lo = i.saturating_sub(self.b);
+            let row = &self.data[i * w..(i + 1) * w];
+            for j in lo..i {
+                let a = row[self.b - (i - j)];
+                y[i] += a * x[j];
+                y[j] += a * x[i];
+            }
+            y[i] += row[self.b] * x[i];
+        }
+    }
+
+    pub fn to_dense(&self) -> DMatrix<f64> {
+        DMatrix::from_fn(self.n, self.n, |i, j| self.get(i, j))
+    }
+}
+
+/// The Cholesky factor of a [`BandMatrix`].
+#[derive(Debug, Clone)]
+pub struct BandCholesky {
+    l: BandMatrix,
+}
+
+impl BandCholesky {
+    /// Factor `a`; `Err` if it is not positive definite.
+    pub fn new(a: BandMatrix) -> Result<Self, NotPositiveDefinite> {
+        let mut l = a;
+        let (n, b) = (l.n, l.b);
+        let w = b + 1;
+        for i in 0..n {
+            let lo = i.saturating_sub(b);
+            for j in lo..=i {
+                let k0 = lo.max(j.saturating_sub(b));
+                // Row i columns k0..j and row j columns k0..j are contiguous.
+                let ri = i * w + b - i;
+                let rj = j * w + b - j;
+                let mut s = l.data[ri + j];
+                for k in k0..j {
+                    s -= l.data[ri + k] * l.data[rj + k];
+                }
+                if i == j {
+                    if s <= 0.0 || !s.is_finite() {
+                        return Err(NotPositiveDefinite { row: i });
+                    }
+                    l.data[ri + i] = s.sqrt();
+                } else {
+                    l.data[ri + j] = s / l.data[rj + j];
+                }
+            }
+        }
+        Ok(Self { l })
+    }
+
+    /// Solve `A x = rhs` in place.
+    pub fn solve_mut(&self, x: &mut [f64]) {
+        let (n, b) = (self.l.n, self.l.b);
+        let w = b + 1;
+        let d = &self.l.data;
+        for i in 0..n {
+            let lo = i.saturating_sub(b);
+            let ri = i * w + b - i;
+            let mut s = x[i];
+            for k in lo..i {
+                s -= d[ri + k] * x[k];
+            }
+            x[i] = s / d[ri + i];
+        }
+        for i in (0..n).rev() {
+            let ri = i * w + b - i;
+            x[i] /= d[ri + i];
+            let xi = x[i];
+            let lo = i.saturating_sub(b);
+            for k in lo..i {
+                x[k] -= d[ri + k] * xi;
+            }
+        }
+    }
+
+    /// Allocating variant of [`Self::solve_mut`].
+    #[must_use = "Did you mean to use solve_mut()?"]
+    pub fn solve(&self, rhs: &[f64]) -> Vec<f64> {
+        let mut x = rhs.to_vec();
+        self.solve_mut(&mut x);
+        x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DVector;
+
+    /// A seeded xorshift so the test needs no extra crate.
+    fn rng(state: &mut u64) -> f64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        (*state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    }
+
+    #[test]
+    fn matches_a_dense_nalgebra_solve() {
+        let mut st = 0x9e37_79b9_7f4a_7c15;
+        for (n, b) in [(1, 0), (7, 2), (40, 5), (120, 26)] {
+            let mut a = BandMatrix::zeros(n, b);
+            for i in 0..n {
+                for j in i.saturating_sub(b)..i {
+                    a.add(i, j, rng(&mut st));
+                }
+                a.add(i, i, 2.0 * b as f64 + 1.0 + rng(&mut st));
+            }
+            let dense = a.to_dense();
+            let rhs: Vec<f64> = (0..n).map(|_| rng(&mut st)).collect();
+            let x = BandCholesky::new(a.clone()).unwrap().solve(&rhs);
+            let xd = dense
+                .clone()
+                .cholesky()
+                .unwrap()
+                .solve(&DVector::from_column_slice(&rhs));
+            for i in 0..n {
+                assert!(
+                    (x[i] - xd[i]).abs() < 1e-12 * (1.0 + xd[i].abs()),
+                    "n={n} b={b}"
+                );
+            }
+            let mut y = vec![0.0; n];
+            a.mul_vec(&x, &mut y);
+            let yd = &dense * DVector::from_column_slice(&x);
+            for i in 0..n {
+                assert!((y[i] - yd[i]).abs() < 1e-12 * (1.0 + yd[i].abs()));
+                assert!((y[i] - rhs[i]).abs() < 1e-10);
+            }
+        }
+    }
+
+    #[test]
+    fn rejects_an_indefinite_matrix() {
+        let mut a = BandMatrix::zeros(3, 1);
+        a.add(0, 0, 1.0);
+        a.add(1, 0, 2.0);
+        a.add(1, 1, 1.0);
+        a.add(2, 2, 1.0);
+        assert_eq!(
+            BandCholesky::new(a).unwrap_err(),
+            NotPositiveDefinite { row: 1 }
+        );
+    }
+}
