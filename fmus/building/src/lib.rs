@@ -21,6 +21,11 @@ pub mod frame;
 pub mod geometry;
 pub mod hinge;
 pub mod modal;
+pub mod newmark;
+pub mod record;
+pub mod response;
 pub mod sections;
 
 pub use frame::{Frame, LinearModel, Params};
+pub use newmark::{Settings, Simulator, StepError};
+pub use response::{FloorResponse, Tracker};

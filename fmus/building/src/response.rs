@@ -1,0 +1,187 @@
+//! Floor outputs and the running peaks and norms behind the criteria J1–J10.
+//!
+//! For floors/storeys i = 1…20 (floor 0 = ground, x_0 = 0):
+//! `x_i`, `v_i` relative to the ground, `a_i = ü_i + a_g` absolute, `d_i = x_i − x_{i−1}`,
+//! `dv_i = v_i − v_{i−1}`, base shear `V_b = Σ_i m_i a_i` (frame masses).
+//!
+//! Running norms use `‖q‖ = sqrt((1/t) Σ_k q_k² h)` over the steps so far (rectangle rule at
+//! step ends). Damage measures (definitions in one place, `docs/building.md`):
+//! - curvature ductility of a member end `μ = |M/EI + θ_p/L_p| / (M_y/EI)`;
+//!   `peak_ductility = max_{t,j} μ_j` (J7), `rms_ductility = max_j ‖μ_j‖` (J10);
+//! - `hysteretic_energy = Σ_j W_j` (plastic work of all hinges [J]) and
+//!   `energy_norm = max_j W_j / (M_yj φ_yj)` [m] (J8);
+//! - `plastic_connections`: member ends that have yielded (θ_p ≠ 0) at least once (J9).
+
+use crate::geometry::{storey_height, GROUND, N_FLOORS};
+use crate::newmark::Simulator;
+
+/// Outputs at the current time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FloorResponse {
+    pub a: [f64; N_FLOORS],
+    pub x: [f64; N_FLOORS],
+    pub v: [f64; N_FLOORS],
+    pub d: [f64; N_FLOORS],
+    pub dv: [f64; N_FLOORS],
+    pub base_shear: f64,
+}
+
+impl FloorResponse {
+    pub fn of(sim: &Simulator) -> Self {
+        let mut r = Self::default();
+        let f = &sim.frame;
+        for i in 0..N_FLOORS {
+            let k = f.floor_dofs[i];
+            r.x[i] = sim.u[k];
+            r.v[i] = sim.v[k];
+            r.a[i] = sim.a[k] + sim.ag;
+            let (x0, v0) = if i == 0 {
+                (0.0, 0.0)
+            } else {
+                (r.x[i - 1], r.v[i - 1])
+            };
+            r.d[i] = r.x[i] - x0;
+            r.dv[i] = r.v[i] - v0;
+            r.base_shear += f.floor_mass[i] * r.a[i];
+        }
+        r
+    }
+}
+
+/// Height of storey i (1…20) [m].
+pub fn storey_i_height(i: usize) -> f64 {
+    storey_height(GROUND + i - 1)
+}
+
+/// Running peaks and norms.
+#[derive(Debug, Clone)]
+pub struct Tracker {
+    pub duration: f64,
+    pub peak_drift_ratio: f64,
+    pub peak_accel: f64,
+    pub peak_base_shear: f64,
+    pub peak_disp: f64,
+    pub peak_vel: f64,
+    /// Per-floor peaks (envelopes): |d_i|/h_i and |a_i|.
+    pub drift_envelope: [f64; N_FLOORS],
+    pub accel_envelope: [f64; N_FLOORS],
+    sum_drift2: [f64; N_FLOORS],
+    sum_accel2: [f64; N_FLOORS],
+    sum_shear2: f64,
+    hinge_peak: Vec<[f64; 2]>,
+    hinge_sum2: Vec<[f64; 2]>,
+}
+
+impl Tracker {
+    pub fn new(n_elements: usize) -> Self {
+        Self {
+            duration: 0.0,
+            peak_drift_ratio: 0.0,
+            peak_accel: 0.0,
+            peak_base_shear: 0.0,
+            peak_disp: 0.0,
+            peak_vel: 0.0,
+            drift_envelope: [0.0; N_FLOORS],
+            accel_envelope: [0.0; N_FLOORS],
+            sum_drift2: [0.0; N_FLOORS],
+            sum_accel2: [0.0; N_FLOORS],
+            sum_shear2: 0.0,
+            hinge_peak: vec![[0.0; 2]; n_elements],
+            hinge_sum2: vec![[0.0; 2]; n_elements],
+        }
+    }
+
+    /// Account for the step just taken (of length `dt`) with its end-of-step response.
+    pub fn update(&mut self, sim: &Simulator, r: &FloorResponse, dt: f64) {
+        self.duration += dt;
+        for i in 0..N_FLOORS {
+            let dr = r.d[i] / storey_i_height(i + 1);
+            self.drift_envelope[i] = self.drift_envelope[i].max(dr.abs());
+            self.accel_envelope[i] = self.accel_envelope[i].max(r.a[i].abs());
+            self.sum_drift2[i] += dr * dr * dt;
+            self.sum_accel2[i] += r.a[i] * r.a[i] * dt;
+            self.peak_disp = self.peak_disp.max(r.x[i].abs());
+            self.peak_vel = self.peak_vel.max(r.v[i].abs());
+        }
+        self.peak_drift_ratio = self.drift_envelope.iter().fold(0.0, |m, &x| m.max(x));
+        self.peak_accel = self.accel_envelope.iter().fold(0.0, |m, &x| m.max(x));
+        self.peak_base_shear = self.peak_base_shear.max(r.base_shear.abs());
+        self.sum_shear2 += r.base_shear * r.base_shear * dt;
+        for (k, (e, s)) in sim.frame.elements.iter().zip(&sim.elements).enumerate() {
+            for a in 0..2 {
+                let mu = e.hinge.ductility(s.hinge.moment[a], s.hinge.theta_p[a]);
+                self.hinge_peak[k][a] = self.hinge_peak[k][a].max(mu);
+                self.hinge_sum2[k][a] += mu * mu * dt;
+            }
+        }
+    }
+
+    fn rms(sum: f64, t: f64) -> f64 {
+        if t > 0.0 {
+            (sum / t).sqrt()
+        } else {
+            0.0
+        }
+    }
+
+    /// max_i ‖d_i‖/h_i.
+    pub fn rms_drift_ratio(&self) -> f64 {
+        self.sum_drift2
+            .iter()
+            .map(|&s| Self::rms(s, self.duration))
+            .fold(0.0, f64::max)
+    }
+
+    /// max_i ‖a_i‖.
+    pub fn rms_accel(&self) -> f64 {
+        self.sum_accel2
+            .iter()
+            .map(|&s| Self::rms(s, self.duration))
+            .fold(0.0, f64::max)
+    }
+
+    /// ‖V_b‖.
+    pub fn rms_base_shear(&self) -> f64 {
+        Self::rms(self.sum_shear2, self.duration)
+    }
+
+    /// max_{t,j} μ_j.
+    pub fn peak_ductility(&self) -> f64 {
+        self.hinge_peak.iter().flatten().fold(0.0, |m, &x| m.max(x))
+    }
+
+    /// max_j ‖μ_j‖.
+    pub fn rms_ductility(&self) -> f64 {
+        self.hinge_sum2
+            .iter()
+            .flatten()
+            .map(|&s| Self::rms(s, self.duration))
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Damage totals that come straight from the simulator state.
+pub fn hysteretic_energy(sim: &Simulator) -> f64 {
+    sim.hinge_work.iter().flatten().sum()
+}
+
+/// max_j W_j / (M_yj φ_yj) [m].
+pub fn energy_norm(sim: &Simulator) -> f64 {
+    sim.frame
+        .elements
+        .iter()
+        .zip(&sim.hinge_work)
+        .flat_map(|(e, w)| {
+            let myphiy = e.hinge.my * e.hinge.my / e.hinge.ei;
+            w.map(|wa| wa / myphiy)
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Member ends that have yielded so far.
+pub fn plastic_connections(sim: &Simulator) -> usize {
+    sim.elements
+        .iter()
+        .map(|s| s.hinge.theta_p.iter().filter(|&&t| t != 0.0).count())
+        .sum()
+}

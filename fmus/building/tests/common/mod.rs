@@ -1,0 +1,17 @@
+//! Shared test helpers: the benchmark records beside the repository.
+
+#![allow(dead_code)]
+
+use building::record::Record;
+use std::path::PathBuf;
+
+/// `../shared/data/ground-motions` relative to the repository root. Missing files fail
+/// the test (they are never copied into the repository).
+pub fn records_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/ground-motions")
+}
+
+pub fn record(name: &str) -> Record {
+    let p = records_dir().join(name);
+    Record::read(&p).unwrap_or_else(|e| panic!("ground motion record required: {e}"))
+}
