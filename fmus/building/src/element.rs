@@ -28,6 +28,19 @@ pub enum Member {
     Beam { level: usize, bay: usize },
 }
 
+/// Material and hinge data of a member.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Material {
+    /// Young's modulus [Pa].
+    pub e: f64,
+    /// Yield stress [Pa].
+    pub fy: f64,
+    /// Post-yield stiffness ratio of the hinges.
+    pub post_yield_ratio: f64,
+    /// Plastic hinge length [m].
+    pub hinge_length: f64,
+}
+
 /// An element with its global DOFs and its constant properties.
 #[derive(Debug, Clone)]
 pub struct Element {
@@ -46,18 +59,20 @@ pub struct Element {
 }
 
 impl Element {
-    /// Build from end coordinates (x, y) [m], DOFs, section, E [Pa], Fy [Pa], the
-    /// post-yield ratio and the plastic hinge length [m].
+    /// Build from end coordinates (x, y) [m], DOFs, section and material.
     pub fn new(
         member: Member,
         section: Section,
         ends: [(f64, f64); 2],
         dofs: [Option<usize>; 6],
-        e: f64,
-        fy: f64,
-        post_yield_ratio: f64,
-        hinge_length: f64,
+        mat: Material,
     ) -> Self {
+        let Material {
+            e,
+            fy,
+            post_yield_ratio,
+            hinge_length,
+        } = mat;
         let (dx, dy) = (ends[1].0 - ends[0].0, ends[1].1 - ends[0].1);
         let l = dx.hypot(dy);
         let (c, s) = (dx / l, dy / l);
@@ -151,10 +166,12 @@ mod tests {
             catalogue::w30x99(),
             [(1.0, 2.0), (4.0, 6.0)],
             [Some(0), Some(1), Some(2), Some(3), Some(4), Some(5)],
-            2e11,
-            248e6,
-            0.02,
-            0.4,
+            Material {
+                e: 2e11,
+                fy: 248e6,
+                post_yield_ratio: 0.02,
+                hinge_length: 0.4,
+            },
         );
         // translation (1, 2) and a rotation ω about the origin: u = -ω y, v = ω x, θ = ω.
         let w = 1e-3;

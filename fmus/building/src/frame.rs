@@ -16,7 +16,7 @@
 //! start from zero moment); see `docs/building.md`.
 
 use crate::banded::BandMatrix;
-use crate::element::{Element, Member};
+use crate::element::{Element, Material, Member};
 use crate::geometry::{self as geo, DofMap, N_FLOORS, N_LEVELS, N_LINES};
 use nalgebra::{DMatrix, DVector};
 
@@ -156,10 +156,12 @@ impl Frame {
                     sec,
                     [xy(s, line), xy(s + 1, line)],
                     cat(node(s, line), node(s + 1, line)),
-                    p.e,
-                    p.fy_column,
-                    p.post_yield_ratio,
-                    p.hinge_length_factor * sec.depth,
+                    Material {
+                        e: p.e,
+                        fy: p.fy_column,
+                        post_yield_ratio: p.post_yield_ratio,
+                        hinge_length: p.hinge_length_factor * sec.depth,
+                    },
                 ));
             }
         }
@@ -171,10 +173,12 @@ impl Frame {
                     sec,
                     [xy(level, bay), xy(level, bay + 1)],
                     cat(node(level, bay), node(level, bay + 1)),
-                    p.e,
-                    p.fy_beam,
-                    p.post_yield_ratio,
-                    p.hinge_length_factor * sec.depth,
+                    Material {
+                        e: p.e,
+                        fy: p.fy_beam,
+                        post_yield_ratio: p.post_yield_ratio,
+                        hinge_length: p.hinge_length_factor * sec.depth,
+                    },
                 ));
             }
         }

@@ -102,8 +102,8 @@ impl HingeProps {
             }
             // Drop an end whose multiplier came out negative; add an end pushed over yield.
             let mut next = active;
-            for a in 0..2 {
-                if active & (1 << a) != 0 && dl[a] < 0.0 {
+            for (a, &dla) in dl.iter().enumerate() {
+                if active & (1 << a) != 0 && dla < 0.0 {
                     next &= !(1 << a);
                 }
             }

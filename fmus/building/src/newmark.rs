@@ -228,6 +228,29 @@ impl Simulator {
         })
     }
 
+    /// Change the step to `dt`: rebuilds the constant part of K̂ and refactors the initial
+    /// K̂ (the tangent factor is dropped). No cost when `dt` is unchanged.
+    pub fn set_dt_mut(&mut self, dt: f64) -> Result<(), StepError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(StepError::NonFinite);
+        }
+        if dt == self.settings.dt {
+            return Ok(());
+        }
+        let m = self.frame.mass_band();
+        let mut base = self.frame.k_geometric.clone();
+        base.axpy_mut(4.0 / (dt * dt), &m);
+        base.axpy_mut(2.0 / dt, &self.c);
+        let mut k0 = base.clone();
+        k0.axpy_mut(1.0, &self.frame.k_elastic);
+        self.initial_factor = BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?;
+        self.base = base;
+        self.tangent_factor = None;
+        self.use_tangent = false;
+        self.settings.dt = dt;
+        Ok(())
+    }
+
     /// Set the loads at t = 0 (the structure at rest): the accelerations follow from
     /// equilibrium, `M a_0 = p_0` (device forces act on the massive floor DOFs only).
     /// Call before the first step; without it the loads at t = 0 are taken as zero.

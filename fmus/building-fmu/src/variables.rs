@@ -1,0 +1,339 @@
+//! The variable table of the `building` FMU, checked against
+//! `model-descriptions/building.xml` by `tests/contract.rs`.
+//!
+//! Value references (per type, FMI 2.0 §2.2.7):
+//! - Real inputs: `ag` 0, `f[i]` 100 + i;
+//! - Real outputs: `a[i]` 200 + i, `x[i]` 300 + i, `v[i]` 400 + i, `d[i]` 500 + i,
+//!   `dv[i]` 600 + i, `base_shear` 700, running peaks, norms and damage 701–715;
+//! - Real parameters 1000–1008; Integer: output `plastic_connections` 0, parameters
+//!   `damping_mode_i` 1, `damping_mode_j` 2; Boolean parameter `p_delta` 0.
+//!
+//! Outputs are the state at the end of the last step (computed with the inputs held over
+//! that step): no output depends directly on an input (no direct feedthrough), so a
+//! controller FMU can close the loop without an algebraic loop.
+
+use fmi2_export::{
+    Causality as C, Initial as I, ScalarType, Start, ValueRef, Variability as V, VariableSpec,
+};
+
+pub const AG: ValueRef = 0;
+pub const F0: ValueRef = 100;
+pub const A0: ValueRef = 200;
+pub const X0: ValueRef = 300;
+pub const V0: ValueRef = 400;
+pub const D0: ValueRef = 500;
+pub const DV0: ValueRef = 600;
+pub const BASE_SHEAR: ValueRef = 700;
+pub const PEAK_DRIFT_RATIO: ValueRef = 701;
+pub const PEAK_ACCEL: ValueRef = 702;
+pub const PEAK_BASE_SHEAR: ValueRef = 703;
+pub const PEAK_DISP: ValueRef = 704;
+pub const PEAK_VEL: ValueRef = 705;
+pub const RMS_DRIFT_RATIO: ValueRef = 706;
+pub const RMS_ACCEL: ValueRef = 707;
+pub const RMS_BASE_SHEAR: ValueRef = 708;
+pub const PEAK_DUCTILITY: ValueRef = 709;
+pub const RMS_DUCTILITY: ValueRef = 710;
+pub const HYSTERETIC_ENERGY: ValueRef = 711;
+pub const ENERGY_NORM: ValueRef = 712;
+pub const INPUT_ENERGY: ValueRef = 713;
+pub const DAMPING_ENERGY: ValueRef = 714;
+pub const DEVICE_ENERGY: ValueRef = 715;
+pub const LAST_OUTPUT: ValueRef = DEVICE_ENERGY;
+
+pub const DAMPING_RATIO: ValueRef = 1000;
+pub const POST_YIELD_RATIO: ValueRef = 1001;
+pub const E: ValueRef = 1002;
+pub const FY_COLUMN: ValueRef = 1003;
+pub const FY_BEAM: ValueRef = 1004;
+pub const HINGE_LENGTH_FACTOR: ValueRef = 1005;
+pub const STEP_SIZE: ValueRef = 1006;
+pub const RTOL: ValueRef = 1007;
+pub const GRAVITY: ValueRef = 1008;
+
+/// Integer value references.
+pub const PLASTIC_CONNECTIONS: ValueRef = 0;
+pub const DAMPING_MODE_I: ValueRef = 1;
+pub const DAMPING_MODE_J: ValueRef = 2;
+/// Boolean value references.
+pub const P_DELTA: ValueRef = 0;
+
+const fn input(
+    name: &'static str,
+    vr: ValueRef,
+    unit: &'static str,
+    d: &'static str,
+) -> VariableSpec {
+    VariableSpec::real(name, vr, C::Input, V::Continuous, None, Start::Real(0.0), d).with_unit(unit)
+}
+
+const fn output(
+    name: &'static str,
+    vr: ValueRef,
+    unit: &'static str,
+    d: &'static str,
+) -> VariableSpec {
+    VariableSpec::real(
+        name,
+        vr,
+        C::Output,
+        V::Continuous,
+        Some(I::Calculated),
+        Start::None,
+        d,
+    )
+    .with_unit(unit)
+}
+
+const fn output1(name: &'static str, vr: ValueRef, d: &'static str) -> VariableSpec {
+    VariableSpec::real(
+        name,
+        vr,
+        C::Output,
+        V::Continuous,
+        Some(I::Calculated),
+        Start::None,
+        d,
+    )
+}
+
+const fn param(name: &'static str, vr: ValueRef, start: f64, d: &'static str) -> VariableSpec {
+    VariableSpec::real(
+        name,
+        vr,
+        C::Parameter,
+        V::Fixed,
+        Some(I::Exact),
+        Start::Real(start),
+        d,
+    )
+}
+
+const fn int_param(name: &'static str, vr: ValueRef, start: i32, d: &'static str) -> VariableSpec {
+    let mut s = param(name, vr, 0.0, d).with_type(ScalarType::Integer);
+    s.start = Start::Integer(start);
+    s
+}
+
+/// 20 rows of a per-floor family: `name[i]`, vr `base + i`.
+macro_rules! family {
+    ($mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal) => {
+        family!(@rows $mk, $name, $base, $unit, $desc;
+            1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20)
+    };
+    (@rows $mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal; $($i:literal)*) => {
+        [$($mk(concat!($name, "[", $i, "]"), $base + $i, $unit, concat!($desc, " ", $i)),)*]
+    };
+}
+
+const SCALAR_IN: [VariableSpec; 1] = [input("ag", AG, "m/s2", "Ground acceleration")];
+const F: [VariableSpec; 20] = family!(
+    input,
+    "f",
+    F0,
+    "N",
+    "Total device force (positive resists positive drift velocity; the frame receives -f on floor i and +f on floor i-1) of storey"
+);
+const A: [VariableSpec; 20] = family!(output, "a", A0, "m/s2", "Absolute acceleration of floor");
+const X: [VariableSpec; 20] = family!(
+    output,
+    "x",
+    X0,
+    "m",
+    "Displacement relative to the ground of floor"
+);
+const VEL: [VariableSpec; 20] = family!(
+    output,
+    "v",
+    V0,
+    "m/s",
+    "Velocity relative to the ground of floor"
+);
+const D: [VariableSpec; 20] = family!(output, "d", D0, "m", "Drift x[i] - x[i-1] of storey");
+const DV: [VariableSpec; 20] = family!(
+    output,
+    "dv",
+    DV0,
+    "m/s",
+    "Drift velocity v[i] - v[i-1] of storey"
+);
+
+const SCALAR_OUT: [VariableSpec; 16] = [
+    output(
+        "base_shear",
+        BASE_SHEAR,
+        "N",
+        "Base shear sum of m_i a[i] (frame masses)",
+    ),
+    output1(
+        "peak_drift_ratio",
+        PEAK_DRIFT_RATIO,
+        "Peak so far of max_i |d[i]|/h_i (J1)",
+    ),
+    output(
+        "peak_accel",
+        PEAK_ACCEL,
+        "m/s2",
+        "Peak so far of max_i |a[i]| (J2)",
+    ),
+    output(
+        "peak_base_shear",
+        PEAK_BASE_SHEAR,
+        "N",
+        "Peak so far of |base_shear| (J3)",
+    ),
+    output(
+        "peak_disp",
+        PEAK_DISP,
+        "m",
+        "Peak so far of max_i |x[i]| (J12)",
+    ),
+    output(
+        "peak_vel",
+        PEAK_VEL,
+        "m/s",
+        "Peak so far of max_i |v[i]| (J13, J14)",
+    ),
+    output1(
+        "rms_drift_ratio",
+        RMS_DRIFT_RATIO,
+        "max_i of the running RMS of d[i]/h_i (J4)",
+    ),
+    output(
+        "rms_accel",
+        RMS_ACCEL,
+        "m/s2",
+        "max_i of the running RMS of a[i] (J5)",
+    ),
+    output(
+        "rms_base_shear",
+        RMS_BASE_SHEAR,
+        "N",
+        "Running RMS of base_shear (J6)",
+    ),
+    output1(
+        "peak_ductility",
+        PEAK_DUCTILITY,
+        "Peak so far of the member-end curvature ductility |phi|/phi_y (J7)",
+    ),
+    output1(
+        "rms_ductility",
+        RMS_DUCTILITY,
+        "max over member ends of the running RMS of the curvature ductility (J10)",
+    ),
+    output(
+        "hysteretic_energy",
+        HYSTERETIC_ENERGY,
+        "J",
+        "Plastic work of all hinges so far",
+    ),
+    output(
+        "energy_norm",
+        ENERGY_NORM,
+        "m",
+        "max over member ends of the plastic work / (M_y phi_y) (J8)",
+    ),
+    output(
+        "input_energy",
+        INPUT_ENERGY,
+        "J",
+        "Energy input by the ground motion so far",
+    ),
+    output(
+        "damping_energy",
+        DAMPING_ENERGY,
+        "J",
+        "Energy dissipated by the Rayleigh damping so far",
+    ),
+    output(
+        "device_energy",
+        DEVICE_ENERGY,
+        "J",
+        "Work of the device forces on the frame so far (negative when devices dissipate)",
+    ),
+];
+
+const INT_OUT: [VariableSpec; 1] = [VariableSpec::real(
+    "plastic_connections",
+    PLASTIC_CONNECTIONS,
+    C::Output,
+    V::Discrete,
+    Some(I::Calculated),
+    Start::None,
+    "Member ends that have yielded so far (J9)",
+)
+.with_type(ScalarType::Integer)];
+
+const PARAMS: [VariableSpec; 12] = [
+    param("damping_ratio", DAMPING_RATIO, 0.02, "Rayleigh damping ratio at the two anchor modes")
+        .with_min(0.0)
+        .with_max(0.5),
+    param("post_yield_ratio", POST_YIELD_RATIO, 0.02, "Post-yield stiffness ratio of the plastic hinges (kinematic hardening)")
+        .with_min(0.0)
+        .with_max(0.5),
+    param("E", E, 199e9, "Young's modulus of the steel")
+        .with_unit("Pa")
+        .with_min(1e9),
+    param("fy_column", FY_COLUMN, 345e6, "Yield stress of the columns")
+        .with_unit("Pa")
+        .with_min(1e6),
+    param("fy_beam", FY_BEAM, 248e6, "Yield stress of the beams")
+        .with_unit("Pa")
+        .with_min(1e6),
+    param("hinge_length_factor", HINGE_LENGTH_FACTOR, 0.5, "Plastic hinge length / section depth (curvature from the hinge rotation)")
+        .with_min(0.01)
+        .with_max(10.0),
+    param("step_size", STEP_SIZE, 0.005, "Largest internal Newmark step; a communication step is split into equal sub-steps no longer than this")
+        .with_unit("s")
+        .with_min(1e-5)
+        .with_max(0.1),
+    param("rtol", RTOL, 1e-10, "Relative residual tolerance of the equilibrium iterations")
+        .with_min(1e-14)
+        .with_max(1e-3),
+    param("gravity", GRAVITY, 9.80665, "Gravity acceleration for the P-Delta loads")
+        .with_unit("m/s2")
+        .with_min(0.0)
+        .with_max(100.0),
+    int_param("damping_mode_i", DAMPING_MODE_I, 1, "First anchor mode of the Rayleigh damping (1-based)")
+        .with_min(1.0)
+        .with_max(49.0),
+    int_param("damping_mode_j", DAMPING_MODE_J, 5, "Second anchor mode of the Rayleigh damping (1-based, > damping_mode_i)")
+        .with_min(2.0)
+        .with_max(50.0),
+    VariableSpec::real("p_delta", P_DELTA, C::Parameter, V::Fixed, Some(I::Exact), Start::Boolean(false), "Include the P-Delta geometric stiffness of the gravity loads")
+        .with_type(ScalarType::Boolean),
+];
+
+const N_VARS: usize = 1 + 20 * 6 + 16 + 1 + 12;
+
+const fn concat(parts: &[&[VariableSpec]]) -> [VariableSpec; N_VARS] {
+    let mut out = [SCALAR_IN[0]; N_VARS];
+    let (mut k, mut p) = (0, 0);
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            out[k] = parts[p][i];
+            k += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(k == N_VARS);
+    out
+}
+
+static ALL: [VariableSpec; N_VARS] = concat(&[
+    &SCALAR_IN,
+    &F,
+    &A,
+    &X,
+    &VEL,
+    &D,
+    &DV,
+    &SCALAR_OUT,
+    &INT_OUT,
+    &PARAMS,
+]);
+
+/// Every variable of the FMU, in the order of `<ModelVariables>`.
+pub const VARIABLES: &[VariableSpec] = &ALL;
