@@ -23,11 +23,18 @@ pub struct Packable {
 }
 
 /// Every FMU this workspace packs; a new FMU is one line here.
-pub const REGISTRY: &[Packable] = &[Packable {
-    id: "mr_damper",
-    cdylib: "libmr_damper_fmu.so",
-    crate_dir: "fmus/mr-damper-fmu",
-}];
+pub const REGISTRY: &[Packable] = &[
+    Packable {
+        id: "mr_damper",
+        cdylib: "libmr_damper_fmu.so",
+        crate_dir: "fmus/mr-damper-fmu",
+    },
+    Packable {
+        id: "building",
+        cdylib: "libbuilding_fmu.so",
+        crate_dir: "fmus/building-fmu",
+    },
+];
 
 /// Where to find the workspace and its build output.
 #[derive(Debug, Clone)]
