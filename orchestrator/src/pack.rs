@@ -34,6 +34,16 @@ pub const REGISTRY: &[Packable] = &[
         cdylib: "libbuilding_fmu.so",
         crate_dir: "fmus/building-fmu",
     },
+    Packable {
+        id: "shear_building",
+        cdylib: "libshear_building_fmu.so",
+        crate_dir: "fmus/shear-building-fmu",
+    },
+    Packable {
+        id: "ground_motion",
+        cdylib: "libground_motion_fmu.so",
+        crate_dir: "fmus/ground-motion-fmu",
+    },
 ];
 
 /// Where to find the workspace and its build output.
