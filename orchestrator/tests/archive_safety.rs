@@ -3,7 +3,16 @@
 use orchestrator::archive::{unpack, ArchiveError, TempDir};
 use std::io::Write;
 use std::path::Path;
+use std::sync::{Mutex, MutexGuard};
 use zip::write::SimpleFileOptions;
+
+/// The refusal checks look for stray `cosim-fmu-*` folders in the system temp dir, so the
+/// tests of this file that unpack must not run at the same time.
+static UNPACKING: Mutex<()> = Mutex::new(());
+
+fn one_at_a_time() -> MutexGuard<'static, ()> {
+    UNPACKING.lock().unwrap_or_else(|e| e.into_inner())
+}
 
 fn make_zip(path: &Path, entries: &[&str]) {
     let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
@@ -15,6 +24,7 @@ fn make_zip(path: &Path, entries: &[&str]) {
 }
 
 fn refused(entries: &[&str], bad: &str, reason: &str) {
+    let _serial = one_at_a_time();
     let work = TempDir::new("archive-test").unwrap();
     let fmu = work.path().join("x.fmu");
     make_zip(&fmu, entries);
@@ -72,6 +82,7 @@ fn nested_escape_and_drive_and_backslash_are_refused() {
 
 #[test]
 fn symlink_is_refused() {
+    let _serial = one_at_a_time();
     let work = TempDir::new("archive-test").unwrap();
     let fmu = work.path().join("l.fmu");
     let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
@@ -91,6 +102,7 @@ fn symlink_is_refused() {
 
 #[test]
 fn good_archive_unpacks_and_is_removed_on_drop() {
+    let _serial = one_at_a_time();
     let work = TempDir::new("archive-test").unwrap();
     let fmu = work.path().join("ok.fmu");
     make_zip(

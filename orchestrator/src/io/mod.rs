@@ -4,4 +4,4 @@ pub mod input;
 pub mod output;
 
 pub use input::{isclose, InputTable};
-pub use output::{format_g, CsvWriter};
+pub use output::{format_repr, CsvWriter};

@@ -1,44 +1,47 @@
-//! Result CSV in the format of fmpy's `write_csv`: a header of double-quoted names joined
-//! by `,` (`"time","force"`), then one row per sample written by numpy `savetxt` with
-//! `fmt='%g'` and `delimiter=','`, `\n` line ends.
+//! Result CSV in the format of fmpy's `write_csv` (fmpy 0.3.32, `fmpy/util.py`): a header of
+//! double-quoted names joined by `,` (`"time","force"`), then one row per sample where every
+//! scalar is written as `str(value)` of a numpy float64, `\n` line ends.
+//!
+//! `str(numpy.float64)` is the shortest decimal string that reads back to the same double
+//! (round-trip exact), in positional form when 1e-4 <= |x| < 1e16 (always with a fractional
+//! part: `100.0`) and in scientific form otherwise with a signed, at least two-digit exponent
+//! (`1e-05`, `1.5e+16`). So a value read back from our CSV is bit-identical to the double the
+//! FMU returned, and cross-tool comparisons are not limited by the file format.
 
 use std::io::Write;
 
-/// C `printf("%g")`: 6 significant digits, trailing zeros removed, exponent form when the
-/// decimal exponent is < -4 or ≥ 6 (`1e-05`, `1.23457e+06`); `nan`, `inf`, `-inf`.
-pub fn format_g(x: f64) -> String {
+/// `str(numpy.float64(x))` / Python `repr(float)`: shortest round-trip digits; `nan`, `inf`,
+/// `-inf`.
+pub fn format_repr(x: f64) -> String {
     if x.is_nan() {
         return "nan".into();
     }
     if x.is_infinite() {
         return if x > 0.0 { "inf".into() } else { "-inf".into() };
     }
-    if x == 0.0 {
-        return if x.is_sign_negative() {
-            "-0".into()
-        } else {
-            "0".into()
-        };
-    }
-    // Round to 6 significant digits first; the exponent is the rounded one's.
-    let e = format!("{x:.5e}");
+    // Rust's `{:e}` without a precision prints the shortest round-trip digits.
+    let e = format!("{:e}", x.abs());
     let (mant, exp) = e.split_once('e').expect("exponent");
     let exp: i32 = exp.parse().expect("exponent");
-    if !(-4..6).contains(&exp) {
-        let mant = strip_zeros(mant);
-        let sign = if exp < 0 { '-' } else { '+' };
-        format!("{mant}e{sign}{:02}", exp.abs())
-    } else {
-        let decimals = (5 - exp).max(0) as usize;
-        strip_zeros(&format!("{x:.decimals$}"))
+    let sign = if x.is_sign_negative() { "-" } else { "" };
+    if x == 0.0 {
+        return format!("{sign}0.0");
     }
-}
-
-fn strip_zeros(s: &str) -> String {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    if (-4..16).contains(&exp) {
+        let digits: String = mant.chars().filter(|c| *c != '.').collect();
+        let point = exp + 1; // digits before the decimal point
+        let body = if point <= 0 {
+            format!("0.{}{digits}", "0".repeat((-point) as usize))
+        } else if point as usize >= digits.len() {
+            format!("{digits}{}.0", "0".repeat(point as usize - digits.len()))
+        } else {
+            let (int, frac) = digits.split_at(point as usize);
+            format!("{int}.{frac}")
+        };
+        format!("{sign}{body}")
     } else {
-        s.to_string()
+        let esign = if exp < 0 { '-' } else { '+' };
+        format!("{sign}{mant}e{esign}{:02}", exp.abs())
     }
 }
 
@@ -69,7 +72,7 @@ impl<W: Write> CsvWriter<W> {
             if i > 0 {
                 self.line.push(',');
             }
-            self.line.push_str(&format_g(*v));
+            self.line.push_str(&format_repr(*v));
         }
         self.line.push('\n');
         self.out.write_all(self.line.as_bytes())
@@ -87,28 +90,47 @@ mod tests {
     use super::*;
 
     #[test]
-    fn percent_g_like_c() {
+    fn like_numpy_float64_str() {
+        // Expected strings are what Python 3.11 / numpy 2 print for str(np.float64(x)).
         let cases = [
-            (0.0, "0"),
-            (1.0, "1"),
+            (0.0, "0.0"),
+            (-0.0, "-0.0"),
+            (1.0, "1.0"),
             (0.005, "0.005"),
-            (0.1 + 0.2, "0.3"),
-            (123456.0, "123456"),
-            (1234567.0, "1.23457e+06"),
+            (0.1 + 0.2, "0.30000000000000004"),
+            (123456.0, "123456.0"),
+            (1e15, "1000000000000000.0"),
+            (1e16, "1e+16"),
+            (1.2345678901234568e17, "1.2345678901234568e+17"),
             (1e-5, "1e-05"),
             (0.0001, "0.0001"),
+            (0.00012345, "0.00012345"),
             (-2.5, "-2.5"),
             (1e100, "1e+100"),
-            (999999.5, "1e+06"),
-            (1.23456789, "1.23457"),
-            (-0.0, "-0"),
+            (1.5e-7, "1.5e-07"),
+            (-1.5e-300, "-1.5e-300"),
+            (100.0, "100.0"),
             (f64::NAN, "nan"),
             (f64::INFINITY, "inf"),
-            (1.5e-7, "1.5e-07"),
-            (100.0, "100"),
+            (f64::NEG_INFINITY, "-inf"),
         ];
         for (x, s) in cases {
-            assert_eq!(format_g(x), s, "{x}");
+            assert_eq!(format_repr(x), s, "{x}");
+        }
+    }
+
+    #[test]
+    fn round_trips_bit_exactly() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        for _ in 0..20_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let x = f64::from_bits(state);
+            if x.is_finite() {
+                let back: f64 = format_repr(x).parse().unwrap();
+                assert_eq!(back.to_bits(), x.to_bits(), "{x:e}");
+            }
         }
     }
 
@@ -118,6 +140,6 @@ mod tests {
         w.row(&[0.0, 12.5]).unwrap();
         w.row(&[0.005, -1e6]).unwrap();
         let s = String::from_utf8(w.finish().unwrap()).unwrap();
-        assert_eq!(s, "\"time\",\"force\"\n0,12.5\n0.005,-1e+06\n");
+        assert_eq!(s, "\"time\",\"force\"\n0.0,12.5\n0.005,-1000000.0\n");
     }
 }
