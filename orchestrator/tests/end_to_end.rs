@@ -115,7 +115,11 @@ fn cosim_run_writes_fmpy_csv_and_validate_exit_codes() {
         .iter()
         .map(|l| l.split(',').next().unwrap())
         .collect();
-    assert_eq!(times, ["0", "0.1", "0.2", "0.3", "0.4", "0.5"]);
+    // t_k = t0 + k·h, written with round-trip precision (3 × 0.1 is 0.30000000000000004).
+    assert_eq!(
+        times,
+        ["0.0", "0.1", "0.2", "0.30000000000000004", "0.4", "0.5"]
+    );
     let ok = Command::new(cosim)
         .args(["validate", fmu.to_str().unwrap()])
         .output()
