@@ -142,7 +142,7 @@ def run_cosim(args: list[str], env: dict | None = None, timeout: float = 600, ch
 
 def cosim_run(
     fmu: Path,
-    table: np.ndarray,
+    table: np.ndarray | None,
     work: Path,
     stop_time: float,
     step: float,
@@ -152,17 +152,18 @@ def cosim_run(
     env: dict | None = None,
     tag: str = "cosim",
 ) -> np.ndarray:
-    """`cosim run FMU --input in.csv ...` and its output CSV as a structured array."""
-    inp = write_input_csv(work / f"{tag}-input.csv", table)
+    """`cosim run FMU --input in.csv ...` and its output CSV as a structured array.
+    table=None: an FMU without inputs, run without --input."""
+    inp = None if table is None else write_input_csv(work / f"{tag}-input.csv", table)
     out = work / f"{tag}-output.csv"
     cosim_run_files(fmu, inp, out, stop_time, step, outputs, params, start_time, env)
     return read_result_csv(out)
 
 
 def cosim_run_files(fmu, input_csv, output_csv, stop_time, step, outputs, params=None, start_time=0.0, env=None):
-    """`cosim run` on an input CSV already written; the result is left in output_csv."""
-    args = [
-        "run", fmu, "--input", input_csv,
+    """`cosim run` on an input CSV already written (None: no --input); the result is left in
+    output_csv."""
+    args = ["run", fmu] + ([] if input_csv is None else ["--input", input_csv]) + [
         "--start-time", repr(start_time), "--stop-time", repr(stop_time), "--step", repr(step),
         "--output", output_csv, "--outputs", ",".join(outputs),
     ]
@@ -173,7 +174,7 @@ def cosim_run_files(fmu, input_csv, output_csv, stop_time, step, outputs, params
 
 def fmpy_run(
     fmu: Path,
-    table: np.ndarray,
+    table: np.ndarray | None,
     stop_time: float,
     step: float,
     outputs: list[str],
@@ -196,16 +197,19 @@ def fmpy_run(
 
 def libcosim_run(
     fmu: Path,
-    table: np.ndarray,
+    table: np.ndarray | None,
     stop_time: float,
     step: float,
     outputs: list[str],
     params: dict | None = None,
     integer_params: set[str] = frozenset(),
+    string_params: set[str] = frozenset(),
 ) -> np.ndarray:
     """Step libcosim one communication step at a time; before step k the inputs are overridden
     with the table evaluated at t_k exactly as fmpy does, then the outputs are read from a
-    last-value observer. Returns rows t_1..t_N (see the module docstring)."""
+    last-value observer. Returns rows t_1..t_N (see the module docstring).
+    table=None: an FMU without inputs. Parameters named in integer_params / string_params are
+    set with integer_initial_value / string_initial_value, the others as reals."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimManipulator import CosimManipulator
@@ -223,11 +227,13 @@ def libcosim_run(
     for name, value in (params or {}).items():
         if name in integer_params:
             assert ex.integer_initial_value(idx, vr[name], int(value)), name
+        elif name in string_params:
+            assert ex.string_initial_value(idx, vr[name], str(value)), name
         else:
             assert ex.real_initial_value(idx, vr[name], float(value)), name
-    input_names = [n for n in table.dtype.names if n != "time"]
+    input_names = [] if table is None else [n for n in table.dtype.names if n != "time"]
     # initial values of the inputs = the table at t0, as fmpy sets them during initialisation
-    for name, value in interpolate_like_fmpy(table, 0.0).items():
+    for name, value in ({} if table is None else interpolate_like_fmpy(table, 0.0)).items():
         assert ex.real_initial_value(idx, vr[name], value), name
     obs = CosimObserver.create_last_value()
     assert ex.add_observer(obs)
@@ -239,8 +245,9 @@ def libcosim_run(
     rows = []
     for k in range(n_steps):
         t_k = k * step  # the same float as fmpy's time = start_time + n_steps * output_interval
-        values = interpolate_like_fmpy(table, t_k)
-        assert man.slave_real_values(idx, in_vrs, [values[n] for n in input_names])
+        if input_names:
+            values = interpolate_like_fmpy(table, t_k)
+            assert man.slave_real_values(idx, in_vrs, [values[n] for n in input_names])
         assert ex.step(), f"libcosim step {k} failed"
         t_ns = ex.status().current_time
         assert t_ns == (k + 1) * h_ns, f"libcosim time {t_ns} ns after step {k}"
@@ -253,3 +260,72 @@ def pythonfmu_env(libpython: Path) -> dict:
     """Environment for running a pythonfmu FMU in `cosim`: the master loads COSIM_PRELOAD with
     RTLD_GLOBAL before it opens the FMU binary, so the binary's libpython symbols resolve."""
     return {"COSIM_PRELOAD": str(libpython)}
+
+
+# ---------------------------------------------------------------------------------------------
+# Common rows, shared data, and the independent checkers (used by the shear_building and
+# ground_motion cross-tool tests)
+# ---------------------------------------------------------------------------------------------
+def common_rows(runs: dict[str, np.ndarray], a: str, b: str, output: str) -> tuple[np.ndarray, np.ndarray]:
+    """Output `output` of runs[a] and runs[b] on their common rows: the run named "libcosim"
+    has no t0 row (see the module docstring), so the other run's first row is dropped."""
+    ya, yb = runs[a][output], runs[b][output]
+    if a == "libcosim" and b != "libcosim":
+        yb = yb[1:]
+    elif b == "libcosim" and a != "libcosim":
+        ya = ya[1:]
+    return ya, yb
+
+
+SHARED_GROUND_MOTIONS = REPO_ROOT.parent / "shared" / "data" / "ground-motions"
+
+
+def load_two_column_record(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(t, a) of a `time accel` text record such as ../shared/data/ground-motions/*.txt
+    (`#` comment lines). Raises AssertionError if the file is missing or malformed."""
+    path = Path(path)
+    assert path.is_file(), f"the ground-motion record {path} is missing (it belongs to ../shared/data)"
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    assert data.shape[1] == 2 and len(data) > 1, f"{path}: expected two columns, got shape {data.shape}"
+    t, a = data[:, 0].copy(), data[:, 1].copy()
+    assert np.all(np.diff(t) > 0), f"{path}: times do not increase strictly"
+    return t, a
+
+
+def fmpy_validate_problems(fmu: Path) -> list[str]:
+    """Problems that fmpy finds: fmpy.validation.validate_fmu plus the `fmpy validate` CLI's exit."""
+    from fmpy.validation import validate_fmu
+
+    problems = list(validate_fmu(str(fmu)))
+    fmpy_cli = Path(sys.executable).parent / "fmpy"
+    p = subprocess.run([str(fmpy_cli), "validate", str(fmu)], capture_output=True, text=True)
+    if p.returncode != 0:
+        problems.append(f"`fmpy validate` exited {p.returncode}:\n{p.stdout}\n{p.stderr}")
+    return problems
+
+
+def fmutool_check_problems(fmu: Path) -> list[str]:
+    """Problems that `fmutool -input FMU -check` reports (FMI 2.0 XSD and semantic checks);
+    also a problem if it does not confirm both checks."""
+    fmutool = Path(sys.executable).parent / "fmutool"
+    p = subprocess.run([str(fmutool), "-input", str(fmu), "-check"], capture_output=True, text=True)
+    out = p.stdout + p.stderr
+    problems = [line for line in out.splitlines() if line.startswith(("ERROR", "WARNING", "Traceback"))]
+    if p.returncode != 0:
+        problems.append(f"fmutool -check exited {p.returncode}:\n{out}")
+    if "compliant with FMI-2.0" not in out:
+        problems.append(f"fmutool did not confirm the XSD check:\n{out}")
+    if "No semantic error" not in out:
+        problems.append(f"fmutool did not confirm the semantic checks:\n{out}")
+    return problems
+
+
+def cosim_validate_problems(fmu: Path) -> list[str]:
+    """Problems that `cosim validate FMU` reports (a non-zero exit, or anything but "no problems")."""
+    p = run_cosim(["validate", fmu], check=False)
+    out = (p.stdout + p.stderr).strip()
+    if p.returncode != 0:
+        return [f"cosim validate exited {p.returncode}:\n{out}"]
+    if "no problems found" not in out:
+        return [f"cosim validate exited 0 but said:\n{out}"]
+    return []
