@@ -9,6 +9,7 @@
 //! - [`modal`]: undamped modes and Rayleigh damping;
 //! - [`banded`]: banded Cholesky;
 //! - [`newmark`]: Newmark average acceleration with Newton iterations;
+//! - [`pushover`]: static displacement-controlled pushover (first yield, mechanism);
 //! - [`response`]: the floor outputs and the running peaks and norms of J1–J10;
 //! - [`record`]: two-column ground-motion files and their interpolation.
 //!
@@ -22,6 +23,7 @@ pub mod geometry;
 pub mod hinge;
 pub mod modal;
 pub mod newmark;
+pub mod pushover;
 pub mod record;
 pub mod response;
 pub mod sections;
