@@ -29,7 +29,28 @@ RUN_START=$(date +%s)
 STAGE_NAMES=()
 STAGE_RESULTS=()
 STAGE_TIMES=()
+STAGE_NOTES=()
 FAILED=0
+LOGDIR=$(mktemp -d "${TMPDIR:-/tmp}/run-all.XXXXXX")
+trap 'rm -rf "$LOGDIR"' EXIT
+
+# A one-line count of the tests a stage ran, read from its log (empty if it ran no tests).
+stage_note() {
+    local log=$1
+    if grep -q '^test result: ' "$log"; then
+        # cargo test: add up the "test result: ok. N passed; M failed; K ignored" lines
+        grep '^test result: ' "$log" | awk '{
+            for (i = 1; i <= NF; i++) {
+                if ($(i) ~ /^passed;/) p += $(i-1)
+                if ($(i) ~ /^failed;/) f += $(i-1)
+                if ($(i) ~ /^ignored;/) g += $(i-1)
+            }
+        } END { printf "Rust tests: %d ok, %d failing, %d ignored", p, f, g }'
+    elif grep -qE '^=+ .* in [0-9.]+s' "$log"; then
+        # pytest: its closing line
+        grep -E '^=+ .* in [0-9.]+s' "$log" | tail -1 | sed -E 's/^=+ //; s/ =+$//'
+    fi
+}
 
 print_summary() {
     local total=$(( $(date +%s) - RUN_START ))
@@ -37,7 +58,7 @@ print_summary() {
     echo "================================ run-all summary ================================"
     local i
     for i in "${!STAGE_NAMES[@]}"; do
-        printf '  %-5s %-14s %5d s\n' "${STAGE_RESULTS[$i]}" "${STAGE_NAMES[$i]}" "${STAGE_TIMES[$i]}"
+        printf '  %-5s %-14s %5d s   %s\n' "${STAGE_RESULTS[$i]}" "${STAGE_NAMES[$i]}" "${STAGE_TIMES[$i]}" "${STAGE_NOTES[$i]}"
     done
     printf '  total %d min %02d s\n' $(( total / 60 )) $(( total % 60 ))
     if [ "$FAILED" -eq 0 ]; then
@@ -57,11 +78,15 @@ stage() {
     echo "---------------------------------------------------------------------------------"
     echo ">>> [$name] $*"
     echo "---------------------------------------------------------------------------------"
-    local t0 rc=0
+    local t0 rc=0 log
+    log=$LOGDIR/stage-${#STAGE_NAMES[@]}.log
     t0=$(date +%s)
-    "$@" || rc=$?
+    # the output goes to the terminal and to a log that the summary reads counts from
+    "$@" 2>&1 | tee "$log"
+    rc=${PIPESTATUS[0]}
     STAGE_NAMES+=("$name")
     STAGE_TIMES+=($(( $(date +%s) - t0 )))
+    STAGE_NOTES+=("$(stage_note "$log")")
     if [ "$rc" -eq 0 ]; then
         STAGE_RESULTS+=("PASS")
     else
