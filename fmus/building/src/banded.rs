@@ -82,18 +82,26 @@ impl BandMatrix {
     }
 
     /// `y = A x`.
+    ///
+    /// Row by row over the stored lower band: `y_i = Σ_{j<i} A_ij x_j + A_ii x_i` (in
+    /// ascending j) and `y_j += A_ij x_i` for the upper triangle. Written on slices so
+    /// that the loops run without bounds checks; the order of the additions is fixed
+    /// (results do not depend on the vector width).
     pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        let (n, b) = (self.n, self.b);
+        let w = b + 1;
+        let (x, y) = (&x[..n], &mut y[..n]);
         y.iter_mut().for_each(|v| *v = 0.0);
-        let w = self.b + 1;
-        for i in 0..self.n {
-            let lo = i.saturating_sub(self.b);
-            let row = &self.data[i * w..(i + 1) * w];
-            for j in lo..i {
-                let a = row[self.b - (i - j)];
-                y[i] += a * x[j];
-                y[j] += a * x[i];
+        for (i, row) in self.data.chunks_exact(w).enumerate() {
+            let lo = i.saturating_sub(b);
+            let xi = x[i];
+            let band = &row[b - (i - lo)..b];
+            let mut acc = y[i];
+            for ((a, xj), yj) in band.iter().zip(&x[lo..i]).zip(&mut y[lo..i]) {
+                acc += a * xj;
+                *yj += a * xi;
             }
-            y[i] += row[self.b] * x[i];
+            y[i] = acc + row[b] * xi;
         }
     }
 
@@ -143,22 +151,26 @@ impl BandCholesky {
         let (n, b) = (self.l.n, self.l.b);
         let w = b + 1;
         let d = &self.l.data;
+        let x = &mut x[..n];
+        // row i of L: d[i w + b - i + k] = L[i][k], k = lo..=i (slices: no bounds checks)
         for i in 0..n {
             let lo = i.saturating_sub(b);
-            let ri = i * w + b - i;
-            let mut s = x[i];
-            for k in lo..i {
-                s -= d[ri + k] * x[k];
+            let row = &d[i * w + b - (i - lo)..(i + 1) * w];
+            let (before, rest) = x.split_at_mut(i);
+            let mut s = rest[0];
+            for (l, xk) in row[..i - lo].iter().zip(&before[lo..]) {
+                s -= l * xk;
             }
-            x[i] = s / d[ri + i];
+            rest[0] = s / row[i - lo];
         }
         for i in (0..n).rev() {
-            let ri = i * w + b - i;
-            x[i] /= d[ri + i];
-            let xi = x[i];
             let lo = i.saturating_sub(b);
-            for k in lo..i {
-                x[k] -= d[ri + k] * xi;
+            let row = &d[i * w + b - (i - lo)..(i + 1) * w];
+            let (before, rest) = x.split_at_mut(i);
+            rest[0] /= row[i - lo];
+            let xi = rest[0];
+            for (l, xk) in row[..i - lo].iter().zip(&mut before[lo..]) {
+                *xk -= l * xi;
             }
         }
     }

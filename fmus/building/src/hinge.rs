@@ -76,6 +76,16 @@ impl HingeProps {
             k[1][0] * (theta[0] - theta_p[0]) + k[1][1] * (theta[1] - theta_p[1]),
         ];
         let xi = [m_tr[0] - h * theta_p[0], m_tr[1] - h * theta_p[1]];
+        if xi[0].abs() <= self.my && xi[1].abs() <= self.my {
+            // elastic at both ends (the common case): what the active-set loop below
+            // returns for an empty set, without it
+            return HingeTrial {
+                moment: m_tr,
+                theta_p,
+                active: 0,
+                tangent: k,
+            };
+        }
         let mut active: u8 = (0..2)
             .filter(|&a| xi[a].abs() > self.my)
             .fold(0, |m, a| m | (1 << a));

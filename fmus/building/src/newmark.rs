@@ -146,9 +146,16 @@ pub struct Simulator {
     /// Plastic work of each hinge end [J].
     pub hinge_work: Vec<[f64; 2]>,
     pub stats: Stats,
+    /// Global DOF of each element end displacement, restrained ones padded to the dummy
+    /// index n (where displacement vectors hold 0 and force vectors collect nothing used).
+    pad_dofs: Vec<[usize; 6]>,
+    /// Internal forces at the committed state (length n + 1, see `pad_dofs`).
     f_int: Vec<f64>,
     p_ground: Vec<f64>,
     p_dev: Vec<f64>,
+    /// Scratch for the loads of the step being taken (swapped with the committed ones).
+    p_ground_next: Vec<f64>,
+    p_dev_next: Vec<f64>,
     trial: Vec<ElementState>,
     s_du: Vec<f64>,
     s_r: Vec<f64>,
@@ -193,6 +200,11 @@ impl Simulator {
         k0.axpy_mut(1.0, &frame.k_elastic);
         let initial_factor = BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?;
         let ne = frame.elements.len();
+        let pad_dofs = frame
+            .elements
+            .iter()
+            .map(|e| e.dofs.map(|d| d.unwrap_or(n)))
+            .collect();
         Ok(Self {
             settings,
             rayleigh,
@@ -211,18 +223,21 @@ impl Simulator {
             energies: Energies::default(),
             hinge_work: vec![[0.0; 2]; ne],
             stats: Stats::default(),
-            f_int: vec![0.0; n],
+            pad_dofs,
+            f_int: vec![0.0; n + 1],
             p_ground: vec![0.0; n],
             p_dev: vec![0.0; n],
+            p_ground_next: vec![0.0; n],
+            p_dev_next: vec![0.0; n],
             trial: vec![ElementState::default(); ne],
             s_du: vec![0.0; n],
             s_r: vec![0.0; n],
             s_v: vec![0.0; n],
             s_a: vec![0.0; n],
-            s_f: vec![0.0; n],
+            s_f: vec![0.0; n + 1],
             s_tmp: vec![0.0; n],
             s_cv: vec![0.0; n],
-            s_u1: vec![0.0; n],
+            s_u1: vec![0.0; n + 1],
             cv: vec![0.0; n],
             frame,
         })
@@ -273,22 +288,52 @@ impl Simulator {
         self.forces = *forces;
     }
 
-    /// State determination at `u`: trial element states and internal forces (incl. K_G u).
+    /// State determination at `u` (length n + 1, `u[n] = 0`): trial element states and
+    /// internal forces (incl. K_G u) into `s_f`.
+    ///
+    /// The same arithmetic as [`crate::element::Element::basic_deformations`],
+    /// [`crate::element::Element::basic_forces`] and
+    /// [`crate::element::Element::scatter_forces`], on the padded DOF map: a restrained
+    /// end adds `t · 0` to a deformation and its force goes to the dummy entry n, so the
+    /// loops have no branches and the results are the same to the last bit.
     fn state_determination(&mut self, u: &[f64]) {
-        self.s_f.iter_mut().for_each(|x| *x = 0.0);
-        for (k, e) in self.frame.elements.iter().enumerate() {
-            let q = e.basic_deformations(u);
-            let hinge = e.hinge.trial([q[1], q[2]], self.elements[k].hinge.theta_p);
-            let p = e.basic_forces(&q, &hinge);
-            e.scatter_forces(&p, &mut self.s_f);
-            self.trial[k] = ElementState {
+        let Self {
+            frame,
+            pad_dofs,
+            elements,
+            trial,
+            s_f,
+            ..
+        } = self;
+        s_f.iter_mut().for_each(|x| *x = 0.0);
+        let u = &u[..=frame.n_dofs()];
+        for (((e, d), old), tr) in frame
+            .elements
+            .iter()
+            .zip(pad_dofs.iter())
+            .zip(elements.iter())
+            .zip(trial.iter_mut())
+        {
+            let ue = d.map(|k| u[k]);
+            let mut q = [0.0; 3];
+            for (k, uk) in ue.iter().enumerate() {
+                for (r, qr) in q.iter_mut().enumerate() {
+                    *qr += e.t[r][k] * uk;
+                }
+            }
+            let hinge = e.hinge.trial([q[1], q[2]], old.hinge.theta_p);
+            let p = [e.axial_stiffness * q[0], hinge.moment[0], hinge.moment[1]];
+            for (k, &dk) in d.iter().enumerate() {
+                s_f[dk] += e.t[0][k] * p[0] + e.t[1][k] * p[1] + e.t[2][k] * p[2];
+            }
+            *tr = ElementState {
                 deformation: q,
                 axial: p[0],
                 hinge,
             };
         }
-        if self.frame.params.p_delta {
-            self.frame.k_geometric.mul_vec(u, &mut self.s_tmp);
+        if frame.params.p_delta {
+            frame.k_geometric.mul_vec(u, &mut self.s_tmp);
             for (f, g) in self.s_f.iter_mut().zip(&self.s_tmp) {
                 *f += g;
             }
@@ -322,9 +367,12 @@ impl Simulator {
         let n = self.frame.n_dofs();
         let h = self.settings.dt;
         let (c1, c2) = (2.0 / h, 4.0 / (h * h));
-        let mut p_ground = std::mem::take(&mut self.p_ground);
-        let mut p_dev = std::mem::take(&mut self.p_dev);
-        let (p_ground_old, p_dev_old) = (p_ground.clone(), p_dev.clone());
+        let mut p_ground = std::mem::take(&mut self.p_ground_next);
+        let mut p_dev = std::mem::take(&mut self.p_dev_next);
+        let (p_ground_old, p_dev_old) = (
+            std::mem::take(&mut self.p_ground),
+            std::mem::take(&mut self.p_dev),
+        );
         for i in 0..n {
             p_ground[i] = -self.frame.mass[i] * self.frame.influence[i] * ag;
             p_dev[i] = 0.0;
@@ -342,35 +390,76 @@ impl Simulator {
                 self.s_u1[i] = self.u[i] + self.s_du[i];
             }
             if trial_is_committed {
-                self.s_f.copy_from_slice(&self.f_int);
-                self.trial.copy_from_slice(&self.elements);
+                // the first iterate is the committed state: its internal forces are f_int
+                // and its velocity is -v_n, so C v = -(C v_n) exactly (negation is exact)
+                for (cv, c0) in self.s_cv.iter_mut().zip(&self.cv) {
+                    *cv = -c0;
+                }
             } else {
                 let u1 = std::mem::take(&mut self.s_u1);
                 self.state_determination(&u1);
                 self.s_u1 = u1;
+                self.c.mul_vec(&self.s_v, &mut self.s_cv);
             }
-            self.c.mul_vec(&self.s_v, &mut self.s_cv);
-            let mut rmax: f64 = 0.0;
-            let mut scale: f64 = 1.0;
-            for i in 0..n {
-                let ma = self.frame.mass[i] * self.s_a[i];
-                let p = p_ground[i] + p_dev[i];
-                self.s_r[i] = p - ma - self.s_cv[i] - self.s_f[i];
-                rmax = rmax.max(self.s_r[i].abs());
-                scale = scale.max(p.abs()).max(ma.abs()).max(self.s_f[i].abs());
+            let f_int = if trial_is_committed {
+                &self.f_int
+            } else {
+                &self.s_f
+            };
+            // Residual, its max norm and the scale. Maxima are exact in any order, so they
+            // are taken over four lanes (vectorisable); NaN is caught separately since a
+            // comparison ignores it.
+            let mut rmax4 = [0.0f64; 4];
+            let mut scale4 = [1.0f64; 4];
+            let mut nan = false;
+            let it_r = self.s_r[..n].chunks_mut(4);
+            let it_in = self.frame.mass[..n]
+                .chunks(4)
+                .zip(self.s_a[..n].chunks(4))
+                .zip(p_ground[..n].chunks(4).zip(p_dev[..n].chunks(4)))
+                .zip(self.s_cv[..n].chunks(4).zip(f_int[..n].chunks(4)));
+            for (r, (((m, a), (pg, pd)), (cv, f))) in it_r.zip(it_in) {
+                for l in 0..r.len() {
+                    let ma = m[l] * a[l];
+                    let p = pg[l] + pd[l];
+                    let rl = p - ma - cv[l] - f[l];
+                    r[l] = rl;
+                    nan |= rl.is_nan();
+                    let x = rl.abs();
+                    rmax4[l] = if x > rmax4[l] { x } else { rmax4[l] };
+                    let y = p.abs();
+                    let y = if ma.abs() > y { ma.abs() } else { y };
+                    let y = if f[l].abs() > y { f[l].abs() } else { y };
+                    scale4[l] = if y > scale4[l] { y } else { scale4[l] };
+                }
             }
+            let rmax = if nan {
+                f64::NAN
+            } else {
+                rmax4.iter().fold(0.0f64, |m, &x| m.max(x))
+            };
+            let scale = scale4.iter().fold(1.0f64, |m, &x| m.max(x));
             self.stats.assembly += t0.elapsed();
             if !rmax.is_finite() {
                 self.p_ground = p_ground_old;
                 self.p_dev = p_dev_old;
+                self.p_ground_next = p_ground;
+                self.p_dev_next = p_dev;
                 return Err(StepError::NonFinite);
             }
             if rmax <= self.settings.rtol * scale {
+                if trial_is_committed {
+                    // converged without moving: the trial state is the committed one
+                    self.s_f.copy_from_slice(&self.f_int);
+                    self.trial.copy_from_slice(&self.elements);
+                }
                 break;
             }
             if it >= self.settings.max_iterations {
                 self.p_ground = p_ground_old;
                 self.p_dev = p_dev_old;
+                self.p_ground_next = p_ground;
+                self.p_dev_next = p_dev;
                 return Err(StepError::NotConverged {
                     iterations: it,
                     residual: rmax,
@@ -390,8 +479,12 @@ impl Simulator {
                         .is_some_and(|(m, _)| m.iter().copied().eq(Self::masks(&self.trial)));
                     if same {
                         self.use_tangent = true;
-                    } else {
-                        self.factor_tangent()?;
+                    } else if let Err(e) = self.factor_tangent() {
+                        self.p_ground = p_ground_old;
+                        self.p_dev = p_dev_old;
+                        self.p_ground_next = p_ground;
+                        self.p_dev_next = p_dev;
+                        return Err(e);
                     }
                 }
             } else {
@@ -415,6 +508,8 @@ impl Simulator {
         self.commit(&p_ground_old, &p_dev_old, &p_ground, &p_dev);
         self.p_ground = p_ground;
         self.p_dev = p_dev;
+        self.p_ground_next = p_ground_old;
+        self.p_dev_next = p_dev_old;
         self.ag = ag;
         self.forces = *forces;
         self.time += h;
@@ -461,10 +556,11 @@ impl Simulator {
         }
         e.elastic = elastic;
         e.hysteretic = self.hinge_work.iter().flatten().sum();
-        self.v.copy_from_slice(&self.s_v);
-        self.a.copy_from_slice(&self.s_a);
-        self.f_int.copy_from_slice(&self.s_f);
-        self.cv.copy_from_slice(&self.s_cv);
-        self.elements.copy_from_slice(&self.trial);
+        // the scratch vectors are overwritten before they are read again: swap, not copy
+        std::mem::swap(&mut self.v, &mut self.s_v);
+        std::mem::swap(&mut self.a, &mut self.s_a);
+        std::mem::swap(&mut self.f_int, &mut self.s_f);
+        std::mem::swap(&mut self.cv, &mut self.s_cv);
+        std::mem::swap(&mut self.elements, &mut self.trial);
     }
 }
