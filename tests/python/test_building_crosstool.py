@@ -10,14 +10,9 @@ point). The communication step 0.01 s is split by the FMU into two Newmark sub-s
 
 Alignment as in test_cross_tool.py (see helpers.py): the table evaluated at t_k is set before
 the step from t_k to t_k + h. Every row of every pair must agree within 1e-9 of that output's
-peak, for x[20], a[20], d[1], base_shear and the hysteretic energy.
-
-`cosim run` writes its result CSV as fmpy's write_csv does (printf %g: 6 significant digits),
-so a raw cosim/fmpy difference is the CSV rounding (~1e-6 of the peak), not the simulation.
-The pairs with cosim therefore compare the cosim CSV against the other tool's full-precision
-values rounded the same way (%g): a real difference above the 6th digit shows, and the
-rounding-free pair fmpy/libcosim carries the 1e-9 check at full precision. The raw
-(unrounded) cosim differences are recorded as metrics too.
+peak, for x[20], a[20], d[1], base_shear and the hysteretic energy (measured: cosim and fmpy
+bit-identical; libcosim within ~1e-13, it hands the FMU the step as a float converted from
+integer nanoseconds).
 """
 
 from __future__ import annotations
@@ -85,11 +80,6 @@ def test_time_grids(runs):
         assert not missing, f"{name} result lacks {missing}"
 
 
-def as_csv(y: np.ndarray) -> np.ndarray:
-    """The values as `cosim run` (and fmpy's write_csv) print them: %g, parsed back."""
-    return np.array([float("%g" % v) for v in y])
-
-
 def aligned(r, a: str, b: str, output: str):
     """The two series on their common rows (libcosim has no t0 row)."""
     ya, yb = r[a][output], r[b][output]
@@ -107,9 +97,6 @@ def test_outputs_agree(runs, pair, record_metric):
     outputs = OUTPUTS if "libcosim" not in pair else REAL_OUTPUTS
     for output in outputs:
         ya, yb = aligned(runs, a, b, output)
-        if a == "cosim":  # ya is the 6-digit CSV; round the other tool's values alike
-            record_metric(f"building: {output} {a}/{b} raw (6-digit CSV)", helpers.rel_peak_diff(ya, yb))
-            yb = as_csv(yb)
         d = helpers.rel_peak_diff(ya, yb)
         record_metric(f"building: {output} {a}/{b}", d)
         if not d <= TOL:
