@@ -2,12 +2,16 @@
 //! the roof, with the plastic hinges (no mass, no damping).
 //!
 //! At step k the roof displacement is prescribed, `u_roof = k Δ`, and the load factor λ is
-//! the extra unknown (bordered Newton): with the tangent K_t of the current iterate,
+//! the extra unknown: with the tangent K_t of the current iterate split into the roof DOF r
+//! and the free DOFs f, and the roof increment `δu_r = u_target − u_roof`,
 //!
 //! ```text
-//! R = λ P − f_int(u),   K_t a = P,   K_t b = R,
-//! δλ = (u_target − u_roof − b_roof) / a_roof,   δu = b + δλ a.
+//! R = λ P − f_int(u),   K_ff a = P_f,   K_ff b = R_f − K_fr δu_r,
+//! δλ = (R_r − K_rr δu_r − K_rf b) / (K_rf a − P_r),   δu_f = b + δλ a.
 //! ```
+//!
+//! Only K_ff is factored (banded Cholesky), so the analysis follows a descending branch
+//! (negative K_t, e.g. with P-Δ) as long as the structure with its roof held is stable.
 //!
 //! The hinge return map of [`crate::hinge`] starts from the plastic rotations of the last
 //! converged step (monotone loading: each step is a backward-Euler increment). The iteration
@@ -193,14 +197,35 @@ pub fn run(
                 add_element(&mut kel, e, &e.global_stiffness(&e.hinge.tangent(masks[j])));
             }
             kt.axpy_mut(1.0, &kel);
+            // eliminate the prescribed roof DOF: K_ff on the other DOFs (roof row and
+            // column replaced by the identity), the roof column k_r of K_t kept aside
+            let b_w = kt.half_bandwidth();
+            let (lo, hi) = (roof.saturating_sub(b_w), (roof + b_w).min(n - 1));
+            let mut k_r = vec![0.0; n];
+            for (i, kri) in k_r.iter_mut().enumerate().take(hi + 1).skip(lo) {
+                *kri = kt.get(i, roof);
+                kt.add(i, roof, -*kri);
+            }
+            kt.add(roof, roof, 1.0);
             let chol = BandCholesky::new(kt)
                 .map_err(|_| format!("pushover step {k}: tangent not positive definite"))?;
-            let a = chol.solve(&p);
+            let du_r = target - u[roof];
+            let r_roof = r[roof];
+            for i in 0..n {
+                r[i] -= k_r[i] * du_r;
+            }
+            r[roof] = 0.0;
+            let mut pf = p.clone();
+            pf[roof] = 0.0;
+            let a = chol.solve(&pf);
             chol.solve_mut(&mut r);
-            let dl = (target - u[roof] - r[roof]) / a[roof];
+            let kra: f64 = (0..n).filter(|&i| i != roof).map(|i| k_r[i] * a[i]).sum();
+            let krb: f64 = (0..n).filter(|&i| i != roof).map(|i| k_r[i] * r[i]).sum();
+            let dl = (r_roof - k_r[roof] * du_r - krb) / (kra - p[roof]);
             for i in 0..n {
                 u[i] += r[i] + dl * a[i];
             }
+            u[roof] = target;
             lambda += dl;
             it += 1;
         }

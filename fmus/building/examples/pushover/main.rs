@@ -91,7 +91,6 @@ fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
     let out = PathBuf::from(arg(&args, "--out").unwrap_or("examples/uncontrolled".into()));
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
-    let frame = Frame::benchmark(Params::default());
     let h = pushover::roof_height();
     let mut csv = String::new();
     writeln!(csv, "# Static pushover of the 20-storey benchmark frame (one N-S frame), displacement-controlled on the roof to {} % roof drift in {STEPS} steps", ROOF_DRIFT * 100.0).unwrap();
@@ -101,12 +100,21 @@ fn main() -> Result<(), String> {
         out.display()
     )
     .unwrap();
-    writeln!(csv, "# default parameters (E 199 GPa, post-yield ratio 0.02, no P-Delta, no gravity moments); roof height above ground {h:.3} m").unwrap();
+    writeln!(csv, "# default parameters (E 199 GPa, post-yield ratio 0.02, no gravity moments), P-Delta off except in the *_p_delta curve; roof height above ground {h:.3} m").unwrap();
     let mut curves = Vec::new();
-    for (name, pat) in [
-        ("inverted_triangular", Pattern::InvertedTriangular),
-        ("first_mode", Pattern::FirstMode),
+    for (name, pat, p_delta) in [
+        ("inverted_triangular", Pattern::InvertedTriangular, false),
+        ("first_mode", Pattern::FirstMode, false),
+        (
+            "inverted_triangular_p_delta",
+            Pattern::InvertedTriangular,
+            true,
+        ),
     ] {
+        let frame = Frame::benchmark(Params {
+            p_delta,
+            ..Params::default()
+        });
         let po = pushover::run(&frame, pat, ROOF_DRIFT * h, STEPS)?;
         let fy = po.first_yield;
         let k0 = po.initial_stiffness();
@@ -120,12 +128,17 @@ fn main() -> Result<(), String> {
                 .unwrap()
         };
         let (p1, p2) = (at(0.01), at(0.02));
+        let peak = *po
+            .points
+            .iter()
+            .max_by(|a, b| a.base_shear.total_cmp(&b.base_shear))
+            .unwrap();
         let lines = [
             format!("{name}: initial stiffness {:.4e} N/m; first yield {} at roof drift {:.3} % (roof {:.3} m), base shear {:.1} kN ({:.3} of the frame weight)",
                 k0, describe(fy.member, fy.end), 100.0 * fy.roof_drift, fy.roof, fy.base_shear / 1e3, fy.base_shear / frame.seismic_weight(9.80665)),
-            format!("{name}: at 1 % roof drift V {:.1} kN, {} plastic ends, max storey drift {:.2} %; at 2 %: V {:.1} kN, {} ends, {:.2} %; at 3 %: V {:.1} kN, {} ends, {:.2} %; tangent over the last 0.2 % / initial {:.4}",
+            format!("{name}: at 1 % roof drift V {:.1} kN, {} plastic ends, max storey drift {:.2} %; at 2 %: V {:.1} kN, {} ends, {:.2} %; at 3 %: V {:.1} kN, {} ends, {:.2} %; tangent over the last 0.2 % / initial {:.4}; peak V {:.1} kN at {:.2} %",
                 p1.base_shear / 1e3, p1.plastic_ends, 100.0 * p1.max_storey_drift, p2.base_shear / 1e3, p2.plastic_ends, 100.0 * p2.max_storey_drift,
-                last.base_shear / 1e3, last.plastic_ends, 100.0 * last.max_storey_drift, kt / k0),
+                last.base_shear / 1e3, last.plastic_ends, 100.0 * last.max_storey_drift, kt / k0, peak.base_shear / 1e3, 100.0 * peak.roof_drift),
             format!("{name}: hinge sequence (first 8): {}", po.yielded.iter().take(8).map(|y| format!("{} @ {:.3} %", describe(y.member, y.end), 100.0 * y.roof_drift)).collect::<Vec<_>>().join("; ")),
             format!("{name}: hinge pattern at 3 %: {}", pattern_summary(&po)),
         ];
@@ -200,7 +213,12 @@ fn capacity_plot(path: &Path, curves: &[(&str, Pushover)]) -> Result<(), String>
         chart.configure_mesh().draw().map_err(|e| e.to_string())?;
     }
     for (k, (name, po)) in curves.iter().enumerate() {
-        let color = Palette99::pick(k).to_rgba();
+        let color = [
+            RGBColor(200, 30, 60),
+            RGBColor(40, 150, 60),
+            RGBColor(30, 80, 200),
+        ][k % 3]
+            .to_rgba();
         let pts: Vec<(f64, f64)> = po
             .points
             .iter()
