@@ -11,7 +11,7 @@ point). The communication step 0.01 s is split by the FMU into two Newmark sub-s
 Alignment as in test_cross_tool.py (see helpers.py): the table evaluated at t_k is set before
 the step from t_k to t_k + h. Every row of every pair must agree within 1e-9 of that output's
 peak, for x[20], a[20], d[1], base_shear and the hysteretic energy (measured: cosim and fmpy
-bit-identical; libcosim within ~1e-13, it hands the FMU the step as a float converted from
+bit-identical; libcosim within ~1e-13, probably because it hands the FMU the step as a float from
 integer nanoseconds).
 """
 
