@@ -5,6 +5,7 @@
 pub mod archive;
 pub mod bench;
 pub mod demo;
+pub mod evaluation;
 pub mod import;
 pub mod io;
 pub mod model_description;
