@@ -67,6 +67,7 @@ pub fn crowding_distance(objs: &[Vec<f64>], front: &[usize]) -> Vec<f64> {
     }
     let m = objs[front[0]].len();
     let mut order: Vec<usize> = (0..l).collect();
+    #[allow(clippy::needless_range_loop)]
     for k in 0..m {
         order.sort_by(|&a, &b| objs[front[a]][k].total_cmp(&objs[front[b]][k]));
         let lo = objs[front[order[0]]][k];
