@@ -30,23 +30,39 @@ enum Command {
         #[arg(required = true)]
         files: Vec<PathBuf>,
     },
-    /// Simulate one FMU with tabulated inputs and write fmpy-style CSV.
+    /// Simulate one FMU with tabulated inputs, or a system (.ssp, SSP folder or .ssd), and
+    /// write fmpy-style CSV.
     Run {
-        /// The .fmu.
+        /// The .fmu, or the system.
         fmu: PathBuf,
         /// Input CSV: header time,<inputs>; repeated time = step.
         #[arg(long)]
         input: Option<PathBuf>,
-        /// Start time t0 [s].
-        #[arg(long, default_value_t = 0.0)]
-        start_time: f64,
-        /// Stop time [s].
+        /// Start time t0 [s] (default 0, systems: the SSD's).
         #[arg(long)]
-        stop_time: f64,
-        /// Communication step h [s].
+        start_time: Option<f64>,
+        /// Stop time [s] (required for an FMU; systems: default from the SSD).
         #[arg(long)]
-        step: f64,
-        /// name=value (repeatable).
+        stop_time: Option<f64>,
+        /// Communication step h [s] (required for an FMU; systems: OSP baseStepSize).
+        #[arg(long)]
+        step: Option<f64>,
+        /// Systems: jacobi or gauss-seidel.
+        #[arg(long, default_value = "jacobi")]
+        algorithm: orchestrator::algorithm::Algorithm,
+        /// Systems: first-step exchange, propagate (libcosim) or zero (fmpy simulate_ssp).
+        #[arg(long, default_value = "propagate")]
+        initial: String,
+        /// Systems: comma-separated INSTANCE.VARIABLE to record (default: every output).
+        #[arg(long, value_delimiter = ',')]
+        record: Option<Vec<String>>,
+        /// Systems: write every N-th row (and the last).
+        #[arg(long, default_value_t = 1)]
+        decimate: u64,
+        /// Systems: no progress bar.
+        #[arg(long)]
+        quiet: bool,
+        /// name=value, or INSTANCE.NAME=VALUE for systems (repeatable).
         #[arg(long = "param", value_name = "NAME=VALUE")]
         params: Vec<String>,
         /// Output CSV (default: stdout).
@@ -84,6 +100,36 @@ enum Command {
         /// Output folder for CSV and PNG.
         #[arg(long, default_value = "out/damper-demo")]
         out: PathBuf,
+    },
+    /// The 20-storey benchmark: the ten earthquakes through SYSTEMs, J1-J17 as table.csv/table.md.
+    Benchmark {
+        /// uncontrolled, passive-off, passive-on, or SSP files/folders.
+        #[arg(required = true)]
+        systems: Vec<String>,
+        /// Records folder (default: ../shared/data/ground-motions if present, else synthetic).
+        #[arg(long)]
+        records: Option<PathBuf>,
+        /// Output folder.
+        #[arg(long, default_value = "out/benchmark")]
+        out: PathBuf,
+        /// all, or ids such as elcentro-1.0,kobe-0.5.
+        #[arg(long, default_value = "all")]
+        cases: String,
+        /// Cases run in parallel.
+        #[arg(long, default_value_t = 2)]
+        jobs: usize,
+        /// Folder of the packed FMUs (built-in systems).
+        #[arg(long, default_value = "dist")]
+        fmus: PathBuf,
+        /// Devices per storey 1..20 (built-in systems), e.g. 2,3,0,...
+        #[arg(long)]
+        layout: Option<String>,
+        /// Uncontrolled normalisers (default: examples/uncontrolled/normalisers.csv).
+        #[arg(long)]
+        normalisers: Option<PathBuf>,
+        /// jacobi or gauss-seidel.
+        #[arg(long, default_value = "gauss-seidel")]
+        algorithm: String,
     },
     /// Master overhead per step against bare DoStep calls.
     Bench {
@@ -132,7 +178,46 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             output,
             outputs,
             verbose,
+            algorithm,
+            initial,
+            record,
+            decimate,
+            quiet,
         } => {
+            if orchestrator::system::cli::is_system(&fmu) {
+                let a = orchestrator::system::cli::RunArgs {
+                    system: fmu,
+                    start_time,
+                    stop_time,
+                    step,
+                    algorithm,
+                    initial: match initial.as_str() {
+                        "propagate" => orchestrator::algorithm::InitialExchange::Propagate,
+                        "zero" => orchestrator::algorithm::InitialExchange::Zero,
+                        o => return Err(format!("--initial {o}: propagate or zero")),
+                    },
+                    output: output.clone(),
+                    record,
+                    decimate,
+                    params,
+                    verbose,
+                    progress: !quiet,
+                };
+                let st = orchestrator::system::cli::run(&a)?;
+                if let Some(p) = output {
+                    eprintln!(
+                        "{} steps in {:.3} s (master overhead {:.2} %); wrote {}",
+                        st.steps,
+                        st.wall.as_secs_f64(),
+                        100.0 * st.overhead(),
+                        p.display()
+                    );
+                }
+                return Ok(ExitCode::SUCCESS);
+            }
+            let stop_time = stop_time.ok_or("--stop-time is required for an FMU")?;
+            let step = step.ok_or("--step is required for an FMU")?;
+            let start_time = start_time.unwrap_or(0.0);
             let params = params
                 .iter()
                 .map(|p| {
@@ -189,6 +274,33 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             "mr-damper" => orchestrator::demo::mr_damper(&fmu, &out).map(|_| ExitCode::SUCCESS),
             other => Err(format!("unknown demo {other}; known: mr-damper")),
         },
+        Command::Benchmark {
+            systems,
+            records,
+            out,
+            cases,
+            jobs,
+            fmus,
+            layout,
+            normalisers,
+            algorithm,
+        } => {
+            let a = orchestrator::benchmark::BenchmarkArgs {
+                systems,
+                records,
+                out,
+                cases,
+                jobs,
+                fmus,
+                layout,
+                normalisers,
+                algorithm: algorithm.parse()?,
+            };
+            for f in orchestrator::benchmark::benchmark(&a)? {
+                println!("wrote {}", f.display());
+            }
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Bench { fmu, steps } => {
             orchestrator::bench::master_overhead(&fmu, steps).map(|r| {
                 println!("{r}");

@@ -60,7 +60,9 @@ pub struct Simulation<'a> {
     row: Vec<f64>,
 }
 
-fn settable_in_instantiated(v: &ScalarVariable) -> bool {
+/// Whether `v` may be set in the *instantiated* state (fmpy's first start-value phase):
+/// inputs, and non-constant variables with initial exact or approx. Shared with system runs.
+pub fn settable_in_instantiated(v: &ScalarVariable) -> bool {
     v.causality == Causality::Input
         || (v.variability != Variability::Constant
             && matches!(
@@ -69,10 +71,55 @@ fn settable_in_instantiated(v: &ScalarVariable) -> bool {
             ))
 }
 
-fn settable_in_initialization_mode(v: &ScalarVariable) -> bool {
+/// Whether `v` may be set in *initialisation mode* (fmpy's second phase).
+pub fn settable_in_initialization_mode(v: &ScalarVariable) -> bool {
     v.causality == Causality::Input
         || (v.causality != Causality::Parameter && v.variability == Variability::Tunable)
         || (v.variability != Variability::Constant && v.effective_initial() == Some(Initial::Exact))
+}
+
+/// Set the start value `value` (text, parsed by the variable's type) of `v` on `inst`;
+/// the error names the variable. Shared by single-FMU and system runs.
+pub fn set_start_value(inst: &mut Instance, v: &ScalarVariable, value: &str) -> Result<(), String> {
+    let name = &v.name;
+    let bad = |t: &str| format!("{name}={value}: not {t}");
+    let vr = [v.value_reference];
+    match v.var_type {
+        VarType::Real => inst.set_real(
+            &vr,
+            &[value.trim().parse().map_err(|_| bad("a real number"))?],
+        ),
+        VarType::Integer | VarType::Enumeration => {
+            inst.set_integer(&vr, &[value.trim().parse().map_err(|_| bad("an integer"))?])
+        }
+        VarType::Boolean => {
+            let b = match value.trim().to_ascii_lowercase().as_str() {
+                "true" | "1" => 1,
+                "false" | "0" => 0,
+                _ => return Err(bad("a boolean (true/false)")),
+            };
+            inst.set_boolean(&vr, &[b])
+        }
+        VarType::String => inst.set_string(v.value_reference, value),
+    }
+    .map_err(|e| e.to_string())
+}
+
+/// The number of communication steps of fmpy's loop: the largest N with
+/// t0 + N·h ≤ stop (within `isclose`). Shared by single-FMU and system runs.
+pub fn step_count(t0: f64, stop: f64, h: f64) -> u64 {
+    let mut k: u64 = 0;
+    loop {
+        let t = t0 + k as f64 * h;
+        if t > stop || isclose(t, stop) {
+            return k;
+        }
+        let next = t0 + (k + 1) as f64 * h;
+        if next > stop && !isclose(next, stop) {
+            return k;
+        }
+        k += 1;
+    }
 }
 
 impl<'a> Simulation<'a> {
@@ -205,27 +252,7 @@ impl<'a> Simulation<'a> {
             if done[i] || !phase(v) {
                 continue;
             }
-            let bad = |t: &str| format!("--param {name}={value}: not {t}");
-            let vr = [v.value_reference];
-            match v.var_type {
-                VarType::Real => self.inst.set_real(
-                    &vr,
-                    &[value.trim().parse().map_err(|_| bad("a real number"))?],
-                ),
-                VarType::Integer | VarType::Enumeration => self
-                    .inst
-                    .set_integer(&vr, &[value.trim().parse().map_err(|_| bad("an integer"))?]),
-                VarType::Boolean => {
-                    let b = match value.trim().to_ascii_lowercase().as_str() {
-                        "true" | "1" => 1,
-                        "false" | "0" => 0,
-                        _ => return Err(bad("a boolean (true/false)")),
-                    };
-                    self.inst.set_boolean(&vr, &[b])
-                }
-                VarType::String => self.inst.set_string(v.value_reference, value),
-            }
-            .map_err(|e| e.to_string())?;
+            set_start_value(&mut self.inst, v, value).map_err(|e| format!("--param {e}"))?;
             done[i] = true;
         }
         Ok(())
@@ -311,20 +338,16 @@ impl<'a> Simulation<'a> {
         self.apply_inputs(t0, false)?;
         self.inst.exit_initialization_mode().map_err(e)?;
         observe(self.sample(t0)?)?;
-        let mut k: u64 = 0;
+        let n = step_count(t0, stop, h);
         let mut t = t0;
-        while !(t > stop || isclose(t, stop)) {
+        for k in 0..n {
             let next = t0 + (k + 1) as f64 * h;
-            if next > stop && !isclose(next, stop) {
-                break;
-            }
             self.apply_inputs(t, true)?;
             self.inst.do_step(t, next - t).map_err(e)?;
-            k += 1;
             t = next;
             observe(self.sample(t)?)?;
         }
         self.inst.terminate().map_err(e)?;
-        Ok(k)
+        Ok(n)
     }
 }

@@ -1,0 +1,389 @@
+//! Fixed-step co-simulation algorithms and the execution that drives a system
+//! (libcosim: "algorithm" + "execution").
+//!
+//! Time is an integer base-step index k, t_k = t0 + k·h; N = [`crate::run::step_count`]
+//! (the largest N with t0 + N·h ≤ stop). Instance i steps at the k with k mod m_i = 0 and
+//! k + m_i ≤ N, by `fmi2DoStep(t_k, m_i·h)` (its step multiple m_i; the others hold their
+//! outputs).
+//!
+//! # Call order
+//! 1. every instance: `fmi2Instantiate` (names resolved), `fmi2SetupExperiment(t0, stop)`,
+//!    start values settable in *instantiated*; `fmi2EnterInitializationMode`; the remaining
+//!    start values ([`crate::run`]'s two phases, the same as a single-FMU run);
+//! 2. initial exchange ([`InitialExchange::Propagate`], libcosim's): n rounds (n = number of
+//!    instances) of "get every connected output, set every connected input", in
+//!    initialisation mode, so that initial values propagate along chains;
+//! 3. `fmi2ExitInitializationMode`, outputs read into the caches, the row at t0;
+//! 4. per base step k, for the due instances:
+//!    - [`Algorithm::Jacobi`] (fmpy, libcosim, OMSimulator): all set their inputs from the
+//!      caches (outputs after step k−1, i.e. at t_k), all step, then all outputs are read:
+//!      an input sees its source one step late;
+//!    - [`Algorithm::GaussSeidel`]: in the order of [`crate::system::graph`], each sets its
+//!      inputs, steps and immediately refreshes its outputs, so later instances see t_{k+1}
+//!      values;
+//!
+//!    then the row at t_{k+1};
+//! 5. `fmi2Terminate` and `fmi2FreeInstance` for every instance.
+//!
+//! With [`InitialExchange::Zero`] (fmpy's `simulate_ssp`) step 2 is skipped and the inputs of
+//! the first step are 0 (times the connection factor, plus its offset).
+//!
+//! Nothing is looked up by name while stepping: inputs and outputs move in one
+//! `fmi2SetReal` / `fmi2GetReal` batch per instance and step. The time spent inside FMU
+//! calls is measured ([`RunStats::in_fmu`]) so that the master's own overhead is known.
+
+mod build;
+
+use crate::model_description::VarType;
+use crate::observer::{Observer, Progress};
+use crate::run::step_count;
+use crate::system::{SystemSpec, Value, VarRef};
+use std::time::{Duration, Instant};
+
+/// The exchange algorithm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Algorithm {
+    /// Parallel (Jacobi) exchange: inputs of step k are outputs after step k−1.
+    #[default]
+    Jacobi,
+    /// Sequential (Gauss–Seidel) exchange in the order derived from output dependencies.
+    GaussSeidel,
+}
+
+impl std::str::FromStr for Algorithm {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "jacobi" => Ok(Algorithm::Jacobi),
+            "gauss-seidel" | "gauss_seidel" | "gs" => Ok(Algorithm::GaussSeidel),
+            _ => Err(format!("unknown algorithm {s} (jacobi or gauss-seidel)")),
+        }
+    }
+}
+
+/// What connected inputs see in the first step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InitialExchange {
+    /// libcosim / OMSimulator: initial outputs propagated in initialisation mode.
+    #[default]
+    Propagate,
+    /// fmpy `simulate_ssp`: connected inputs are 0 in the first step.
+    Zero,
+}
+
+/// How to run a system.
+#[derive(Debug, Clone)]
+pub struct RunConfig {
+    /// t0 [s].
+    pub start: f64,
+    /// Stop time [s].
+    pub stop: f64,
+    /// Base step h [s].
+    pub step: f64,
+    /// Exchange algorithm.
+    pub algorithm: Algorithm,
+    /// First-step exchange.
+    pub initial: InitialExchange,
+    /// Start-value overrides (after the system's own bindings).
+    pub params: Vec<(VarRef, Value)>,
+    /// Print every FMU log line (otherwise Warning and worse), prefixed `[instance]`.
+    pub verbose: bool,
+    /// Progress bar on stderr (when it is a terminal and the run has ≥ 1000 steps).
+    pub progress: bool,
+}
+
+impl RunConfig {
+    /// Start, stop and step from the system's default experiment (errors if missing).
+    pub fn from_spec(spec: &SystemSpec) -> Result<RunConfig, String> {
+        let e = &spec.experiment;
+        Ok(RunConfig {
+            start: e.start,
+            stop: e
+                .stop
+                .ok_or("no stop time (DefaultExperiment stopTime or --stop-time)")?,
+            step: e.step.ok_or("no step (OSP baseStepSize or --step)")?,
+            algorithm: Algorithm::Jacobi,
+            initial: InitialExchange::Propagate,
+            params: Vec::new(),
+            verbose: false,
+            progress: false,
+        })
+    }
+
+    /// With `algorithm`.
+    pub fn algorithm(mut self, a: Algorithm) -> Self {
+        self.algorithm = a;
+        self
+    }
+}
+
+/// Timing of a run.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RunStats {
+    /// Base steps taken.
+    pub steps: u64,
+    /// Wall time of initialisation + stepping + termination.
+    pub wall: Duration,
+    /// Time inside FMU calls (set, step, get) during stepping and initialisation.
+    pub in_fmu: Duration,
+}
+
+impl RunStats {
+    /// The master's own share of the wall time, (wall − in_fmu) / wall.
+    pub fn overhead(&self) -> f64 {
+        let w = self.wall.as_secs_f64();
+        if w > 0.0 {
+            (w - self.in_fmu.as_secs_f64()) / w
+        } else {
+            0.0
+        }
+    }
+}
+
+/// A loaded, ready-to-run system.
+pub struct Execution {
+    slaves: Vec<build::Slave>,
+    order: Vec<usize>,
+    caches: Vec<Vec<f64>>,
+    cfg: RunConfig,
+    in_fmu: Duration,
+}
+
+/// A recorded column: a cached Real or a variable read separately.
+enum Column {
+    Cached(usize, usize),
+    Other(usize, VarType, u32),
+}
+
+fn fmu_err(e: crate::import::FmuError) -> String {
+    e.to_string()
+}
+
+impl Execution {
+    /// Load every FMU, instantiate, resolve names, derive the order (see the module docs).
+    pub fn new(spec: &SystemSpec, cfg: RunConfig) -> Result<Execution, String> {
+        if !(cfg.step > 0.0 && cfg.step.is_finite()) {
+            return Err(format!("the step size must be > 0, not {}", cfg.step));
+        }
+        if cfg.stop < cfg.start {
+            return Err("the stop time is before the start time".into());
+        }
+        let b = build::build(spec, &cfg)?;
+        Ok(Execution {
+            caches: Vec::new(),
+            slaves: b.slaves,
+            order: b.order,
+            cfg,
+            in_fmu: Duration::ZERO,
+        })
+    }
+
+    /// The stepping order (instance names); Jacobi: declaration order.
+    pub fn order(&self) -> Vec<&str> {
+        self.order
+            .iter()
+            .map(|&i| self.slaves[i].name.as_str())
+            .collect()
+    }
+
+    fn resolve(&mut self, name: &str) -> Result<Column, String> {
+        let r = VarRef::parse(name)?;
+        let s = self
+            .slaves
+            .iter()
+            .position(|s| s.name == r.instance)
+            .ok_or_else(|| format!("record {name}: no instance \"{}\"", r.instance))?;
+        let v = self.slaves[s].variable(&r.variable)?;
+        Ok(match v.var_type.vr_space() {
+            VarType::Real => Column::Cached(s, self.slaves[s].cache_pos(v.value_reference)),
+            VarType::String => return Err(format!("record {name}: a String cannot be recorded")),
+            t => Column::Other(s, t, v.value_reference),
+        })
+    }
+
+    #[inline]
+    fn set_inputs(&mut self, s: usize, zero: bool) -> Result<(), String> {
+        let caches = &self.caches;
+        let sl = &mut self.slaves[s];
+        for (x, &(src, pos, f, o)) in sl.in_val.iter_mut().zip(&sl.in_src) {
+            let y = if zero { 0.0 } else { caches[src][pos] };
+            *x = f * y + o;
+        }
+        if !sl.in_vr.is_empty() {
+            let c = Instant::now();
+            sl.inst.set_real(&sl.in_vr, &sl.in_val).map_err(fmu_err)?;
+            self.in_fmu += c.elapsed();
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn get_outputs(&mut self, s: usize) -> Result<(), String> {
+        let sl = &mut self.slaves[s];
+        if !sl.out_vr.is_empty() {
+            let c = Instant::now();
+            sl.inst
+                .get_real(&sl.out_vr, &mut self.caches[s])
+                .map_err(fmu_err)?;
+            self.in_fmu += c.elapsed();
+        }
+        Ok(())
+    }
+
+    #[inline]
+    fn do_step(&mut self, s: usize, t: f64, h: f64) -> Result<(), String> {
+        let c = Instant::now();
+        self.slaves[s].inst.do_step(t, h).map_err(fmu_err)?;
+        self.in_fmu += c.elapsed();
+        Ok(())
+    }
+
+    fn initialize(&mut self) -> Result<(), String> {
+        let (t0, stop) = (self.cfg.start, self.cfg.stop);
+        for sl in &mut self.slaves {
+            sl.inst
+                .setup_experiment(None, t0, Some(stop))
+                .map_err(fmu_err)?;
+            for (v, text) in &sl.params {
+                if settable_phase1(v) {
+                    crate::run::set_start_value(&mut sl.inst, v, text)
+                        .map_err(|e| format!("{}: {e}", sl.name))?;
+                }
+            }
+            sl.inst.enter_initialization_mode().map_err(fmu_err)?;
+            for (v, text) in &sl.params {
+                if !settable_phase1(v) {
+                    crate::run::set_start_value(&mut sl.inst, v, text)
+                        .map_err(|e| format!("{}: {e}", sl.name))?;
+                }
+            }
+        }
+        if self.cfg.initial == InitialExchange::Propagate {
+            for _ in 0..self.slaves.len() {
+                for s in 0..self.slaves.len() {
+                    self.get_outputs(s)?;
+                }
+                for s in 0..self.slaves.len() {
+                    self.set_inputs(s, false)?;
+                }
+            }
+        }
+        for sl in &mut self.slaves {
+            sl.inst.exit_initialization_mode().map_err(fmu_err)?;
+        }
+        for s in 0..self.slaves.len() {
+            self.get_outputs(s)?;
+        }
+        Ok(())
+    }
+
+    fn row(&mut self, cols: &[Column], t: f64, row: &mut [f64]) -> Result<(), String> {
+        row[0] = t;
+        for (c, x) in cols.iter().zip(&mut row[1..]) {
+            *x = match *c {
+                Column::Cached(s, p) => self.caches[s][p],
+                Column::Other(s, ty, vr) => {
+                    let mut o = [0];
+                    let inst = &mut self.slaves[s].inst;
+                    match ty {
+                        VarType::Boolean => inst.get_boolean(&[vr], &mut o),
+                        _ => inst.get_integer(&[vr], &mut o),
+                    }
+                    .map_err(fmu_err)?;
+                    f64::from(o[0])
+                }
+            };
+        }
+        Ok(())
+    }
+
+    /// Run from t0 to the stop time, recording `record` (`instance.variable`) into every
+    /// observer after initialisation and after every base step; terminates the instances.
+    pub fn run<S: AsRef<str>>(
+        mut self,
+        record: &[S],
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<RunStats, String> {
+        let wall = Instant::now();
+        let cols = record
+            .iter()
+            .map(|n| self.resolve(n.as_ref()))
+            .collect::<Result<Vec<_>, _>>()?;
+        self.caches = self
+            .slaves
+            .iter()
+            .map(|s| vec![0.0; s.out_vr.len()])
+            .collect();
+        let mut names = vec!["time".to_string()];
+        names.extend(record.iter().map(|n| n.as_ref().to_string()));
+        for o in observers.iter_mut() {
+            o.start(&names)?;
+        }
+        let (t0, h) = (self.cfg.start, self.cfg.step);
+        let n = step_count(t0, self.cfg.stop, h);
+        let mut row = vec![0.0; names.len()];
+        let t = Instant::now();
+        self.initialize()?;
+        self.in_fmu = t.elapsed(); // initialisation counted as FMU time
+        self.row(&cols, t0, &mut row)?;
+        for o in observers.iter_mut() {
+            o.sample(0, &row, n == 0)?;
+        }
+        let mut zero = self.cfg.initial == InitialExchange::Zero;
+        let mut bar = Progress::new(n, self.cfg.progress);
+        let order = std::mem::take(&mut self.order);
+        for k in 0..n {
+            let tk = t0 + k as f64 * h;
+            let due = |m: u64| k % m == 0 && k + m <= n;
+            match self.cfg.algorithm {
+                Algorithm::Jacobi => {
+                    for &s in &order {
+                        let m = self.slaves[s].multiple;
+                        if due(m) {
+                            self.set_inputs(s, zero)?;
+                            self.do_step(s, tk, m as f64 * h)?;
+                        }
+                    }
+                    for &s in &order {
+                        if due(self.slaves[s].multiple) {
+                            self.get_outputs(s)?;
+                        }
+                    }
+                }
+                Algorithm::GaussSeidel => {
+                    for &s in &order {
+                        let m = self.slaves[s].multiple;
+                        if due(m) {
+                            self.set_inputs(s, zero)?;
+                            self.do_step(s, tk, m as f64 * h)?;
+                            self.get_outputs(s)?;
+                        }
+                    }
+                }
+            }
+            zero = false;
+            let t1 = t0 + (k + 1) as f64 * h;
+            self.row(&cols, t1, &mut row)?;
+            for o in observers.iter_mut() {
+                o.sample(k + 1, &row, k + 1 == n)?;
+            }
+            bar.update(k + 1, t1);
+        }
+        self.order = order;
+        for sl in &mut self.slaves {
+            sl.inst.terminate().map_err(fmu_err)?;
+        }
+        for o in observers.iter_mut() {
+            o.finish()?;
+        }
+        Ok(RunStats {
+            steps: n,
+            wall: wall.elapsed(),
+            in_fmu: self.in_fmu,
+        })
+    }
+}
+
+fn settable_phase1(v: &crate::model_description::ScalarVariable) -> bool {
+    crate::run::settable_in_instantiated(v)
+}

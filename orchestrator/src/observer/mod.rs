@@ -1,0 +1,171 @@
+//! Observers (libcosim: "observer"): they receive the recorded variables after
+//! initialisation (step 0, t0) and after every base step k (t = t0 + k·h). Each row is
+//! `[t, v1, v2, …]` in the order of the recorded names; the execution reads the values in
+//! batches from its output caches, observers never call the FMUs.
+//!
+//! - [`CsvObserver`]: fmpy-style CSV ([`crate::io::CsvWriter`], round-trip precision), every
+//!   `decimate`-th row (the last row always);
+//! - [`TimeSeries`]: every row in memory, column-wise;
+//! - [`LastValue`]: the latest row only.
+//!
+//! The progress bar and the FMU log lines (prefixed `[instance]`) go to stderr from the
+//! execution and the logger callback.
+
+use crate::io::CsvWriter;
+use std::io::Write;
+
+/// Receives the recorded rows of a run.
+pub trait Observer {
+    /// Called once before the first row with `time` and the recorded names.
+    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+        let _ = columns;
+        Ok(())
+    }
+    /// Row after base step `step` (0: after initialisation); `last` on the final row.
+    fn sample(&mut self, step: u64, row: &[f64], last: bool) -> Result<(), String>;
+    /// Called once after the last row.
+    fn finish(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+}
+
+/// Writes every `decimate`-th row (and the last) as fmpy-style CSV.
+pub struct CsvObserver<W: Write> {
+    writer: Option<CsvWriter<W>>,
+    out: Option<W>,
+    decimate: u64,
+}
+
+impl<W: Write> CsvObserver<W> {
+    /// A CSV observer writing to `out`, keeping rows with `step % decimate == 0`.
+    pub fn new(out: W, decimate: u64) -> Self {
+        CsvObserver {
+            writer: None,
+            out: Some(out),
+            decimate: decimate.max(1),
+        }
+    }
+}
+
+impl<W: Write> Observer for CsvObserver<W> {
+    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+        let names: Vec<&str> = columns.iter().map(String::as_str).collect();
+        let out = self.out.take().ok_or("CSV observer started twice")?;
+        self.writer = Some(CsvWriter::new(out, &names).map_err(|e| e.to_string())?);
+        Ok(())
+    }
+    fn sample(&mut self, step: u64, row: &[f64], last: bool) -> Result<(), String> {
+        if step % self.decimate == 0 || last {
+            let w = self.writer.as_mut().ok_or("CSV observer not started")?;
+            w.row(row).map_err(|e| format!("writing CSV: {e}"))?;
+        }
+        Ok(())
+    }
+    fn finish(&mut self) -> Result<(), String> {
+        if let Some(w) = self.writer.take() {
+            w.finish().map_err(|e| format!("writing CSV: {e}"))?;
+        }
+        Ok(())
+    }
+}
+
+/// Every row in memory: `time[i]` and `values[j][i]` for recorded variable j.
+#[derive(Debug, Clone, Default)]
+pub struct TimeSeries {
+    /// The recorded names (without `time`).
+    pub names: Vec<String>,
+    /// Sample times.
+    pub time: Vec<f64>,
+    /// One column per recorded name.
+    pub values: Vec<Vec<f64>>,
+}
+
+impl TimeSeries {
+    /// The column of `name` (`instance.variable`).
+    pub fn get(&self, name: &str) -> Option<&[f64]> {
+        let i = self.names.iter().position(|n| n == name)?;
+        Some(&self.values[i])
+    }
+}
+
+impl Observer for TimeSeries {
+    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+        self.names = columns[1..].to_vec();
+        self.time.clear();
+        self.values = vec![Vec::new(); self.names.len()];
+        Ok(())
+    }
+    fn sample(&mut self, _step: u64, row: &[f64], _last: bool) -> Result<(), String> {
+        self.time.push(row[0]);
+        for (c, &x) in self.values.iter_mut().zip(&row[1..]) {
+            c.push(x);
+        }
+        Ok(())
+    }
+}
+
+/// The latest row only.
+#[derive(Debug, Clone, Default)]
+pub struct LastValue {
+    /// The recorded names (without `time`).
+    pub names: Vec<String>,
+    /// The latest base step index.
+    pub step: u64,
+    /// The latest row `[t, v1, …]`.
+    pub row: Vec<f64>,
+}
+
+impl LastValue {
+    /// The latest value of `name`.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        let i = self.names.iter().position(|n| n == name)?;
+        self.row.get(i + 1).copied()
+    }
+}
+
+impl Observer for LastValue {
+    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+        self.names = columns[1..].to_vec();
+        Ok(())
+    }
+    fn sample(&mut self, step: u64, row: &[f64], _last: bool) -> Result<(), String> {
+        self.step = step;
+        self.row.clear();
+        self.row.extend_from_slice(row);
+        Ok(())
+    }
+}
+
+/// A progress bar on stderr, redrawn at most every 1 % (only when stderr is a terminal).
+pub struct Progress {
+    total: u64,
+    next: u64,
+    enabled: bool,
+}
+
+impl Progress {
+    /// A bar over `total` steps; shown when `enabled` and stderr is a terminal.
+    pub fn new(total: u64, enabled: bool) -> Progress {
+        use std::io::IsTerminal;
+        Progress {
+            total,
+            next: 0,
+            enabled: enabled && total >= 1000 && std::io::stderr().is_terminal(),
+        }
+    }
+
+    /// Redraw if step `k` crossed the next percent.
+    #[inline]
+    pub fn update(&mut self, k: u64, t: f64) {
+        if self.enabled && k >= self.next {
+            let pct = k * 100 / self.total.max(1);
+            let bar = "=".repeat((pct / 2) as usize);
+            eprint!("\r[{bar:<50}] {pct:3}% t = {t:.3} s");
+            self.next = (pct + 1) * self.total / 100;
+            if k >= self.total {
+                eprintln!();
+                self.enabled = false;
+            }
+        }
+    }
+}

@@ -1,0 +1,83 @@
+//! SSP 1.0 (System Structure and Parameterization): read a `.ssp` archive or a folder with
+//! `SystemStructure.ssd` into a [`SystemSpec`], and write a [`SystemSpec`] as a
+//! self-contained `.ssp` (SSD + `resources/*.fmu`) that fmpy and libcosim read.
+//!
+//! Supported when reading (namespace prefixes are ignored):
+//! - `ssd:System/ssd:Elements/ssd:Component` with `source` (relative to the SSP root, or
+//!   absolute), its `Connectors` (kept as exposed variables), `ParameterBindings` inline
+//!   (`ssd:ParameterValues/ssv:ParameterSet`) or from an `.ssv` file (`source`), with an
+//!   optional `prefix` stripped from the parameter names;
+//! - system-level `ParameterBindings` whose names are `instance.variable`;
+//! - `ssd:Connection` between two components, with `ssc:LinearTransformation factor offset`;
+//! - `ssd:DefaultExperiment startTime stopTime` and the OSP annotation
+//!   `osp:FixedStepAlgorithm baseStepSize`;
+//! - a component's step multiple from the annotation
+//!   `<ssc:Annotation type="com.github.cosim"><cosim:StepMultiple value="2"/>`.
+//!
+//! Anything else that changes the meaning (nested systems, system connectors in
+//! connections, parameter mappings, other transformations) is an error. Every error names
+//! the file, the line and the element ([`SspError`]).
+//!
+//! Writing ([`write_ssp`]) emits what libcosim requires: literal `ssd:`/`ssc:`/`ssv:`
+//! prefixes, a type child in every connector, the OSP FixedStepAlgorithm annotation;
+//! and [`write_ssv`] writes a system-level parameter set for fmpy's `parameter_set=` (fmpy
+//! ignores the SSD's bindings).
+
+mod read;
+mod write;
+
+pub use read::{parse_ssd, parse_ssv, read, Ssp};
+pub use write::{write_ssd, write_ssp, write_ssv};
+
+use std::fmt;
+use std::path::PathBuf;
+
+/// A problem in an SSD or SSV file, with where it is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SspError {
+    /// The file (SSD, SSV or .ssp).
+    pub file: PathBuf,
+    /// 1-based line, when tied to an element.
+    pub line: Option<usize>,
+    /// The element's local name (e.g. `Connection`), when tied to one.
+    pub element: Option<String>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for SspError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.file.display())?;
+        if let Some(l) = self.line {
+            write!(f, ":{l}")?;
+        }
+        if let Some(e) = &self.element {
+            write!(f, ": <{e}>")?;
+        }
+        write!(f, ": {}", self.message)
+    }
+}
+
+impl std::error::Error for SspError {}
+
+impl From<SspError> for String {
+    fn from(e: SspError) -> String {
+        e.to_string()
+    }
+}
+
+/// Namespaces of SSP 1.0 and the annotations we read and write.
+pub mod ns {
+    /// SystemStructureDescription.
+    pub const SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+    /// SystemStructureCommon.
+    pub const SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+    /// SystemStructureParameterValues.
+    pub const SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+    /// OSP annotations (libcosim).
+    pub const OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+    /// Our annotations (step multiples).
+    pub const COSIM: &str = "https://github.com/cosim/annotations";
+    /// The `type` of our annotation.
+    pub const COSIM_TYPE: &str = "com.github.cosim";
+}

@@ -1,0 +1,278 @@
+//! Writing SSD, SSV and self-contained `.ssp` archives (see the [module docs](super)).
+
+use super::ns;
+use crate::model_description::{Causality, ModelDescription, ScalarVariable, VarType};
+use crate::system::{SystemSpec, Value};
+use std::collections::HashMap;
+use std::fmt::Write as _;
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Read `modelDescription.xml` out of an `.fmu` without unpacking it.
+fn model_description(fmu: &Path) -> Result<ModelDescription, String> {
+    let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let mut z = zip::ZipArchive::new(f).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let mut text = String::new();
+    z.by_name("modelDescription.xml")
+        .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?
+        .read_to_string(&mut text)
+        .map_err(|e| format!("{}: {e}", fmu.display()))?;
+    ModelDescription::parse(&text).map_err(|e| format!("{}: {e}", fmu.display()))
+}
+
+/// `<ssv:Real value=".."/>` etc. for `val` as a value of `v`.
+fn typed(v: &ScalarVariable, val: &Value) -> Result<String, String> {
+    let t = val.to_text();
+    let bad = |ty: &str| format!("{}={t}: not {ty}", v.name);
+    Ok(match v.var_type {
+        VarType::Real => {
+            let x: f64 = t.trim().parse().map_err(|_| bad("a real"))?;
+            format!("<ssv:Real value=\"{}\"/>", crate::io::format_repr(x))
+        }
+        VarType::Integer | VarType::Enumeration => {
+            let x: f64 = t.trim().parse().map_err(|_| bad("an integer"))?;
+            if x.fract() != 0.0 {
+                return Err(bad("an integer"));
+            }
+            format!("<ssv:Integer value=\"{}\"/>", x as i64)
+        }
+        VarType::Boolean => {
+            let b = matches!(t.trim(), "true" | "1");
+            format!("<ssv:Boolean value=\"{b}\"/>")
+        }
+        VarType::String => format!("<ssv:String value=\"{}\"/>", esc(&t)),
+    })
+}
+
+fn kind(c: Causality) -> &'static str {
+    match c {
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        _ => "unspecified",
+    }
+}
+
+/// The SSD text of `spec`, with component sources replaced by `sources` (same order).
+pub fn write_ssd(spec: &SystemSpec, sources: &[String]) -> Result<String, String> {
+    spec.check()?;
+    let mut s = String::new();
+    let name = esc(&spec.name);
+    let _ = writeln!(s, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
+    let _ = writeln!(
+        s,
+        "<ssd:SystemStructureDescription version=\"1.0\" name=\"{name}\"\n    xmlns:ssd=\"{}\"\n    xmlns:ssc=\"{}\"\n    xmlns:ssv=\"{}\"\n    xmlns:osp=\"{}\"\n    xmlns:cosim=\"{}\">",
+        ns::SSD, ns::SSC, ns::SSV, ns::OSP, ns::COSIM
+    );
+    let _ = writeln!(s, "  <ssd:System name=\"{name}\">\n    <ssd:Elements>");
+    for (c, src) in spec.components.iter().zip(sources) {
+        let md = model_description(&c.source)?;
+        let mut names: Vec<&str> = Vec::new();
+        let connected = spec.connections.iter().flat_map(|k| {
+            [(&k.from, true), (&k.to, false)]
+                .into_iter()
+                .filter(|(r, _)| r.instance == c.name)
+                .map(|(r, _)| r.variable.as_str())
+        });
+        for n in connected.chain(c.exposed.iter().map(String::as_str)) {
+            if !names.contains(&n) {
+                names.push(n);
+            }
+        }
+        let _ = writeln!(
+            s,
+            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">",
+            esc(&c.name),
+            esc(src)
+        );
+        if !names.is_empty() {
+            let _ = writeln!(s, "        <ssd:Connectors>");
+            for n in names {
+                let v = md.variable(n).ok_or_else(|| {
+                    format!("{}: {} has no variable {n}", c.name, c.source.display())
+                })?;
+                let ty = match v.var_type {
+                    VarType::Enumeration => "Integer",
+                    t => t.as_str(),
+                };
+                let _ = writeln!(
+                    s,
+                    "          <ssd:Connector name=\"{}\" kind=\"{}\"><ssc:{ty}/></ssd:Connector>",
+                    esc(n),
+                    kind(v.causality)
+                );
+            }
+            let _ = writeln!(s, "        </ssd:Connectors>");
+        }
+        if !c.params.is_empty() {
+            let _ = writeln!(s, "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n              <ssv:ParameterSet version=\"1.0\" name=\"{}\">\n                <ssv:Parameters>", esc(&c.name));
+            for (n, val) in &c.params {
+                let v = md.variable(n).ok_or_else(|| {
+                    format!("{}: {} has no variable {n}", c.name, c.source.display())
+                })?;
+                let _ = writeln!(
+                    s,
+                    "                  <ssv:Parameter name=\"{}\">{}</ssv:Parameter>",
+                    esc(n),
+                    typed(v, val)?
+                );
+            }
+            let _ = writeln!(s, "                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>");
+        }
+        if c.step_multiple != 1 {
+            let _ = writeln!(s, "        <ssd:Annotations><ssc:Annotation type=\"{}\"><cosim:StepMultiple value=\"{}\"/></ssc:Annotation></ssd:Annotations>", ns::COSIM_TYPE, c.step_multiple);
+        }
+        let _ = writeln!(s, "      </ssd:Component>");
+    }
+    let _ = writeln!(s, "    </ssd:Elements>");
+    if !spec.connections.is_empty() {
+        let _ = writeln!(s, "    <ssd:Connections>");
+        for k in &spec.connections {
+            let head = format!(
+                "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"",
+                esc(&k.from.instance),
+                esc(&k.from.variable),
+                esc(&k.to.instance),
+                esc(&k.to.variable)
+            );
+            if k.factor == 1.0 && k.offset == 0.0 {
+                let _ = writeln!(s, "{head}/>");
+            } else {
+                let _ = writeln!(
+                    s,
+                    "{head}><ssc:LinearTransformation factor=\"{}\" offset=\"{}\"/></ssd:Connection>",
+                    crate::io::format_repr(k.factor),
+                    crate::io::format_repr(k.offset)
+                );
+            }
+        }
+        let _ = writeln!(s, "    </ssd:Connections>");
+    }
+    let _ = writeln!(s, "  </ssd:System>");
+    let e = &spec.experiment;
+    let stop = e
+        .stop
+        .map(|t| format!(" stopTime=\"{}\"", crate::io::format_repr(t)))
+        .unwrap_or_default();
+    let _ = write!(
+        s,
+        "  <ssd:DefaultExperiment startTime=\"{}\"{stop}",
+        crate::io::format_repr(e.start)
+    );
+    match e.step {
+        Some(h) => {
+            let _ = writeln!(s, ">\n    <ssd:Annotations><ssc:Annotation type=\"com.opensimulationplatform\"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{}\"/></osp:Algorithm></ssc:Annotation></ssd:Annotations>\n  </ssd:DefaultExperiment>", crate::io::format_repr(h));
+        }
+        None => {
+            let _ = writeln!(s, "/>");
+        }
+    }
+    let _ = writeln!(s, "</ssd:SystemStructureDescription>");
+    Ok(s)
+}
+
+/// A system-level `ssv:ParameterSet` with every start value named `instance.variable` (what
+/// fmpy's `simulate_ssp(parameter_set=read_ssv(..))` applies).
+pub fn write_ssv(spec: &SystemSpec) -> Result<String, String> {
+    let mut s = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet version=\"1.0\" name=\"{}\" xmlns:ssv=\"{}\">\n  <ssv:Parameters>\n",
+        esc(&spec.name),
+        ns::SSV
+    );
+    for c in &spec.components {
+        if c.params.is_empty() {
+            continue;
+        }
+        let md = model_description(&c.source)?;
+        for (n, val) in &c.params {
+            let v = md
+                .variable(n)
+                .ok_or_else(|| format!("{}: no variable {n}", c.name))?;
+            let _ = writeln!(
+                s,
+                "    <ssv:Parameter name=\"{}.{}\">{}</ssv:Parameter>",
+                esc(&c.name),
+                esc(n),
+                typed(v, val)?
+            );
+        }
+    }
+    s.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
+    Ok(s)
+}
+
+/// `resources/<file name>` per component, distinct files getting distinct names.
+fn resource_names(spec: &SystemSpec) -> (Vec<String>, Vec<(PathBuf, String)>) {
+    let mut by_path: HashMap<PathBuf, String> = HashMap::new();
+    let mut files = Vec::new();
+    let mut names = Vec::new();
+    for c in &spec.components {
+        let key = std::path::absolute(&c.source).unwrap_or(c.source.clone());
+        let name = match by_path.get(&key) {
+            Some(n) => n.clone(),
+            None => {
+                let stem = c
+                    .source
+                    .file_stem()
+                    .map_or("fmu".into(), |s| s.to_string_lossy().into_owned());
+                let mut n = format!("resources/{stem}.fmu");
+                let mut i = 2;
+                while files.iter().any(|(_, f): &(PathBuf, String)| *f == n) {
+                    n = format!("resources/{stem}_{i}.fmu");
+                    i += 1;
+                }
+                by_path.insert(key, n.clone());
+                files.push((c.source.clone(), n.clone()));
+                n
+            }
+        };
+        names.push(name);
+    }
+    (names, files)
+}
+
+/// Write `spec` as a self-contained SSP: a `.ssp` zip when `out` ends in `.ssp`, otherwise a
+/// folder; `SystemStructure.ssd`, `resources/*.fmu` and `resources/parameters.ssv` (the start
+/// values for fmpy). Returns `out`.
+pub fn write_ssp(spec: &SystemSpec, out: &Path) -> Result<PathBuf, String> {
+    let (names, files) = resource_names(spec);
+    let ssd = write_ssd(spec, &names)?;
+    let ssv = write_ssv(spec)?;
+    let err = |e: &dyn std::fmt::Display| format!("writing {}: {e}", out.display());
+    if out.extension().is_some_and(|e| e == "ssp") {
+        let f = std::fs::File::create(out).map_err(|e| err(&e))?;
+        let mut z = zip::ZipWriter::new(f);
+        let deflate = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        let stored = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Stored);
+        z.start_file("SystemStructure.ssd", deflate)
+            .map_err(|e| err(&e))?;
+        z.write_all(ssd.as_bytes()).map_err(|e| err(&e))?;
+        z.start_file("resources/parameters.ssv", deflate)
+            .map_err(|e| err(&e))?;
+        z.write_all(ssv.as_bytes()).map_err(|e| err(&e))?;
+        for (src, name) in &files {
+            let bytes = std::fs::read(src).map_err(|e| format!("{}: {e}", src.display()))?;
+            z.start_file(name.as_str(), stored).map_err(|e| err(&e))?;
+            z.write_all(&bytes).map_err(|e| err(&e))?;
+        }
+        z.finish().map_err(|e| err(&e))?;
+    } else {
+        std::fs::create_dir_all(out.join("resources")).map_err(|e| err(&e))?;
+        std::fs::write(out.join("SystemStructure.ssd"), ssd).map_err(|e| err(&e))?;
+        std::fs::write(out.join("resources/parameters.ssv"), ssv).map_err(|e| err(&e))?;
+        for (src, name) in &files {
+            std::fs::copy(src, out.join(name)).map_err(|e| format!("{}: {e}", src.display()))?;
+        }
+    }
+    Ok(out.to_path_buf())
+}

@@ -1,0 +1,111 @@
+//! `cosim run SYSTEM`: run an SSP (a `.ssp`, a folder with `SystemStructure.ssd`, or an
+//! `.ssd`) and write fmpy-style CSV of the recorded variables.
+//!
+//! Defaults come from the SSD: start/stop from `DefaultExperiment`, the step from the OSP
+//! `FixedStepAlgorithm baseStepSize`; the command line overrides them. Recorded by default:
+//! every output of every instance, named `instance.variable`.
+
+use crate::algorithm::{Algorithm, Execution, InitialExchange, RunConfig, RunStats};
+use crate::observer::CsvObserver;
+use crate::system::{Value, VarRef};
+use std::path::{Path, PathBuf};
+
+/// The options of `cosim run SYSTEM`.
+#[derive(Debug, Clone, Default)]
+pub struct RunArgs {
+    /// The system.
+    pub system: PathBuf,
+    /// Overrides of the default experiment.
+    pub start_time: Option<f64>,
+    /// Stop time [s].
+    pub stop_time: Option<f64>,
+    /// Base step [s].
+    pub step: Option<f64>,
+    /// Exchange algorithm.
+    pub algorithm: Algorithm,
+    /// First-step exchange.
+    pub initial: InitialExchange,
+    /// CSV file (default stdout).
+    pub output: Option<PathBuf>,
+    /// `instance.variable` to record (default every output).
+    pub record: Option<Vec<String>>,
+    /// Keep every N-th row.
+    pub decimate: u64,
+    /// `instance.variable=value` overrides.
+    pub params: Vec<String>,
+    /// Print every FMU log line.
+    pub verbose: bool,
+    /// Show a progress bar on stderr.
+    pub progress: bool,
+}
+
+/// Whether `path` names a system rather than a single FMU.
+pub fn is_system(path: &Path) -> bool {
+    path.is_dir() || path.extension().is_some_and(|e| e == "ssp" || e == "ssd")
+}
+
+/// Read, load and run; returns the timing.
+pub fn run(a: &RunArgs) -> Result<RunStats, String> {
+    let ssp = crate::ssp::read(&a.system)?;
+    let mut spec = ssp.spec.clone();
+    if let Some(t) = a.start_time {
+        spec.experiment.start = t;
+    }
+    if let Some(t) = a.stop_time {
+        spec.experiment.stop = Some(t);
+    }
+    if let Some(h) = a.step {
+        spec.experiment.step = Some(h);
+    }
+    let mut cfg = RunConfig::from_spec(&spec)?.algorithm(a.algorithm);
+    cfg.initial = a.initial;
+    cfg.verbose = a.verbose;
+    cfg.progress = a.progress;
+    for p in &a.params {
+        let (k, v) = p
+            .split_once('=')
+            .ok_or(format!("--param {p}: expected INSTANCE.NAME=VALUE"))?;
+        let r = VarRef::parse(k.trim()).map_err(|e| format!("--param {p}: {e}"))?;
+        cfg.params.push((r, Value::Text(v.to_string())));
+    }
+    let record: Vec<String> = match &a.record {
+        Some(r) => r.clone(),
+        None => default_record(&spec)?,
+    };
+    let ex = Execution::new(&spec, cfg)?;
+    let sink: Box<dyn std::io::Write> = match &a.output {
+        Some(p) => Box::new(std::io::BufWriter::new(
+            std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
+        )),
+        None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
+    };
+    let mut csv = CsvObserver::new(sink, a.decimate);
+    ex.run(&record, &mut [&mut csv])
+}
+
+fn default_record(spec: &crate::system::SystemSpec) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    for c in &spec.components {
+        let f =
+            std::fs::File::open(&c.source).map_err(|e| format!("{}: {e}", c.source.display()))?;
+        let mut z = zip::ZipArchive::new(f).map_err(|e| format!("{}: {e}", c.source.display()))?;
+        let mut text = String::new();
+        std::io::Read::read_to_string(
+            &mut z
+                .by_name("modelDescription.xml")
+                .map_err(|e| format!("{}: {e}", c.source.display()))?,
+            &mut text,
+        )
+        .map_err(|e| e.to_string())?;
+        let md = crate::model_description::ModelDescription::parse(&text)
+            .map_err(|e| format!("{}: {e}", c.source.display()))?;
+        for v in &md.model_variables {
+            if v.causality == crate::model_description::Causality::Output
+                && v.var_type != crate::model_description::VarType::String
+            {
+                out.push(format!("{}.{}", c.name, v.name));
+            }
+        }
+    }
+    Ok(out)
+}
