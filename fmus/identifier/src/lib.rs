@@ -1,1 +1,33 @@
-//! placeholder
+//! Online structural identification (thesis chapter 5) as plain Rust: the `identifier` FMU is
+//! a thin adapter over it.
+//!
+//! | module | algorithm | thesis |
+//! |---|---|---|
+//! | [`model`] | the user model `ẋ = f(x,u,t)`, `y = h(x,u)`, RK4 map, Jacobians | (5-1) – (5-4) |
+//! | [`ekf`] | EKF (Joseph form) and IEKF | (5-5) – (5-13) |
+//! | [`ukf`] | UKF and IUKF | (5-14) – (5-20) |
+//! | [`rls`] | RLS with a single forgetting factor | (5-26) – (5-33) |
+//! | [`mff`] | RLS-MFF, AMFF-RLS, AMFF-RLS-UI | (5-37) – (5-53) |
+//! | [`models`] | Bouc–Wen SDOF and N-storey linear joint models | (5-21) – (5-25) |
+//! | [`regress`] | RLS regressors from noisy accelerations (leaky integration) | (5-55) – (5-60) |
+//! | [`study`] | simulated, noisy measurements from the `shear-building` presets | §5.3.2, §5.4.3 |
+//! | [`linalg`] | symmetrisation, Cholesky with jitter, SPD checks | |
+
+// Index loops mirror the matrix formulas.
+#![allow(clippy::needless_range_loop)]
+
+pub mod ekf;
+pub mod linalg;
+pub mod mff;
+pub mod model;
+pub mod models;
+pub mod regress;
+pub mod rls;
+pub mod study;
+pub mod ukf;
+
+pub use ekf::Ekf;
+pub use mff::Mff;
+pub use model::Model;
+pub use rls::Rls;
+pub use ukf::{Scaling, SigmaMode, Ukf};
