@@ -1,1 +1,53 @@
-//! placeholder
+//! Semi-active and active control of the 20-storey benchmark building (thesis ch. 4) as
+//! plain Rust (no FMI):
+//!
+//! - [`linalg`]: matrix exponential, zero-order hold, Lyapunov equation;
+//! - [`riccati`]: continuous algebraic Riccati equation (sign function + Newton–Kleinman);
+//! - [`design_model`]: reduced-order design model (static condensation + modal truncation);
+//! - [`lqg`]: LQG regulator and Kalman estimator (eq. 4.25–4.40), discretised;
+//! - [`design`]: the versioned JSON design file and the runtime gains;
+//! - [`sensors`]: accelerometer noise and quantisation;
+//! - [`laws`]: the voltage laws (eq. 4.7–4.23, 4.41) and active clipping;
+//! - [`runtime`]: the sampled controller;
+//! - [`cli`]: `cosim design`.
+//!
+//! Conventions: DESIGN.md §1 (SI; storey force positive when it resists positive drift
+//! velocity; floor/storey i at index i − 1).
+
+pub mod cli;
+pub mod design;
+pub mod design_model;
+pub mod laws;
+pub mod linalg;
+pub mod lqg;
+pub mod riccati;
+pub mod runtime;
+pub mod sensors;
+
+pub use design::{DesignFile, Gains};
+pub use design_model::{DesignModel, N};
+pub use laws::Law;
+pub use lqg::Weights;
+pub use runtime::{Config, Controller, Inputs, Outputs};
+
+/// Default layout: 25 devices over 16 storeys (2 in storeys 1–9, 1 in storeys 10–16).
+/// The thesis' Fig. 4.6 (an image, not in the text) gives its own; this is our choice with
+/// the same count and number of storeys, weighted to the lower storeys where drift peaks.
+pub const DEFAULT_LAYOUT: [u32; N] = [2, 2, 2, 2, 2, 2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0];
+
+/// Default sensors: floors 2, 4, …, 20.
+pub const DEFAULT_SENSORS: [bool; N] = {
+    let mut m = [false; N];
+    let mut i = 1;
+    while i < N {
+        m[i] = true;
+        i += 2;
+    }
+    m
+};
+
+/// Default number of modes of the design model (state dimension 2 × 5 = 10).
+pub const DEFAULT_MODES: usize = 5;
+
+/// Default control period [s].
+pub const DEFAULT_DT: f64 = 0.005;
