@@ -197,7 +197,8 @@ pub fn time_average(q: &[f64], h: f64, duration: f64) -> f64 {
     if duration <= 0.0 {
         return 0.0;
     }
-    q.iter().skip(1).sum::<f64>() * h / duration
+    // `+ 0.0`: the sum of no samples is −0.0.
+    q.iter().skip(1).sum::<f64>() * h / duration + 0.0
 }
 
 /// num/den with 0/0 = 0 and x/0 = +∞ (x > 0).
