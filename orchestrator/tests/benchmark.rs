@@ -54,8 +54,13 @@ fn ten_cases_and_the_default_layout() {
     assert_eq!(c[1].id, "elcentro-1.0");
     assert_eq!(c[9].id, "kobe-1.0");
     assert_eq!(systems::DEFAULT_LAYOUT.iter().sum::<u32>(), 25);
-    assert_eq!(systems::DEFAULT_LAYOUT.iter().filter(|&&n| n > 0).count(), 16);
-    assert!(bm::select(c, "elcentro-2.0").unwrap_err().contains("unknown case"));
+    assert_eq!(
+        systems::DEFAULT_LAYOUT.iter().filter(|&&n| n > 0).count(),
+        16
+    );
+    assert!(bm::select(c, "elcentro-2.0")
+        .unwrap_err()
+        .contains("unknown case"));
     let l = systems::parse_layout(&["1"; 20].join(",")).unwrap();
     assert_eq!(l, [1; 20]);
     assert!(systems::parse_layout("1,2").is_err());
@@ -90,7 +95,11 @@ fn el_centro_uncontrolled_reproduces_the_normalisers_and_passive_tables() {
     assert!((on[0] - 0.598).abs() < 0.1, "passive-on J1 {}", on[0]);
     assert!(on[0] < off[0] && on[3] < off[3]);
     // J11: one 1000 kN device at 10 V / W_frame; thesis (÷ whole building W) 0.00898.
-    assert!((on[10] / 2.0 - 0.00898).abs() < 0.0015, "passive-on J11 {}", on[10]);
+    assert!(
+        (on[10] / 2.0 - 0.00898).abs() < 0.0015,
+        "passive-on J11 {}",
+        on[10]
+    );
     assert!(off[10] < on[10] / 4.0);
     assert_eq!((off[14], on[14], on[15], on[16]), (25.0, 25.0, 0.0, 0.0));
 }
