@@ -7,6 +7,8 @@ use orchestrator::run::{RunOptions, Simulation};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+mod tsk_cmd;
+
 #[derive(Parser)]
 #[command(
     name = "cosim",
@@ -75,6 +77,15 @@ enum Command {
         #[arg(long)]
         verbose: bool,
     },
+    /// Write a system (.ssp, SSP folder or .ssd) as a self-contained .ssp (or folder):
+    /// SystemStructure.ssd + resources/*.fmu + resources/parameters.ssv (for fmpy).
+    Export {
+        /// The system.
+        system: PathBuf,
+        /// Output .ssp file (or folder).
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Pack the workspace's FMUs into DIR/<id>.fmu and validate them.
     Pack {
         /// Output folder.
@@ -130,6 +141,11 @@ enum Command {
         /// jacobi or gauss-seidel.
         #[arg(long, default_value = "gauss-seidel")]
         algorithm: String,
+    },
+    /// TSK fuzzy models of the MR damper (issue 5): `cosim tsk train --case ...`.
+    Tsk {
+        #[command(subcommand)]
+        action: tsk_cmd::TskAction,
     },
     /// Master overhead per step against bare DoStep calls.
     Bench {
@@ -258,6 +274,12 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
+        Command::Export { system, out } => {
+            let ssp = orchestrator::ssp::read(&system)?;
+            let p = orchestrator::ssp::write_ssp(&ssp.spec, &out)?;
+            println!("wrote {}", p.display());
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Pack {
             out,
             profile,
@@ -301,6 +323,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
+        Command::Tsk { action } => tsk_cmd::run(action).map(|_| ExitCode::SUCCESS),
         Command::Bench { fmu, steps } => {
             orchestrator::bench::master_overhead(&fmu, steps).map(|r| {
                 println!("{r}");
