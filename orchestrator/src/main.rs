@@ -9,6 +9,8 @@ use std::process::ExitCode;
 
 mod tsk_cmd;
 
+mod tsk_cmd;
+
 #[derive(Parser)]
 #[command(
     name = "cosim",
@@ -141,6 +143,11 @@ enum Command {
         /// jacobi or gauss-seidel.
         #[arg(long, default_value = "gauss-seidel")]
         algorithm: String,
+    },
+    /// TSK fuzzy models of the MR damper (issue 5): `cosim tsk train --case ...`.
+    Tsk {
+        #[command(subcommand)]
+        action: tsk_cmd::TskAction,
     },
     /// TSK fuzzy models of the MR damper (issue 5): `cosim tsk train --case ...`.
     Tsk {
@@ -323,6 +330,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
+        Command::Tsk { action } => tsk_cmd::run(action).map(|_| ExitCode::SUCCESS),
         Command::Tsk { action } => tsk_cmd::run(action).map(|_| ExitCode::SUCCESS),
         Command::Bench { fmu, steps } => {
             orchestrator::bench::master_overhead(&fmu, steps).map(|r| {
