@@ -9,8 +9,6 @@ use std::process::ExitCode;
 
 mod tsk_cmd;
 
-mod tsk_cmd;
-
 #[derive(Parser)]
 #[command(
     name = "cosim",
@@ -144,11 +142,9 @@ enum Command {
         #[arg(long, default_value = "gauss-seidel")]
         algorithm: String,
     },
-    /// TSK fuzzy models of the MR damper (issue 5): `cosim tsk train --case ...`.
-    Tsk {
-        #[command(subcommand)]
-        action: tsk_cmd::TskAction,
-    },
+    /// Compute the controller's LQG design (layout, sensors, weights) and write the JSON
+    /// design file the controller FMU loads (`design` parameter).
+    Design(controller::cli::DesignArgs),
     /// TSK fuzzy models of the MR damper (issue 5): `cosim tsk train --case ...`.
     Tsk {
         #[command(subcommand)]
@@ -330,7 +326,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Tsk { action } => tsk_cmd::run(action).map(|_| ExitCode::SUCCESS),
+        Command::Design(args) => controller::cli::run(&args).map(|s| {
+            println!("{s}");
+            ExitCode::SUCCESS
+        }),
         Command::Tsk { action } => tsk_cmd::run(action).map(|_| ExitCode::SUCCESS),
         Command::Bench { fmu, steps } => {
             orchestrator::bench::master_overhead(&fmu, steps).map(|r| {

@@ -1,1 +1,316 @@
-//! placeholder
+//! The `controller` FMU: a thin FMI 2.0 Co-Simulation adapter over the `controller` crate.
+//!
+//! The variable table is in [`variables`]; the contract is `model-descriptions/controller.xml`.
+//! Parameters are read at `fmi2ExitInitializationMode`: the gains come from the `design` file
+//! (its own gains when layout, sensors, weights and `dt_control` match the parameters, else
+//! recomputed from its design model) or, with `design` empty, from the default building's
+//! design model with `n_modes` modes (computed once per process). An unknown law, law 5
+//! (TSKInv, not available until the TSK models of issue 5 land), a layout without devices, a
+//! mask without sensors or an unreadable design file make that call fail with a log message.
+//!
+//! Discrete time: the controller samples at `t0 + k·dt_control`; `fmi2DoStep(t, h)` takes the
+//! samples in [t, t + h) with the inputs set at t, and the outputs are those of the last
+//! sample, held (so an output computed from the measurements at t is visible at t + h).
+
+pub mod variables;
+
+use controller::design::{default_gains, DesignFile};
+use controller::sensors::SensorSpec;
+use controller::{Config, Controller, Inputs, Law, Outputs, Weights, N};
+use fmi2_export::{
+    Experiment, Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start,
+    ValueRef, VariableSpec,
+};
+use std::path::PathBuf;
+use std::sync::Arc;
+use variables as vr;
+
+const N_REAL: usize = (vr::LAST_REAL_PARAM - vr::V_MAX + 1) as usize;
+const N_INT: usize = (vr::ESTIMATOR_FORCE + 1) as usize;
+
+/// The FMU's model.
+#[derive(Debug, Clone)]
+pub struct ControllerFmu {
+    reals: [f64; N_REAL],
+    ints: [i32; N_INT],
+    n_dev: [i32; N],
+    sensor: [bool; N],
+    design: String,
+    resource_dir: Option<PathBuf>,
+    start_time: f64,
+    inputs: Inputs,
+    ctrl: Option<Controller>,
+}
+
+fn err(m: impl Into<String>) -> ModelError {
+    ModelError::new(m)
+}
+
+fn floor_index(v: ValueRef, base: ValueRef) -> Option<usize> {
+    (base + 1..=base + N as ValueRef)
+        .contains(&v)
+        .then(|| (v - base - 1) as usize)
+}
+
+impl ControllerFmu {
+    fn r(&self, v: ValueRef) -> f64 {
+        self.reals[(v - vr::V_MAX) as usize]
+    }
+
+    fn build(&self) -> ModelResult<Controller> {
+        let law_code = self.ints[vr::LAW as usize];
+        let law =
+            Law::from_code(law_code).ok_or_else(|| err(format!("law = {law_code} is not 0…11")))?;
+        let mut n_dev = [0u32; N];
+        for (i, (slot, &c)) in n_dev.iter_mut().zip(&self.n_dev).enumerate() {
+            *slot = u32::try_from(c)
+                .map_err(|_| err(format!("n_dev[{}] = {c} must be >= 0", i + 1)))?;
+        }
+        let w = Weights {
+            q_accel: self.r(vr::Q_WEIGHT),
+            r_force: self.r(vr::R_WEIGHT),
+            gamma_g: self.r(vr::GAMMA_G),
+        };
+        let dt = self.r(vr::DT_CONTROL);
+        let n_modes = usize::try_from(self.ints[vr::N_MODES as usize]).unwrap_or(0);
+        let gains = if self.design.is_empty() {
+            default_gains(n_modes, &n_dev, &self.sensor, &w, dt)
+        } else {
+            self.design_path()
+                .and_then(|p| DesignFile::read(&p))
+                .and_then(|f| f.gains_for(&n_dev, &self.sensor, &w, dt))
+                .map(Arc::new)
+        }
+        .map_err(|e| err(format!("controller design: {e}")))?;
+        let bits = self.ints[vr::ADC_BITS as usize];
+        let cfg = Config {
+            law,
+            v_max: self.r(vr::V_MAX),
+            f_capacity: self.r(vr::F_CAPACITY),
+            sensor: SensorSpec {
+                noise_rms: self.r(vr::NOISE_RMS),
+                sensitivity: self.r(vr::SENSITIVITY),
+                range: self.r(vr::ADC_RANGE),
+                bits: u32::try_from(bits).map_err(|_| err("adc_bits must be >= 0"))?,
+            },
+            seed: self.ints[vr::SEED as usize] as u32 as u64,
+            mhf_gain: self.r(vr::MHF_GAIN),
+            signum_n: u32::try_from(self.ints[vr::SIGNUM_N as usize]).unwrap_or(0),
+            signum_k: self.r(vr::SIGNUM_K),
+            estimator_force: self.ints[vr::ESTIMATOR_FORCE as usize],
+            damper: mr_damper_params(),
+        };
+        Controller::new(cfg, gains).map_err(|e| err(format!("controller: {e}")))
+    }
+
+    fn design_path(&self) -> Result<PathBuf, String> {
+        let p = PathBuf::from(&self.design);
+        if p.is_absolute() {
+            return Ok(p);
+        }
+        if let Some(dir) = &self.resource_dir {
+            let q = dir.join(&p);
+            if q.exists() {
+                return Ok(q);
+            }
+        }
+        Ok(p)
+    }
+
+    fn outputs(&self) -> Outputs {
+        self.ctrl.as_ref().map(|c| *c.outputs()).unwrap_or_default()
+    }
+
+    fn input_mut(&mut self, v: ValueRef) -> Option<&mut f64> {
+        if v == vr::AG {
+            return Some(&mut self.inputs.ag);
+        }
+        let inp = &mut self.inputs;
+        for (base, arr) in [
+            (vr::A0, &mut inp.a),
+            (vr::F_MEAS0, &mut inp.f_meas),
+            (vr::D0, &mut inp.d),
+            (vr::DV0, &mut inp.dv),
+        ] {
+            if let Some(i) = floor_index(v, base) {
+                return Some(&mut arr[i]);
+            }
+        }
+        None
+    }
+
+    fn fixed_after_init(&self) -> ModelResult<()> {
+        if self.ctrl.is_some() {
+            Err(err("parameters are fixed after initialization"))
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// The MaxMin forward model uses the mr-damper crate's defaults (the 1000 kN damper).
+fn mr_damper_params() -> controller::runtime::DamperParams {
+    controller::runtime::DamperParams::default()
+}
+
+impl Fmi2Model for ControllerFmu {
+    const MODEL_IDENTIFIER: &'static str = "controller";
+    const GUID: &'static str = "{c7a3e1d4-6b2f-4f8e-9d15-3a0b7c2e5f61}";
+    const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
+
+    fn instantiate(ctx: &InstantiateContext) -> ModelResult<Self> {
+        let mut m = Self {
+            reals: [0.0; N_REAL],
+            ints: [0; N_INT],
+            n_dev: [0; N],
+            sensor: [false; N],
+            design: String::new(),
+            resource_dir: ctx.resource_dir.clone(),
+            start_time: 0.0,
+            inputs: Inputs::default(),
+            ctrl: None,
+        };
+        for s in vr::VARIABLES {
+            let v = s.value_reference;
+            match (s.scalar_type, s.start) {
+                (ScalarType::Real, Start::Real(x)) if v >= vr::V_MAX => {
+                    m.reals[(v - vr::V_MAX) as usize] = x
+                }
+                (ScalarType::Integer, Start::Integer(x)) => match floor_index(v, vr::N_DEV0) {
+                    Some(i) => m.n_dev[i] = x,
+                    None => m.ints[v as usize] = x,
+                },
+                (ScalarType::Boolean, Start::Boolean(b)) => {
+                    if let Some(i) = floor_index(v, vr::SENSOR0) {
+                        m.sensor[i] = b;
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(m)
+    }
+
+    fn setup_experiment(&mut self, e: &Experiment) -> ModelResult<()> {
+        self.start_time = e.start_time;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self) -> ModelResult<()> {
+        self.ctrl = Some(self.build()?);
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()> {
+        let inputs = self.inputs;
+        let t_rel = t - self.start_time;
+        let c = self
+            .ctrl
+            .as_mut()
+            .ok_or_else(|| err("fmi2DoStep before fmi2ExitInitializationMode"))?;
+        c.advance_mut(t_rel, h, &inputs);
+        Ok(())
+    }
+
+    fn get_real(&self, v: ValueRef) -> ModelResult<f64> {
+        let o = self.outputs();
+        for (base, arr) in [
+            (vr::VOLTAGE0, &o.voltage),
+            (vr::F_DES0, &o.f_des),
+            (vr::F_ACT0, &o.f_act),
+            (vr::A_MEAS0, &o.a_meas),
+        ] {
+            if let Some(i) = floor_index(v, base) {
+                return Ok(arr[i]);
+            }
+        }
+        if (vr::V_MAX..=vr::LAST_REAL_PARAM).contains(&v) {
+            return Ok(self.r(v));
+        }
+        let inp = &self.inputs;
+        if v == vr::AG {
+            return Ok(inp.ag);
+        }
+        for (base, arr) in [
+            (vr::A0, &inp.a),
+            (vr::F_MEAS0, &inp.f_meas),
+            (vr::D0, &inp.d),
+            (vr::DV0, &inp.dv),
+        ] {
+            if let Some(i) = floor_index(v, base) {
+                return Ok(arr[i]);
+            }
+        }
+        Err(err(format!("no Real variable with value reference {v}")))
+    }
+
+    fn set_real(&mut self, v: ValueRef, value: f64) -> ModelResult<()> {
+        if let Some(x) = self.input_mut(v) {
+            *x = value;
+            return Ok(());
+        }
+        if (vr::V_MAX..=vr::LAST_REAL_PARAM).contains(&v) {
+            self.fixed_after_init()?;
+            self.reals[(v - vr::V_MAX) as usize] = value;
+            return Ok(());
+        }
+        Err(err(format!("value reference {v} is not a settable Real")))
+    }
+
+    fn get_integer(&self, v: ValueRef) -> ModelResult<i32> {
+        if let Some(i) = floor_index(v, vr::N_DEV0) {
+            return Ok(self.n_dev[i]);
+        }
+        self.ints
+            .get(v as usize)
+            .copied()
+            .ok_or_else(|| err(format!("no Integer variable with value reference {v}")))
+    }
+
+    fn set_integer(&mut self, v: ValueRef, value: i32) -> ModelResult<()> {
+        self.fixed_after_init()?;
+        if let Some(i) = floor_index(v, vr::N_DEV0) {
+            self.n_dev[i] = value;
+            return Ok(());
+        }
+        let slot = self
+            .ints
+            .get_mut(v as usize)
+            .ok_or_else(|| err(format!("no Integer variable with value reference {v}")))?;
+        *slot = value;
+        Ok(())
+    }
+
+    fn get_boolean(&self, v: ValueRef) -> ModelResult<bool> {
+        floor_index(v, vr::SENSOR0)
+            .map(|i| self.sensor[i])
+            .ok_or_else(|| err(format!("no Boolean variable with value reference {v}")))
+    }
+
+    fn set_boolean(&mut self, v: ValueRef, value: bool) -> ModelResult<()> {
+        self.fixed_after_init()?;
+        let i = floor_index(v, vr::SENSOR0)
+            .ok_or_else(|| err(format!("no Boolean variable with value reference {v}")))?;
+        self.sensor[i] = value;
+        Ok(())
+    }
+
+    fn get_string(&self, v: ValueRef) -> ModelResult<&str> {
+        if v == vr::DESIGN {
+            Ok(&self.design)
+        } else {
+            Err(err(format!("no String variable with value reference {v}")))
+        }
+    }
+
+    fn set_string(&mut self, v: ValueRef, value: &str) -> ModelResult<()> {
+        self.fixed_after_init()?;
+        if v != vr::DESIGN {
+            return Err(err(format!("no String variable with value reference {v}")));
+        }
+        self.design = value.to_owned();
+        Ok(())
+    }
+}
+
+fmi2_export::export_fmi2!(ControllerFmu);

@@ -118,7 +118,7 @@ pub fn care(a: &DMatrix<f64>, g: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<Care
         };
         let trial = sym(&(&x + delta));
         let (_, trial_rel) = care_residual(a, g, q, &trial);
-        if !(trial_rel < rel) {
+        if trial_rel.is_nan() || trial_rel >= rel {
             break;
         }
         x = trial;

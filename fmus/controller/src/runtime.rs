@@ -33,6 +33,9 @@ use mr_damper::{Inputs as DamperInputs, ModelKind, MrDamper};
 use nalgebra::{DMatrix, DVector};
 use std::sync::Arc;
 
+/// Parameters of the MaxMin forward damper model.
+pub type DamperParams = mr_damper::Params;
+
 /// Controller settings (see the FMU variable table for units and defaults).
 #[derive(Debug, Clone)]
 pub struct Config {

@@ -1,0 +1,342 @@
+//! The variable table of the `controller` FMU, checked against
+//! `model-descriptions/controller.xml` by `tests/contract.rs`.
+//!
+//! Value references (per type, FMI 2.0 §2.2.7):
+//! - Real inputs: `ag` 0, `a[i]` 100 + i, `f_meas[i]` 200 + i, `d[i]` 300 + i, `dv[i]` 400 + i;
+//! - Real outputs: `voltage[i]` 500 + i, `f_des[i]` 600 + i, `f_act[i]` 700 + i,
+//!   `a_meas[i]` 800 + i;
+//! - Real parameters 1000–1010;
+//! - Integer parameters: `law` 0, `seed` 1, `n_modes` 2, `adc_bits` 3, `signum_n` 4,
+//!   `estimator_force` 5, `n_dev[i]` 100 + i;
+//! - Boolean parameters `sensor[i]` 100 + i; String parameter `design` 0.
+//!
+//! Outputs change only at samples inside `fmi2DoStep` (no direct feedthrough).
+
+use fmi2_export::{
+    Causality as C, Initial as I, ScalarType, Start, ValueRef, Variability as V, VariableSpec,
+};
+
+pub const AG: ValueRef = 0;
+pub const A0: ValueRef = 100;
+pub const F_MEAS0: ValueRef = 200;
+pub const D0: ValueRef = 300;
+pub const DV0: ValueRef = 400;
+pub const VOLTAGE0: ValueRef = 500;
+pub const F_DES0: ValueRef = 600;
+pub const F_ACT0: ValueRef = 700;
+pub const A_MEAS0: ValueRef = 800;
+
+pub const V_MAX: ValueRef = 1000;
+pub const F_CAPACITY: ValueRef = 1001;
+pub const DT_CONTROL: ValueRef = 1002;
+pub const NOISE_RMS: ValueRef = 1003;
+pub const SENSITIVITY: ValueRef = 1004;
+pub const ADC_RANGE: ValueRef = 1005;
+pub const Q_WEIGHT: ValueRef = 1006;
+pub const R_WEIGHT: ValueRef = 1007;
+pub const GAMMA_G: ValueRef = 1008;
+pub const MHF_GAIN: ValueRef = 1009;
+pub const SIGNUM_K: ValueRef = 1010;
+pub const LAST_REAL_PARAM: ValueRef = SIGNUM_K;
+
+/// Integer value references.
+pub const LAW: ValueRef = 0;
+pub const SEED: ValueRef = 1;
+pub const N_MODES: ValueRef = 2;
+pub const ADC_BITS: ValueRef = 3;
+pub const SIGNUM_N: ValueRef = 4;
+pub const ESTIMATOR_FORCE: ValueRef = 5;
+pub const N_DEV0: ValueRef = 100;
+/// Boolean value references.
+pub const SENSOR0: ValueRef = 100;
+/// String value references.
+pub const DESIGN: ValueRef = 0;
+
+const fn input(
+    name: &'static str,
+    vr: ValueRef,
+    unit: &'static str,
+    d: &'static str,
+) -> VariableSpec {
+    VariableSpec::real(name, vr, C::Input, V::Continuous, None, Start::Real(0.0), d).with_unit(unit)
+}
+
+const fn output(
+    name: &'static str,
+    vr: ValueRef,
+    unit: &'static str,
+    d: &'static str,
+) -> VariableSpec {
+    VariableSpec::real(
+        name,
+        vr,
+        C::Output,
+        V::Discrete,
+        Some(I::Calculated),
+        Start::None,
+        d,
+    )
+    .with_unit(unit)
+}
+
+const fn param(
+    name: &'static str,
+    vr: ValueRef,
+    start: f64,
+    unit: &'static str,
+    d: &'static str,
+) -> VariableSpec {
+    VariableSpec::real(
+        name,
+        vr,
+        C::Parameter,
+        V::Fixed,
+        Some(I::Exact),
+        Start::Real(start),
+        d,
+    )
+    .with_unit(unit)
+}
+
+const fn param1(name: &'static str, vr: ValueRef, start: f64, d: &'static str) -> VariableSpec {
+    VariableSpec::real(
+        name,
+        vr,
+        C::Parameter,
+        V::Fixed,
+        Some(I::Exact),
+        Start::Real(start),
+        d,
+    )
+}
+
+const fn int_param(name: &'static str, vr: ValueRef, start: i32, d: &'static str) -> VariableSpec {
+    let mut s = param1(name, vr, 0.0, d).with_type(ScalarType::Integer);
+    s.start = Start::Integer(start);
+    s
+}
+
+const fn n_dev(name: &'static str, vr: ValueRef, start: i32, d: &'static str) -> VariableSpec {
+    int_param(name, vr, start, d).with_min(0.0).with_max(100.0)
+}
+
+const fn sensor(name: &'static str, vr: ValueRef, start: bool, d: &'static str) -> VariableSpec {
+    let mut s = param1(name, vr, 0.0, d).with_type(ScalarType::Boolean);
+    s.start = Start::Boolean(start);
+    s
+}
+
+/// 20 rows of a per-floor family: `name[i]`, vr `base + i`.
+macro_rules! family {
+    ($mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal) => {
+        family!(@rows $mk, $name, $base, $unit, $desc;
+            1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20)
+    };
+    (@rows $mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal; $($i:literal)*) => {
+        [$($mk(concat!($name, "[", $i, "]"), $base + $i, $unit, concat!($desc, " ", $i)),)*]
+    };
+}
+
+/// Per-floor family with per-row start values.
+macro_rules! family_start {
+    ($mk:ident, $name:literal, $base:expr, $desc:literal, [$($s:expr),*]) => {
+        family_start!(@rows $mk, $name, $base, $desc;
+            1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; $($s),*)
+    };
+    (@rows $mk:ident, $name:literal, $base:expr, $desc:literal; $($i:literal)*; $($s:expr),*) => {
+        [$($mk(concat!($name, "[", $i, "]"), $base + $i, $s, concat!($desc, " ", $i)),)*]
+    };
+}
+
+const IN_AG: [VariableSpec; 1] = [input(
+    "ag",
+    AG,
+    "m/s2",
+    "Ground acceleration (used by the decentralised bang-bang law)",
+)];
+const IN_A: [VariableSpec; 20] = family!(input, "a", A0, "m/s2", "True absolute acceleration (the sensor model adds noise; only floors with sensor[i] are read) of floor");
+const IN_F: [VariableSpec; 20] = family!(
+    input,
+    "f_meas",
+    F_MEAS0,
+    "N",
+    "Measured total device force (positive resists positive dv) of storey"
+);
+const IN_D: [VariableSpec; 20] = family!(
+    input,
+    "d",
+    D0,
+    "m",
+    "Measured drift (device stroke) of storey"
+);
+const IN_DV: [VariableSpec; 20] =
+    family!(input, "dv", DV0, "m/s", "Measured drift velocity of storey");
+const OUT_V: [VariableSpec; 20] = family!(
+    output,
+    "voltage",
+    VOLTAGE0,
+    "V",
+    "Command voltage in [0, v_max] to the dampers of storey"
+);
+const OUT_FD: [VariableSpec; 20] = family!(
+    output,
+    "f_des",
+    F_DES0,
+    "N",
+    "Desired total force of the LQG primary controller of storey"
+);
+const OUT_FA: [VariableSpec; 20] = family!(
+    output,
+    "f_act",
+    F_ACT0,
+    "N",
+    "Active law only: ideal actuator force f_des clipped to n_dev*f_capacity (else 0) of storey"
+);
+const OUT_AM: [VariableSpec; 20] = family!(
+    output,
+    "a_meas",
+    A_MEAS0,
+    "m/s2",
+    "Measured acceleration after noise and A/D (0 without a sensor) of floor"
+);
+
+const REAL_PARAMS: [VariableSpec; 11] = [
+    param("v_max", V_MAX, 10.0, "V", "Maximum command voltage").with_min(0.0),
+    param(
+        "f_capacity",
+        F_CAPACITY,
+        1e6,
+        "N",
+        "Capacity of one device (MCOC f_max per device, active clipping)",
+    )
+    .with_min(0.0),
+    param(
+        "dt_control",
+        DT_CONTROL,
+        0.005,
+        "s",
+        "Control period: samples at t0 + k*dt_control, outputs held in between",
+    )
+    .with_min(1e-6),
+    param("noise_rms", NOISE_RMS, 0.03, "V", "Accelerometer noise RMS").with_min(0.0),
+    param(
+        "sensitivity",
+        SENSITIVITY,
+        1.0197162129779282,
+        "V.s2/m",
+        "Accelerometer sensitivity (10 V/g)",
+    )
+    .with_min(1e-9),
+    param(
+        "adc_range",
+        ADC_RANGE,
+        10.0,
+        "V",
+        "A/D full-scale range +-adc_range",
+    )
+    .with_min(1e-9),
+    param1(
+        "q_weight",
+        Q_WEIGHT,
+        3e9,
+        "LQG weight on each floor absolute acceleration (SI)",
+    )
+    .with_min(0.0),
+    param1(
+        "r_weight",
+        R_WEIGHT,
+        0.0625,
+        "LQG weight on each per-device force (SI)",
+    )
+    .with_min(0.0),
+    param1(
+        "gamma_g",
+        GAMMA_G,
+        25.0,
+        "Ratio of ground-acceleration to sensor-noise intensity for the Kalman filter",
+    )
+    .with_min(0.0),
+    param(
+        "mhf_gain",
+        MHF_GAIN,
+        5e7,
+        "N/m",
+        "Modulated homogeneous friction gain g_n per device",
+    )
+    .with_min(0.0),
+    param1(
+        "signum_k",
+        SIGNUM_K,
+        -0.1,
+        "Signum law constant K (eq. 4.23)",
+    ),
+];
+
+const INT_PARAMS: [VariableSpec; 6] = [
+    int_param("law", LAW, 2, "Voltage law: 0 passive-off, 1 passive-on, 2 COC, 3 MCOC, 4 MaxMin, 5 TSKInv (not available yet), 6 Lyapunov, 7 decentralised bang-bang, 8 maximum energy dissipation, 9 modulated homogeneous friction, 10 signum, 11 active").with_min(0.0).with_max(11.0),
+    int_param("seed", SEED, 1, "Seed of the sensor noise"),
+    int_param("n_modes", N_MODES, 5, "Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation").with_min(1.0).with_max(20.0),
+    int_param("adc_bits", ADC_BITS, 12, "A/D resolution in bits; 0 = no quantisation").with_min(0.0).with_max(24.0),
+    int_param("signum_n", SIGNUM_N, 6, "Signum law N (eq. 4.23)").with_min(1.0).with_max(1000.0),
+    int_param("estimator_force", ESTIMATOR_FORCE, 0, "Forces fed to the Kalman estimator: 0 measured f_meas, 1 desired f_des (thesis 4.34)").with_min(0.0).with_max(1.0),
+];
+
+const N_DEV: [VariableSpec; 20] = family_start!(
+    n_dev,
+    "n_dev",
+    N_DEV0,
+    "Number of devices in storey",
+    [2, 2, 2, 2, 2, 2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0]
+);
+const SENSOR: [VariableSpec; 20] = family_start!(
+    sensor,
+    "sensor",
+    SENSOR0,
+    "Accelerometer on floor",
+    [
+        false, true, false, true, false, true, false, true, false, true, false, true, false, true,
+        false, true, false, true, false, true
+    ]
+);
+
+const DESIGN_PARAM: [VariableSpec; 1] = [{
+    let mut s = param1("design", DESIGN, 0.0, "Design file (JSON from cosim design); relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation").with_type(ScalarType::String);
+    s.start = Start::String("");
+    s
+}];
+
+const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] {
+    let mut out = [IN_AG[0]; N];
+    let (mut k, mut p) = (0, 0);
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            out[k] = parts[p][i];
+            k += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(k == N, "table length");
+    out
+}
+
+const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 1;
+
+/// All variables, in the order of the XML.
+pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
+    &IN_AG,
+    &IN_A,
+    &IN_F,
+    &IN_D,
+    &IN_DV,
+    &OUT_V,
+    &OUT_FD,
+    &OUT_FA,
+    &OUT_AM,
+    &REAL_PARAMS,
+    &INT_PARAMS,
+    &N_DEV,
+    &SENSOR,
+    &DESIGN_PARAM,
+]);

@@ -1,0 +1,134 @@
+//! The adapter through the plain `Fmi2Model` trait: sampling and hold, equality with the
+//! controller crate driven directly, the design file parameter, and the TSKInv hook error.
+
+use controller::design::{compute_gains, default_gains, DesignFile};
+use controller::{Config, Controller, Inputs, Law, Weights, DEFAULT_LAYOUT, DEFAULT_SENSORS};
+use controller_fmu::{variables as vr, ControllerFmu};
+use fmi2_export::{Fmi2Model, InstantiateContext};
+
+fn fmu() -> ControllerFmu {
+    ControllerFmu::instantiate(&InstantiateContext {
+        instance_name: "c".into(),
+        resource_dir: None,
+        logging_on: false,
+    })
+    .unwrap()
+}
+
+fn drive(f: &mut ControllerFmu, c: &mut Controller, steps: usize, h: f64) {
+    for k in 0..steps {
+        let t = k as f64 * h;
+        let mut inp = Inputs::default();
+        for i in 0..20 {
+            let s = (i + 1) as f64;
+            inp.a[i] = 0.3 * s / 20.0 * (6.0 * t).sin();
+            inp.d[i] = 1e-3 * (6.0 * t).sin();
+            inp.dv[i] = 6e-3 * (6.0 * t).cos();
+            inp.f_meas[i] = 2e5 * (6.0 * t + 0.3).cos();
+            f.set_real(vr::A0 + 1 + i as u32, inp.a[i]).unwrap();
+            f.set_real(vr::D0 + 1 + i as u32, inp.d[i]).unwrap();
+            f.set_real(vr::DV0 + 1 + i as u32, inp.dv[i]).unwrap();
+            f.set_real(vr::F_MEAS0 + 1 + i as u32, inp.f_meas[i])
+                .unwrap();
+        }
+        f.do_step(t, h).unwrap();
+        c.advance_mut(t, h, &inp);
+    }
+}
+
+#[test]
+fn the_fmu_equals_the_crate_and_holds_between_samples() {
+    let mut f = fmu();
+    f.set_integer(vr::LAW, Law::Mcoc as i32).unwrap();
+    f.exit_initialization().unwrap();
+    let g = default_gains(
+        5,
+        &DEFAULT_LAYOUT,
+        &DEFAULT_SENSORS,
+        &Weights::default(),
+        0.005,
+    )
+    .unwrap();
+    let mut c = Controller::new(
+        Config {
+            law: Law::Mcoc,
+            ..Config::default()
+        },
+        g,
+    )
+    .unwrap();
+    // Communication step 1 ms: one sample every five steps.
+    drive(&mut f, &mut c, 203, 0.001);
+    assert_eq!(c.samples(), 41);
+    for i in 0..20u32 {
+        let o = c.outputs();
+        assert_eq!(
+            f.get_real(vr::VOLTAGE0 + 1 + i).unwrap(),
+            o.voltage[i as usize]
+        );
+        assert_eq!(f.get_real(vr::F_DES0 + 1 + i).unwrap(), o.f_des[i as usize]);
+    }
+    assert!(f.get_real(vr::F_DES0 + 1).unwrap() != 0.0);
+    assert_eq!(
+        f.get_real(vr::F_DES0 + 20).unwrap(),
+        0.0,
+        "no device in storey 20"
+    );
+    assert_eq!(
+        f.get_real(vr::A_MEAS0 + 1).unwrap(),
+        0.0,
+        "no sensor on floor 1"
+    );
+    assert!(
+        f.set_real(vr::V_MAX, 5.0).is_err(),
+        "fixed after initialisation"
+    );
+}
+
+#[test]
+fn a_design_file_sets_the_gains_and_tskinv_is_refused() {
+    let dm = controller::DesignModel::new(&building::Params::default(), 3).unwrap();
+    let mut layout = [0u32; 20];
+    layout[0] = 4;
+    let mut mask = [false; 20];
+    mask[19] = true;
+    let w = Weights::default();
+    let g = compute_gains(&dm, &layout, &mask, &w, 0.005).unwrap();
+    let dir = std::env::temp_dir().join(format!("controller-fmu-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("d.json");
+    DesignFile::new(&dm, &building::Params::default(), Some(&g))
+        .write(&path)
+        .unwrap();
+    let mut f = ControllerFmu::instantiate(&InstantiateContext {
+        instance_name: "c".into(),
+        resource_dir: Some(dir.clone()),
+        logging_on: false,
+    })
+    .unwrap();
+    f.set_string(vr::DESIGN, "d.json").unwrap(); // relative: found in the resources folder
+    for i in 0..20u32 {
+        f.set_integer(vr::N_DEV0 + 1 + i, layout[i as usize] as i32)
+            .unwrap();
+        f.set_boolean(vr::SENSOR0 + 1 + i, mask[i as usize])
+            .unwrap();
+    }
+    f.set_integer(vr::LAW, Law::Active as i32).unwrap();
+    f.exit_initialization().unwrap();
+    f.set_real(vr::A0 + 20, 1.0).unwrap();
+    for k in 0..10 {
+        f.do_step(k as f64 * 0.005, 0.005).unwrap();
+    }
+    let fd = f.get_real(vr::F_DES0 + 1).unwrap();
+    let fa = f.get_real(vr::F_ACT0 + 1).unwrap();
+    assert!(fd != 0.0 && fa == fd.clamp(-4e6, 4e6));
+    let mut t = fmu();
+    t.set_integer(vr::LAW, 5).unwrap();
+    let e = t.exit_initialization().unwrap_err();
+    assert!(e.message.contains("TSKInv"), "{}", e.message);
+    let mut m = fmu();
+    m.set_string(vr::DESIGN, "/nonexistent/design.json")
+        .unwrap();
+    assert!(m.exit_initialization().is_err());
+    std::fs::remove_dir_all(&dir).ok();
+}
