@@ -210,9 +210,7 @@ impl Execution {
             *x = f * y + o;
         }
         if !sl.in_vr.is_empty() {
-            let c = Instant::now();
             sl.inst.set_real(&sl.in_vr, &sl.in_val).map_err(fmu_err)?;
-            self.in_fmu += c.elapsed();
         }
         Ok(())
     }
@@ -221,19 +219,23 @@ impl Execution {
     fn get_outputs(&mut self, s: usize) -> Result<(), String> {
         let sl = &mut self.slaves[s];
         if !sl.out_vr.is_empty() {
-            let c = Instant::now();
             sl.inst
                 .get_real(&sl.out_vr, &mut self.caches[s])
                 .map_err(fmu_err)?;
-            self.in_fmu += c.elapsed();
         }
         Ok(())
     }
 
+    /// Set the inputs of `s`, step it and (`get`) read its outputs, timed as FMU time (the
+    /// input gathering, a few multiply-adds, is inside the timed block).
     #[inline]
-    fn do_step(&mut self, s: usize, t: f64, h: f64) -> Result<(), String> {
+    fn step_one(&mut self, s: usize, t: f64, h: f64, zero: bool, get: bool) -> Result<(), String> {
         let c = Instant::now();
+        self.set_inputs(s, zero)?;
         self.slaves[s].inst.do_step(t, h).map_err(fmu_err)?;
+        if get {
+            self.get_outputs(s)?;
+        }
         self.in_fmu += c.elapsed();
         Ok(())
     }
@@ -334,29 +336,28 @@ impl Execution {
         let order = std::mem::take(&mut self.order);
         for k in 0..n {
             let tk = t0 + k as f64 * h;
-            let due = |m: u64| k % m == 0 && k + m <= n;
+            let due = |m: u64| k.is_multiple_of(m) && k + m <= n;
             match self.cfg.algorithm {
                 Algorithm::Jacobi => {
                     for &s in &order {
                         let m = self.slaves[s].multiple;
                         if due(m) {
-                            self.set_inputs(s, zero)?;
-                            self.do_step(s, tk, m as f64 * h)?;
+                            self.step_one(s, tk, m as f64 * h, zero, false)?;
                         }
                     }
+                    let c = Instant::now();
                     for &s in &order {
                         if due(self.slaves[s].multiple) {
                             self.get_outputs(s)?;
                         }
                     }
+                    self.in_fmu += c.elapsed();
                 }
                 Algorithm::GaussSeidel => {
                     for &s in &order {
                         let m = self.slaves[s].multiple;
                         if due(m) {
-                            self.set_inputs(s, zero)?;
-                            self.do_step(s, tk, m as f64 * h)?;
-                            self.get_outputs(s)?;
+                            self.step_one(s, tk, m as f64 * h, zero, true)?;
                         }
                     }
                 }

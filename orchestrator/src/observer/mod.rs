@@ -29,43 +29,65 @@ pub trait Observer {
     }
 }
 
-/// Writes every `decimate`-th row (and the last) as fmpy-style CSV.
-pub struct CsvObserver<W: Write> {
-    writer: Option<CsvWriter<W>>,
+/// Writes every `decimate`-th row (and the last) as fmpy-style CSV. The rows are formatted
+/// and written on a separate thread (the stepping loop only copies them into a channel), so
+/// that text formatting does not slow the co-simulation down.
+pub struct CsvObserver<W: Write + Send + 'static> {
     out: Option<W>,
+    tx: Option<std::sync::mpsc::SyncSender<Vec<f64>>>,
+    worker: Option<std::thread::JoinHandle<Result<(), String>>>,
     decimate: u64,
 }
 
-impl<W: Write> CsvObserver<W> {
+impl<W: Write + Send + 'static> CsvObserver<W> {
     /// A CSV observer writing to `out`, keeping rows with `step % decimate == 0`.
     pub fn new(out: W, decimate: u64) -> Self {
         CsvObserver {
-            writer: None,
             out: Some(out),
+            tx: None,
+            worker: None,
             decimate: decimate.max(1),
         }
     }
 }
 
-impl<W: Write> Observer for CsvObserver<W> {
+impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
     fn start(&mut self, columns: &[String]) -> Result<(), String> {
-        let names: Vec<&str> = columns.iter().map(String::as_str).collect();
         let out = self.out.take().ok_or("CSV observer started twice")?;
-        self.writer = Some(CsvWriter::new(out, &names).map_err(|e| e.to_string())?);
+        let names = columns.to_vec();
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(4096);
+        self.worker = Some(std::thread::spawn(move || {
+            let names: Vec<&str> = names.iter().map(String::as_str).collect();
+            let e = |e: std::io::Error| format!("writing CSV: {e}");
+            let mut w = CsvWriter::new(out, &names).map_err(e)?;
+            for row in rx {
+                w.row(&row).map_err(e)?;
+            }
+            w.finish().map_err(e)?;
+            Ok(())
+        }));
+        self.tx = Some(tx);
         Ok(())
     }
     fn sample(&mut self, step: u64, row: &[f64], last: bool) -> Result<(), String> {
-        if step % self.decimate == 0 || last {
-            let w = self.writer.as_mut().ok_or("CSV observer not started")?;
-            w.row(row).map_err(|e| format!("writing CSV: {e}"))?;
+        if step.is_multiple_of(self.decimate) || last {
+            let tx = self.tx.as_ref().ok_or("CSV observer not started")?;
+            if tx.send(row.to_vec()).is_err() {
+                // the writer stopped: report its error
+                self.tx = None;
+                return self.finish().and(Err("the CSV writer stopped".into()));
+            }
         }
         Ok(())
     }
     fn finish(&mut self) -> Result<(), String> {
-        if let Some(w) = self.writer.take() {
-            w.finish().map_err(|e| format!("writing CSV: {e}"))?;
+        self.tx = None;
+        match self.worker.take() {
+            Some(h) => h
+                .join()
+                .map_err(|_| "the CSV writer panicked".to_string())?,
+            None => Ok(()),
         }
-        Ok(())
     }
 }
 

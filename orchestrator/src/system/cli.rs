@@ -73,11 +73,11 @@ pub fn run(a: &RunArgs) -> Result<RunStats, String> {
         None => default_record(&spec)?,
     };
     let ex = Execution::new(&spec, cfg)?;
-    let sink: Box<dyn std::io::Write> = match &a.output {
+    let sink: Box<dyn std::io::Write + Send> = match &a.output {
         Some(p) => Box::new(std::io::BufWriter::new(
             std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
         )),
-        None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
+        None => Box::new(std::io::BufWriter::new(std::io::stdout())),
     };
     let mut csv = CsvObserver::new(sink, a.decimate);
     ex.run(&record, &mut [&mut csv])
