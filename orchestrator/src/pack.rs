@@ -44,6 +44,11 @@ pub const REGISTRY: &[Packable] = &[
         cdylib: "libground_motion_fmu.so",
         crate_dir: "fmus/ground-motion-fmu",
     },
+    Packable {
+        id: "controller",
+        cdylib: "libcontroller_fmu.so",
+        crate_dir: "fmus/controller-fmu",
+    },
 ];
 
 /// Where to find the workspace and its build output.
