@@ -23,6 +23,7 @@ pub mod model;
 pub mod models;
 pub mod regress;
 pub mod rls;
+pub mod studies;
 pub mod study;
 pub mod ukf;
 

@@ -63,7 +63,7 @@ pub struct Mff {
     pub p_floor: f64,
     /// Ceiling on P_i (anti-windup: with φ ≈ 0 and λ < 1, P_i/λ would grow without bound
     /// while the structure is at rest); default P₀.
-    pub p_ceiling: f64,
+    pub p_ceiling: DVector<f64>,
 }
 
 impl Mff {
@@ -80,8 +80,18 @@ impl Mff {
             eta: None,
             f_hat: DVector::zeros(0),
             p_floor: 1e-300,
-            p_ceiling: p0,
+            p_ceiling: DVector::from_element(n, p0),
         }
+    }
+
+    /// Per-parameter initial covariances (also the ceilings): `P_{i,0} = p0·s_i²` puts the
+    /// parameters in units `s_i` — the MFF is not invariant to the units of θ (its P is
+    /// diagonal), so one `P₀` for parameters of very different magnitudes (N/m and 1/(N·m))
+    /// makes the first updates load the wrong parameters.
+    pub fn with_p0(mut self, p0: &[f64]) -> Self {
+        self.p = DVector::from_column_slice(p0);
+        self.p_ceiling = self.p.clone();
+        self
     }
 
     /// AMFF-RLS: adaptive factors in `[lmin, 1]` with error scale `xi`.
@@ -144,7 +154,7 @@ impl Mff {
                 let lam = 1.0 - err2 / self.xi * (1.0 - pi * phi2[i] / denom);
                 self.lambda[i] = lam.clamp(self.lambda_min[i], self.lambda_max[i]);
             }
-            self.p[i] = (pi / denom + add[i]).clamp(self.p_floor, self.p_ceiling);
+            self.p[i] = (pi / denom + add[i]).clamp(self.p_floor, self.p_ceiling[i]);
         }
         Ok(e_used)
     }

@@ -26,10 +26,14 @@
 //! # IUKF (5-18 – 5-20)
 //! After the UKF update (`x̂_{k,1}, P_{k,1}`), with `g = 1`: for j = 2…N, sigma points from
 //! `(x̂_{k,j−1}, P_{k,j−1})` (5-18); `ŷ_{k,j}, P_yy, P_xy, K_j` as (5-19);
-//! `x̂_{k,j} = x̂_{k,j−1} + g K_j (y − ŷ_{k,j})`, `P_{k,j} = P_{k,j−1} − K_j P_yy K_jᵀ`. The
+//! `x̂_{k,j} = x̂_{k,j−1} + g K_j (y − ŷ_{k,j})`. The
 //! iterate is accepted while (5-20) holds,
 //! `x̃ᵀP_{k,j−1}⁻¹x̃ + ỹ_jᵀR⁻¹ỹ_j < ỹ_{j−1}ᵀR⁻¹ỹ_{j−1}` (`ỹ_j = y − h(x̂_{k,j})`), and then
-//! `g ← η g`. On the first failure the last *accepted* iterate is kept (the thesis's step 7
+//! `g ← η g`. The literal `P_{k,j} = P_{k,j−1} − K_j P_yy K_jᵀ` subtracts the information of
+//! the same measurement once per iteration (P collapses; in the §5.3.2.1 study one noise
+//! seed in five then diverges, c +12 %, α → 12): by default ([`Ukf::iukf_shrink`] = false)
+//! the iterations refine the mean and sigma points are drawn from the UKF-updated `P_{k,1}`,
+//! which is kept. On the first failure the last *accepted* iterate is kept (the thesis's step 7
 //! keeps `x̂_{k,j}`; we discard an iterate that increased the cost — documented deviation).
 
 use crate::linalg::{inv_spd, sqrt_spd, symmetrise};
@@ -85,6 +89,9 @@ pub struct Ukf {
     pub max_iter: usize,
     /// IUKF gain decay η.
     pub eta: f64,
+    /// IUKF: shrink P at every accepted iteration (the thesis's literal (5-19)); default
+    /// `false` keeps the UKF-updated `P_{k,1}` and iterates the mean only.
+    pub iukf_shrink: bool,
     /// Propagated sigma points of the last prediction (Augmented mode).
     chi: Vec<DVector<f64>>,
     pub last_iter: usize,
@@ -170,6 +177,7 @@ impl Ukf {
             substeps: 1,
             max_iter: 1,
             eta: 0.5,
+            iukf_shrink: false,
             chi: Vec::new(),
             last_iter: 0,
         }
@@ -269,7 +277,9 @@ impl Ukf {
                     break;
                 }
                 x = xn;
-                p = pn;
+                if self.iukf_shrink {
+                    p = pn;
+                }
                 c_prev = c_new;
                 g *= self.eta;
                 self.last_iter += 1;

@@ -63,15 +63,28 @@ pub fn panels(path: &Path, x_label: &str, rows: &[(&str, &str, Vec<Curve>)]) -> 
     let e = |x: &dyn std::fmt::Display| format!("{}: {x}", path.display());
     root.fill(&WHITE).map_err(|x| e(&x))?;
     for (area, (title, ylab, curves)) in root.split_evenly((rows.len(), 1)).iter().zip(rows) {
-        let all = curves.iter().flat_map(|c| c.pts.iter());
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for &(x, y) in all.filter(|p| p.1.is_finite()) {
-            (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
-        }
-        if x0 > x1 {
+        // y range: 1st–99th percentile of all points (initial transients would flatten the
+        // rest), padded; points outside are clamped to the frame.
+        let mut ys: Vec<f64> = curves
+            .iter()
+            .flat_map(|c| c.pts.iter().map(|p| p.1))
+            .filter(|v| v.is_finite())
+            .collect();
+        let xs = curves.iter().flat_map(|c| c.pts.iter().map(|p| p.0));
+        let (x0, x1) = xs.fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+        if ys.is_empty() || x0 >= x1 {
             continue;
         }
-        let pad = if y1 > y0 { 0.05 * (y1 - y0) } else { 1.0 };
+        ys.sort_by(f64::total_cmp);
+        let q = |f: f64| ys[((ys.len() - 1) as f64 * f) as usize];
+        let (y0, y1) = (q(0.01), q(0.99));
+        let pad = if y1 > y0 {
+            0.15 * (y1 - y0)
+        } else {
+            0.1 * y0.abs().max(1e-9)
+        };
+        let (y0, y1) = (y0 - pad, y1 + pad);
+        let clamp = |p: &(f64, f64)| (p.0, p.1.clamp(y0, y1));
         let mut b = ChartBuilder::on(area);
         b.margin(12);
         if text {
@@ -79,12 +92,12 @@ pub fn panels(path: &Path, x_label: &str, rows: &[(&str, &str, Vec<Curve>)]) -> 
                 .x_label_area_size(40)
                 .y_label_area_size(80);
         }
-        let mut ch = b
-            .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
-            .map_err(|x| e(&x))?;
+        let mut ch = b.build_cartesian_2d(x0..x1, y0..y1).map_err(|x| e(&x))?;
         let mut mesh = ch.configure_mesh();
         if text {
-            mesh.x_desc(x_label).y_desc(*ylab).label_style(("sans-serif", 15));
+            mesh.x_desc(x_label)
+                .y_desc(*ylab)
+                .label_style(("sans-serif", 15));
         } else {
             mesh.x_labels(0).y_labels(0);
         }
@@ -93,11 +106,11 @@ pub fn panels(path: &Path, x_label: &str, rows: &[(&str, &str, Vec<Curve>)]) -> 
             let col = Palette99::pick(i).to_rgba();
             let style = col.stroke_width(if c.dashed { 1 } else { 2 });
             let s = if c.dashed {
-                let pts: Vec<_> = c.pts.iter().copied().collect();
+                let pts: Vec<_> = c.pts.iter().map(clamp).collect();
                 ch.draw_series(DashedLineSeries::new(pts, 6, 4, style))
                     .map_err(|x| e(&x))?
             } else {
-                ch.draw_series(LineSeries::new(c.pts.iter().copied(), style))
+                ch.draw_series(LineSeries::new(c.pts.iter().map(clamp), style))
                     .map_err(|x| e(&x))?
             };
             if text {

@@ -1,0 +1,306 @@
+//! §5.4.3: AMFF-RLS (known input), AMFF-RLS-UI (unknown input) and the single-factor RLS on
+//! the damage presets, with regressors from [`crate::regress`].
+//!
+//! Settings (documented; the same in every study):
+//! - forgetting-factor bounds as memory times: `λ_min = 1 − Δt/T`, `T = 0.5 s` for
+//!   stiffnesses and the hysteresis parameters, `T = 2 s` for dampings (the thesis bounds the
+//!   dampings to `[0.97, 1]` "known not to change much"); a factor "known" to be constant
+//!   is fixed at 1;
+//! - ξ (5-43) = [`XI_REL`]·⟨‖y‖²⟩, the running mean (time constant 1 s) of the squared
+//!   left side: the rule then compares the *relative* error to 1. The thesis's "initial
+//!   error with the initial guess" (a constant) was tried first: measured over the first
+//!   second of a record whose shaking builds up later, it is far too small and every factor
+//!   sits on its lower bound throughout (kept in the README as a finding). The factors are
+//!   held at 1 over the first second;
+//! - leaky integrators / high-pass at f_c = 0.05 Hz;
+//! - initial `P_i` as the thesis: 1e8 (SDOF), 1e10 (2DOF), 1e20 (3DOF).
+
+use super::Histories;
+use crate::regress::{CorrectorSdof, HighPass, ShearRegressor};
+use crate::study::{el_centro, noisy, simulate, Sampled};
+use crate::{Mff, Rls};
+use ground_motion::Rng;
+use nalgebra::{DMatrix, DVector};
+use shear_building::presets::preset;
+
+pub const FC: f64 = 0.05;
+/// ξ relative to the running signal power (see the module docs).
+pub const XI_REL: f64 = 1.0;
+
+/// Which estimator.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Est {
+    /// AMFF-RLS, known input.
+    Amff,
+    /// AMFF-RLS-UI, unknown input.
+    AmffUi,
+    /// RLS with one constant factor λ.
+    Sff(f64),
+}
+
+/// Plant of preset `id` with its suggested El Centro scale (none for preset 7).
+pub fn plant(id: i32, dt: f64) -> Result<Sampled, String> {
+    let p = preset(id).ok_or("preset")?;
+    let gm = if p.el_centro_scale > 0.0 {
+        Some(el_centro(p.el_centro_scale)?)
+    } else {
+        None
+    };
+    simulate((p.build)(), gm.as_ref(), dt, p.duration)
+}
+
+#[allow(clippy::large_enum_variant)]
+enum Solver {
+    M(Mff),
+    S(Rls),
+}
+
+impl Solver {
+    fn theta(&self) -> &DVector<f64> {
+        match self {
+            Solver::M(m) => &m.theta,
+            Solver::S(s) => &s.theta,
+        }
+    }
+    fn lambda(&self, i: usize) -> f64 {
+        match self {
+            Solver::M(m) => m.lambda[i],
+            Solver::S(s) => s.lambda,
+        }
+    }
+    fn f_hat(&self) -> f64 {
+        match self {
+            Solver::M(m) => m.f_hat.get(0).copied().unwrap_or(0.0),
+            Solver::S(_) => 0.0,
+        }
+    }
+}
+
+/// Drive a solver with `(Φ, y)` per sample; ξ from the first second.
+struct Driver {
+    s: Solver,
+    warm: usize,
+    k: usize,
+    /// Running mean of ‖y‖² (time constant 1 s) and its EMA weight.
+    ybar: f64,
+    w: f64,
+    xi_rel: f64,
+}
+
+impl Driver {
+    fn new(
+        est: Est,
+        theta0: &[f64],
+        p0: &[f64],
+        dt: f64,
+        t_mem: &[f64],
+        eta: Option<DMatrix<f64>>,
+    ) -> Self {
+        let th = DVector::from_column_slice(theta0);
+        let s = match est {
+            Est::Sff(l) => {
+                let mut r = Rls::new(th, 1.0, l);
+                r.p = DMatrix::from_diagonal(&DVector::from_column_slice(p0));
+                Solver::S(r)
+            }
+            _ => {
+                let mut m = Mff::new(th, 1.0, 1.0).adaptive(1.0, 1.0).with_p0(p0);
+                if let (Est::AmffUi, Some(e)) = (est, eta) {
+                    m = m.unknown_input(e);
+                }
+                for (i, &t) in t_mem.iter().enumerate() {
+                    m.lambda_min[i] = if t > 0.0 { 1.0 - dt / t } else { 1.0 };
+                }
+                Solver::M(m)
+            }
+        };
+        Self {
+            s,
+            warm: (1.0 / dt).round() as usize,
+            k: 0,
+            ybar: 0.0,
+            w: dt,
+            xi_rel: XI_REL,
+        }
+    }
+    fn step(&mut self, phi: &DMatrix<f64>, y: &DVector<f64>) -> Result<(), String> {
+        self.ybar += self.w * (y.norm_squared() - self.ybar);
+        match &mut self.s {
+            Solver::S(s) => {
+                s.update(phi, y)?;
+            }
+            Solver::M(m) => {
+                let lmin = m.lambda_min.clone();
+                if self.k < self.warm {
+                    m.lambda_min.fill(1.0);
+                }
+                m.xi = (self.xi_rel * self.ybar).max(1e-300);
+                m.update(phi, y)?;
+                m.lambda_min = lmin;
+            }
+        }
+        self.k += 1;
+        Ok(())
+    }
+}
+
+/// §5.4.3.1: SDOF Bouc–Wen force form (preset 3 or 4); θ = [c, k, β, γ] (`hyst`) or
+/// [c, k] (β = γ = 0 assumed). β, γ in SI (1/(N·m)): 2e-3, 1e-3.
+///
+/// AMFF-RLS-UI is refused here: with one acceleration and the ground motion unknown there
+/// is one measurement for one unknown input (m = r, condition (i) of §5.4.2), and the
+/// regressors (relative ẍ, ẋ) themselves need the ground motion — not identifiable.
+pub fn sdof(
+    s: &Sampled,
+    case: i32,
+    est: Est,
+    hyst: bool,
+    noise: f64,
+    seed: u64,
+) -> Result<Histories, String> {
+    if est == Est::AmffUi {
+        return Err(
+            "SDOF with unknown ground motion: m = r = 1 and the relative kinematics \
+                    need ag; not identifiable (§5.4.2 condition (i))"
+                .into(),
+        );
+    }
+    let (m, n) = (125.53, 2.0);
+    let np = if hyst { 4 } else { 2 };
+    let mut rng = Rng::new(seed);
+    let a = noisy(&s.a[0], noise, &mut rng);
+    let ag = noisy(&s.ag, noise, &mut rng);
+    let mut reg = CorrectorSdof::new(m, n, s.dt, FC);
+    // case 1: damping known not to change (λ_c = 1)
+    let t_c = if case == 1 { 0.0 } else { 2.0 };
+    // the thesis's P₀ = 1e8 in its units (kN, kN·s/m, 1/(kN·m)): P_{i,0} = 1e8·s_i² in SI
+    let p0 = [1e8 * 1e6, 1e8 * 1e6, 1e8 * 1e-6, 1e8 * 1e-6];
+    let th0 = [100.0, 10e3, 0.0, 0.0];
+    let mut d = Driver::new(
+        est,
+        &th0[..np],
+        &p0[..np],
+        s.dt,
+        &[t_c, 0.5, 0.5, 0.5][..np],
+        None,
+    );
+    let mut h = Histories::new(&["c", "k", "beta", "gamma", "lambda_c", "lambda_k"]);
+    for k in 0..s.t.len() {
+        if let Some((phi, y)) = reg.step(a[k], a[k] - ag[k], 0.0) {
+            let phi = phi.columns(0, np).into_owned();
+            d.step(&phi, &y)?;
+        }
+        let th = d.s.theta();
+        let b = |i: usize| if hyst { th[i] } else { 0.0 };
+        h.push(
+            s.t[k],
+            &[th[0], th[1], b(2), b(3), d.s.lambda(0), d.s.lambda(1)],
+            &[s.c[0][k], s.k[0][k], 2e-3, 1e-3, 1.0, 1.0],
+        );
+    }
+    Ok(h)
+}
+
+/// §5.4.3.2 / §5.4.3.3: N-storey linear shear building; θ = [k₁…k_N, c₁…c_N].
+/// `unknown`: `None` known input; `Some(0)` unknown ground motion (relative accelerations
+/// measured); `Some(j)` unknown load on floor j.
+#[allow(clippy::too_many_arguments)]
+pub fn shear(
+    s: &Sampled,
+    masses: &[f64],
+    est: Est,
+    theta0: &[f64],
+    p0: f64,
+    unknown: Option<usize>,
+    noise: f64,
+    seed: u64,
+    fc: f64,
+) -> Result<Histories, String> {
+    let nf = masses.len();
+    let mut rng = Rng::new(seed);
+    let rel: Vec<Vec<f64>> = (0..nf)
+        .map(|i| s.a[i].iter().zip(&s.ag).map(|(a, g)| a - g).collect())
+        .collect();
+    let a_abs: Vec<Vec<f64>> = s.a.iter().map(|c| noisy(c, noise, &mut rng)).collect();
+    let a_rel: Vec<Vec<f64>> = rel.iter().map(|c| noisy(c, noise, &mut rng)).collect();
+    let ag = noisy(&s.ag, noise, &mut rng);
+    let mut reg = ShearRegressor::new(masses.to_vec(), s.dt, fc);
+    let eta = match unknown {
+        Some(0) => Some(reg.eta_ground()),
+        Some(j) => Some(reg.eta_load(j)),
+        None => None,
+    };
+    let mut t_mem = vec![0.5; nf];
+    t_mem.extend(vec![2.0; nf]);
+    let mut d = Driver::new(est, theta0, &vec![p0; 2 * nf], s.dt, &t_mem, eta);
+    let mut names: Vec<String> = (1..=nf).map(|i| format!("k{i}")).collect();
+    names.extend((1..=nf).map(|i| format!("c{i}")));
+    names.extend((1..=nf).map(|i| format!("lambda_k{i}")));
+    names.push("u_hat".into());
+    let nref: Vec<&str> = names.iter().map(String::as_str).collect();
+    let mut h = Histories::new(&nref);
+    let mut hp = [HighPass::new(s.dt, fc), HighPass::new(s.dt, fc)];
+    let (mut ar, mut lhs) = (vec![0.0; nf], vec![0.0; nf]);
+    for k in 0..s.t.len() {
+        for i in 0..nf {
+            let known_p = if unknown == Some(i + 1) {
+                0.0
+            } else {
+                s.p[i][k]
+            };
+            match unknown {
+                Some(0) => {
+                    ar[i] = a_rel[i][k];
+                    lhs[i] = masses[i] * a_rel[i][k] - known_p;
+                }
+                _ => {
+                    ar[i] = a_abs[i][k] - ag[k];
+                    lhs[i] = masses[i] * a_abs[i][k] - known_p;
+                }
+            }
+        }
+        let (phi, y) = reg.step(&ar, &lhs);
+        d.step(&phi, &y)?;
+        let th = d.s.theta();
+        let mut e: Vec<f64> = th.iter().copied().collect();
+        let mut tr: Vec<f64> = (0..nf).map(|i| s.k[i][k]).collect();
+        tr.extend((0..nf).map(|i| s.c[i][k]));
+        for i in 0..nf {
+            e.push(d.s.lambda(i));
+            tr.push(1.0);
+        }
+        let true_u = match unknown {
+            Some(j) if j > 0 => s.p[j - 1][k],
+            _ => s.ag[k],
+        };
+        let h0 = hp[0].step(true_u);
+        let hu = hp[1].step(h0);
+        e.push(d.s.f_hat());
+        tr.push(hu);
+        h.push(s.t[k], &e, &tr);
+    }
+    Ok(h)
+}
+
+/// Largest relative deviation of estimate `name` from the truth over `[t0, t1]`.
+pub fn overshoot(h: &Histories, name: &str, t0: f64, t1: f64) -> f64 {
+    let i = h.index(name);
+    h.t.iter()
+        .enumerate()
+        .filter(|(_, t)| **t >= t0 && **t <= t1)
+        .map(|(k, _)| ((h.est[i][k] - h.truth[i][k]) / h.truth[i][k]).abs())
+        .fold(0.0, f64::max)
+}
+
+/// RMS of (estimate − truth) over RMS of truth for `name` on `[t0, t1]`.
+pub fn rms_rel(h: &Histories, name: &str, t0: f64, t1: f64) -> f64 {
+    let i = h.index(name);
+    let (mut e, mut s) = (0.0, 0.0);
+    for (k, t) in h.t.iter().enumerate() {
+        if *t >= t0 && *t <= t1 {
+            e += (h.est[i][k] - h.truth[i][k]).powi(2);
+            s += h.truth[i][k].powi(2);
+        }
+    }
+    (e / s).sqrt()
+}

@@ -1,0 +1,101 @@
+//! The studies held to tolerances (they need `../shared/data/ground-motions/elcentro_1940_ns.txt`
+//! from the repository root: a missing record fails these tests, it does not skip them).
+
+use identifier::studies::kalman::{self, Kf, TWODOF_X0_FAR};
+use identifier::studies::rls::{self, Est, FC};
+use identifier::study::{el_centro_path, settle_time};
+
+#[test]
+fn el_centro_record_is_present() {
+    assert!(
+        el_centro_path().exists(),
+        "missing {}",
+        el_centro_path().display()
+    );
+}
+
+#[test]
+fn sdof_bouc_wen_ukf_and_iukf_final_k_within_1pc_c_within_3pc_over_seeds() {
+    let s = kalman::plant(1, 0.01, 30.0).expect("plant");
+    for kf in [Kf::Ukf, Kf::Iukf] {
+        for seed in 1..=5 {
+            let h = kalman::sdof(&s, kf, 0.02, seed).expect("filter");
+            let (_, ek) = h.final_err("k");
+            let (_, ec) = h.final_err("c");
+            assert!(
+                ek.abs() < 0.01,
+                "{} seed {seed}: k error {ek:+.4}",
+                kf.name()
+            );
+            assert!(
+                ec.abs() < 0.03,
+                "{} seed {seed}: c error {ec:+.4}",
+                kf.name()
+            );
+        }
+    }
+}
+
+#[test]
+fn twodof_far_guess_5pc_ukf_converges_for_every_seed_and_iekf_does_not() {
+    let s = kalman::plant(2, 0.01, 30.0).expect("plant");
+    let mut iekf_failures = 0;
+    for seed in 1..=5 {
+        let h = kalman::twodof(&s, Kf::Ukf, 0.05, &TWODOF_X0_FAR, seed).expect("ukf");
+        for n in ["k1", "k2", "c1", "c2"] {
+            let (_, e) = h.final_err(n);
+            assert!(e.abs() < 0.03, "UKF seed {seed}: {n} error {e:+.4}");
+        }
+        let h = kalman::twodof(&s, Kf::Iekf, 0.05, &TWODOF_X0_FAR, seed).expect("iekf");
+        if ["k1", "k2", "c1", "c2"]
+            .iter()
+            .any(|n| h.final_err(n).1.abs() > 0.1)
+        {
+            iekf_failures += 1;
+        }
+    }
+    assert!(
+        iekf_failures >= 2,
+        "IEKF failed for {iekf_failures} of 5 seeds"
+    );
+}
+
+#[test]
+fn amff_rls_tracks_the_sdof_stiffness_drop_within_5s() {
+    for case in [1, 2] {
+        let s = rls::plant(case + 2, 0.005).expect("plant");
+        let h = rls::sdof(&s, case, Est::Amff, false, 0.02, 1).expect("amff");
+        let i = h.index("k");
+        let t = settle_time(&h.t, &h.est[i], &h.truth[i], 15.0, 0.05, 1.0);
+        assert!(
+            t.is_some_and(|t| t < 5.0),
+            "case {case}: k within 5 % after {t:?}"
+        );
+        let (_, ec) = h.mean_err("c", 20.0, 25.0);
+        assert!(ec.abs() < 0.05, "case {case}: c error {ec:+.3}");
+        // the unknown-input variant is refused (m = r = 1)
+        assert!(rls::sdof(&s, case, Est::AmffUi, false, 0.02, 1).is_err());
+    }
+}
+
+#[test]
+fn amff_rls_tracks_the_2dof_storey_2_damage_within_5s() {
+    let s = rls::plant(5, 0.01).expect("plant");
+    let h = rls::shear(
+        &s,
+        &[1.0, 1.0],
+        Est::Amff,
+        &[5.0, 5.0, 0.2, 0.2],
+        1e10,
+        None,
+        0.05,
+        1,
+        FC,
+    )
+    .expect("amff");
+    let i = h.index("k2");
+    let t = settle_time(&h.t, &h.est[i], &h.truth[i], 5.0, 0.05, 1.0);
+    assert!(t.is_some_and(|t| t < 5.0), "k2 within 5 % after {t:?}");
+    let (_, e) = h.mean_err("k2", 12.0, 15.0);
+    assert!(e.abs() < 0.03, "k2 mean error {e:+.3}");
+}
