@@ -226,17 +226,14 @@ impl Execution {
         Ok(())
     }
 
-    /// Set the inputs of `s`, step it and (`get`) read its outputs, timed as FMU time (the
-    /// input gathering, a few multiply-adds, is inside the timed block).
+    /// Set the inputs of `s`, step it and (`get`) read its outputs.
     #[inline]
     fn step_one(&mut self, s: usize, t: f64, h: f64, zero: bool, get: bool) -> Result<(), String> {
-        let c = Instant::now();
         self.set_inputs(s, zero)?;
         self.slaves[s].inst.do_step(t, h).map_err(fmu_err)?;
         if get {
             self.get_outputs(s)?;
         }
-        self.in_fmu += c.elapsed();
         Ok(())
     }
 
@@ -337,6 +334,9 @@ impl Execution {
         for k in 0..n {
             let tk = t0 + k as f64 * h;
             let due = |m: u64| k.is_multiple_of(m) && k + m <= n;
+            // One timer per base step around the FMU calls of all instances (the input
+            // gathering, a few multiply-adds per input, is inside the timed block).
+            let c = Instant::now();
             match self.cfg.algorithm {
                 Algorithm::Jacobi => {
                     for &s in &order {
@@ -345,13 +345,11 @@ impl Execution {
                             self.step_one(s, tk, m as f64 * h, zero, false)?;
                         }
                     }
-                    let c = Instant::now();
                     for &s in &order {
                         if due(self.slaves[s].multiple) {
                             self.get_outputs(s)?;
                         }
                     }
-                    self.in_fmu += c.elapsed();
                 }
                 Algorithm::GaussSeidel => {
                     for &s in &order {
@@ -362,6 +360,7 @@ impl Execution {
                     }
                 }
             }
+            self.in_fmu += c.elapsed();
             zero = false;
             let t1 = t0 + (k + 1) as f64 * h;
             self.row(&cols, t1, &mut row)?;

@@ -7,41 +7,112 @@
 //! part: `100.0`) and in scientific form otherwise with a signed, at least two-digit exponent
 //! (`1e-05`, `1.5e+16`). So a value read back from our CSV is bit-identical to the double the
 //! FMU returned, and cross-tool comparisons are not limited by the file format.
+//!
+//! The shortest digits come from the `ryu` crate (shortest round-trip, closest to the exact
+//! value, the same digits as Rust's `{:e}` and Python's `repr`); [`write_repr`] lays them out
+//! in numpy's style into a byte buffer without allocating (about 10× faster than going
+//! through `format!`, which matters for a CSV of 40 columns × 10⁴ rows).
 
 use std::io::Write;
 
 /// `str(numpy.float64(x))` / Python `repr(float)`: shortest round-trip digits; `nan`, `inf`,
 /// `-inf`.
 pub fn format_repr(x: f64) -> String {
+    let mut out = Vec::with_capacity(24);
+    write_repr(&mut out, x);
+    // only ASCII is written
+    String::from_utf8(out).expect("ASCII")
+}
+
+/// Append `str(numpy.float64(x))` (see [`format_repr`]) to `out`.
+pub fn write_repr(out: &mut Vec<u8>, x: f64) {
     if x.is_nan() {
-        return "nan".into();
+        out.extend_from_slice(b"nan");
+        return;
+    }
+    if x.is_sign_negative() {
+        out.push(b'-');
     }
     if x.is_infinite() {
-        return if x > 0.0 { "inf".into() } else { "-inf".into() };
+        out.extend_from_slice(b"inf");
+        return;
     }
-    // Rust's `{:e}` without a precision prints the shortest round-trip digits.
-    let e = format!("{:e}", x.abs());
-    let (mant, exp) = e.split_once('e').expect("exponent");
-    let exp: i32 = exp.parse().expect("exponent");
-    let sign = if x.is_sign_negative() { "-" } else { "" };
     if x == 0.0 {
-        return format!("{sign}0.0");
+        out.extend_from_slice(b"0.0");
+        return;
     }
+    let mut buf = ryu::Buffer::new();
+    let s = buf.format_finite(x.abs()).as_bytes();
+    // Significant digits d1 d2 … dn and `point` with |x| = 0.d1d2…dn × 10^point.
+    let mut digits = [0u8; 32];
+    let (mut nd, mut point, mut seen_point) = (0usize, 0i32, false);
+    let mut i = 0;
+    while i < s.len() {
+        let c = s[i];
+        match c {
+            b'.' => seen_point = true,
+            b'e' | b'E' => break,
+            b'0' if nd == 0 => {
+                if seen_point {
+                    point -= 1;
+                }
+            }
+            _ => {
+                digits[nd] = c;
+                nd += 1;
+                if !seen_point {
+                    point += 1;
+                }
+            }
+        }
+        i += 1;
+    }
+    if i < s.len() {
+        // exponent part of ryu's scientific form
+        let (mut neg, mut e) = (false, 0i32);
+        for &c in &s[i + 1..] {
+            match c {
+                b'-' => neg = true,
+                b'0'..=b'9' => e = e * 10 + i32::from(c - b'0'),
+                _ => {}
+            }
+        }
+        point += if neg { -e } else { e };
+    }
+    while nd > 1 && digits[nd - 1] == b'0' {
+        nd -= 1;
+    }
+    let digits = &digits[..nd];
+    let exp = point - 1; // the exponent of the scientific form d1.d2…
     if (-4..16).contains(&exp) {
-        let digits: String = mant.chars().filter(|c| *c != '.').collect();
-        let point = exp + 1; // digits before the decimal point
-        let body = if point <= 0 {
-            format!("0.{}{digits}", "0".repeat((-point) as usize))
-        } else if point as usize >= digits.len() {
-            format!("{digits}{}.0", "0".repeat(point as usize - digits.len()))
+        if point <= 0 {
+            out.extend_from_slice(b"0.");
+            out.extend(std::iter::repeat_n(b'0', (-point) as usize));
+            out.extend_from_slice(digits);
+        } else if point as usize >= nd {
+            out.extend_from_slice(digits);
+            out.extend(std::iter::repeat_n(b'0', point as usize - nd));
+            out.extend_from_slice(b".0");
         } else {
             let (int, frac) = digits.split_at(point as usize);
-            format!("{int}.{frac}")
-        };
-        format!("{sign}{body}")
+            out.extend_from_slice(int);
+            out.push(b'.');
+            out.extend_from_slice(frac);
+        }
     } else {
-        let esign = if exp < 0 { '-' } else { '+' };
-        format!("{sign}{mant}e{esign}{:02}", exp.abs())
+        out.push(digits[0]);
+        if nd > 1 {
+            out.push(b'.');
+            out.extend_from_slice(&digits[1..]);
+        }
+        out.push(b'e');
+        out.push(if exp < 0 { b'-' } else { b'+' });
+        let a = exp.unsigned_abs();
+        if a >= 100 {
+            out.push(b'0' + (a / 100) as u8);
+        }
+        out.push(b'0' + (a / 10 % 10) as u8);
+        out.push(b'0' + (a % 10) as u8);
     }
 }
 
@@ -49,7 +120,7 @@ pub fn format_repr(x: f64) -> String {
 pub struct CsvWriter<W: Write> {
     out: W,
     width: usize,
-    line: String,
+    line: Vec<u8>,
 }
 
 impl<W: Write> CsvWriter<W> {
@@ -60,7 +131,7 @@ impl<W: Write> CsvWriter<W> {
         Ok(CsvWriter {
             out,
             width: names.len(),
-            line: String::new(),
+            line: Vec::with_capacity(32 * names.len()),
         })
     }
 
@@ -70,12 +141,12 @@ impl<W: Write> CsvWriter<W> {
         self.line.clear();
         for (i, v) in values.iter().enumerate() {
             if i > 0 {
-                self.line.push(',');
+                self.line.push(b',');
             }
-            self.line.push_str(&format_repr(*v));
+            write_repr(&mut self.line, *v);
         }
-        self.line.push('\n');
-        self.out.write_all(self.line.as_bytes())
+        self.line.push(b'\n');
+        self.out.write_all(&self.line)
     }
 
     /// Flush and return the writer.
@@ -84,7 +155,6 @@ impl<W: Write> CsvWriter<W> {
         Ok(self.out)
     }
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -110,6 +180,8 @@ mod tests {
             (1.5e-7, "1.5e-07"),
             (-1.5e-300, "-1.5e-300"),
             (100.0, "100.0"),
+            // exactly …797.25: a tie between two 17-digit candidates, Python rounds to even
+            (-1.1496366673247973e15, "-1149636667324797.2"),
             (f64::NAN, "nan"),
             (f64::INFINITY, "inf"),
             (f64::NEG_INFINITY, "-inf"),
@@ -132,6 +204,79 @@ mod tests {
                 assert_eq!(back.to_bits(), x.to_bits(), "{x:e}");
             }
         }
+    }
+
+    /// The previous formatter (through `{:e}`, Grisu/Dragon shortest digits), kept as an
+    /// independent reference for the ryu-based one.
+    fn reference(x: f64) -> String {
+        if x.is_nan() {
+            return "nan".into();
+        }
+        if x.is_infinite() {
+            return if x > 0.0 { "inf".into() } else { "-inf".into() };
+        }
+        let sign = if x.is_sign_negative() { "-" } else { "" };
+        if x == 0.0 {
+            return format!("{sign}0.0");
+        }
+        let e = format!("{:e}", x.abs());
+        let (mant, exp) = e.split_once('e').unwrap();
+        let exp: i32 = exp.parse().unwrap();
+        if (-4..16).contains(&exp) {
+            let digits: String = mant.chars().filter(|c| *c != '.').collect();
+            let point = exp + 1;
+            let body = if point <= 0 {
+                format!("0.{}{digits}", "0".repeat((-point) as usize))
+            } else if point as usize >= digits.len() {
+                format!("{digits}{}.0", "0".repeat(point as usize - digits.len()))
+            } else {
+                let (int, frac) = digits.split_at(point as usize);
+                format!("{int}.{frac}")
+            };
+            format!("{sign}{body}")
+        } else {
+            let esign = if exp < 0 { '-' } else { '+' };
+            format!("{sign}{mant}e{esign}{:02}", exp.abs())
+        }
+    }
+
+    #[test]
+    fn same_as_the_reference_formatter() {
+        let mut xs = vec![f64::MIN_POSITIVE, f64::MAX, f64::MIN, 5e-324, -5e-324];
+        for k in -330..=310 {
+            let p = 10f64.powi(k);
+            xs.extend([p, -p, p * 1.5, p * 0.999_999_999_999_999_9, p * 9.87654321]);
+            xs.extend([p.next_up(), p.next_down()]);
+        }
+        for k in 0..20_000 {
+            xs.push(k as f64 * 0.005);
+            xs.push(k as f64);
+            xs.push(-(k as f64) * 1e-7);
+        }
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            xs.push(f64::from_bits(state));
+            // values in the range of the outputs (accelerations, drifts, forces)
+            xs.push(
+                (state >> 11) as f64 / (1u64 << 53) as f64 * 10f64.powi((state % 24) as i32 - 12),
+            );
+        }
+        let mut ties = 0;
+        for x in xs {
+            let (a, b) = (format_repr(x), reference(x));
+            if a != b {
+                // Rust's `{:e}` rounds an exact tie between two shortest candidates away
+                // from zero, ryu (like Python's repr and numpy) to even: the same length and
+                // both read back to x.
+                assert_eq!(a.len(), b.len(), "{x:e}: {a} vs {b}");
+                assert_eq!(a.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{a}");
+                ties += 1;
+            }
+        }
+        assert!(ties < 100, "{ties} differences");
     }
 
     #[test]

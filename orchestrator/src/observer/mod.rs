@@ -30,14 +30,22 @@ pub trait Observer {
 }
 
 /// Writes every `decimate`-th row (and the last) as fmpy-style CSV. The rows are formatted
-/// and written on a separate thread (the stepping loop only copies them into a channel), so
-/// that text formatting does not slow the co-simulation down.
+/// and written on a separate thread: the stepping loop only copies each row into a batch
+/// buffer of [`CSV_BATCH`] rows, and full batches go through a channel to the writer, which
+/// sends the emptied buffers back for reuse (no allocation per row once a few buffers
+/// exist).
 pub struct CsvObserver<W: Write + Send + 'static> {
     out: Option<W>,
     tx: Option<std::sync::mpsc::SyncSender<Vec<f64>>>,
+    back: Option<std::sync::mpsc::Receiver<Vec<f64>>>,
+    batch: Vec<f64>,
+    width: usize,
     worker: Option<std::thread::JoinHandle<Result<(), String>>>,
     decimate: u64,
 }
+
+/// Rows per batch handed to the CSV writer thread.
+pub const CSV_BATCH: usize = 256;
 
 impl<W: Write + Send + 'static> CsvObserver<W> {
     /// A CSV observer writing to `out`, keeping rows with `step % decimate == 0`.
@@ -45,9 +53,31 @@ impl<W: Write + Send + 'static> CsvObserver<W> {
         CsvObserver {
             out: Some(out),
             tx: None,
+            back: None,
+            batch: Vec::new(),
+            width: 0,
             worker: None,
             decimate: decimate.max(1),
         }
+    }
+
+    /// Hand the current batch to the writer (a recycled buffer replaces it).
+    fn flush_batch(&mut self) -> Result<(), String> {
+        if self.batch.is_empty() {
+            return Ok(());
+        }
+        let tx = self.tx.as_ref().ok_or("CSV observer not started")?;
+        let next = match self.back.as_ref().map(|b| b.try_recv()) {
+            Some(Ok(v)) => v,
+            _ => Vec::with_capacity(self.width * CSV_BATCH),
+        };
+        let full = std::mem::replace(&mut self.batch, next);
+        if tx.send(full).is_err() {
+            // the writer stopped: report its error
+            self.tx = None;
+            return self.finish().and(Err("the CSV writer stopped".into()));
+        }
+        Ok(())
     }
 }
 
@@ -55,32 +85,46 @@ impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
     fn start(&mut self, columns: &[String]) -> Result<(), String> {
         let out = self.out.take().ok_or("CSV observer started twice")?;
         let names = columns.to_vec();
-        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(4096);
+        let width = names.len();
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(16);
+        let (back_tx, back) = std::sync::mpsc::channel::<Vec<f64>>();
         self.worker = Some(std::thread::spawn(move || {
             let names: Vec<&str> = names.iter().map(String::as_str).collect();
             let e = |e: std::io::Error| format!("writing CSV: {e}");
-            let mut w = CsvWriter::new(out, &names).map_err(e)?;
-            for row in rx {
-                w.row(&row).map_err(e)?;
+            let mut w = CsvWriter::new(std::io::BufWriter::with_capacity(1 << 16, out), &names)
+                .map_err(e)?;
+            for mut batch in rx {
+                for row in batch.chunks_exact(width) {
+                    w.row(row).map_err(e)?;
+                }
+                batch.clear();
+                let _ = back_tx.send(batch);
             }
             w.finish().map_err(e)?;
             Ok(())
         }));
+        self.width = width;
+        self.batch = Vec::with_capacity(width * CSV_BATCH);
         self.tx = Some(tx);
+        self.back = Some(back);
         Ok(())
     }
     fn sample(&mut self, step: u64, row: &[f64], last: bool) -> Result<(), String> {
         if step.is_multiple_of(self.decimate) || last {
-            let tx = self.tx.as_ref().ok_or("CSV observer not started")?;
-            if tx.send(row.to_vec()).is_err() {
-                // the writer stopped: report its error
-                self.tx = None;
-                return self.finish().and(Err("the CSV writer stopped".into()));
+            if self.tx.is_none() {
+                return Err("CSV observer not started".into());
+            }
+            self.batch.extend_from_slice(row);
+            if self.batch.len() >= self.width * CSV_BATCH || last {
+                self.flush_batch()?;
             }
         }
         Ok(())
     }
     fn finish(&mut self) -> Result<(), String> {
+        if self.tx.is_some() {
+            self.flush_batch()?;
+        }
         self.tx = None;
         match self.worker.take() {
             Some(h) => h
