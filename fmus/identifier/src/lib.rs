@@ -21,6 +21,7 @@ pub mod linalg;
 pub mod mff;
 pub mod model;
 pub mod models;
+pub mod online;
 pub mod regress;
 pub mod rls;
 pub mod studies;

@@ -50,25 +50,25 @@ pub fn plant(id: i32, dt: f64) -> Result<Sampled, String> {
 }
 
 #[allow(clippy::large_enum_variant)]
-enum Solver {
+pub(crate) enum Solver {
     M(Mff),
     S(Rls),
 }
 
 impl Solver {
-    fn theta(&self) -> &DVector<f64> {
+    pub(crate) fn theta(&self) -> &DVector<f64> {
         match self {
             Solver::M(m) => &m.theta,
             Solver::S(s) => &s.theta,
         }
     }
-    fn lambda(&self, i: usize) -> f64 {
+    pub(crate) fn lambda(&self, i: usize) -> f64 {
         match self {
             Solver::M(m) => m.lambda[i],
             Solver::S(s) => s.lambda,
         }
     }
-    fn f_hat(&self) -> f64 {
+    pub(crate) fn f_hat(&self) -> f64 {
         match self {
             Solver::M(m) => m.f_hat.get(0).copied().unwrap_or(0.0),
             Solver::S(_) => 0.0,
@@ -77,8 +77,8 @@ impl Solver {
 }
 
 /// Drive a solver with `(Φ, y)` per sample; ξ from the first second.
-struct Driver {
-    s: Solver,
+pub(crate) struct Driver {
+    pub(crate) s: Solver,
     warm: usize,
     k: usize,
     /// Running mean of ‖y‖² (time constant 1 s) and its EMA weight.
@@ -88,7 +88,7 @@ struct Driver {
 }
 
 impl Driver {
-    fn new(
+    pub(crate) fn new(
         est: Est,
         theta0: &[f64],
         p0: &[f64],
@@ -123,7 +123,7 @@ impl Driver {
             xi_rel: XI_REL,
         }
     }
-    fn step(&mut self, phi: &DMatrix<f64>, y: &DVector<f64>) -> Result<(), String> {
+    pub(crate) fn step(&mut self, phi: &DMatrix<f64>, y: &DVector<f64>) -> Result<(), String> {
         self.ybar += self.w * (y.norm_squared() - self.ybar);
         match &mut self.s {
             Solver::S(s) => {

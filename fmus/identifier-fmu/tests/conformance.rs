@@ -1,0 +1,120 @@
+//! The export layer's conformance suites on `identifier` (misuse, random call sequences) and
+//! the adapter through the trait: the FMU identifies `shear_building` presets in a loop.
+
+use fmi2_export::{Experiment, Fmi2Model, InstantiateContext, ScalarType};
+use identifier_fmu::{variables as vr, IdentifierFmu};
+use shear_building::{preset, Inputs, ShearBuilding};
+
+#[test]
+fn misuse_suite() {
+    let funcs = fmi2_export::fmi2_functions!(identifier_fmu);
+    let report = fmi2_export::conformance::misuse_suite::<IdentifierFmu>(&funcs);
+    println!("{report}");
+}
+
+#[test]
+fn random_sequences() {
+    let funcs = fmi2_export::fmi2_functions!(identifier_fmu);
+    let report = fmi2_export::conformance::random_sequences::<IdentifierFmu>(&funcs, 2_000, 0x1d);
+    println!("{report}");
+}
+
+fn set(m: &mut IdentifierFmu, name: &str, value: f64) {
+    let s = vr::VARIABLES
+        .iter()
+        .find(|s| s.name == name)
+        .unwrap_or_else(|| panic!("{name}"));
+    match s.scalar_type {
+        ScalarType::Real => m.set_real(s.value_reference, value).unwrap(),
+        _ => m.set_integer(s.value_reference, value as i32).unwrap(),
+    }
+}
+
+/// Broadband deterministic excitation.
+fn ag(t: f64) -> f64 {
+    (3.0 * t).sin() + 0.6 * (7.3 * t).cos() + 0.4 * (1.7 * t).sin() + 0.3 * (13.0 * t).sin()
+}
+
+/// The identifier FMU (preset, algorithm) on the shear_building preset, 20 s at 100 Hz.
+fn run(plant: i32, algorithm: i32, noise: f64) -> IdentifierFmu {
+    let cfg = (preset(plant).unwrap().build)();
+    let n = cfg.n();
+    let mut b = ShearBuilding::new(cfg, 0.0).unwrap();
+    let ctx = InstantiateContext {
+        instance_name: "id".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    let mut m = IdentifierFmu::instantiate(&ctx).unwrap();
+    set(&mut m, "preset", plant as f64);
+    set(&mut m, "algorithm", algorithm as f64);
+    set(&mut m, "noise_ratio", noise);
+    set(&mut m, "sigma_a", 0.02);
+    m.setup_experiment(&Experiment {
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+    })
+    .unwrap();
+    m.enter_initialization().unwrap();
+    m.exit_initialization().unwrap();
+    let h = 0.01;
+    for k in 0..2000 {
+        let t = k as f64 * h;
+        let u = Inputs {
+            ag: ag(t),
+            ..Default::default()
+        };
+        let o = b.outputs(&u);
+        m.set_real(vr::AG, u.ag).unwrap();
+        for i in 0..n {
+            m.set_real(vr::A_MEAS + 1 + i as u32, o.a[i]).unwrap();
+        }
+        m.do_step(t, h).unwrap();
+        b.advance(&u, t, h).unwrap();
+    }
+    m
+}
+
+#[test]
+fn ukf_identifies_the_2dof_building() {
+    let m = run(2, 3, 0.01);
+    for (i, truth) in [12.0, 10.0].iter().enumerate() {
+        let k = m.get_real(vr::K_HAT + 1 + i as u32).unwrap();
+        assert!((k - truth).abs() < 0.02 * truth, "k_hat[{}] = {k}", i + 1);
+    }
+    let c = m.get_real(vr::C_HAT + 1).unwrap();
+    assert!((c - 0.6).abs() < 0.05 * 0.6, "c_hat[1] = {c}");
+}
+
+#[test]
+fn amff_rls_tracks_the_2dof_damage() {
+    let m = run(5, 6, 0.01);
+    let k2 = m.get_real(vr::K_HAT + 2).unwrap();
+    assert!(
+        (k2 - 5.0).abs() < 0.05 * 5.0,
+        "k_hat[2] = {k2} (true 5 after the damage)"
+    );
+    let l = m.get_real(vr::LAMBDA_K + 2).unwrap();
+    assert!((0.9..=1.0).contains(&l), "lambda_k[2] = {l}");
+}
+
+#[test]
+fn invalid_combinations_are_refused_at_initialisation() {
+    let ctx = InstantiateContext {
+        instance_name: "id".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    let mut m = IdentifierFmu::instantiate(&ctx).unwrap();
+    set(&mut m, "algorithm", 7.0);
+    set(&mut m, "n_storeys", 1.0);
+    m.setup_experiment(&Experiment {
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+    })
+    .unwrap();
+    m.enter_initialization().unwrap();
+    assert!(m.exit_initialization().is_err());
+}

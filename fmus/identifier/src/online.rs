@@ -1,0 +1,354 @@
+//! One identifier running online, sample by sample: what the `identifier` FMU wraps.
+//!
+//! [`Online::step`]`(t, h, a_meas, ag, p)` processes the sample at `t` and prepares `[t, t+h]`:
+//! Kalman filters update with the accelerations at t and predict to t + h with `ag`, `p` held
+//! (the plant's zero-order hold); the RLS family forms the regressors of sample t
+//! ([`crate::regress`]) and updates. The estimates are those after the sample at t. The RLS
+//! family needs a constant sample period (the integrators are built for the first h).
+//!
+//! | code | [`Algorithm`] | model | θ / state |
+//! |---|---|---|---|
+//! | 1–4 | EKF, IEKF, UKF, IUKF | linear storeys ([`crate::models::ShearLinear`]) or SDOF Bouc–Wen (5-21) | `[x, ẋ …, k…, c…]` / `[x, ẋ, r, c, k, β, γ, α]` |
+//! | 5 | RLS (one factor λ) | linear storeys, displacement form | `[k…, c…]` |
+//! | 6 | AMFF-RLS | linear storeys, or SDOF force form (5-55) | `[k…, c…]` / `[c, k(, β, γ)]` |
+//! | 7 | AMFF-RLS-UI | linear storeys | `[k…, c…]` + unknown input |
+//!
+//! Measurement noise may be added here (`noise_ratio` > 0): each channel gets
+//! `ratio · RMS_so_far(channel) · N(0,1)` with a seeded generator ([`ground_motion::Rng`]);
+//! `RMS_so_far` is the running RMS from the start (the study code uses the whole-record RMS,
+//! which an online block cannot know). Or add noise upstream and leave `noise_ratio` = 0.
+
+use crate::models::{BoucWenSdof, ShearLinear};
+use crate::regress::{CorrectorSdof, ShearRegressor};
+use crate::studies::rls::{Driver, Est};
+use crate::{Ekf, Model, Ukf};
+use ground_motion::Rng;
+use nalgebra::{DMatrix, DVector};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Algorithm {
+    Ekf = 1,
+    Iekf = 2,
+    Ukf = 3,
+    Iukf = 4,
+    Rls = 5,
+    Amff = 6,
+    AmffUi = 7,
+}
+
+impl Algorithm {
+    pub fn from_code(c: i32) -> Option<Self> {
+        use Algorithm::*;
+        [Ekf, Iekf, Ukf, Iukf, Rls, Amff, AmffUi]
+            .into_iter()
+            .find(|a| *a as i32 == c)
+    }
+    pub fn is_kalman(self) -> bool {
+        (self as i32) <= 4
+    }
+}
+
+/// Storey law assumed by the identifier.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Structure {
+    Linear,
+    /// SDOF Bouc–Wen (5-21), Kalman filters.
+    BoucWen,
+    /// SDOF Bouc–Wen force form (5-55), AMFF-RLS.
+    BoucWenForce,
+}
+
+#[derive(Debug, Clone)]
+pub struct Settings {
+    pub algorithm: Algorithm,
+    pub structure: Structure,
+    pub m: Vec<f64>,
+    /// Initial guesses.
+    pub k0: Vec<f64>,
+    pub c0: Vec<f64>,
+    /// Bouc–Wen initial guesses β, γ, α (exponent).
+    pub bw0: [f64; 3],
+    /// AMFF-RLS force form: also estimate β, γ.
+    pub hysteresis: bool,
+    /// AMFF-RLS-UI: 0 = ground motion unknown (a_meas relative to the ground), j = load on floor j.
+    pub unknown_floor: usize,
+    /// RLS family initial covariance P₀ (per parameter; for the SDOF force form in the
+    /// thesis's kN units, i.e. ×1e6 for c, k and ×1e-6 for β, γ in SI).
+    pub p0: f64,
+    pub lambda_sff: f64,
+    pub fc: f64,
+    /// KF measurement noise sd of a_meas and of ag [m/s²].
+    pub sigma_a: f64,
+    pub sigma_ag: f64,
+    pub noise_ratio: f64,
+    pub seed: u64,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct Estimates {
+    pub k: Vec<f64>,
+    pub c: Vec<f64>,
+    pub lambda_k: Vec<f64>,
+    pub lambda_c: Vec<f64>,
+    /// β, γ, α.
+    pub bw: [f64; 3],
+    pub u_hat: f64,
+    /// Kalman filters only: estimated relative displacements and velocities.
+    pub x: Vec<f64>,
+    pub v: Vec<f64>,
+}
+
+#[allow(clippy::large_enum_variant)]
+enum Engine {
+    E(Ekf),
+    U(Ukf),
+    Shear(ShearRegressor, Driver),
+    Sdof(CorrectorSdof, Driver),
+}
+
+pub struct Online {
+    s: Settings,
+    eng: Option<Engine>,
+    est: Estimates,
+    rng: Rng,
+    sumsq: Vec<f64>,
+    count: f64,
+    dt: f64,
+}
+
+fn diag(v: &[f64]) -> DMatrix<f64> {
+    DMatrix::from_diagonal(&DVector::from_column_slice(v))
+}
+
+impl Online {
+    pub fn new(s: Settings) -> Result<Self, String> {
+        let n = s.m.len();
+        if n == 0 || s.k0.len() != n || s.c0.len() != n {
+            return Err("m, k0, c0 must have n_storeys entries".into());
+        }
+        if s.structure != Structure::Linear && n != 1 {
+            return Err("Bouc-Wen structures are SDOF (n_storeys = 1)".into());
+        }
+        match (s.structure, s.algorithm.is_kalman()) {
+            (Structure::BoucWen, false) => return Err("structure 1 (Bouc-Wen) needs a Kalman filter (1-4)".into()),
+            (Structure::BoucWenForce, true) => return Err("structure 2 (force form) needs AMFF-RLS (6)".into()),
+            (Structure::BoucWenForce, false) if s.algorithm != Algorithm::Amff => {
+                return Err("structure 2 (force form): only AMFF-RLS (6); with unknown ground motion it is not identifiable".into())
+            }
+            _ => {}
+        }
+        if s.algorithm == Algorithm::AmffUi && (s.unknown_floor > n || n < 2) {
+            return Err("AMFF-RLS-UI needs n_storeys >= 2 (more measurements than unknown inputs) and unknown_floor <= n_storeys".into());
+        }
+        let est = Estimates {
+            k: s.k0.clone(),
+            c: s.c0.clone(),
+            lambda_k: vec![1.0; n],
+            lambda_c: vec![1.0; n],
+            bw: s.bw0,
+            u_hat: 0.0,
+            x: vec![0.0; n],
+            v: vec![0.0; n],
+        };
+        Ok(Self {
+            rng: Rng::new(s.seed),
+            sumsq: vec![0.0; n + 1],
+            count: 0.0,
+            eng: None,
+            est,
+            dt: 0.0,
+            s,
+        })
+    }
+
+    pub fn estimates(&self) -> &Estimates {
+        &self.est
+    }
+
+    fn build(&self, h: f64) -> Engine {
+        let s = &self.s;
+        let n = s.m.len();
+        let sc = |v: f64, d: f64| if v.abs() > 0.0 { 2.0 * v.abs() } else { d };
+        if s.algorithm.is_kalman() {
+            let (x0, p0, q) = if s.structure == Structure::BoucWen {
+                let m = BoucWenSdof { m: s.m[0] };
+                let x0 = vec![
+                    0.0, 0.0, 0.0, s.c0[0], s.k0[0], s.bw0[0], s.bw0[1], s.bw0[2],
+                ];
+                let mut p0 = vec![1e-6; 8];
+                let mut q = vec![1e-12; 8];
+                q[1] = (s.sigma_ag * h).powi(2).max(1e-12);
+                for j in 3..8 {
+                    let v = sc(x0[j], m.scale(j));
+                    p0[j] = v * v;
+                    q[j] = 1e-10 * v * v;
+                }
+                (x0, p0, q)
+            } else {
+                let mut x0 = vec![1e-4; 2 * n];
+                x0.extend(&s.k0);
+                x0.extend(&s.c0);
+                let mut p0 = vec![1e-6; 4 * n];
+                let mut q = vec![1e-12; 4 * n];
+                for i in 0..n {
+                    q[2 * i + 1] = (s.sigma_ag * h).powi(2).max(1e-12);
+                }
+                for j in 2 * n..4 * n {
+                    let v = sc(x0[j], 1.0);
+                    p0[j] = v * v;
+                    q[j] = 1e-10 * v * v;
+                }
+                (x0, p0, q)
+            };
+            let ny = if s.structure == Structure::BoucWen {
+                1
+            } else {
+                n
+            };
+            let r = vec![s.sigma_a.powi(2).max(1e-12); ny];
+            let x0 = DVector::from_vec(x0);
+            return match s.algorithm {
+                Algorithm::Ekf => Engine::E(Ekf::new(x0, diag(&p0), diag(&q), diag(&r))),
+                Algorithm::Iekf => {
+                    Engine::E(Ekf::new(x0, diag(&p0), diag(&q), diag(&r)).iterated(5, 1e-2))
+                }
+                Algorithm::Ukf => Engine::U(Ukf::new(x0, diag(&p0), diag(&q), diag(&r))),
+                _ => Engine::U(Ukf::new(x0, diag(&p0), diag(&q), diag(&r)).iterated(4, 0.5)),
+            };
+        }
+        let est = match s.algorithm {
+            Algorithm::Rls => Est::Sff(s.lambda_sff),
+            Algorithm::Amff => Est::Amff,
+            _ => Est::AmffUi,
+        };
+        if s.structure == Structure::BoucWenForce {
+            let np = if s.hysteresis { 4 } else { 2 };
+            let th0 = [s.c0[0], s.k0[0], s.bw0[0], s.bw0[1]];
+            let t_mem = [2.0, 0.5, 0.5, 0.5];
+            // P₀ in the thesis's kN units: SI P_{i,0} = p0·s_i², s = (1e3, 1e3, 1e-3, 1e-3)
+            let p0 = [s.p0 * 1e6, s.p0 * 1e6, s.p0 * 1e-6, s.p0 * 1e-6];
+            let d = Driver::new(est, &th0[..np], &p0[..np], h, &t_mem[..np], None);
+            return Engine::Sdof(CorrectorSdof::new(s.m[0], s.bw0[2], h, s.fc), d);
+        }
+        let reg = ShearRegressor::new(s.m.clone(), h, s.fc);
+        let eta = (est == Est::AmffUi).then(|| match s.unknown_floor {
+            0 => reg.eta_ground(),
+            j => reg.eta_load(j),
+        });
+        let mut th0 = s.k0.clone();
+        th0.extend(&s.c0);
+        let mut t_mem = vec![0.5; n];
+        t_mem.extend(vec![2.0; n]);
+        let d = Driver::new(est, &th0, &vec![s.p0; 2 * n], h, &t_mem, eta);
+        Engine::Shear(reg, d)
+    }
+
+    fn noisy(&mut self, ch: usize, v: f64) -> f64 {
+        self.sumsq[ch] += v * v;
+        if self.s.noise_ratio <= 0.0 {
+            return v;
+        }
+        let rms = (self.sumsq[ch] / self.count).sqrt();
+        v + self.s.noise_ratio * rms * self.rng.normal()
+    }
+
+    /// Process the sample at `t` (see the module docs).
+    pub fn step(
+        &mut self,
+        t: f64,
+        h: f64,
+        a_meas: &[f64],
+        ag: f64,
+        p: &[f64],
+    ) -> Result<(), String> {
+        let n = self.s.m.len();
+        if self.eng.is_none() {
+            self.dt = h;
+            self.eng = Some(self.build(h));
+        }
+        if !self.s.algorithm.is_kalman() && (h - self.dt).abs() > 1e-9 * self.dt {
+            return Err(format!("RLS needs a constant step: {h} after {}", self.dt));
+        }
+        self.count += 1.0;
+        let a: Vec<f64> = (0..n).map(|i| self.noisy(i, a_meas[i])).collect();
+        let ag = self.noisy(n, ag);
+        let s = &self.s;
+        let e = &mut self.est;
+        match self.eng.as_mut().expect("built") {
+            Engine::E(_) | Engine::U(_) => {
+                let mut u = vec![ag];
+                u.extend_from_slice(&p[..n]);
+                let (m_bw, m_lin) = (BoucWenSdof { m: s.m[0] }, ShearLinear { m: s.m.clone() });
+                let model: &dyn Model = if s.structure == Structure::BoucWen {
+                    &m_bw
+                } else {
+                    &m_lin
+                };
+                let y = DVector::from_column_slice(&a[..model.ny()]);
+                let x = match self.eng.as_mut().expect("built") {
+                    Engine::E(f) => {
+                        f.update(model, &y, &u)?;
+                        let x = f.x.as_slice().to_vec();
+                        f.predict(model, &u, t, h);
+                        x
+                    }
+                    Engine::U(f) => {
+                        f.update(model, &y, &u)?;
+                        let x = f.x.as_slice().to_vec();
+                        f.predict(model, &u, t, h)?;
+                        x
+                    }
+                    _ => unreachable!(),
+                };
+                if s.structure == Structure::BoucWen {
+                    (e.x[0], e.v[0], e.c[0], e.k[0]) = (x[0], x[1], x[3], x[4]);
+                    e.bw = [x[5], x[6], x[7]];
+                } else {
+                    for i in 0..n {
+                        (e.x[i], e.v[i]) = (x[2 * i], x[2 * i + 1]);
+                        (e.k[i], e.c[i]) = (x[2 * n + i], x[3 * n + i]);
+                    }
+                }
+            }
+            Engine::Sdof(reg, d) => {
+                if let Some((phi, y)) = reg.step(a[0], a[0] - ag, p[0]) {
+                    let np = d.s.theta().len();
+                    d.step(&phi.columns(0, np).into_owned(), &y)?;
+                }
+                let th = d.s.theta();
+                (e.c[0], e.k[0]) = (th[0], th[1]);
+                if th.len() == 4 {
+                    (e.bw[0], e.bw[1]) = (th[2], th[3]);
+                }
+                (e.lambda_c[0], e.lambda_k[0]) = (d.s.lambda(0), d.s.lambda(1));
+            }
+            Engine::Shear(reg, d) => {
+                let ui = s.algorithm == Algorithm::AmffUi;
+                let mut ar = vec![0.0; n];
+                let mut lhs = vec![0.0; n];
+                for i in 0..n {
+                    let pk = if ui && s.unknown_floor == i + 1 {
+                        0.0
+                    } else {
+                        p[i]
+                    };
+                    ar[i] = if ui && s.unknown_floor == 0 {
+                        a[i]
+                    } else {
+                        a[i] - ag
+                    };
+                    lhs[i] = s.m[i] * a[i] - pk;
+                }
+                let (phi, y) = reg.step(&ar, &lhs);
+                d.step(&phi, &y)?;
+                let th = d.s.theta();
+                for i in 0..n {
+                    (e.k[i], e.c[i]) = (th[i], th[n + i]);
+                    (e.lambda_k[i], e.lambda_c[i]) = (d.s.lambda(i), d.s.lambda(n + i));
+                }
+                e.u_hat = d.s.f_hat();
+            }
+        }
+        Ok(())
+    }
+}
