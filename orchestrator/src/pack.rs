@@ -49,6 +49,11 @@ pub const REGISTRY: &[Packable] = &[
         cdylib: "libcontroller_fmu.so",
         crate_dir: "fmus/controller-fmu",
     },
+    Packable {
+        id: "identifier",
+        cdylib: "libidentifier_fmu.so",
+        crate_dir: "fmus/identifier-fmu",
+    },
 ];
 
 /// Where to find the workspace and its build output.
