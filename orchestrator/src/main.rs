@@ -85,6 +85,11 @@ enum Command {
         /// Output .ssp file (or folder).
         #[arg(long)]
         out: PathBuf,
+        /// With a built-in system name (uncontrolled, passive-off, passive-on): write the
+        /// folder --out as SystemStructure.ssd + parameters.ssv that reference the FMUs in
+        /// dist/ (relative paths) instead of copying them (examples/benchmark/ssp/).
+        #[arg(long)]
+        ssd_only: bool,
     },
     /// Pack the workspace's FMUs into DIR/<id>.fmu and validate them.
     Pack {
@@ -277,7 +282,14 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Export { system, out } => {
+        Command::Export {
+            system,
+            out,
+            ssd_only,
+        } => {
+            if ssd_only {
+                return orchestrator::benchmark::export::export_cli(&system, &out);
+            }
             let ssp = orchestrator::ssp::read(&system)?;
             let p = orchestrator::ssp::write_ssp(&ssp.spec, &out)?;
             println!("wrote {}", p.display());

@@ -18,6 +18,7 @@
 //! folder, the uncontrolled system co-simulated on the same seeded synthetic motion.
 
 mod cli;
+pub mod export;
 mod report;
 pub mod systems;
 
