@@ -80,7 +80,7 @@ enum Command {
     /// Write a system (.ssp, SSP folder or .ssd) as a self-contained .ssp (or folder):
     /// SystemStructure.ssd + resources/*.fmu + resources/parameters.ssv (for fmpy).
     Export {
-        /// The system.
+        /// The system, or a built-in benchmark system name (coc, active, … with dist/ FMUs).
         system: PathBuf,
         /// Output .ssp file (or folder).
         #[arg(long)]
@@ -106,16 +106,24 @@ enum Command {
         #[arg(long)]
         only: Option<String>,
     },
-    /// Demonstrations (`mr-damper`: force-displacement loops at 0, 2.5, 5, 7.5, 10 V).
+    /// Demonstrations: `mr-damper` (force-displacement loops at 0, 2.5, 5, 7.5, 10 V);
+    /// `semi-active` (the benchmark study: active, COC, MCOC, MaxMin, passive-on, passive-off on
+    /// the synthetic motion, or on the ten records with --records; J table printed, plots).
     Demo {
-        /// Which demo: mr-damper.
+        /// Which demo: mr-damper or semi-active.
         name: String,
-        /// The .fmu.
+        /// The .fmu (mr-damper); semi-active uses the FMUs in its folder.
         #[arg(long, default_value = "dist/mr_damper.fmu")]
         fmu: PathBuf,
-        /// Output folder for CSV and PNG.
-        #[arg(long, default_value = "out/damper-demo")]
-        out: PathBuf,
+        /// Output folder (default out/damper-demo or out/semi-active).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// semi-active: folder of the benchmark records (default: synthetic motion).
+        #[arg(long)]
+        records: Option<PathBuf>,
+        /// semi-active: cases run in parallel.
+        #[arg(long, default_value_t = 2)]
+        jobs: usize,
     },
     /// The 20-storey benchmark: the ten earthquakes through SYSTEMs, J1-J17 as table.csv/table.md.
     Benchmark {
@@ -146,6 +154,9 @@ enum Command {
         /// jacobi or gauss-seidel.
         #[arg(long, default_value = "gauss-seidel")]
         algorithm: String,
+        /// Base step h [s] of the built-in systems (and the controller's dt_control).
+        #[arg(long, default_value_t = 0.005)]
+        step: f64,
     },
     /// Compute the controller's LQG design (layout, sensors, weights) and write the JSON
     /// design file the controller FMU loads (`design` parameter).
@@ -290,8 +301,24 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             if ssd_only {
                 return orchestrator::benchmark::export::export_cli(&system, &out);
             }
-            let ssp = orchestrator::ssp::read(&system)?;
-            let p = orchestrator::ssp::write_ssp(&ssp.spec, &out)?;
+            // a built-in benchmark system name (coc, active, passive-on, …; FMUs from dist/)
+            let builtin = system
+                .to_str()
+                .filter(|_| !system.exists())
+                .and_then(orchestrator::benchmark::systems::Variant::parse);
+            let spec = match builtin {
+                Some(v) => {
+                    use orchestrator::benchmark::systems;
+                    let dist = std::path::Path::new("dist");
+                    let dist = match dist.is_dir() {
+                        true => dist.to_path_buf(),
+                        false => orchestrator::benchmark::repo_root().join("dist"),
+                    };
+                    systems::build(v, &systems::DEFAULT_LAYOUT, &dist, 0.005)
+                }
+                None => orchestrator::ssp::read(&system)?.spec,
+            };
+            let p = orchestrator::ssp::write_ssp(&spec, &out)?;
             println!("wrote {}", p.display());
             Ok(ExitCode::SUCCESS)
         }
@@ -307,9 +334,31 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Demo { name, fmu, out } => match name.as_str() {
-            "mr-damper" => orchestrator::demo::mr_damper(&fmu, &out).map(|_| ExitCode::SUCCESS),
-            other => Err(format!("unknown demo {other}; known: mr-damper")),
+        Command::Demo {
+            name,
+            fmu,
+            out,
+            records,
+            jobs,
+        } => match name.as_str() {
+            "mr-damper" => {
+                let out = out.unwrap_or_else(|| "out/damper-demo".into());
+                orchestrator::demo::mr_damper(&fmu, &out).map(|_| ExitCode::SUCCESS)
+            }
+            "semi-active" => {
+                let out = out.unwrap_or_else(|| "out/semi-active".into());
+                let dir = fmu
+                    .parent()
+                    .map_or_else(|| PathBuf::from("."), PathBuf::from);
+                let files = orchestrator::benchmark::semi_active_demo(records, &out, &dir, jobs)?;
+                for f in files {
+                    println!("wrote {}", f.display());
+                }
+                Ok(ExitCode::SUCCESS)
+            }
+            other => Err(format!(
+                "unknown demo {other}; known: mr-damper, semi-active"
+            )),
         },
         Command::Benchmark {
             systems,
@@ -321,8 +370,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             layout,
             normalisers,
             algorithm,
+            step,
         } => {
             let a = orchestrator::benchmark::BenchmarkArgs {
+                step,
                 systems,
                 records,
                 out,

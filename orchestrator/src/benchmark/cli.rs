@@ -29,6 +29,43 @@ pub struct BenchmarkArgs {
     pub normalisers: Option<PathBuf>,
     /// Exchange algorithm.
     pub algorithm: Algorithm,
+    /// Base step h [s] (built-in systems; also the controller's dt_control).
+    pub step: f64,
+}
+
+/// The semi-active laws of the study, in the order of thesis Table 4-1 (TSKInv is left out
+/// until the controller has the TSK models: law 5 refuses to initialise).
+pub const STUDY: [&str; 6] = [
+    "active",
+    "coc",
+    "mcoc",
+    "maxmin",
+    "passive-on",
+    "passive-off",
+];
+
+/// `cosim demo semi-active`: the study on the synthetic motion (or `records`), the worst-case
+/// table printed; returns the files written.
+pub fn semi_active_demo(
+    records: Option<PathBuf>,
+    out: &Path,
+    fmus: &Path,
+    jobs: usize,
+) -> Result<Vec<PathBuf>, String> {
+    let synthetic = records.is_none();
+    let a = BenchmarkArgs {
+        systems: STUDY.iter().map(|s| s.to_string()).collect(),
+        records,
+        out: out.to_path_buf(),
+        cases: "all".into(),
+        jobs,
+        fmus: fmus.to_path_buf(),
+        layout: None,
+        normalisers: None,
+        algorithm: Algorithm::GaussSeidel,
+        step: 0.005,
+    };
+    run(&a, synthetic)
 }
 
 /// The repository root (where `cosim` was built).
@@ -38,12 +75,16 @@ pub fn repo_root() -> PathBuf {
 
 /// Run the command; returns the files written.
 pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
+    run(a, false)
+}
+
+fn run(a: &BenchmarkArgs, force_synthetic: bool) -> Result<Vec<PathBuf>, String> {
     let start = Instant::now();
     let default_records = repo_root().join("../shared/data/ground-motions");
     let records = match &a.records {
         Some(r) if !r.is_dir() => return Err(format!("--records {}: not a folder", r.display())),
         Some(r) => Some(r.clone()),
-        None if default_records.is_dir() => Some(default_records),
+        None if default_records.is_dir() && !force_synthetic => Some(default_records),
         None => None,
     };
     let cases = match &records {
@@ -72,7 +113,7 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         None => systems::DEFAULT_LAYOUT,
     };
     let uncontrolled = if records.is_none() {
-        let (spec, _) = super::load_system("uncontrolled", &a.fmus, &layout)?;
+        let (spec, _) = super::load_system("uncontrolled", &a.fmus, &layout, a.step)?;
         Some(run_cases(&spec, &opts)?)
     } else {
         None
@@ -80,7 +121,7 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let norms = normalisers(&opts, uncontrolled.as_deref())?;
     let mut results = Vec::new();
     for s in &a.systems {
-        let (spec, _keep) = super::load_system(s, &a.fmus, &layout)?;
+        let (spec, _keep) = super::load_system(s, &a.fmus, &layout, a.step)?;
         let name = match systems::Variant::parse(s) {
             Some(v) => v.name().to_string(),
             None => spec.name.clone(),
@@ -90,7 +131,7 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let wall = start.elapsed().as_secs_f64();
     let header = format!(
         "# J1–J17 of the 20-storey benchmark\n\nMade by `cosim benchmark {}{} --cases {} --jobs {}` \
-         ({} exchange, h = 0.005 s; records: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
+         ({} exchange, h = {} s; records: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
         a.systems.join(" "),
         a.layout.as_ref().map(|l| format!(" --layout {l}")).unwrap_or_default(),
         a.cases,
@@ -99,13 +140,20 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
             Algorithm::Jacobi => "Jacobi",
             Algorithm::GaussSeidel => "Gauss–Seidel",
         },
+        a.step,
         records
             .as_ref()
             .map_or("synthetic (seeded default of ground_motion)".to_string(), |r| r.display().to_string()),
         layout,
         opts.jobs,
     );
-    let files = write_outputs(&a.out, &results, &norms, &header)?;
+    let mut files = write_outputs(&a.out, &results, &norms, &header)?;
+    files.extend(super::plots::write_plots(&a.out, &results)?);
+    println!(
+        "worst case over {} case(s) (J1-J10 normalised by the uncontrolled responses):\n{}",
+        opts.cases.len(),
+        super::report::max_table(&results, &norms)
+    );
     eprintln!(
         "benchmark: {} system(s) x {} case(s) in {wall:.1} s",
         results.len(),

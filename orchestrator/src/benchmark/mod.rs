@@ -19,14 +19,15 @@
 
 mod cli;
 pub mod export;
+mod plots;
 mod report;
 pub mod systems;
 
-pub use cli::{benchmark, repo_root, BenchmarkArgs};
-pub use report::{columns, write_outputs, CaseResult};
+pub use cli::{benchmark, repo_root, semi_active_demo, BenchmarkArgs, STUDY};
+pub use report::{columns, write_outputs, CaseResult, Envelopes, Trace};
 
 use crate::algorithm::{Algorithm, Execution, RunConfig};
-use crate::evaluation::{self as ev, CaseSignals, ControlSystem, Damage, DeviceGroup};
+use crate::evaluation::{self as ev, CaseSignals, Damage, DeviceGroup};
 use crate::observer::TimeSeries;
 use crate::system::{SystemSpec, Value};
 use std::path::{Path, PathBuf};
@@ -140,9 +141,10 @@ pub fn load_system(
     arg: &str,
     fmu_dir: &Path,
     layout: &systems::Layout,
+    h: f64,
 ) -> Result<(SystemSpec, Option<crate::ssp::Ssp>), String> {
     match systems::Variant::parse(arg) {
-        Some(v) => Ok((systems::build(v, layout, fmu_dir, 0.005), None)),
+        Some(v) => Ok((systems::build(v, layout, fmu_dir, h), None)),
         None => {
             let ssp = crate::ssp::read(Path::new(arg)).map_err(|e| e.to_string())?;
             Ok((ssp.spec.clone(), Some(ssp)))
@@ -193,7 +195,8 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
     s.experiment.start = 0.0;
     s.experiment.stop = Some(stop);
     s.experiment.step = Some(h);
-    let dampers = systems::dampers(&s);
+    let dampers = systems::device_forces(&s);
+    let trace_vars = trace_variables(&s);
     let mut names: Vec<String> = Vec::new();
     for q in ["d", "dv", "a"] {
         names.extend((1..=20).map(|i| format!("bldg.{q}[{i}]")));
@@ -208,7 +211,16 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
         "peak_vel",
     ];
     names.extend(end_names.iter().map(|n| format!("bldg.{n}")));
-    names.extend(dampers.iter().map(|(_, d, _)| format!("{d}.force")));
+    names.extend(dampers.iter().map(|(_, f, _)| f.clone()));
+    names.extend(trace_vars.iter().flatten().cloned());
+    let desired: Vec<String> = match s.find(systems::CONTROLLER) {
+        Some(_) => dampers
+            .iter()
+            .map(|(i, _, _)| format!("ctrl.f_des[{i}]"))
+            .collect(),
+        None => Vec::new(),
+    };
+    names.extend(desired.iter().cloned());
     let cfg = RunConfig::from_spec(&s)?.algorithm(opts.algorithm);
     let t = Instant::now();
     let ex = Execution::new(&s, cfg).map_err(|e| format!("{}: {e}", case.id))?;
@@ -251,18 +263,42 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
                 Ok(DeviceGroup {
                     storey: *i,
                     n_devices: *n,
-                    force: col(&format!("{d}.force"))?,
+                    force: col(d)?,
                     stroke: drift[i - 1].clone(),
                     velocity: dv[i - 1].clone(),
                 })
             })
             .collect::<Result<_, String>>()?,
-        control: ControlSystem {
-            devices: dampers.iter().map(|d| d.2).sum(),
-            sensors: 0,
-            controller_states: 0,
-        },
+        control: systems::control_counts(&s, &dampers),
         drift,
+    };
+    let envelopes = Envelopes {
+        drift_ratio: (0..20)
+            .map(|i| peak(&signals.drift[i]) / ev::STOREY_HEIGHTS[i])
+            .collect(),
+        accel: signals.accel.iter().map(|a| peak(a)).collect(),
+    };
+    let tracking = if desired.is_empty() {
+        None
+    } else {
+        let (mut e2, mut d2) = (0.0, 0.0);
+        for ((_, f, _), fd) in dampers.iter().zip(&desired) {
+            for (a, b) in col(f)?.iter().zip(col(fd)?) {
+                e2 += (a - b) * (a - b);
+                d2 += b * b;
+            }
+        }
+        Some(if d2 > 0.0 { (e2 / d2).sqrt() } else { 0.0 })
+    };
+    let trace = match &trace_vars {
+        Some([fd, f, v]) => Some(Trace {
+            storey: TRACE_STOREY,
+            h,
+            f_des: col(fd)?,
+            force: col(f)?,
+            voltage: col(v)?,
+        }),
+        None => None,
     };
     let responses = signals.responses(&ev::STOREY_HEIGHTS)?;
     Ok(CaseResult {
@@ -272,7 +308,29 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
         steps: stats.steps,
         wall,
         overhead: stats.overhead(),
+        envelopes,
+        trace,
+        tracking,
     })
+}
+
+/// The storey whose desired / produced force and voltage are kept (Figs. 4.13–4.16).
+pub const TRACE_STOREY: usize = 20;
+
+fn peak(x: &[f64]) -> f64 {
+    x.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+/// `ctrl.f_des[20]`, the storey-20 force and `ctrl.voltage[20]` of a controlled system.
+fn trace_variables(s: &SystemSpec) -> Option<[String; 3]> {
+    s.find(systems::CONTROLLER)?;
+    let i = TRACE_STOREY;
+    let force = systems::device_forces(s).into_iter().find(|d| d.0 == i)?.1;
+    Some([
+        format!("ctrl.f_des[{i}]"),
+        force,
+        format!("ctrl.voltage[{i}]"),
+    ])
 }
 
 /// Run every case of `opts` through `spec` on `opts.jobs` threads; results in case order.
