@@ -104,7 +104,8 @@ pub fn panels(path: &Path, x_label: &str, rows: &[(&str, &str, Vec<Curve>)]) -> 
         mesh.draw().map_err(|x| e(&x))?;
         for (i, c) in curves.iter().enumerate() {
             let col = Palette99::pick(i).to_rgba();
-            let style = col.stroke_width(if c.dashed { 1 } else { 2 });
+            // width 1: plotters draws thick near-vertical segments with long spikes
+            let style = col.stroke_width(1);
             let s = if c.dashed {
                 let pts: Vec<_> = c.pts.iter().map(clamp).collect();
                 ch.draw_series(DashedLineSeries::new(pts, 6, 4, style))
