@@ -30,90 +30,112 @@ pub fn write_repr(out: &mut Vec<u8>, x: f64) {
         out.extend_from_slice(b"nan");
         return;
     }
+    // at most 1 sign + 17 digits + 21 zeros of a positional form, or 17 digits + e-308
+    let mut b = [0u8; 48];
+    let mut n = 0;
     if x.is_sign_negative() {
-        out.push(b'-');
+        b[0] = b'-';
+        n = 1;
     }
     if x.is_infinite() {
-        out.extend_from_slice(b"inf");
+        b[n..n + 3].copy_from_slice(b"inf");
+        out.extend_from_slice(&b[..n + 3]);
         return;
     }
     if x == 0.0 {
-        out.extend_from_slice(b"0.0");
+        b[n..n + 3].copy_from_slice(b"0.0");
+        out.extend_from_slice(&b[..n + 3]);
         return;
     }
     let mut buf = ryu::Buffer::new();
     let s = buf.format_finite(x.abs()).as_bytes();
-    // Significant digits d1 d2 … dn and `point` with |x| = 0.d1d2…dn × 10^point.
-    let mut digits = [0u8; 32];
-    let (mut nd, mut point, mut seen_point) = (0usize, 0i32, false);
+    // Fast path: ryu's positional form (`123.25`, `100.0`, `0.00125`) is numpy's whenever
+    // 1e-4 <= |x| < 1e16 (at most 16 integer digits, not `0.0000…`).
+    let dot = s.iter().position(|&c| c == b'.');
+    if let Some(d) = dot {
+        if d <= 16 && !s.starts_with(b"0.0000") && !s.contains(&b'e') {
+            out.extend_from_slice(&b[..n]);
+            out.extend_from_slice(s);
+            return;
+        }
+    }
+    // Significant digits d1 d2 … dk and `point` with |x| = 0.d1d2…dk × 10^point.
+    let mut digits = [0u8; 24];
+    let (mut k, mut point, mut seen_point) = (0usize, 0i32, false);
     let mut i = 0;
     while i < s.len() {
         let c = s[i];
-        match c {
-            b'.' => seen_point = true,
-            b'e' | b'E' => break,
-            b'0' if nd == 0 => {
-                if seen_point {
-                    point -= 1;
-                }
-            }
-            _ => {
-                digits[nd] = c;
-                nd += 1;
-                if !seen_point {
-                    point += 1;
-                }
-            }
+        if c == b'.' {
+            seen_point = true;
+        } else if c == b'e' {
+            break;
+        } else if c == b'0' && k == 0 {
+            point -= i32::from(seen_point);
+        } else {
+            digits[k] = c;
+            k += 1;
+            point += i32::from(!seen_point);
         }
         i += 1;
     }
     if i < s.len() {
-        // exponent part of ryu's scientific form
-        let (mut neg, mut e) = (false, 0i32);
-        for &c in &s[i + 1..] {
-            match c {
-                b'-' => neg = true,
-                b'0'..=b'9' => e = e * 10 + i32::from(c - b'0'),
-                _ => {}
-            }
-        }
+        // the exponent of ryu's scientific form
+        let (neg, start) = if s[i + 1] == b'-' {
+            (true, i + 2)
+        } else {
+            (false, i + 1)
+        };
+        let e = s[start..]
+            .iter()
+            .fold(0i32, |e, &c| e * 10 + i32::from(c - b'0'));
         point += if neg { -e } else { e };
     }
-    while nd > 1 && digits[nd - 1] == b'0' {
-        nd -= 1;
+    while k > 1 && digits[k - 1] == b'0' {
+        k -= 1;
     }
-    let digits = &digits[..nd];
     let exp = point - 1; // the exponent of the scientific form d1.d2…
     if (-4..16).contains(&exp) {
         if point <= 0 {
-            out.extend_from_slice(b"0.");
-            out.extend(std::iter::repeat_n(b'0', (-point) as usize));
-            out.extend_from_slice(digits);
-        } else if point as usize >= nd {
-            out.extend_from_slice(digits);
-            out.extend(std::iter::repeat_n(b'0', point as usize - nd));
-            out.extend_from_slice(b".0");
+            let z = (-point) as usize;
+            b[n..n + 2 + z].fill(b'0');
+            b[n + 1] = b'.';
+            n += 2 + z;
+            b[n..n + k].copy_from_slice(&digits[..k]);
+            n += k;
+        } else if point as usize >= k {
+            let p = point as usize;
+            b[n..n + k].copy_from_slice(&digits[..k]);
+            b[n + k..n + p].fill(b'0');
+            b[n + p..n + p + 2].copy_from_slice(b".0");
+            n += p + 2;
         } else {
-            let (int, frac) = digits.split_at(point as usize);
-            out.extend_from_slice(int);
-            out.push(b'.');
-            out.extend_from_slice(frac);
+            let p = point as usize;
+            b[n..n + p].copy_from_slice(&digits[..p]);
+            b[n + p] = b'.';
+            b[n + p + 1..n + k + 1].copy_from_slice(&digits[p..k]);
+            n += k + 1;
         }
     } else {
-        out.push(digits[0]);
-        if nd > 1 {
-            out.push(b'.');
-            out.extend_from_slice(&digits[1..]);
+        b[n] = digits[0];
+        n += 1;
+        if k > 1 {
+            b[n] = b'.';
+            b[n + 1..n + k].copy_from_slice(&digits[1..k]);
+            n += k;
         }
-        out.push(b'e');
-        out.push(if exp < 0 { b'-' } else { b'+' });
+        b[n] = b'e';
+        b[n + 1] = if exp < 0 { b'-' } else { b'+' };
+        n += 2;
         let a = exp.unsigned_abs();
         if a >= 100 {
-            out.push(b'0' + (a / 100) as u8);
+            b[n] = b'0' + (a / 100) as u8;
+            n += 1;
         }
-        out.push(b'0' + (a / 10 % 10) as u8);
-        out.push(b'0' + (a % 10) as u8);
+        b[n] = b'0' + (a / 10 % 10) as u8;
+        b[n + 1] = b'0' + (a % 10) as u8;
+        n += 2;
     }
+    out.extend_from_slice(&b[..n]);
 }
 
 /// Writes rows as fmpy's `write_csv` does.
