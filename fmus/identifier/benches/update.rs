@@ -52,7 +52,7 @@ fn kalman<M: Model>(name: &str, m: &M, x0: &[f64], kind: usize, n: usize) {
         _ => {
             let mut f = Ukf::new(x0, p0, q, r);
             if kind == 3 {
-                f = f.iterated(4, 0.5);
+                f = f.iterated(2, 0.5);
             }
             for (k, y) in ys.iter().enumerate() {
                 let u = vec![y[ny]; 1 + nx / 4];

@@ -213,7 +213,7 @@ impl Online {
                     Engine::E(Ekf::new(x0, diag(&p0), diag(&q), diag(&r)).iterated(5, 1e-2))
                 }
                 Algorithm::Ukf => Engine::U(Ukf::new(x0, diag(&p0), diag(&q), diag(&r))),
-                _ => Engine::U(Ukf::new(x0, diag(&p0), diag(&q), diag(&r)).iterated(4, 0.5)),
+                _ => Engine::U(Ukf::new(x0, diag(&p0), diag(&q), diag(&r)).iterated(2, 0.5)),
             };
         }
         let est = match s.algorithm {

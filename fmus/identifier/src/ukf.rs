@@ -29,11 +29,11 @@
 //! `x̂_{k,j} = x̂_{k,j−1} + g K_j (y − ŷ_{k,j})`. The
 //! iterate is accepted while (5-20) holds,
 //! `x̃ᵀP_{k,j−1}⁻¹x̃ + ỹ_jᵀR⁻¹ỹ_j < ỹ_{j−1}ᵀR⁻¹ỹ_{j−1}` (`ỹ_j = y − h(x̂_{k,j})`), and then
-//! `g ← η g`. The literal `P_{k,j} = P_{k,j−1} − K_j P_yy K_jᵀ` subtracts the information of
-//! the same measurement once per iteration (P collapses; in the §5.3.2.1 study one noise
-//! seed in five then diverges, c +12 %, α → 12): by default ([`Ukf::iukf_shrink`] = false)
-//! the iterations refine the mean and sigma points are drawn from the UKF-updated `P_{k,1}`,
-//! which is kept. On the first failure the last *accepted* iterate is kept (the thesis's step 7
+//! `g ← η g`. The covariance recursion `P_{k,j} = P_{k,j−1} − K_j P_yy K_jᵀ` is the thesis's
+//! ([`Ukf::iukf_shrink`] = true, default); it subtracts the information of the same
+//! measurement once per accepted iteration, so with many iterations P collapses (in the
+//! §5.3.2.1 study with 4 updates, 4 seeds of 10 then fail). `iukf_shrink = false` keeps the
+//! UKF-updated `P_{k,1}` and iterates the mean only. On the first failure the last *accepted* iterate is kept (the thesis's step 7
 //! keeps `x̂_{k,j}`; we discard an iterate that increased the cost — documented deviation).
 
 use crate::linalg::{inv_spd, sqrt_spd, symmetrise};
@@ -89,8 +89,8 @@ pub struct Ukf {
     pub max_iter: usize,
     /// IUKF gain decay η.
     pub eta: f64,
-    /// IUKF: shrink P at every accepted iteration (the thesis's literal (5-19)); default
-    /// `false` keeps the UKF-updated `P_{k,1}` and iterates the mean only.
+    /// IUKF: shrink P at every accepted iteration (the thesis's (5-19), default); `false`
+    /// keeps the UKF-updated `P_{k,1}` and iterates the mean only.
     pub iukf_shrink: bool,
     /// Propagated sigma points of the last prediction (Augmented mode).
     chi: Vec<DVector<f64>>,
@@ -177,7 +177,7 @@ impl Ukf {
             substeps: 1,
             max_iter: 1,
             eta: 0.5,
-            iukf_shrink: false,
+            iukf_shrink: true,
             chi: Vec::new(),
             last_iter: 0,
         }

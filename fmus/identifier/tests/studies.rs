@@ -99,3 +99,15 @@ fn amff_rls_tracks_the_2dof_storey_2_damage_within_5s() {
     let (_, e) = h.mean_err("k2", 12.0, 15.0);
     assert!(e.abs() < 0.03, "k2 mean error {e:+.3}");
 }
+
+#[test]
+fn twodof_far_guess_5pc_iukf_converges_for_every_seed() {
+    let s = kalman::plant(2, 0.01, 30.0).expect("plant");
+    for seed in 1..=5 {
+        let h = kalman::twodof(&s, Kf::Iukf, 0.05, &TWODOF_X0_FAR, seed).expect("iukf");
+        for n in ["k1", "k2", "c1", "c2"] {
+            let (_, e) = h.final_err(n);
+            assert!(e.abs() < 0.03, "IUKF seed {seed}: {n} error {e:+.4}");
+        }
+    }
+}

@@ -6,7 +6,7 @@
 //! velocity over a sample; states `q_x = 1e-12`, parameters `q_θ = 1e-10·s_θ²`, `P₀` states
 //! 1e-6 and parameters `(s_θ)²` with `s_θ` the parameter's scale (the initial uncertainty is
 //! of the order of the parameter). IEKF: up to 5 iterations, weighted threshold 1e-2; IUKF:
-//! up to 4 updates, η = 0.5.
+//! [`Tuning::default`], η = 0.5.
 
 use super::Histories;
 use crate::models::{BoucWenSdof, ShearLinear};
@@ -41,11 +41,33 @@ enum Filter {
     U(Ukf),
 }
 
+/// IUKF settings (the other filters have none that the studies vary).
+#[derive(Debug, Clone, Copy)]
+pub struct Tuning {
+    /// Measurement updates per sample (1 = UKF).
+    pub iukf_updates: usize,
+    /// The thesis's literal covariance recursion (see [`crate::ukf`]).
+    pub iukf_shrink: bool,
+}
+
+impl Default for Tuning {
+    /// Two updates (one iteration after the UKF) with the thesis's covariance recursion: the
+    /// setting that converged for all 10 seeds in §5.3.2.1 and both §5.3.2.2 cases at 5 %
+    /// (`examples/identification/kalman_2dof/iukf_sensitivity.md`).
+    fn default() -> Self {
+        Self {
+            iukf_updates: 2,
+            iukf_shrink: true,
+        }
+    }
+}
+
 /// Run one filter over measurements `y[k]`, inputs `u[k]`; returns x̂ at every sample.
 #[allow(clippy::too_many_arguments)]
 pub fn run<M: Model>(
     m: &M,
     kf: Kf,
+    tune: Tuning,
     x0: &[f64],
     p0: &[f64],
     q: &[f64],
@@ -60,7 +82,11 @@ pub fn run<M: Model>(
         Kf::Ekf => Filter::E(Ekf::new(x0, d(p0), d(q), d(r))),
         Kf::Iekf => Filter::E(Ekf::new(x0, d(p0), d(q), d(r)).iterated(5, 1e-2)),
         Kf::Ukf => Filter::U(Ukf::new(x0, d(p0), d(q), d(r))),
-        Kf::Iukf => Filter::U(Ukf::new(x0, d(p0), d(q), d(r)).iterated(4, 0.5)),
+        Kf::Iukf => {
+            let mut u = Ukf::new(x0, d(p0), d(q), d(r)).iterated(tune.iukf_updates, 0.5);
+            u.iukf_shrink = tune.iukf_shrink;
+            Filter::U(u)
+        }
     };
     let mut out = Vec::with_capacity(y.len());
     for k in 0..y.len() {
@@ -97,6 +123,17 @@ pub fn plant(id: i32, dt: f64, duration: f64) -> Result<Sampled, String> {
 
 /// §5.3.2.1: SDOF Bouc–Wen, `X = [x, ẋ, r, c, k, β, γ, α]`.
 pub fn sdof(s: &Sampled, kf: Kf, noise: f64, seed: u64) -> Result<Histories, String> {
+    sdof_with(s, kf, Tuning::default(), noise, seed)
+}
+
+/// [`sdof`] with IUKF settings.
+pub fn sdof_with(
+    s: &Sampled,
+    kf: Kf,
+    tune: Tuning,
+    noise: f64,
+    seed: u64,
+) -> Result<Histories, String> {
     let me = measure(s, noise, seed);
     let m = BoucWenSdof { m: 1.0 };
     let sc: Vec<f64> = (0..8).map(|j| m.scale(j)).collect();
@@ -110,7 +147,7 @@ pub fn sdof(s: &Sampled, kf: Kf, noise: f64, seed: u64) -> Result<Histories, Str
     let r = [me.sd_a[0].powi(2).max(1e-12)];
     let y: Vec<Vec<f64>> = me.a[0].iter().map(|v| vec![*v]).collect();
     let u: Vec<Vec<f64>> = me.ag.iter().map(|v| vec![*v]).collect();
-    let xs = run(&m, kf, &SDOF_X0, &p0, &q, &r, &y, &u, s.dt)?;
+    let xs = run(&m, kf, tune, &SDOF_X0, &p0, &q, &r, &y, &u, s.dt)?;
     let mut h = Histories::new(&["x", "v", "r", "c", "k", "beta", "gamma", "alpha"]);
     let truth_p = [0.3, 9.0, 2.0, 1.0, 2.0];
     for (k, x) in xs.iter().enumerate() {
@@ -125,6 +162,18 @@ pub fn sdof(s: &Sampled, kf: Kf, noise: f64, seed: u64) -> Result<Histories, Str
 
 /// §5.3.2.2: 2DOF linear, `X = [x₁, ẋ₁, x₂, ẋ₂, k₁, k₂, c₁, c₂]`.
 pub fn twodof(s: &Sampled, kf: Kf, noise: f64, x0: &[f64], seed: u64) -> Result<Histories, String> {
+    twodof_with(s, kf, Tuning::default(), noise, x0, seed)
+}
+
+/// [`twodof`] with IUKF settings.
+pub fn twodof_with(
+    s: &Sampled,
+    kf: Kf,
+    tune: Tuning,
+    noise: f64,
+    x0: &[f64],
+    seed: u64,
+) -> Result<Histories, String> {
     let me = measure(s, noise, seed);
     let m = ShearLinear { m: vec![1.0, 1.0] };
     let sc = [0.1, 0.3, 0.1, 0.3, 10.0, 10.0, 0.5, 0.5];
@@ -141,7 +190,7 @@ pub fn twodof(s: &Sampled, kf: Kf, noise: f64, x0: &[f64], seed: u64) -> Result<
         .map(|k| vec![me.a[0][k], me.a[1][k]])
         .collect();
     let u: Vec<Vec<f64>> = me.ag.iter().map(|v| vec![*v, 0.0, 0.0]).collect();
-    let xs = run(&m, kf, x0, &p0, &q, &r, &y, &u, s.dt)?;
+    let xs = run(&m, kf, tune, x0, &p0, &q, &r, &y, &u, s.dt)?;
     let mut h = Histories::new(&["x1", "v1", "x2", "v2", "k1", "k2", "c1", "c2"]);
     for (k, x) in xs.iter().enumerate() {
         let tr = [
