@@ -1,6 +1,7 @@
 //! §5.4.3.2: 2DOF linear, El Centro × 0.5, 5 % noise; case 1: k₂ → 5 N/m at 5 s; case 2:
 //! k₁ → 10 at 10 s, k₂ → 9 at 5 s, ramp to 7 at 10 s, → 6 at 10 s. AMFF-RLS (known input),
-//! AMFF-RLS-UI (ground motion unknown) and RLS with one factor λ = 0.95 (Fig. 5.14).
+//! AMFF-RLS-UI (ground motion unknown), RLS with one factor λ = 0.95 (Fig. 5.14) and, as a
+//! diagnostic of the MFF's diagonal P, a full-P RLS-UI with λ = 0.99.
 //!
 //! `cargo run --release -p identifier --example rls_2dof`
 
@@ -24,14 +25,22 @@ fn main() {
         "overshoot k1 / c1 / c2 (5–10 s)",
         "rms err û / rms u (2–15 s)",
     ]);
+    let all = [
+        (Est::Amff, "AMFF-RLS", 0.05),
+        (Est::AmffUi, "AMFF-RLS-UI", 0.05),
+        (Est::Sff(0.95), "RLS λ = 0.95", 0.05),
+        (Est::SffUi(0.99), "RLS-UI λ = 0.99 (full P)", 0.05),
+        (Est::AmffUi, "AMFF-RLS-UI, 1 % noise", 0.01),
+        (
+            Est::SffUi(0.99),
+            "RLS-UI λ = 0.99 (full P), 1 % noise",
+            0.01,
+        ),
+    ];
     for case in [1, 2] {
         let s = plant(case + 4, 0.01).expect("plant");
-        for (est, name) in [
-            (Est::Amff, "AMFF-RLS"),
-            (Est::AmffUi, "AMFF-RLS-UI"),
-            (Est::Sff(0.95), "RLS λ = 0.95"),
-        ] {
-            let unk = (est == Est::AmffUi).then_some(0);
+        for (est, name, noise) in all {
+            let unk = matches!(est, Est::AmffUi | Est::SffUi(_)).then_some(0);
             let h = shear(
                 &s,
                 &[1.0, 1.0],
@@ -39,7 +48,7 @@ fn main() {
                 &[5.0, 5.0, 0.2, 0.2],
                 1e10,
                 unk,
-                0.05,
+                noise,
                 1,
                 FC,
             )
@@ -73,10 +82,14 @@ fn main() {
                 "–".into()
             });
             t.row(r);
+            if noise < 0.05 {
+                continue;
+            }
             let tag = match est {
                 Est::Amff => "amff",
                 Est::AmffUi => "amff_ui",
                 Est::Sff(_) => "rls_sff",
+                Est::SffUi(_) => "rls_ui_full_p",
             };
             let mut rows = vec![
                 ("stiffnesses [N/m]", "k", curves(&h, &["k1", "k2"], "", 2)),
@@ -106,7 +119,7 @@ fn main() {
     t.write(
         &dir,
         "results",
-        "§5.4.3.2, 5 % noise, dt = 0.01 s, θ₀ = [5, 5, 0.2, 0.2], P₀ = 1e10. Final values at \
+        "§5.4.3.2, 5 % noise unless stated, dt = 0.01 s, θ₀ = [5, 5, 0.2, 0.2], P₀ = 1e10. Final values at \
          30 s (relative error), when the excitation has faded. Overshoot: largest relative \
          deviation of the unchanged parameters over 5–10 s. With unknown input the sensors give \
          accelerations relative to the ground and the estimated input is HP²(ẍ_g).",

@@ -1,6 +1,7 @@
 //! §5.4.3.3: 3DOF linear (m = 98.3 kg ×3; c = 125, 50, 50 N·s/m; k = 5.16e5, 6.84e5,
 //! 6.84e5 N/m), roof load 98.3·3·sin(6t) N, k₁ → 2.16e5 and c₁ → 40 at 5 s, 2 % noise;
-//! AMFF-RLS with the roof load known and AMFF-RLS-UI with it unknown.
+//! AMFF-RLS with the roof load known and AMFF-RLS-UI with it unknown; full-P RLS (known,
+//! unknown) as a diagnostic of the MFF's diagonal P.
 //!
 //! `cargo run --release -p identifier --example rls_3dof`
 
@@ -21,11 +22,22 @@ fn main() {
     h_.extend(names);
     h_.extend(["t(k1 within 5 %)", "rms err û / rms u (10–25 s)"]);
     let mut t = Table::new(&h_);
-    for (est, name) in [(Est::Amff, "AMFF-RLS"), (Est::AmffUi, "AMFF-RLS-UI")] {
-        let unk = (est == Est::AmffUi).then_some(3);
+    for (est, name) in [
+        (Est::Amff, "AMFF-RLS"),
+        (Est::AmffUi, "AMFF-RLS-UI"),
+        (Est::Sff(0.999), "RLS λ = 0.999 (full P)"),
+        (Est::SffUi(0.999), "RLS-UI λ = 0.999 (full P)"),
+    ] {
+        let unk = matches!(est, Est::AmffUi | Est::SffUi(_)).then_some(3);
+        // a full P of 1e20 loses definiteness in round-off: 1e14 for the full-P rows
+        let p0 = if matches!(est, Est::Sff(_) | Est::SffUi(_)) {
+            1e14
+        } else {
+            1e20
+        };
         let s = plant(7, 0.001).expect("plant");
         let th0 = [120.0, 120.0, 120.0, 20.0, 20.0, 20.0];
-        let h = shear(&s, &[98.3; 3], est, &th0, 1e20, unk, 0.02, 1, FC3).expect("rls");
+        let h = shear(&s, &[98.3; 3], est, &th0, p0, unk, 0.02, 1, FC3).expect("rls");
         let mut r = vec![name.to_string()];
         for n in names {
             let (v, e) = h.final_err(n);
@@ -66,13 +78,18 @@ fn main() {
         if unk.is_some() {
             rows.push(("roof load HP²(p₃) [N]", "N", curves(&h, &["u_hat"], "", 20)));
         }
-        let tag = if unk.is_some() { "amff_ui" } else { "amff" };
+        let tag = match est {
+            Est::Amff => "amff",
+            Est::AmffUi => "amff_ui",
+            Est::Sff(_) => "rls_full_p",
+            Est::SffUi(_) => "rls_ui_full_p",
+        };
         plot::panels(&dir.join(format!("{tag}.png")), "t [s]", &rows).expect("plot");
     }
     t.write(
         &dir,
         "results",
-        "§5.4.3.3, 2 % noise, dt = 0.001 s, θ₀: k = 120 N/m, c = 20 N·s/m, P₀ = 1e20; \
+        "§5.4.3.3, 2 % noise, dt = 0.001 s, θ₀: k = 120 N/m, c = 20 N·s/m, P₀ = 1e20 (full-P rows 1e14); \
          final values at 25 s (relative error against the damaged k₁ = 2.16e5, c₁ = 40).",
     );
 }

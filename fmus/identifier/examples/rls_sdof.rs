@@ -39,6 +39,7 @@ fn main() {
                 Est::Amff => "AMFF-RLS",
                 Est::AmffUi => "AMFF-RLS-UI",
                 Est::Sff(_) => "RLS λ = 1",
+                Est::SffUi(_) => "RLS-UI",
             };
             let th = if hyst { "c, k, β, γ" } else { "c, k" };
             let h = match sdof(&s, case, est, hyst, 0.02, 1) {

@@ -7,6 +7,7 @@
 //! L_k = P_{k−1} Φ_kᵀ (λ I_m + Φ_k P_{k−1} Φ_kᵀ)⁻¹        (5-32)
 //! θ̂_k = θ̂_{k−1} + L_k (y_k − Φ_k θ̂_{k−1})              (5-28)
 //! P_k = (I_n − L_k Φ_k) P_{k−1} / λ, symmetrised          (5-33)
+//!     evaluated in Joseph form (I − LΦ)(P/λ)(I − LΦ)ᵀ + LLᵀ (equal in exact arithmetic)
 //! ```
 
 use crate::linalg::{inv_spd, symmetrise};
@@ -17,6 +18,9 @@ pub struct Rls {
     pub theta: DVector<f64>,
     pub p: DMatrix<f64>,
     pub lambda: f64,
+    /// Unknown-input influence matrix η (m × r): Yang, Pan & Lin's LSE-UI with full P.
+    pub eta: Option<DMatrix<f64>>,
+    pub f_hat: DVector<f64>,
 }
 
 impl Rls {
@@ -27,7 +31,18 @@ impl Rls {
             theta: theta0,
             p: DMatrix::identity(n, n) * p0,
             lambda,
+            eta: None,
+            f_hat: DVector::zeros(0),
         }
+    }
+
+    /// With an unknown input `y = Φθ + η f + v` (full-P counterpart of
+    /// [`crate::mff::Mff::unknown_input`]): `S = [ηᵀ(I − ΦL)η]⁻¹`, `f̂ = Sηᵀ(I − ΦL)e`,
+    /// `θ += L(e − ηf̂)`, `P = (I − LΦ)P/λ + LηSηᵀLᵀ`.
+    pub fn unknown_input(mut self, eta: DMatrix<f64>) -> Self {
+        self.f_hat = DVector::zeros(eta.ncols());
+        self.eta = Some(eta);
+        self
     }
 
     /// One update; returns the prior residual `y − Φθ̂_{k−1}`.
@@ -36,10 +51,26 @@ impl Rls {
         let e = y - phi * &self.theta;
         let s = DMatrix::identity(m, m) * self.lambda + phi * &self.p * phi.transpose();
         let l = &self.p * phi.transpose() * inv_spd(&s)?;
-        self.theta += &l * &e;
         let n = self.theta.len();
-        self.p = (DMatrix::identity(n, n) - &l * phi) * &self.p / self.lambda;
+        let mut extra = DMatrix::zeros(n, n);
+        let e_used = match &self.eta {
+            None => e,
+            Some(eta) => {
+                let a = DMatrix::identity(m, m) - phi * &l;
+                let sk = (eta.transpose() * &a * eta)
+                    .try_inverse()
+                    .ok_or("RLS-UI: ηᵀ(I − ΦL)η is singular")?;
+                self.f_hat = &sk * eta.transpose() * &a * &e;
+                let le = &l * eta;
+                extra = &le * &sk * le.transpose();
+                &e - eta * &self.f_hat
+            }
+        };
+        self.theta += &l * &e_used;
+        // Joseph form of (I − LΦ)P/λ (unit noise): stays symmetric PSD under round-off
+        let ilp = DMatrix::identity(n, n) - &l * phi;
+        self.p = &ilp * &self.p * ilp.transpose() / self.lambda + &l * l.transpose() + extra;
         symmetrise(&mut self.p);
-        Ok(e)
+        Ok(e_used)
     }
 }

@@ -134,6 +134,7 @@ fn amff_ui_recovers_parameters_and_unknown_input_noiseless() {
     let mut ui = Mff::new(DVector::zeros(3), 1e8, 1.0)
         .adaptive(1.0, 0.9)
         .unknown_input(eta.clone());
+    let mut full = Rls::new(DVector::zeros(3), 1e8, 0.99).unknown_input(eta.clone());
     let mut rng = Rng::new(11);
     let mut last = (0.0, 0.0);
     for k in 0..3000 {
@@ -141,8 +142,12 @@ fn amff_ui_recovers_parameters_and_unknown_input_noiseless() {
         let f = (0.05 * k as f64).sin();
         let y = &phi * &theta + &eta * f;
         ui.update(&phi, &y).unwrap();
+        full.update(&phi, &y).unwrap();
         last = (ui.f_hat[0], f);
     }
+    assert!((&full.theta - &theta).amax() < 1e-6, "{}", full.theta);
+    assert!((full.f_hat[0] - last.1).abs() < 1e-6);
+    assert!(is_spd(&full.p));
     assert!((&ui.theta - &theta).amax() < 1e-6, "{}", ui.theta);
     assert!((last.0 - last.1).abs() < 1e-6, "{last:?}");
 }

@@ -36,6 +36,8 @@ pub enum Est {
     AmffUi,
     /// RLS with one constant factor λ.
     Sff(f64),
+    /// RLS-UI with one constant factor λ and full P (LSE-UI).
+    SffUi(f64),
 }
 
 /// Plant of preset `id` with its suggested El Centro scale (none for preset 7).
@@ -71,7 +73,7 @@ impl Solver {
     pub(crate) fn f_hat(&self) -> f64 {
         match self {
             Solver::M(m) => m.f_hat.get(0).copied().unwrap_or(0.0),
-            Solver::S(_) => 0.0,
+            Solver::S(s) => s.f_hat.get(0).copied().unwrap_or(0.0),
         }
     }
 }
@@ -98,9 +100,12 @@ impl Driver {
     ) -> Self {
         let th = DVector::from_column_slice(theta0);
         let s = match est {
-            Est::Sff(l) => {
+            Est::Sff(l) | Est::SffUi(l) => {
                 let mut r = Rls::new(th, 1.0, l);
                 r.p = DMatrix::from_diagonal(&DVector::from_column_slice(p0));
+                if let (Est::SffUi(_), Some(e)) = (est, eta) {
+                    r = r.unknown_input(e);
+                }
                 Solver::S(r)
             }
             _ => {
