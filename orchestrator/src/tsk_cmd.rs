@@ -5,6 +5,7 @@ use clap::Subcommand;
 use orchestrator::plot::{loops_png, Series};
 use std::path::Path;
 use tsk_fuzzy::cases::Case;
+use tsk_fuzzy::data::Excitation;
 use tsk_fuzzy::train::{train, TrainOptions};
 
 /// `cosim tsk ...` actions.
@@ -30,6 +31,18 @@ pub enum TskAction {
         /// Fitness-evaluation threads.
         #[arg(long, default_value_t = 2)]
         threads: usize,
+        /// Excitation family: narrowband | broadband (docs/tsk.md).
+        #[arg(long, default_value = "narrowband")]
+        excitation: String,
+        /// Spacing of the acceleration-lag candidates in lag units of 5 ms (1 = thesis).
+        #[arg(long, default_value_t = 8)]
+        lag_step: usize,
+        /// Clustering space: joint (input-output, chromosome 2m+1) | inputs (2m).
+        #[arg(long, default_value = "joint")]
+        clustering: String,
+        /// Reject ratio of the subtractive clustering (Chiu: 0.15).
+        #[arg(long, default_value_t = 0.15)]
+        reject: f64,
     },
 }
 
@@ -43,29 +56,38 @@ pub fn run(action: TskAction) -> Result<(), String> {
             pop,
             gens,
             threads,
-        } => train_cmd(&case, &out, seed, pop, gens, threads),
+            excitation,
+            lag_step,
+            clustering,
+            reject,
+        } => {
+            let joint = match clustering.as_str() {
+                "joint" => true,
+                "inputs" => false,
+                c => return Err(format!("unknown clustering {c}; known: joint, inputs")),
+            };
+            let opt = TrainOptions {
+                seed,
+                pop,
+                gens,
+                threads,
+                excitation: Excitation::parse(&excitation)?,
+                lag_step,
+                joint,
+                reject,
+                ..TrainOptions::default()
+            };
+            train_cmd(&case, &out, &opt)
+        }
     }
 }
 
 /// Run `cosim tsk train --case CASE`.
-pub fn train_cmd(
-    case: &str,
-    out: &Path,
-    seed: u64,
-    pop: usize,
-    gens: usize,
-    threads: usize,
-) -> Result<(), String> {
+pub fn train_cmd(case: &str, out: &Path, opt: &TrainOptions) -> Result<(), String> {
     let case = Case::parse(case)?;
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
-    let opt = TrainOptions {
-        seed,
-        pop,
-        gens,
-        threads,
-        ..TrainOptions::default()
-    };
-    let r = train(case, &opt, |g, pop| {
+    let (seed, pop, gens) = (opt.seed, opt.pop, opt.gens);
+    let r = train(case, opt, |g, pop| {
         if g % 10 == 0 {
             let best = pop.iter().map(|i| i.f[2]).fold(f64::INFINITY, f64::min);
             eprintln!("generation {g}: best RMSE {best:.4}");
@@ -101,8 +123,9 @@ pub fn train_cmd(
     let note = loops_png(
         &out.join("front.png"),
         &format!(
-            "Pareto front, {} (seed {seed}, {pop} x {gens})",
-            case.name()
+            "Pareto front, {} ({}, seed {seed}, {pop} x {gens})",
+            case.name(),
+            opt.excitation.name()
         ),
         "rules",
         &format!("training RMSE [{unit}]"),

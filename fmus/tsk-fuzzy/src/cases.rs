@@ -6,6 +6,15 @@
 //! | `forward-accel` (§4.4.2.1) | ẍ(T-11…T), v(T) (13) | F(T) [kN] | V = 10 V; first 6,500 rows train, last 3,500 test | 6, 18, 8.35 |
 //! | `inverse-controller` (§4.4.2.2) | ẍ(T-13…T), F_d(T), F_MR(T-1) (16) | v(T) [V] | random V | 7, 19, 0.23 |
 //!
+//! **Lag spacing** (`--lag-step s`, default 8 for the acceleration-only cases): the
+//! acceleration candidates are ẍ(T), ẍ(T-s), …, ẍ(T-11s) (forward) / ẍ(T-13s) (controller).
+//! From accelerations alone the stroke velocity is only observable through the curvature of
+//! ẍ over a window comparable with a quarter period of the motion (ẍ ≈ −ω²x for a narrow-band
+//! stroke, so ẍ(T) − ẍ(T−τ) ≈ ω²ẋτ needs ωτ of order 1); at 1 Hz that is 250 ms, against the
+//! thesis's 55 ms (s = 1). s = 8 spans 440 ms (forward) / 520 ms (controller), a quarter
+//! period at ≈ 0.5 Hz; forward-accel on the narrow-band data: test RMSE 515 / 365 / 299 /
+//! 308 kN for s = 1 / 4 / 8 / 12 (docs/tsk.md).
+//!
 //! **Lags.** A lag of k steps means k·Δ with Δ = 0.005 s, the training sample interval,
 //! whatever the sampling of the data: on the validation record (0.001 s) x(T-1) is the
 //! sample 5 rows earlier. Rows without a full history are dropped.
@@ -131,8 +140,18 @@ impl Case {
         (self == Self::ForwardAccel).then_some(10.0)
     }
 
-    /// The candidate inputs.
+    /// The candidate inputs with the thesis's lag spacing (one lag unit between
+    /// acceleration candidates).
     pub fn candidates(self) -> Vec<Candidate> {
+        self.candidates_spaced(1)
+    }
+
+    /// The candidate inputs, the acceleration lags of `forward-accel` and
+    /// `inverse-controller` spaced by `step` lag units (ẍ(T), ẍ(T-step), …); `step` = 1 is
+    /// the thesis's set. `inverse-numerical` ignores `step`. Names carry the lag in lag units
+    /// (e.g. `xdd(T-8)` = 40 ms before T), so a model file is self-describing.
+    pub fn candidates_spaced(self, step: usize) -> Vec<Candidate> {
+        let step = step.max(1);
         let c = |name: String, signal, lag| Candidate { name, signal, lag };
         let lagged = |s: &str, sig, k: usize| {
             let name = if k == 0 {
@@ -155,12 +174,18 @@ impl Case {
                 v
             }
             Self::ForwardAccel => {
-                let mut v: Vec<_> = (0..12).rev().map(|k| lagged("xdd", Signal::A, k)).collect();
+                let mut v: Vec<_> = (0..12)
+                    .rev()
+                    .map(|k| lagged("xdd", Signal::A, k * step))
+                    .collect();
                 v.push(lagged("v", Signal::Volt, 0));
                 v
             }
             Self::InverseController => {
-                let mut v: Vec<_> = (0..14).rev().map(|k| lagged("xdd", Signal::A, k)).collect();
+                let mut v: Vec<_> = (0..14)
+                    .rev()
+                    .map(|k| lagged("xdd", Signal::A, k * step))
+                    .collect();
                 v.push(lagged("Fd", Signal::Force, 0));
                 v.push(lagged("Fmr", Signal::Measured, 1));
                 v
@@ -217,17 +242,26 @@ pub fn stride(dt: f64) -> usize {
     ((LAG_DT / dt).round() as usize).max(1)
 }
 
-/// First row with a full history.
+/// First row with a full history (thesis lag spacing).
 pub fn first_row(case: Case, dt: f64) -> usize {
-    case.candidates().iter().map(|c| c.lag).max().unwrap_or(0) * stride(dt)
+    first_row_of(&case.candidates(), dt)
 }
 
-/// The candidate/target dataset of `case` on record `r`.
+/// First row with a full history of the candidates `cands`.
+pub fn first_row_of(cands: &[Candidate], dt: f64) -> usize {
+    cands.iter().map(|c| c.lag).max().unwrap_or(0) * stride(dt)
+}
+
+/// The candidate/target dataset of `case` on record `r` (thesis lag spacing).
 pub fn dataset(case: Case, r: &Record) -> Dataset {
-    let cands = case.candidates();
+    dataset_of(case, &case.candidates(), r)
+}
+
+/// The dataset of `case` with the candidates `cands` (e.g. [`Case::candidates_spaced`]).
+pub fn dataset_of(case: Case, cands: &[Candidate], r: &Record) -> Dataset {
     let (target, output) = case.output();
     let st = stride(r.dt);
-    let k0 = first_row(case, r.dt);
+    let k0 = first_row_of(cands, r.dt);
     let n = r.x.len();
     Dataset {
         names: cands.iter().map(|c| c.name.clone()).collect(),

@@ -15,6 +15,18 @@
 //! f ~ U(0.3, 3) Hz, Aₖ ∝ 1/fₖ, no envelope, max|x| = 0.15 m; voltage
 //! clamp(5 + 6 sin(2π·0.35 t + φ), 0, 10) — smooth, with saturated stretches at 0 and 10 V.
 //!
+//! **Narrow-band family** ([`Excitation::Narrowband`], the default of `cosim tsk train`):
+//! training *and* validation are drawn from the same family with different seeds —
+//! stroke x(t) = e(t)·Σₖ Aₖ sin(2πfₖt + φₖ) with 3 components, fₖ log-uniform in [0.3, 3] Hz,
+//! Aₖ ∝ wₖ/fₖ (wₖ ~ U(0.5, 1)), slow envelope e(t) = 0.55 + 0.45 sin(2πt/Tₑ + φₑ) with
+//! Tₑ ~ U(20, 40) s, scaled to max|x| = 0.20 m (training) / 0.15 m (validation, so the
+//! validation stays inside the training range); voltage = the random holds/ramps above.
+//! A structure-borne stroke (a floor drift filtered by the building's first modes) is of this
+//! kind: a few dominant frequencies with slowly changing amplitudes. The broadband family
+//! ([`Excitation::Broadband`]: the 12-component training stroke above, validated on the
+//! 3-sinusoid record with the smooth voltage) is kept to show how much the excitation drives
+//! the figures.
+//!
 //! **Simulation**: one device, [`mr_damper::MrDamper`] with the Table 2-1 defaults; sample k
 //! holds (xₖ, ẋₖ, Vₖ) over [tₖ, tₖ₊₁) (zero-order hold) and Fₖ is the force at tₖ, so the
 //! command Vₖ acts on F from k + 1 on (through the first-order filter η = 100 s⁻¹).
@@ -94,6 +106,88 @@ pub fn training_stroke(rng: &mut Rng, n: usize, dt: f64) -> Stroke {
         envelope: (0.55, 0.45, 25.0, rng.range(0.0, TAU)),
     }
     .scaled_to(0.20, n, dt)
+}
+
+/// The excitation family of a training/validation pair (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Excitation {
+    /// 3 sinusoids 0.3–3 Hz with a slow envelope; validation from the same family.
+    #[default]
+    Narrowband,
+    /// 12-component multisine 0.1–5 Hz; validation: 3 sinusoids, smooth voltage.
+    Broadband,
+}
+
+impl Excitation {
+    /// Parse a CLI name.
+    pub fn parse(s: &str) -> Result<Self, String> {
+        match s {
+            "narrowband" => Ok(Self::Narrowband),
+            "broadband" => Ok(Self::Broadband),
+            _ => Err(format!(
+                "unknown excitation {s}; known: narrowband, broadband"
+            )),
+        }
+    }
+
+    /// CLI name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Narrowband => "narrowband",
+            Self::Broadband => "broadband",
+        }
+    }
+
+    /// Training record of this family.
+    pub fn training(self, seed: u64, n: usize, dt: f64, fixed_voltage: Option<f64>) -> Record {
+        match self {
+            Self::Broadband => training_record(seed, n, dt, fixed_voltage),
+            Self::Narrowband => narrowband_record(seed, n, dt, 0.20, fixed_voltage),
+        }
+    }
+
+    /// Held-out validation record of this family (another seed or another family).
+    pub fn validation(self, seed: u64, n: usize, dt: f64, fixed_voltage: Option<f64>) -> Record {
+        match self {
+            Self::Broadband => validation_record(seed, n, dt, fixed_voltage),
+            Self::Narrowband => {
+                narrowband_record(seed ^ 0x3C3C_9696_C3C3_6969, n, dt, 0.15, fixed_voltage)
+            }
+        }
+    }
+}
+
+/// The narrow-band stroke: 3 sinusoids, 0.3–3 Hz, slow envelope (see the module docs).
+pub fn narrowband_stroke(rng: &mut Rng, n: usize, dt: f64, peak: f64) -> Stroke {
+    let components = (0..3)
+        .map(|_| {
+            let f = (0.3f64.ln() + rng.uniform() * 10f64.ln()).exp();
+            (rng.range(0.5, 1.0) / f, f, rng.range(0.0, TAU))
+        })
+        .collect();
+    let period = rng.range(20.0, 40.0);
+    Stroke {
+        components,
+        envelope: (0.55, 0.45, period, rng.range(0.0, TAU)),
+    }
+    .scaled_to(peak, n, dt)
+}
+
+/// A narrow-band record (stroke peak `peak`, random voltage unless `fixed_voltage`).
+pub fn narrowband_record(
+    seed: u64,
+    n: usize,
+    dt: f64,
+    peak: f64,
+    fixed_voltage: Option<f64>,
+) -> Record {
+    let mut rng = Rng::new(seed ^ 0x0123_4567_89AB_CDEF);
+    let stroke = narrowband_stroke(&mut rng, n, dt, peak);
+    let volt = match fixed_voltage {
+        Some(c) => vec![c; n],
+        None => training_voltage(&mut rng, n, dt),
+    };
+    record(&stroke, volt, n, dt)
 }
 
 /// The training voltage: random holds and ramps (see the module docs).

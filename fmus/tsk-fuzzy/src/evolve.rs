@@ -1,15 +1,18 @@
 //! The evolving TSK model of thesis §2.3.2: NSGA-II over the chromosome of §2.3.2.1.
 //!
-//! For m candidate inputs the chromosome has 2m genes: m integer genes in {0, 1} (input
-//! selected or not) followed by m real genes r_a,j ∈ [r_min, r_max] (the neighbourhood radius
-//! of input j in the normalised input space; ignored when input j is not selected). The
-//! thesis gives the length as 2m + 1 without describing the extra gene; none is used here.
+//! For m candidate inputs the chromosome has 2m + 1 genes (the thesis's length): m integer
+//! genes in {0, 1} (input selected or not), m real genes r_a,j ∈ [r_min, r_max] (the
+//! neighbourhood radius of input j in the normalised space; ignored when input j is not
+//! selected) and — our reading of the undescribed extra gene — the radius r_a,y of the output
+//! dimension: the clustering runs in the joint input–output space as in Chiu's method
+//! ([`crate::fit::fit_joint`]). With `FitOptions::joint = false` the chromosome has 2m genes
+//! and the clustering sees the inputs only (the earlier behaviour).
 //!
 //! Objectives (all minimised): number of selected inputs, number of rules (clusters found by
 //! subtractive clustering), and the training RMSE (eq. 2-13 of §2.3.2). A chromosome that
 //! selects no input is the constant model ȳ: objectives (0, 1, std(y)).
 
-use crate::fit::{fit, Dataset, FitOptions, Fitted};
+use crate::fit::{fit_joint, Dataset, FitOptions, Fitted};
 use nsga2::{Config, Individual, Outcome, Problem, Var};
 
 /// Radius bounds of the chromosome.
@@ -41,12 +44,17 @@ pub struct StructureProblem<'a> {
     vars: Vec<Var>,
 }
 
-/// Decoded chromosome: selected candidate indices and their radii.
+/// Decoded chromosome: selected candidate indices and their radii (2m or 2m + 1 genes).
 pub fn decode(x: &[f64]) -> (Vec<usize>, Vec<f64>) {
     let m = x.len() / 2;
     let sel: Vec<usize> = (0..m).filter(|&j| x[j] >= 0.5).collect();
     let radii = sel.iter().map(|&j| x[m + j]).collect();
     (sel, radii)
+}
+
+/// The output radius r_a,y of a 2m + 1 chromosome (`None` for 2m genes).
+pub fn output_radius(x: &[f64]) -> Option<f64> {
+    (x.len() % 2 == 1).then(|| x[x.len() - 1])
 }
 
 impl<'a> StructureProblem<'a> {
@@ -55,6 +63,9 @@ impl<'a> StructureProblem<'a> {
         let m = data.cols.len();
         let mut vars = vec![Var::int(0, 1); m];
         vars.extend(std::iter::repeat_n(Var::real(radius.min, radius.max), m));
+        if fit.joint {
+            vars.push(Var::real(radius.min, radius.max));
+        }
         Self {
             data,
             norm: data.normalisation(),
@@ -66,7 +77,7 @@ impl<'a> StructureProblem<'a> {
     /// Fit the model a chromosome encodes with `opt` (e.g. the QR solver for the final model).
     pub fn fit_chromosome(&self, x: &[f64], opt: &FitOptions) -> Option<Fitted> {
         let (sel, radii) = decode(x);
-        fit(self.data, &self.norm, &sel, &radii, opt)
+        fit_joint(self.data, &self.norm, &sel, &radii, output_radius(x), opt)
     }
 
     fn std_y(&self) -> f64 {

@@ -6,6 +6,8 @@
 //! 2. Subtractive clustering ([`crate::subclust`], radii r_a,j from the chromosome,
 //!    r_b = 1.5 r_a) on a strided subsample of at most `cluster_points` rows gives the number
 //!    of rules c and initial centres.
+//!    With [`fit_joint`] and an output radius, steps 2–3 run in the joint space [u, y′]
+//!    (Chiu / genfis2) and the antecedents take the input part of each centre.
 //! 3. FCM ([`crate::fcm`], m = 2) on the same subsample refines the centres.
 //! 4. Rule r gets Gaussian MFs centred at the FCM centre with σ_rj = r_a,j/√8 (the width
 //!    Chiu's clustering implies; a floor of `sigma_floor` keeps them > 0).
@@ -97,6 +99,10 @@ pub struct FitOptions {
     pub ls: LsMethod,
     /// Minimum σ (normalised units).
     pub sigma_floor: f64,
+    /// Cluster in the joint input–output space (the chromosome then carries the output
+    /// radius as its gene 2m + 1; see [`crate::evolve`]). Used by the structure search;
+    /// [`fit`] itself always clusters the inputs only, [`fit_joint`] decides by its argument.
+    pub joint: bool,
 }
 
 impl Default for FitOptions {
@@ -110,6 +116,7 @@ impl Default for FitOptions {
             },
             ls: LsMethod::Gram,
             sigma_floor: 0.02,
+            joint: true,
         }
     }
 }
@@ -171,13 +178,30 @@ pub fn regression_matrix(u: &[f64], d: usize, centre: &[f64], inv2s2: &[f64]) ->
 }
 
 /// Fit a model on the candidates `sel` with radii `radii` (normalised units, one per
-/// selected input). `norm` is [`Dataset::normalisation`] of the training rows. `None` when
-/// nothing is selected or the least squares fails.
+/// selected input), clustering in the input space only. `norm` is
+/// [`Dataset::normalisation`] of the training rows. `None` when nothing is selected or the
+/// least squares fails.
 pub fn fit(
     ds: &Dataset,
     norm: &[(f64, f64)],
     sel: &[usize],
     radii: &[f64],
+    opt: &FitOptions,
+) -> Option<Fitted> {
+    fit_joint(ds, norm, sel, radii, None, opt)
+}
+
+/// As [`fit`], but with `out_radius = Some(r_y)` the subtractive clustering and the FCM run
+/// in the joint input–output space [u, y'] (y' = the target normalised to [0, 1] by its
+/// training range; radius r_y in that dimension), as in Chiu's method / genfis2; the rules'
+/// antecedents use the input part of each joint centre. Clustering on [u, y'] puts rules
+/// where the output changes, not only where the inputs are dense.
+pub fn fit_joint(
+    ds: &Dataset,
+    norm: &[(f64, f64)],
+    sel: &[usize],
+    radii: &[f64],
+    out_radius: Option<f64>,
     opt: &FitOptions,
 ) -> Option<Fitted> {
     let d = sel.len();
@@ -188,8 +212,32 @@ pub fn fit(
     let stride = n.div_ceil(opt.cluster_points.max(1)).max(1);
     let sub_rows: Vec<usize> = (0..n).step_by(stride).collect();
     let sub = normalised_rows(ds, norm, sel, &sub_rows);
-    let init = subtractive(&sub, d, radii, &opt.subclust);
-    let centres = fcm(&sub, d, &init, &opt.fcm).centres;
+    let centres = match out_radius {
+        None => {
+            let init = subtractive(&sub, d, radii, &opt.subclust);
+            fcm(&sub, d, &init, &opt.fcm).centres
+        }
+        Some(ry) => {
+            let ylo = ds.y.iter().copied().fold(f64::INFINITY, f64::min);
+            let yhi = ds.y.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let yspan = if yhi - ylo > 1e-12 * ylo.abs().max(1.0) {
+                yhi - ylo
+            } else {
+                1.0
+            };
+            let dj = d + 1;
+            let mut joint = Vec::with_capacity(sub_rows.len() * dj);
+            for (i, &k) in sub_rows.iter().enumerate() {
+                joint.extend_from_slice(&sub[i * d..i * d + d]);
+                joint.push((ds.y[k] - ylo) / yspan);
+            }
+            let mut jr = radii.to_vec();
+            jr.push(ry);
+            let init = subtractive(&joint, dj, &jr, &opt.subclust);
+            let zc = fcm(&joint, dj, &init, &opt.fcm).centres;
+            zc.chunks(dj).flat_map(|z| z[..d].to_vec()).collect()
+        }
+    };
     let c = centres.len() / d;
     let sigma: Vec<f64> = (0..c)
         .flat_map(|_| radii.iter().map(|r| (r / 8f64.sqrt()).max(opt.sigma_floor)))

@@ -124,6 +124,59 @@ fn tsk_fitted_to_tsk_data_recovers_it() {
         f.rmse,
         f.model.rules.len()
     );
+    // Joint input-output clustering (Chiu / genfis2) fits at least as closely here.
+    let j = tsk_fuzzy::fit_joint(
+        &ds,
+        &norm,
+        &[0, 1],
+        &[0.55, 0.55],
+        Some(0.55),
+        &FitOptions::default(),
+    )
+    .unwrap();
+    assert!(j.rmse < 0.15 * sd, "joint rmse {} sd {sd}", j.rmse);
+    j.model.validate().unwrap();
+}
+
+#[test]
+fn joint_chromosome_has_output_radius_gene() {
+    use tsk_fuzzy::evolve::{decode, output_radius, RadiusRange, StructureProblem};
+    let n = 200;
+    let ds = Dataset {
+        names: vec!["a".into(), "b".into()],
+        units: vec!["-".into(); 2],
+        cols: vec![
+            (0..n).map(|k| (k as f64 * 0.1).sin()).collect(),
+            (0..n).map(|k| (k as f64 * 0.07).cos()).collect(),
+        ],
+        y: (0..n).map(|k| (k as f64 * 0.1).sin().powi(3)).collect(),
+        output: tsk_fuzzy::model::OutputSpec {
+            name: "y".into(),
+            unit: "-".into(),
+            clamp: None,
+        },
+    };
+    let p = StructureProblem::new(&ds, FitOptions::default(), RadiusRange::default());
+    use nsga2::Problem;
+    assert_eq!(p.vars().len(), 5);
+    let x = [1.0, 0.0, 0.3, 0.9, 0.2];
+    assert_eq!(decode(&x), (vec![0], vec![0.3]));
+    assert_eq!(output_radius(&x), Some(0.2));
+    assert_eq!(output_radius(&x[..4]), None);
+    let f = p.evaluate(&x);
+    assert_eq!(f[0], 1.0);
+    assert!(f[1] >= 1.0 && f[2].is_finite());
+}
+
+#[test]
+fn narrowband_excitation_covers_the_ranges() {
+    use tsk_fuzzy::data::Excitation;
+    let r = Excitation::Narrowband.training(3, 2000, 0.005, None);
+    let xmax = r.x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!((xmax - 0.20).abs() < 1e-9);
+    assert!(r.volt.iter().all(|v| (0.0..=10.0).contains(v)));
+    let v = Excitation::Narrowband.validation(3, 2000, 0.001, None);
+    assert_ne!(v.x[100], r.x[100]);
 }
 
 #[test]

@@ -1,11 +1,11 @@
 //! `cargo run --release -p tsk-fuzzy --bin tsk_bench`: time one NSGA-II run (40 × 60 on
-//! 10,000 samples, inverse-numerical case, 2 threads) and the evaluation of a TSK model
+//! 10,000 samples, inverse-numerical case, narrow-band data, joint clustering, 2 threads) and the evaluation of a TSK model
 //! with 19 rules × 7 inputs; prints lines for BENCHMARKS.md.
 
 use std::hint::black_box;
 use std::time::Instant;
 use tsk_fuzzy::cases::{dataset, Case};
-use tsk_fuzzy::data::training_record;
+use tsk_fuzzy::data::Excitation;
 use tsk_fuzzy::evolve::{RadiusRange, StructureProblem};
 use tsk_fuzzy::fit::FitOptions;
 use tsk_fuzzy::model::{InputSpec, OutputSpec, Rule, TskModel, FORMAT, VERSION};
@@ -60,9 +60,17 @@ fn main() {
     let ns = t.elapsed().as_secs_f64() * 1e9 / (reps * xs.len()) as f64;
     black_box(acc);
     let case = Case::InverseNumerical;
-    let rec = training_record(1, 10_000, 0.005, None);
+    let rec = Excitation::Narrowband.training(1, 10_000, 0.005, None);
     let ds = dataset(case, &rec);
-    let p = StructureProblem::new(&ds, FitOptions::default(), RadiusRange::default());
+    // The options of `cosim tsk train` (joint clustering, its reject ratio).
+    let fit = FitOptions {
+        subclust: tsk_fuzzy::subclust::SubclustOptions {
+            reject: tsk_fuzzy::train::TrainOptions::default().reject,
+            ..Default::default()
+        },
+        ..FitOptions::default()
+    };
+    let p = StructureProblem::new(&ds, fit, RadiusRange::default());
     let cfg = nsga2::Config {
         threads,
         ..nsga2::Config::default()
@@ -72,7 +80,7 @@ fn main() {
     let s = t.elapsed().as_secs_f64();
     println!("| TSK evaluation, 19 rules x 7 inputs | {ns:.0} ns |");
     println!(
-        "| NSGA-II 40 x 60 ({} evaluations), inverse-numerical, {} rows x 11 candidates, {threads} threads | {s:.1} s |",
+        "| NSGA-II 40 x 60 ({} evaluations), inverse-numerical (narrow-band, joint clustering), {} rows x 11 candidates, {threads} threads | {s:.1} s |",
         out.evaluations,
         ds.len()
     );
