@@ -86,9 +86,13 @@ impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
         let out = self.out.take().ok_or("CSV observer started twice")?;
         let names = columns.to_vec();
         let width = names.len();
-        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(16);
+        // Room for up to ~32 MB of queued rows, so that a writer thread that is briefly
+        // descheduled (a loaded machine) does not stall the stepping loop.
+        let batches = ((32 << 20) / (8 * CSV_BATCH * width.max(1))).max(16);
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(batches);
         let (back_tx, back) = std::sync::mpsc::channel::<Vec<f64>>();
         self.worker = Some(std::thread::spawn(move || {
+            lower_this_threads_priority();
             let names: Vec<&str> = names.iter().map(String::as_str).collect();
             let e = |e: std::io::Error| format!("writing CSV: {e}");
             let mut w = CsvWriter::new(std::io::BufWriter::with_capacity(1 << 16, out), &names)
@@ -131,6 +135,27 @@ impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
                 .join()
                 .map_err(|_| "the CSV writer panicked".to_string())?,
             None => Ok(()),
+        }
+    }
+}
+
+/// The CSV writer thread runs at nice +10 (Linux: per-thread `setpriority`): on a machine
+/// without a free core the scheduler then lets the stepping thread run rather than the
+/// formatting, which catches up when a core is idle (at the latest after the last step).
+fn lower_this_threads_priority() {
+    #[cfg(target_os = "linux")]
+    {
+        extern "C" {
+            fn gettid() -> i32;
+            fn setpriority(which: i32, who: u32, prio: i32) -> i32;
+        }
+        const PRIO_PROCESS: i32 = 0;
+        // SAFETY: plain system calls on the calling thread; failure only leaves the priority.
+        unsafe {
+            let tid = gettid();
+            if tid > 0 {
+                setpriority(PRIO_PROCESS, tid as u32, 10);
+            }
         }
     }
 }
