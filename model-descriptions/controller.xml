@@ -573,14 +573,14 @@
       description="Signum law constant K (eq. 4.23)">
       <Real start="-0.1"/></ScalarVariable>
     <!-- 173 --><ScalarVariable name="law" valueReference="0" causality="parameter" variability="fixed" initial="exact"
-      description="Voltage law: 0 passive-off, 1 passive-on, 2 COC, 3 MCOC, 4 MaxMin, 5 TSKInv (not available yet), 6 Lyapunov, 7 decentralised bang-bang, 8 maximum energy dissipation, 9 modulated homogeneous friction, 10 signum, 11 active">
+      description="Voltage law: 0 passive-off, 1 passive-on, 2 COC, 3 MCOC, 4 MaxMin, 5 TSKInv, 6 Lyapunov, 7 decentralised bang-bang, 8 maximum energy dissipation, 9 modulated homogeneous friction, 10 signum, 11 active">
       <Integer min="0" max="11" start="2"/></ScalarVariable>
     <!-- 174 --><ScalarVariable name="seed" valueReference="1" causality="parameter" variability="fixed" initial="exact"
       description="Seed of the sensor noise">
       <Integer start="1"/></ScalarVariable>
     <!-- 175 --><ScalarVariable name="n_modes" valueReference="2" causality="parameter" variability="fixed" initial="exact"
       description="Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation">
-      <Integer min="1" max="20" start="5"/></ScalarVariable>
+      <Integer min="1" max="20" start="10"/></ScalarVariable>
     <!-- 176 --><ScalarVariable name="adc_bits" valueReference="3" causality="parameter" variability="fixed" initial="exact"
       description="A/D resolution in bits; 0 = no quantisation">
       <Integer min="0" max="24" start="12"/></ScalarVariable>
@@ -595,31 +595,31 @@
       <Integer min="0" max="100" start="2"/></ScalarVariable>
     <!-- 180 --><ScalarVariable name="n_dev[2]" valueReference="102" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 2">
-      <Integer min="0" max="100" start="2"/></ScalarVariable>
+      <Integer min="0" max="100" start="3"/></ScalarVariable>
     <!-- 181 --><ScalarVariable name="n_dev[3]" valueReference="103" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 3">
-      <Integer min="0" max="100" start="2"/></ScalarVariable>
+      <Integer min="0" max="100" start="0"/></ScalarVariable>
     <!-- 182 --><ScalarVariable name="n_dev[4]" valueReference="104" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 4">
       <Integer min="0" max="100" start="2"/></ScalarVariable>
     <!-- 183 --><ScalarVariable name="n_dev[5]" valueReference="105" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 5">
-      <Integer min="0" max="100" start="2"/></ScalarVariable>
+      <Integer min="0" max="100" start="0"/></ScalarVariable>
     <!-- 184 --><ScalarVariable name="n_dev[6]" valueReference="106" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 6">
       <Integer min="0" max="100" start="2"/></ScalarVariable>
     <!-- 185 --><ScalarVariable name="n_dev[7]" valueReference="107" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 7">
-      <Integer min="0" max="100" start="2"/></ScalarVariable>
+      <Integer min="0" max="100" start="1"/></ScalarVariable>
     <!-- 186 --><ScalarVariable name="n_dev[8]" valueReference="108" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 8">
-      <Integer min="0" max="100" start="2"/></ScalarVariable>
+      <Integer min="0" max="100" start="0"/></ScalarVariable>
     <!-- 187 --><ScalarVariable name="n_dev[9]" valueReference="109" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 9">
-      <Integer min="0" max="100" start="2"/></ScalarVariable>
+      <Integer min="0" max="100" start="3"/></ScalarVariable>
     <!-- 188 --><ScalarVariable name="n_dev[10]" valueReference="110" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 10">
-      <Integer min="0" max="100" start="1"/></ScalarVariable>
+      <Integer min="0" max="100" start="2"/></ScalarVariable>
     <!-- 189 --><ScalarVariable name="n_dev[11]" valueReference="111" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 11">
       <Integer min="0" max="100" start="1"/></ScalarVariable>
@@ -628,7 +628,7 @@
       <Integer min="0" max="100" start="1"/></ScalarVariable>
     <!-- 191 --><ScalarVariable name="n_dev[13]" valueReference="113" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 13">
-      <Integer min="0" max="100" start="1"/></ScalarVariable>
+      <Integer min="0" max="100" start="2"/></ScalarVariable>
     <!-- 192 --><ScalarVariable name="n_dev[14]" valueReference="114" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 14">
       <Integer min="0" max="100" start="1"/></ScalarVariable>
@@ -637,19 +637,19 @@
       <Integer min="0" max="100" start="1"/></ScalarVariable>
     <!-- 194 --><ScalarVariable name="n_dev[16]" valueReference="116" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 16">
-      <Integer min="0" max="100" start="1"/></ScalarVariable>
+      <Integer min="0" max="100" start="0"/></ScalarVariable>
     <!-- 195 --><ScalarVariable name="n_dev[17]" valueReference="117" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 17">
-      <Integer min="0" max="100" start="0"/></ScalarVariable>
+      <Integer min="0" max="100" start="1"/></ScalarVariable>
     <!-- 196 --><ScalarVariable name="n_dev[18]" valueReference="118" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 18">
-      <Integer min="0" max="100" start="0"/></ScalarVariable>
+      <Integer min="0" max="100" start="1"/></ScalarVariable>
     <!-- 197 --><ScalarVariable name="n_dev[19]" valueReference="119" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 19">
-      <Integer min="0" max="100" start="0"/></ScalarVariable>
+      <Integer min="0" max="100" start="1"/></ScalarVariable>
     <!-- 198 --><ScalarVariable name="n_dev[20]" valueReference="120" causality="parameter" variability="fixed" initial="exact"
       description="Number of devices in storey 20">
-      <Integer min="0" max="100" start="0"/></ScalarVariable>
+      <Integer min="0" max="100" start="1"/></ScalarVariable>
     <!-- 199 --><ScalarVariable name="sensor[1]" valueReference="101" causality="parameter" variability="fixed" initial="exact"
       description="Accelerometer on floor 1">
       <Boolean start="false"/></ScalarVariable>
@@ -712,6 +712,12 @@
       <Boolean start="true"/></ScalarVariable>
     <!-- 219 --><ScalarVariable name="design" valueReference="0" causality="parameter" variability="fixed" initial="exact"
       description="Design file (JSON from cosim design); relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation">
+      <String start=""/></ScalarVariable>
+    <!-- 220 --><ScalarVariable name="tsk_inverse" valueReference="1" causality="parameter" variability="fixed" initial="exact"
+      description="Inverse TSK model of law 5 (TSKInv, JSON of tsk-fuzzy, one device, docs/tsk-model-format.md); relative paths resolve in the resources folder, then the working directory; read only when law = 5">
+      <String start="tskinv-inverse.json"/></ScalarVariable>
+    <!-- 221 --><ScalarVariable name="tsk_forward" valueReference="2" causality="parameter" variability="fixed" initial="exact"
+      description="Optional forward TSK model of the device force for law 5: when set its prediction replaces f_meas in the inverse model's force feedback; empty = measured force">
       <String start=""/></ScalarVariable>
   </ModelVariables>
 

@@ -40,7 +40,10 @@ fn coc_and_active_on_el_centro() {
             "{name}: J1 {:.3} J2 {:.3} J11 {:.5} tracking {:?}",
             j[0], j[1], j[10], r.tracking
         );
-        assert_eq!((j[14], j[15], j[16]), (25.0, sensors as f64, 40.0));
+        assert_eq!(
+            (j[14], j[15], j[16]),
+            (25.0, sensors as f64, 2.0 * systems::STUDY_MODES as f64)
+        );
         assert!(j[0] < 0.95, "{name}: J1 = {}", j[0]);
         let t = r.trace.as_ref().expect("storey-20 trace");
         assert_eq!(t.force.len() as u64, r.steps + 1);

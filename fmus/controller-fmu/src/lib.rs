@@ -4,9 +4,11 @@
 //! Parameters are read at `fmi2ExitInitializationMode`: the gains come from the `design` file
 //! (its own gains when layout, sensors, weights and `dt_control` match the parameters, else
 //! recomputed from its design model) or, with `design` empty, from the default building's
-//! design model with `n_modes` modes (computed once per process). An unknown law, law 5
-//! (TSKInv, not available until the TSK models of issue 5 land), a layout without devices, a
-//! mask without sensors or an unreadable design file make that call fail with a log message.
+//! design model with `n_modes` modes (computed once per process). TSKInv (law 5) reads the
+//! inverse TSK model `tsk_inverse` (default `tskinv-inverse.json`, shipped in the resources
+//! folder) and the optional forward model `tsk_forward`. An unknown law, a layout without
+//! devices, a mask without sensors or an unreadable design or TSK file make that call fail
+//! with a log message.
 //!
 //! Discrete time: the controller samples at `t0 + k·dt_control`; `fmi2DoStep(t, h)` takes the
 //! samples in [t, t + h) with the inputs set at t, and the outputs are those of the last
@@ -16,6 +18,7 @@ pub mod variables;
 
 use controller::design::{default_gains, DesignFile};
 use controller::sensors::SensorSpec;
+use controller::tsk::{TskInv, TskMap};
 use controller::{Config, Controller, Inputs, Law, Outputs, Weights, N};
 use fmi2_export::{
     Experiment, Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start,
@@ -36,6 +39,8 @@ pub struct ControllerFmu {
     n_dev: [i32; N],
     sensor: [bool; N],
     design: String,
+    tsk_inverse: String,
+    tsk_forward: String,
     resource_dir: Option<PathBuf>,
     start_time: f64,
     inputs: Inputs,
@@ -66,18 +71,35 @@ impl ControllerFmu {
             *slot = u32::try_from(c)
                 .map_err(|_| err(format!("n_dev[{}] = {c} must be >= 0", i + 1)))?;
         }
+        let dt = self.r(vr::DT_CONTROL);
+        let tsk = if law == Law::TskInv {
+            let load = |name: &str, inverse: bool| {
+                TskMap::load(&self.resolve(name), dt, inverse)
+                    .map_err(|e| err(format!("TSKInv model {name:?}: {e}")))
+            };
+            if self.tsk_inverse.is_empty() {
+                return Err(err("law 5 (TSKInv) needs tsk_inverse"));
+            }
+            let inverse = load(&self.tsk_inverse, true)?;
+            let forward = if self.tsk_forward.is_empty() {
+                None
+            } else {
+                Some(load(&self.tsk_forward, false)?)
+            };
+            Some(Arc::new(TskInv { inverse, forward }))
+        } else {
+            None
+        };
         let w = Weights {
             q_accel: self.r(vr::Q_WEIGHT),
             r_force: self.r(vr::R_WEIGHT),
             gamma_g: self.r(vr::GAMMA_G),
         };
-        let dt = self.r(vr::DT_CONTROL);
         let n_modes = usize::try_from(self.ints[vr::N_MODES as usize]).unwrap_or(0);
         let gains = if self.design.is_empty() {
             default_gains(n_modes, &n_dev, &self.sensor, &w, dt)
         } else {
-            self.design_path()
-                .and_then(|p| DesignFile::read(&p))
+            DesignFile::read(&self.resolve(&self.design))
                 .and_then(|f| f.gains_for(&n_dev, &self.sensor, &w, dt))
                 .map(Arc::new)
         }
@@ -99,22 +121,25 @@ impl ControllerFmu {
             signum_k: self.r(vr::SIGNUM_K),
             estimator_force: self.ints[vr::ESTIMATOR_FORCE as usize],
             damper: mr_damper_params(),
+            tsk,
         };
         Controller::new(cfg, gains).map_err(|e| err(format!("controller: {e}")))
     }
 
-    fn design_path(&self) -> Result<PathBuf, String> {
-        let p = PathBuf::from(&self.design);
+    /// A file parameter: absolute, else the resources folder first, then the working
+    /// directory.
+    fn resolve(&self, name: &str) -> PathBuf {
+        let p = PathBuf::from(name);
         if p.is_absolute() {
-            return Ok(p);
+            return p;
         }
         if let Some(dir) = &self.resource_dir {
             let q = dir.join(&p);
             if q.exists() {
-                return Ok(q);
+                return q;
             }
         }
-        Ok(p)
+        p
     }
 
     fn outputs(&self) -> Outputs {
@@ -165,6 +190,8 @@ impl Fmi2Model for ControllerFmu {
             n_dev: [0; N],
             sensor: [false; N],
             design: String::new(),
+            tsk_inverse: String::new(),
+            tsk_forward: String::new(),
             resource_dir: ctx.resource_dir.clone(),
             start_time: 0.0,
             inputs: Inputs::default(),
@@ -185,6 +212,11 @@ impl Fmi2Model for ControllerFmu {
                         m.sensor[i] = b;
                     }
                 }
+                (ScalarType::String, Start::String(x)) => match v {
+                    vr::TSK_INVERSE => m.tsk_inverse = x.to_owned(),
+                    vr::TSK_FORWARD => m.tsk_forward = x.to_owned(),
+                    _ => m.design = x.to_owned(),
+                },
                 _ => {}
             }
         }
@@ -296,19 +328,23 @@ impl Fmi2Model for ControllerFmu {
     }
 
     fn get_string(&self, v: ValueRef) -> ModelResult<&str> {
-        if v == vr::DESIGN {
-            Ok(&self.design)
-        } else {
-            Err(err(format!("no String variable with value reference {v}")))
+        match v {
+            vr::DESIGN => Ok(&self.design),
+            vr::TSK_INVERSE => Ok(&self.tsk_inverse),
+            vr::TSK_FORWARD => Ok(&self.tsk_forward),
+            _ => Err(err(format!("no String variable with value reference {v}"))),
         }
     }
 
     fn set_string(&mut self, v: ValueRef, value: &str) -> ModelResult<()> {
         self.fixed_after_init()?;
-        if v != vr::DESIGN {
-            return Err(err(format!("no String variable with value reference {v}")));
-        }
-        self.design = value.to_owned();
+        let slot = match v {
+            vr::DESIGN => &mut self.design,
+            vr::TSK_INVERSE => &mut self.tsk_inverse,
+            vr::TSK_FORWARD => &mut self.tsk_forward,
+            _ => return Err(err(format!("no String variable with value reference {v}"))),
+        };
+        *slot = value.to_owned();
         Ok(())
     }
 }

@@ -8,7 +8,8 @@
 //! - Real parameters 1000–1010;
 //! - Integer parameters: `law` 0, `seed` 1, `n_modes` 2, `adc_bits` 3, `signum_n` 4,
 //!   `estimator_force` 5, `n_dev[i]` 100 + i;
-//! - Boolean parameters `sensor[i]` 100 + i; String parameter `design` 0.
+//! - Boolean parameters `sensor[i]` 100 + i; String parameters `design` 0, `tsk_inverse` 1,
+//!   `tsk_forward` 2.
 //!
 //! Outputs change only at samples inside `fmi2DoStep` (no direct feedthrough).
 
@@ -51,6 +52,8 @@ pub const N_DEV0: ValueRef = 100;
 pub const SENSOR0: ValueRef = 100;
 /// String value references.
 pub const DESIGN: ValueRef = 0;
+pub const TSK_INVERSE: ValueRef = 1;
+pub const TSK_FORWARD: ValueRef = 2;
 
 const fn input(
     name: &'static str,
@@ -273,9 +276,9 @@ const REAL_PARAMS: [VariableSpec; 11] = [
 ];
 
 const INT_PARAMS: [VariableSpec; 6] = [
-    int_param("law", LAW, 2, "Voltage law: 0 passive-off, 1 passive-on, 2 COC, 3 MCOC, 4 MaxMin, 5 TSKInv (not available yet), 6 Lyapunov, 7 decentralised bang-bang, 8 maximum energy dissipation, 9 modulated homogeneous friction, 10 signum, 11 active").with_min(0.0).with_max(11.0),
+    int_param("law", LAW, 2, "Voltage law: 0 passive-off, 1 passive-on, 2 COC, 3 MCOC, 4 MaxMin, 5 TSKInv, 6 Lyapunov, 7 decentralised bang-bang, 8 maximum energy dissipation, 9 modulated homogeneous friction, 10 signum, 11 active").with_min(0.0).with_max(11.0),
     int_param("seed", SEED, 1, "Seed of the sensor noise"),
-    int_param("n_modes", N_MODES, 5, "Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation").with_min(1.0).with_max(20.0),
+    int_param("n_modes", N_MODES, 10, "Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation").with_min(1.0).with_max(20.0),
     int_param("adc_bits", ADC_BITS, 12, "A/D resolution in bits; 0 = no quantisation").with_min(0.0).with_max(24.0),
     int_param("signum_n", SIGNUM_N, 6, "Signum law N (eq. 4.23)").with_min(1.0).with_max(1000.0),
     int_param("estimator_force", ESTIMATOR_FORCE, 0, "Forces fed to the Kalman estimator: 0 measured f_meas, 1 desired f_des (thesis 4.34)").with_min(0.0).with_max(1.0),
@@ -286,7 +289,7 @@ const N_DEV: [VariableSpec; 20] = family_start!(
     "n_dev",
     N_DEV0,
     "Number of devices in storey",
-    [2, 2, 2, 2, 2, 2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0]
+    [2, 3, 0, 2, 0, 2, 1, 0, 3, 2, 1, 1, 2, 1, 1, 0, 1, 1, 1, 1]
 );
 const SENSOR: [VariableSpec; 20] = family_start!(
     sensor,
@@ -299,11 +302,22 @@ const SENSOR: [VariableSpec; 20] = family_start!(
     ]
 );
 
-const DESIGN_PARAM: [VariableSpec; 1] = [{
-    let mut s = param1("design", DESIGN, 0.0, "Design file (JSON from cosim design); relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation").with_type(ScalarType::String);
-    s.start = Start::String("");
+const fn string_param(
+    name: &'static str,
+    vr: ValueRef,
+    start: &'static str,
+    d: &'static str,
+) -> VariableSpec {
+    let mut s = param1(name, vr, 0.0, d).with_type(ScalarType::String);
+    s.start = Start::String(start);
     s
-}];
+}
+
+const DESIGN_PARAM: [VariableSpec; 3] = [
+    string_param("design", DESIGN, "", "Design file (JSON from cosim design); relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation"),
+    string_param("tsk_inverse", TSK_INVERSE, "tskinv-inverse.json", "Inverse TSK model of law 5 (TSKInv, JSON of tsk-fuzzy, one device, docs/tsk-model-format.md); relative paths resolve in the resources folder, then the working directory; read only when law = 5"),
+    string_param("tsk_forward", TSK_FORWARD, "", "Optional forward TSK model of the device force for law 5: when set its prediction replaces f_meas in the inverse model's force feedback; empty = measured force"),
+];
 
 const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] {
     let mut out = [IN_AG[0]; N];
@@ -321,7 +335,7 @@ const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] 
     out
 }
 
-const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 1;
+const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3;
 
 /// All variables, in the order of the XML.
 pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[

@@ -1,8 +1,11 @@
 //! The adapter through the plain `Fmi2Model` trait: sampling and hold, equality with the
-//! controller crate driven directly, the design file parameter, and the TSKInv hook error.
+//! controller crate driven directly, the design file parameter, TSKInv with the model
+//! shipped in the resources folder (and refused without it).
 
 use controller::design::{compute_gains, default_gains, DesignFile};
-use controller::{Config, Controller, Inputs, Law, Weights, DEFAULT_LAYOUT, DEFAULT_SENSORS};
+use controller::{
+    Config, Controller, Inputs, Law, Weights, DEFAULT_LAYOUT, DEFAULT_MODES, DEFAULT_SENSORS,
+};
 use controller_fmu::{variables as vr, ControllerFmu};
 use fmi2_export::{Fmi2Model, InstantiateContext};
 
@@ -42,7 +45,7 @@ fn the_fmu_equals_the_crate_and_holds_between_samples() {
     f.set_integer(vr::LAW, Law::Mcoc as i32).unwrap();
     f.exit_initialization().unwrap();
     let g = default_gains(
-        5,
+        DEFAULT_MODES,
         &DEFAULT_LAYOUT,
         &DEFAULT_SENSORS,
         &Weights::default(),
@@ -70,9 +73,9 @@ fn the_fmu_equals_the_crate_and_holds_between_samples() {
     }
     assert!(f.get_real(vr::F_DES0 + 1).unwrap() != 0.0);
     assert_eq!(
-        f.get_real(vr::F_DES0 + 20).unwrap(),
+        f.get_real(vr::F_DES0 + 3).unwrap(),
         0.0,
-        "no device in storey 20"
+        "no device in storey 3"
     );
     assert_eq!(
         f.get_real(vr::A_MEAS0 + 1).unwrap(),
@@ -86,7 +89,7 @@ fn the_fmu_equals_the_crate_and_holds_between_samples() {
 }
 
 #[test]
-fn a_design_file_sets_the_gains_and_tskinv_is_refused() {
+fn a_design_file_sets_the_gains_and_tskinv_without_its_model_is_refused() {
     let dm = controller::DesignModel::new(&building::Params::default(), 3).unwrap();
     let mut layout = [0u32; 20];
     layout[0] = 4;
@@ -131,4 +134,63 @@ fn a_design_file_sets_the_gains_and_tskinv_is_refused() {
         .unwrap();
     assert!(m.exit_initialization().is_err());
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn tskinv_reads_its_model_from_the_resources_folder_and_equals_the_crate() {
+    let res = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");
+    let mut f = ControllerFmu::instantiate(&InstantiateContext {
+        instance_name: "c".into(),
+        resource_dir: Some(res.clone()),
+        logging_on: false,
+    })
+    .unwrap();
+    assert_eq!(
+        f.get_string(vr::TSK_INVERSE).unwrap(),
+        "tskinv-inverse.json"
+    );
+    f.set_integer(vr::LAW, Law::TskInv as i32).unwrap();
+    f.exit_initialization().unwrap();
+    let tsk = std::sync::Arc::new(controller::tsk::TskInv {
+        inverse: controller::tsk::TskMap::load(&res.join("tskinv-inverse.json"), 0.005, true)
+            .unwrap(),
+        forward: None,
+    });
+    let g = default_gains(
+        DEFAULT_MODES,
+        &DEFAULT_LAYOUT,
+        &DEFAULT_SENSORS,
+        &Weights::default(),
+        0.005,
+    )
+    .unwrap();
+    let mut c = Controller::new(
+        Config {
+            law: Law::TskInv,
+            tsk: Some(tsk),
+            ..Config::default()
+        },
+        g,
+    )
+    .unwrap();
+    drive(&mut f, &mut c, 400, 0.005);
+    let mut nonzero = 0;
+    for i in 0..20u32 {
+        let v = f.get_real(vr::VOLTAGE0 + 1 + i).unwrap();
+        assert_eq!(v, c.outputs().voltage[i as usize]);
+        assert!((0.0..=10.0).contains(&v));
+        nonzero += usize::from(v > 0.0);
+    }
+    assert!(nonzero > 0);
+    // A forward model that is not a force model is refused.
+    let mut b = ControllerFmu::instantiate(&InstantiateContext {
+        instance_name: "c".into(),
+        resource_dir: Some(res),
+        logging_on: false,
+    })
+    .unwrap();
+    b.set_integer(vr::LAW, Law::TskInv as i32).unwrap();
+    b.set_string(vr::TSK_FORWARD, "tskinv-inverse.json")
+        .unwrap();
+    assert!(b.exit_initialization().is_err());
 }

@@ -17,10 +17,23 @@
 //! ```text
 //! ẋ = A x + B_f f + E ẍ_g,   A = [[0, I], [−Ω², −2ZΩ]],  B_f = [0; ΦᵀG_l],  E = [0; −ΦᵀM*1]
 //! a = C_e x + D_ef f + F_e ẍ_g   (absolute floor accelerations, all 20 floors)
-//! C_e = [−ΦΩ², −Φ2ZΩ],  D_ef = ΦΦᵀG_l,  F_e = 1 − ΦΦᵀM*1,   B = B_f K_f,  D_e = D_ef K_f
+//! C_e = [−ΦΩ², −Φ2ZΩ],  D_ef = M*⁻¹G_l,  F_e = 1 − ΦΦᵀM*1,   B = B_f K_f,  D_e = D_ef K_f
 //! ```
 //!
 //! and the measured outputs are the rows of the sensor mask (`C_m`, `D_m`, `F_m`).
+//!
+//! **Force feedthrough with the truncated modes' residual.** Each truncated mode k adds
+//! `φ_k q̈_k` to the accelerations; above its resonance (the sampled loop's one-period
+//! reaction) `q̈_k → φ_kᵀG_l f`, so the complete feedthrough is `Σ_all φφᵀG_l = M*⁻¹G_l`
+//! (mass-normalised modes), not the kept part `ΦΦᵀG_l` (the DC-matched residualisation, in
+//! which a truncated mode contributes no acceleration). With `ΦΦᵀG_l` and devices in the
+//! upper storeys (Table 3-4 layout) the estimator attributes the instantaneous acceleration
+//! of a force step to the kept modes and the loop force → acceleration → estimate → force
+//! drives the truncated modes: the 20-mode linear plant with a 5…15-mode LQG has a discrete
+//! closed-loop spectral radius of 1.010…1.117 at 15.0–15.7 Hz (modes 19–20); with `M*⁻¹G_l` it is stable
+//! at every order (`examples/spillover.rs`, docs/controller.md). At r = 20, `ΦΦᵀ = M*⁻¹`:
+//! the two agree. The ground feedthrough keeps the static residual `1 − ΦΦᵀM*1` (ground
+//! motion is slow against the truncated modes).
 
 use building::{modal, Frame, Params};
 use nalgebra::{DMatrix, DVector};
@@ -141,7 +154,8 @@ impl DesignModel {
         let mut ce = DMatrix::zeros(N, 2 * r);
         ce.view_mut((0, 0), (N, r)).copy_from(&(-(&phi * &w2)));
         ce.view_mut((0, r), (N, r)).copy_from(&(-(&phi * &d)));
-        let def = &phi * phi.transpose() * &gl;
+        // M*⁻¹G_l: the kept modes' ΦΦᵀG_l plus the truncated modes' residual (module docs).
+        let def = DMatrix::from_fn(N, N, |p, q| gl[(p, q)] / m[p]);
         let fe: DMatrix<f64> = DMatrix::from_element(N, 1, 1.0) - &phi * &pm1;
         Ok(Self {
             omega,

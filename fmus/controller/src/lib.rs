@@ -8,6 +8,7 @@
 //! - [`design`]: the versioned JSON design file and the runtime gains;
 //! - [`sensors`]: accelerometer noise and quantisation;
 //! - [`laws`]: the voltage laws (eq. 4.7–4.23, 4.41) and active clipping;
+//! - [`tsk`]: TSKInv, the inverse TSK model law (law 5);
 //! - [`runtime`]: the sampled controller;
 //! - [`cli`]: `cosim design`.
 //!
@@ -23,6 +24,7 @@ pub mod lqg;
 pub mod riccati;
 pub mod runtime;
 pub mod sensors;
+pub mod tsk;
 
 pub use design::{DesignFile, Gains};
 pub use design_model::{DesignModel, N};
@@ -30,10 +32,14 @@ pub use laws::Law;
 pub use lqg::Weights;
 pub use runtime::{Config, Controller, Inputs, Outputs};
 
-/// Default layout: 25 devices over 16 storeys (2 in storeys 1–9, 1 in storeys 10–16).
-/// The thesis' Fig. 4.6 (an image, not in the text) gives its own; this is our choice with
-/// the same count and number of storeys, weighted to the lower storeys where drift peaks.
-pub const DEFAULT_LAYOUT: [u32; N] = [2, 2, 2, 2, 2, 2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0];
+/// Default layout: the benchmark's (thesis Table 3-4, trade-off scenario: 25 devices over 16
+/// storeys; examples/benchmark/README.md explains the reading of the table), the same as
+/// the orchestrator's `benchmark::systems::DEFAULT_LAYOUT`.
+pub const DEFAULT_LAYOUT: [u32; N] = [2, 3, 0, 2, 0, 2, 1, 0, 3, 2, 1, 1, 2, 1, 1, 0, 1, 1, 1, 1];
+
+/// The earlier default (2 devices in storeys 1–9, 1 in 10–16), kept for comparisons.
+pub const LOWER_STOREYS_LAYOUT: [u32; N] =
+    [2, 2, 2, 2, 2, 2, 2, 2, 2, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0];
 
 /// Default sensors: floors 2, 4, …, 20.
 pub const DEFAULT_SENSORS: [bool; N] = {
@@ -46,8 +52,10 @@ pub const DEFAULT_SENSORS: [bool; N] = {
     m
 };
 
-/// Default number of modes of the design model (state dimension 2 × 5 = 10).
-pub const DEFAULT_MODES: usize = 5;
+/// Default number of modes of the design model (state dimension 2 × 10 = 20): with the
+/// Table 3-4 layout 8 modes are the least that control well through El Centro
+/// (docs/controller.md, "Design order"); 10 leave a margin.
+pub const DEFAULT_MODES: usize = 10;
 
 /// Default control period [s].
 pub const DEFAULT_DT: f64 = 0.005;

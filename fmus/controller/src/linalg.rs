@@ -8,8 +8,10 @@
 //! - `zoh(A, B, T)`: for ẋ = Ax + Bu with u held over [kT, (k+1)T),
 //!   `x_{k+1} = Φ x_k + Γ u_k`, from one exponential of the augmented matrix
 //!   `exp([[A, B], [0, 0]] T) = [[Φ, Γ], [0, I]]`.
-//! - `lyapunov(A, Q)`: X with `AᵀX + XA + Q = 0`, solved as the Kronecker system
-//!   `(I ⊗ Aᵀ + Aᵀ ⊗ I) vec X = −vec Q` (LU; meant for the design orders here, n ≤ ~30).
+//! - `lyapunov(A, Q)`: X with `AᵀX + XA + Q = 0`: for a stable A the matrix sign function
+//!   iteration (O(n³) per iteration, residual-corrected), otherwise the Kronecker system
+//!   `(I ⊗ Aᵀ + Aᵀ ⊗ I) vec X = −vec Q` (LU, O(n⁶): n ≤ 24 only). At the 40 states of a
+//!   20-mode design the Kronecker solve took 2 s per call (the whole design now ≈ 30 ms).
 
 use nalgebra::DMatrix;
 
@@ -56,7 +58,79 @@ pub fn zoh(a: &DMatrix<f64>, b: &DMatrix<f64>, t: f64) -> (DMatrix<f64>, DMatrix
 }
 
 /// Solution X of AᵀX + XA + Q = 0 (unique when no two eigenvalues of A sum to zero).
+///
+/// For a stable A (every use here: the design model, the Newton–Kleinman closed loops) the
+/// matrix sign function iteration with determinant scaling, O(n³) per iteration,
+/// `A_{k+1} = (c A_k + A_k⁻¹/c)/2`, `Q_{k+1} = (c Q_k + A_k⁻ᵀ Q_k A_k⁻¹/c)/2`,
+/// `c = |det A_k|^{−1/n}`, `X = Q_∞/2`, followed by residual correction (the same iteration on
+/// `AᵀΔ + ΔA + R = 0`) while the residual falls. Otherwise, or when that does not reach
+/// a relative residual of 1e-10, the Kronecker system (O(n⁶), small n only).
 pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = a.nrows();
+    let resid = |x: &DMatrix<f64>| a.transpose() * x + x * a + q;
+    if let Some(mut x) = lyapunov_sign(a, q) {
+        let mut r = resid(&x);
+        let qn = q.norm().max(f64::MIN_POSITIVE);
+        let rel = |r: &DMatrix<f64>, x: &DMatrix<f64>| r.norm() / (qn + 2.0 * a.norm() * x.norm());
+        let mut best = rel(&r, &x);
+        for _ in 0..3 {
+            let Some(d) = lyapunov_sign(a, &r) else {
+                break;
+            };
+            let trial = sym(&(&x + d));
+            let tr = resid(&trial);
+            let trel = rel(&tr, &trial);
+            if trel.is_nan() || trel >= best {
+                break;
+            }
+            (x, r, best) = (trial, tr, trel);
+        }
+        if best < 1e-10 {
+            return Some(x);
+        }
+    }
+    if n > 24 {
+        return None;
+    }
+    lyapunov_kronecker(a, q)
+}
+
+/// Sign-function iteration of [`lyapunov`]; None when A is not stable (no convergence).
+fn lyapunov_sign(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    let n = a.nrows();
+    let mut ak = a.clone();
+    let mut qk = q.clone();
+    for _ in 0..100 {
+        let lu = ak.clone().lu();
+        let det = lu.determinant();
+        let inv = lu.try_inverse()?;
+        let c = if det.is_finite() && det != 0.0 {
+            det.abs().powf(-1.0 / n as f64)
+        } else {
+            1.0
+        };
+        let c = if c.is_finite() && c > 0.0 { c } else { 1.0 };
+        let next = (&ak * c + &inv / c) * 0.5;
+        qk = sym(&((&qk * c + inv.transpose() * &qk * &inv / c) * 0.5));
+        let change = (&next - &ak).norm() / next.norm();
+        ak = next;
+        if !change.is_finite() {
+            return None;
+        }
+        if change < 1e-13 {
+            // A_k → −I for a stable A.
+            let id = DMatrix::<f64>::identity(n, n);
+            if (&ak + &id).norm() > 1e-8 * (n as f64).sqrt() {
+                return None;
+            }
+            return Some(qk * 0.5);
+        }
+    }
+    None
+}
+
+/// Kronecker form `(I ⊗ Aᵀ + Aᵀ ⊗ I) vec X = −vec Q` (LU).
+fn lyapunov_kronecker(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let n = a.nrows();
     let at = a.transpose();
     let mut big = DMatrix::zeros(n * n, n * n);
@@ -115,5 +189,31 @@ mod tests {
         let r = a.transpose() * &x + &x * &a + &q;
         assert!(r.norm() < 1e-12);
         assert!(x.clone().cholesky().is_some());
+    }
+
+    #[test]
+    fn lyapunov_sign_iteration_equals_kronecker_on_light_damping() {
+        // Six oscillators, 1–2 % damping, coupled: stable, lightly damped like the design model.
+        let n = 12;
+        let mut a = DMatrix::zeros(n, n);
+        for k in 0..6 {
+            let w = 1.5 + 4.0 * k as f64;
+            a[(k, 6 + k)] = 1.0;
+            a[(6 + k, k)] = -w * w;
+            a[(6 + k, 6 + k)] = -2.0 * (0.01 + 0.002 * k as f64) * w;
+            if k > 0 {
+                a[(6 + k, k - 1)] = 0.3 * w;
+            }
+        }
+        let q = DMatrix::from_fn(n, n, |i, j| if i == j { 1.0 + i as f64 } else { 0.0 });
+        let x = lyapunov(&a, &q).unwrap();
+        let y = lyapunov_kronecker(&a, &q).unwrap();
+        let rel = (&x - &y).norm() / y.norm();
+        assert!(rel < 1e-9, "{rel:e}");
+        assert!(lyapunov_sign(&a, &q).is_some());
+        // Unstable A: the sign iteration declines, the Kronecker form answers.
+        let u = -a.clone();
+        assert!(lyapunov_sign(&u, &q).is_none());
+        assert!(lyapunov(&u, &q).is_some());
     }
 }

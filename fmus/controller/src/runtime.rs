@@ -29,8 +29,9 @@ use crate::design_model::N;
 use crate::laws::{self, Law};
 use crate::linalg::zoh;
 use crate::sensors::{Rng, SensorSpec};
+use crate::tsk::{TskInv, TskState};
 use mr_damper::{Inputs as DamperInputs, ModelKind, MrDamper};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DVector, Matrix2, Vector2};
 use std::sync::Arc;
 
 /// Parameters of the MaxMin forward damper model.
@@ -53,6 +54,8 @@ pub struct Config {
     pub estimator_force: i32,
     /// Damper model of the MaxMin forward model.
     pub damper: mr_damper::Params,
+    /// TSKInv's inverse (and optional forward) TSK models ([`crate::tsk`]); required by law 5.
+    pub tsk: Option<Arc<TskInv>>,
 }
 
 impl Default for Config {
@@ -68,6 +71,7 @@ impl Default for Config {
             signum_k: -0.1,
             estimator_force: 0,
             damper: mr_damper::Params::default(),
+            tsk: None,
         }
     }
 }
@@ -92,6 +96,31 @@ pub struct Outputs {
     pub a_meas: [f64; N],
 }
 
+/// Preallocated buffers of [`Controller::sample_mut`] (no allocation per sample).
+#[derive(Debug, Clone)]
+struct Work {
+    px: DVector<f64>,
+    gy: DVector<f64>,
+    gf: DVector<f64>,
+    y: DVector<f64>,
+    f: DVector<f64>,
+    kx: DVector<f64>,
+}
+
+impl Work {
+    fn new(g: &Gains) -> Self {
+        let n = g.order();
+        Self {
+            px: DVector::zeros(n),
+            gy: DVector::zeros(n),
+            gf: DVector::zeros(n),
+            y: DVector::zeros(g.gamma_y.ncols()),
+            f: DVector::zeros(N),
+            kx: DVector::zeros(g.k.nrows()),
+        }
+    }
+}
+
 /// The running controller.
 #[derive(Debug, Clone)]
 pub struct Controller {
@@ -99,14 +128,17 @@ pub struct Controller {
     gains: Arc<Gains>,
     storeys: Vec<usize>,
     xhat: DVector<f64>,
+    /// Per-sample work buffers (allocated once): Φx̂, Γ_y y, Γ_f f, y, f, K x̂.
+    work: Work,
     rng: Rng,
-    vg_phi: DMatrix<f64>,
-    vg_gamma: DMatrix<f64>,
-    vg_state: DVector<f64>,
+    vg_phi: Matrix2<f64>,
+    vg_gamma: Vector2<f64>,
+    vg_state: Vector2<f64>,
     prev_dv: [f64; N],
     prev_f: [f64; N],
     peak: [f64; N],
     forward: Vec<Option<MrDamper>>,
+    tsk: Vec<Option<TskState>>,
     next_sample: u64,
     samples: u64,
     out: Outputs,
@@ -114,10 +146,8 @@ pub struct Controller {
 
 impl Controller {
     pub fn new(cfg: Config, gains: Arc<Gains>) -> Result<Self, String> {
-        if cfg.law == Law::TskInv {
-            return Err(
-                "law 5 (TSKInv) needs the inverse TSK model of issue 5, not available yet".into(),
-            );
+        if cfg.law == Law::TskInv && cfg.tsk.is_none() {
+            return Err("law 5 (TSKInv) needs an inverse TSK model (tsk_inverse)".into());
         }
         if !(cfg.v_max > 0.0 && cfg.f_capacity > 0.0 && cfg.mhf_gain >= 0.0) {
             return Err("v_max and f_capacity must be > 0, mhf_gain >= 0".into());
@@ -133,9 +163,11 @@ impl Controller {
         }
         cfg.sensor.validate()?;
         let dt = gains.dt_control;
-        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0 / 39.5, -8.89 / 39.5]);
-        let b = DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
+        let a = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0 / 39.5, -8.89 / 39.5]);
+        let b = nalgebra::DMatrix::from_row_slice(2, 1, &[0.0, 1.0]);
         let (vg_phi, vg_gamma) = zoh(&a, &b, dt);
+        let vg_phi = Matrix2::from_fn(|r, c| vg_phi[(r, c)]);
+        let vg_gamma = Vector2::new(vg_gamma[(0, 0)], vg_gamma[(1, 0)]);
         let mut forward = vec![None; N];
         if cfg.law == Law::MaxMin {
             for i in gains.storeys() {
@@ -146,13 +178,21 @@ impl Controller {
                 forward[i] = Some(d);
             }
         }
+        let mut tsk = vec![None; N];
+        if let (Law::TskInv, Some(t)) = (cfg.law, &cfg.tsk) {
+            for i in gains.storeys() {
+                tsk[i] = Some(TskState::new(t));
+            }
+        }
         Ok(Self {
+            tsk,
             rng: Rng::new(cfg.seed),
             storeys: gains.storeys(),
             xhat: DVector::zeros(gains.order()),
+            work: Work::new(&gains),
             vg_phi,
             vg_gamma,
-            vg_state: DVector::zeros(2),
+            vg_state: Vector2::zeros(),
             prev_dv: [0.0; N],
             prev_f: [0.0; N],
             peak: [0.0; N],
@@ -192,53 +232,78 @@ impl Controller {
         }
     }
 
-    /// One sample (module docs).
+    /// One sample (module docs). Allocation-free: the products go through `gemv` into
+    /// preallocated buffers and are summed in the order `(Φx̂ + Γ_y y) + Γ_f f`.
     pub fn sample_mut(&mut self, inp: &Inputs) {
-        let g = self.gains.clone();
+        let g = &*self.gains;
         let dt = g.dt_control;
         let mut out = self.out;
-        let mut y = Vec::with_capacity(g.gamma_y.ncols());
+        let w = &mut self.work;
         out.a_meas = [0.0; N];
+        let mut p = 0;
         for i in 0..N {
             if g.sensors[i] {
                 let m = self.cfg.sensor.measure(inp.a[i], &mut self.rng);
                 out.a_meas[i] = m;
-                y.push(m);
+                w.y[p] = m;
+                p += 1;
             }
         }
         let f_used = if self.cfg.law == Law::Active {
-            self.out.f_act
+            &self.out.f_act
         } else if self.cfg.estimator_force == 1 {
-            self.out.f_des
+            &self.out.f_des
         } else {
-            inp.f_meas
+            &inp.f_meas
         };
-        let xn = &g.phi_d * &self.xhat
-            + &g.gamma_y * DVector::from_vec(y)
-            + &g.gamma_f * DVector::from_column_slice(&f_used);
-        self.xhat = xn;
-        let u = -(&g.k * &self.xhat);
+        w.f.as_mut_slice().copy_from_slice(f_used);
+        w.px.gemv(1.0, &g.phi_d, &self.xhat, 0.0);
+        w.gy.gemv(1.0, &g.gamma_y, &w.y, 0.0);
+        w.gf.gemv(1.0, &g.gamma_f, &w.f, 0.0);
+        for (((x, a), b), c) in self
+            .xhat
+            .iter_mut()
+            .zip(w.px.iter())
+            .zip(w.gy.iter())
+            .zip(w.gf.iter())
+        {
+            *x = (a + b) + c;
+        }
+        w.kx.gemv(1.0, &g.k, &self.xhat, 0.0);
         out.f_des = [0.0; N];
         for (j, &i) in self.storeys.iter().enumerate() {
-            out.f_des[i] = f64::from(g.n_dev[i]) * u[j];
+            out.f_des[i] = f64::from(g.n_dev[i]) * -w.kx[j];
         }
         let vg = self.vg_state[1];
-        self.vg_state = &self.vg_phi * &self.vg_state + &self.vg_gamma * inp.ag;
+        self.vg_state = self.vg_phi * self.vg_state + self.vg_gamma * inp.ag;
         let v_max = self.cfg.v_max;
         out.voltage = [0.0; N];
         out.f_act = [0.0; N];
-        for &i in &self.storeys {
+        for &i in self.storeys.iter() {
             let (f, fc) = (inp.f_meas[i], out.f_des[i]);
             let cap = f64::from(g.n_dev[i]) * self.cfg.f_capacity;
             if self.prev_dv[i] * inp.dv[i] < 0.0 {
                 self.peak[i] = inp.d[i];
             }
+            let mut predicted = None;
             let v = match self.cfg.law {
-                Law::PassiveOff | Law::TskInv => 0.0,
+                Law::PassiveOff => 0.0,
+                Law::TskInv => match (self.cfg.tsk.as_deref(), self.tsk[i].as_mut()) {
+                    (Some(t), Some(st)) => {
+                        let n = f64::from(g.n_dev[i]);
+                        st.sample_mut(t, fc / n, f / n, inp.d[i], inp.dv[i], dt, v_max)
+                    }
+                    _ => 0.0,
+                },
                 Law::PassiveOn => v_max,
                 Law::Coc => laws::coc(v_max, fc, f),
                 Law::Mcoc => laws::mcoc(v_max, cap, fc, f),
-                Law::MaxMin => self.maxmin(i, fc, &inp.d, &inp.dv, dt),
+                Law::MaxMin => {
+                    let (v, next) = self.maxmin(i, fc, &inp.d, &inp.dv, dt);
+                    // The prediction under the voltage actually sent is the model's next state.
+                    predicted = next;
+                    v
+                }
                 Law::Lyapunov => {
                     let s = -(g.lyapunov_pbf.column(i).dot(&self.xhat));
                     laws::lyapunov(v_max, s, f)
@@ -262,7 +327,9 @@ impl Controller {
                 }
             };
             out.voltage[i] = v;
-            if let Some(d) = self.forward[i].as_mut() {
+            if let Some(next) = predicted {
+                self.forward[i] = Some(next);
+            } else if let Some(d) = self.forward[i].as_mut() {
                 let di = DamperInputs {
                     x: inp.d[i],
                     v: inp.dv[i],
@@ -278,9 +345,18 @@ impl Controller {
         self.out = out;
     }
 
-    fn maxmin(&self, i: usize, fc: f64, d: &[f64; N], dv: &[f64; N], dt: f64) -> f64 {
+    /// MaxMin voltage and, when it is V_max or 0, the forward model advanced under it (the
+    /// same step the model takes after the law, so it is reused, bit for bit).
+    fn maxmin(
+        &self,
+        i: usize,
+        fc: f64,
+        d: &[f64; N],
+        dv: &[f64; N],
+        dt: f64,
+    ) -> (f64, Option<MrDamper>) {
         let Some(model) = &self.forward[i] else {
-            return 0.0;
+            return (0.0, None);
         };
         let ahead = |v: f64| {
             let mut m = model.clone();
@@ -290,13 +366,34 @@ impl Controller {
                 voltage: v,
             };
             let _ = m.step_mut(&inp, dt);
-            m.outputs(&DamperInputs {
-                x: d[i] + dv[i] * dt,
-                ..inp
-            })
-            .force
+            let f = m
+                .outputs(&DamperInputs {
+                    x: d[i] + dv[i] * dt,
+                    ..inp
+                })
+                .force;
+            (f, m)
         };
-        let (f_max, f_min) = (ahead(self.cfg.v_max), ahead(0.0));
-        laws::maxmin(self.cfg.v_max, fc, f_min, f_max)
+        // Lazy: f_min is needed only below |f_max| (eq. 4.41 as in `laws::maxmin`).
+        let v_max = self.cfg.v_max;
+        let (f_max, m_max) = ahead(v_max);
+        if f_d_saturates(fc, f_max) {
+            return (v_max, Some(m_max));
+        }
+        let (f_min, m_min) = ahead(0.0);
+        let v = laws::maxmin(v_max, fc, f_min, f_max);
+        let next = if v == v_max {
+            Some(m_max)
+        } else if v == 0.0 {
+            Some(m_min)
+        } else {
+            None
+        };
+        (v, next)
     }
+}
+
+/// `|f_d| ≥ |f_max|`: eq. 4.41 gives V_max whatever f_min is.
+fn f_d_saturates(f_d: f64, f_max: f64) -> bool {
+    f_d.abs() >= f_max.abs()
 }

@@ -7,12 +7,14 @@
 use building::response::storey_i_height;
 use building::{FloorResponse, Frame, Params, Settings, Simulator};
 use controller::design::default_gains;
+use controller::tsk::{TskInv, TskMap};
 use controller::{
     Config, Controller, Inputs, Law, Weights, DEFAULT_DT, DEFAULT_LAYOUT, DEFAULT_MODES,
     DEFAULT_SENSORS, N,
 };
 use mr_damper::{Inputs as DInputs, ModelKind, MrDamper};
 use std::path::PathBuf;
+use std::sync::Arc;
 
 const SECONDS: f64 = 10.0;
 
@@ -45,10 +47,19 @@ fn run(law: Option<Law>, ag: &[f64]) -> Run {
         DEFAULT_DT,
     )
     .unwrap();
+    let tsk = law.filter(|&l| l == Law::TskInv).map(|_| {
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../controller-fmu/resources/tskinv-inverse.json");
+        Arc::new(TskInv {
+            inverse: TskMap::load(&path, DEFAULT_DT, true).unwrap(),
+            forward: None,
+        })
+    });
     let mut ctrl = law.map(|l| {
         Controller::new(
             Config {
                 law: l,
+                tsk: tsk.clone(),
                 ..Config::default()
             },
             gains.clone(),
@@ -132,6 +143,7 @@ fn passive_on_coc_and_active_reduce_peak_drift() {
         ("passive-off", Law::PassiveOff),
         ("passive-on", Law::PassiveOn),
         ("COC", Law::Coc),
+        ("TSKInv", Law::TskInv),
         ("active LQG", Law::Active),
     ] {
         table.push((name, run(Some(law), &ag)));
@@ -150,5 +162,6 @@ fn passive_on_coc_and_active_reduce_peak_drift() {
     let get = |n: &str| table.iter().find(|(m, _)| *m == n).unwrap().1.peak_drift;
     assert!(get("passive-on") < unc.peak_drift);
     assert!(get("COC") < unc.peak_drift);
+    assert!(get("TSKInv") < unc.peak_drift);
     assert!(get("active LQG") < get("passive-off"));
 }

@@ -178,7 +178,7 @@ fn design_file_round_trip_and_recompute() {
         .gains_for(&layout, &DEFAULT_SENSORS, &w, DEFAULT_DT)
         .unwrap();
     let fresh = compute_gains(&dm, &layout, &DEFAULT_SENSORS, &w, DEFAULT_DT).unwrap();
-    assert_eq!(from_file.k.shape(), (2, 10));
+    assert_eq!(from_file.k.shape(), (2, 2 * DEFAULT_MODES));
     let rel = (&from_file.k - &fresh.k).norm() / fresh.k.norm();
     println!("recomputed from file vs fresh: {rel:.2e}");
     assert!(rel <= 1e-9);

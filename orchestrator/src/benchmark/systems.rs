@@ -185,11 +185,11 @@ pub fn build(variant: Variant, layout: &Layout, fmu_dir: &Path, h: f64) -> Syste
     s
 }
 
-/// Modes of the LQG design model in the study: all 20 lateral modes (40 states, J17). With
-/// the Table 3-4 layout (devices up to storey 20) the controller's 5-mode default drives the
-/// truncated modes: active LQG on El Centro 1.0 peaks at 17 m/s² (J2 = 3.3) with 5 modes,
-/// 26–27 m/s² with 8 or 10, 2.9 m/s² with 20 (examples/benchmark/README.md).
-pub const STUDY_MODES: i32 = 20;
+/// Modes of the LQG design model in the study: 10 (20 states, J17), the controller's
+/// default. With the truncated modes' force-feedthrough residual in the design model
+/// (docs/controller.md, "Design order") 8 or more modes control the Table 3-4 layout as
+/// well as all 20 (active LQG, El Centro 1.0: 2.84 m/s² peak with 10, 2.87 with 20).
+pub const STUDY_MODES: i32 = 10;
 
 /// The controller's instance name.
 pub const CONTROLLER: &str = "ctrl";
@@ -272,8 +272,9 @@ fn int_param(c: &crate::system::Component, name: &str) -> Option<i32> {
 /// J15–J17 of a system: devices; sensors = the accelerometers connected to `ctrl.a[j]` plus,
 /// for laws that read them, one force sensor per storey with devices (`f_meas`: COC, MCOC,
 /// Lyapunov, bang-bang, max. energy dissipation, MHF, signum) or one stroke sensor per storey
-/// (MaxMin's forward damper model is driven by the measured d_i, dv_i); controller states =
-/// 2 × `n_modes` (default 5) of the LQG design model. Passive systems: 0 sensors, 0 states.
+/// (MaxMin's forward damper model is driven by the measured d_i, dv_i), or both (TSKInv: the
+/// stroke velocity gives the stroke acceleration, f_meas the force feedback); controller
+/// states = 2 × `n_modes` (default 10) of the LQG design model. Passive systems: 0 sensors, 0 states.
 pub fn control_counts(s: &SystemSpec, devices: &[(usize, String, u32)]) -> ControlSystem {
     let n: u32 = devices.iter().map(|d| d.2).sum();
     let Some(c) = s.find(CONTROLLER) else {
@@ -292,6 +293,7 @@ pub fn control_counts(s: &SystemSpec, devices: &[(usize, String, u32)]) -> Contr
     let storeys = devices.len() as u32;
     let extra = match law {
         2 | 3 | 4 | 6..=10 => storeys,
+        5 => 2 * storeys,
         _ => 0,
     };
     ControlSystem {
@@ -300,7 +302,7 @@ pub fn control_counts(s: &SystemSpec, devices: &[(usize, String, u32)]) -> Contr
         controller_states: if law <= 1 {
             0
         } else {
-            2 * int_param(c, "n_modes").unwrap_or(5) as u32
+            2 * int_param(c, "n_modes").unwrap_or(10) as u32
         },
     }
 }

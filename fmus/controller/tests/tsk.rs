@@ -1,0 +1,104 @@
+//! TSKInv (law 5): feature vector in the order the model file declares, against the model's
+//! own evaluator, on hand-made inputs; errors for unusable files.
+
+use controller::tsk::{parse_name, Signal, TskInv, TskMap, TskState};
+use std::path::PathBuf;
+use tsk_fuzzy::model::TskModel;
+
+const DT: f64 = 0.005;
+
+fn model_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../controller-fmu/resources/tskinv-inverse.json")
+}
+
+#[test]
+fn names_parse() {
+    assert_eq!(parse_name("xdd(T-64)").unwrap(), (Signal::Accel, 64));
+    assert_eq!(parse_name("Fd(T)").unwrap(), (Signal::DesiredForce, 0));
+    assert_eq!(parse_name("Fmr(T-1)").unwrap(), (Signal::Force, 1));
+    assert_eq!(parse_name("xd(T-2)").unwrap(), (Signal::Velocity, 2));
+    assert_eq!(parse_name("v(T)").unwrap(), (Signal::Voltage, 0));
+    assert!(parse_name("y(T-1)").is_err());
+    assert!(parse_name("xdd(T+1)").is_err());
+    assert!(parse_name("xdd").is_err());
+}
+
+/// The shipped inverse model on a hand-made history: the voltage equals the model's own
+/// evaluator at the features built here from the declared input names.
+#[test]
+fn inverse_model_features_follow_the_declared_order() {
+    let model = TskModel::load(&model_path()).unwrap();
+    let names: Vec<&str> = model.inputs.iter().map(|i| i.name.as_str()).collect();
+    println!("inputs {names:?}, {} rules", model.rules.len());
+    let map = TskMap::new(&model, DT, true, "inverse").unwrap();
+    let tsk = TskInv {
+        inverse: map,
+        forward: None,
+    };
+    let mut st = TskState::new(&tsk);
+    let n = 150;
+    let (mut fd, mut f, mut d, mut dv) = (vec![], vec![], vec![], vec![]);
+    let ev = model.evaluator();
+    let mut checked = 0;
+    for k in 0..n {
+        let t = k as f64 * DT;
+        fd.push(4e5 * (3.1 * t).sin() + 1e5);
+        f.push(3e5 * (3.1 * t - 0.4).sin());
+        d.push(0.01 * (3.1 * t).sin());
+        dv.push(0.031 * (3.1 * t).cos() + 0.002 * (41.0 * t).sin());
+        let v = st.sample_mut(&tsk, fd[k], f[k], d[k], dv[k], DT, 10.0);
+        // Expected features, T = t_{k+1}: a measured signal at T − j is sample k + 1 − j.
+        let acc = |s: usize| {
+            if s == 0 {
+                0.0
+            } else {
+                (dv[s] - dv[s - 1]) / DT
+            }
+        };
+        let mut x = Vec::new();
+        let mut full = true;
+        for inp in &model.inputs {
+            let (sig, rest) = inp.name.split_once('(').unwrap();
+            let lag: usize = rest
+                .trim_end_matches(')')
+                .trim_start_matches('T')
+                .trim_start_matches('-')
+                .parse()
+                .unwrap_or(0);
+            let s = (k + 1).checked_sub(lag.max(1));
+            full &= s.is_some();
+            let s = s.unwrap_or(0);
+            x.push(match sig {
+                "xdd" => acc(s),
+                "xd" => dv[s],
+                "x" => d[s],
+                "Fd" => {
+                    assert_eq!(lag, 0);
+                    fd[k] * 1e-3
+                }
+                "Fmr" | "F" => f[s] * 1e-3,
+                other => panic!("unexpected input {other}"),
+            });
+        }
+        if full {
+            let want = ev.eval(&x).clamp(0.0, 10.0);
+            assert_eq!(v, want, "sample {k}");
+            checked += 1;
+        }
+        assert!((0.0..=10.0).contains(&v));
+    }
+    assert!(checked > 50, "{checked}");
+}
+
+#[test]
+fn unusable_models_are_refused() {
+    let mut model = TskModel::load(&model_path()).unwrap();
+    // A lag of 0.005 s units at dt_control = 0.003 s is not a whole number of periods.
+    assert!(TskMap::new(&model, 0.003, true, "m").is_err());
+    // A voltage output is not a forward model.
+    assert!(TskMap::new(&model, DT, false, "m").is_err());
+    model.inputs[0].name = "q(T-1)".into();
+    assert!(TskMap::new(&model, DT, true, "m").is_err());
+    assert!(TskMap::load(&PathBuf::from("/nonexistent.json"), DT, true).is_err());
+}
