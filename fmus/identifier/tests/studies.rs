@@ -111,3 +111,83 @@ fn twodof_far_guess_5pc_iukf_converges_for_every_seed() {
         }
     }
 }
+
+#[test]
+fn threedof_unknown_roof_is_identifiable_with_known_masses_and_biased_only_by_noise_in_phi() {
+    use identifier::studies::rls::{batch_ls, shear_data, shear_data_clean_phi};
+    let s = rls::plant(7, 0.001).expect("plant");
+    let truth = [2.16e5, 6.84e5, 6.84e5];
+    let kerr = |th: &nalgebra::DVector<f64>| {
+        (0..3)
+            .map(|i| (th[i] - truth[i]) / truth[i])
+            .collect::<Vec<_>>()
+    };
+    let (th, sv_u) = batch_ls(
+        &shear_data(&s, &[98.3; 3], Some(3), 0.0, 1, 0.5),
+        &s.t,
+        10.0,
+        25.0,
+    );
+    assert!(
+        kerr(&th).iter().all(|e| e.abs() < 1e-3),
+        "noiseless {:?}",
+        kerr(&th)
+    );
+    let (_, sv_k) = batch_ls(
+        &shear_data(&s, &[98.3; 3], None, 0.0, 1, 0.5),
+        &s.t,
+        10.0,
+        25.0,
+    );
+    assert!(
+        sv_u[5] < 0.25 * sv_k[5],
+        "conditioning {sv_u:?} vs {sv_k:?}"
+    );
+    let d = shear_data_clean_phi(&s, &[98.3; 3], Some(3), 0.02, 1, 0.5);
+    let (th, _) = batch_ls(&d, &s.t, 10.0, 25.0);
+    assert!(
+        kerr(&th).iter().all(|e| e.abs() < 0.01),
+        "clean Φ {:?}",
+        kerr(&th)
+    );
+    let d = shear_data(&s, &[98.3; 3], Some(3), 0.02, 1, 0.5);
+    let (th, _) = batch_ls(&d, &s.t, 10.0, 25.0);
+    assert!(
+        kerr(&th).iter().all(|e| *e < -0.5),
+        "noisy Φ {:?}",
+        kerr(&th)
+    );
+}
+
+#[test]
+fn twodof_unknown_ground_motion_at_1pc_full_p_rls_ui_and_batch_ls_find_k() {
+    use identifier::studies::rls::{batch_ls, rms_rel, shear_data};
+    let s = rls::plant(5, 0.01).expect("plant");
+    let (th, _) = batch_ls(
+        &shear_data(&s, &[1.0, 1.0], Some(0), 0.01, 1, FC),
+        &s.t,
+        6.0,
+        15.0,
+    );
+    assert!(
+        (th[0] / 12.0 - 1.0).abs() < 0.03 && (th[1] / 5.0 - 1.0).abs() < 0.03,
+        "{th}"
+    );
+    let h = rls::shear(
+        &s,
+        &[1.0, 1.0],
+        Est::SffUi(0.99),
+        &[5.0, 5.0, 0.2, 0.2],
+        1e10,
+        Some(0),
+        0.01,
+        1,
+        FC,
+    )
+    .expect("rls-ui");
+    for k in ["k1", "k2"] {
+        let (_, e) = h.mean_err(k, 12.0, 15.0);
+        assert!(e.abs() < 0.05, "{k} {e:+.3}");
+    }
+    assert!(rms_rel(&h, "u_hat", 2.0, 15.0) < 0.15);
+}

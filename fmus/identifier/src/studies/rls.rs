@@ -206,21 +206,26 @@ pub fn sdof(
     Ok(h)
 }
 
-/// §5.4.3.2 / §5.4.3.3: N-storey linear shear building; θ = [k₁…k_N, c₁…c_N].
-/// `unknown`: `None` known input; `Some(0)` unknown ground motion (relative accelerations
-/// measured); `Some(j)` unknown load on floor j.
-#[allow(clippy::too_many_arguments)]
-pub fn shear(
+/// The regression of an N-storey shear building, sample by sample (what [`shear`] feeds the
+/// estimator): `Φ_k`, `y_k`, the influence matrix η of the unknown input (if any) and the
+/// true input through the same `HP²` as the regressors.
+#[derive(Debug, Clone)]
+pub struct ShearData {
+    pub phi: Vec<DMatrix<f64>>,
+    pub y: Vec<DVector<f64>>,
+    pub eta: Option<DMatrix<f64>>,
+    pub u_true: Vec<f64>,
+}
+
+/// Regressors of [`shear`] (same noise draws for the same seed).
+pub fn shear_data(
     s: &Sampled,
     masses: &[f64],
-    est: Est,
-    theta0: &[f64],
-    p0: f64,
     unknown: Option<usize>,
     noise: f64,
     seed: u64,
     fc: f64,
-) -> Result<Histories, String> {
+) -> ShearData {
     let nf = masses.len();
     let mut rng = Rng::new(seed);
     let rel: Vec<Vec<f64>> = (0..nf)
@@ -235,15 +240,12 @@ pub fn shear(
         Some(j) => Some(reg.eta_load(j)),
         None => None,
     };
-    let mut t_mem = vec![0.5; nf];
-    t_mem.extend(vec![2.0; nf]);
-    let mut d = Driver::new(est, theta0, &vec![p0; 2 * nf], s.dt, &t_mem, eta);
-    let mut names: Vec<String> = (1..=nf).map(|i| format!("k{i}")).collect();
-    names.extend((1..=nf).map(|i| format!("c{i}")));
-    names.extend((1..=nf).map(|i| format!("lambda_k{i}")));
-    names.push("u_hat".into());
-    let nref: Vec<&str> = names.iter().map(String::as_str).collect();
-    let mut h = Histories::new(&nref);
+    let mut d = ShearData {
+        phi: Vec::with_capacity(s.t.len()),
+        y: Vec::with_capacity(s.t.len()),
+        eta,
+        u_true: Vec::with_capacity(s.t.len()),
+    };
     let mut hp = [HighPass::new(s.dt, fc), HighPass::new(s.dt, fc)];
     let (mut ar, mut lhs) = (vec![0.0; nf], vec![0.0; nf]);
     for k in 0..s.t.len() {
@@ -265,7 +267,159 @@ pub fn shear(
             }
         }
         let (phi, y) = reg.step(&ar, &lhs);
-        d.step(&phi, &y)?;
+        d.phi.push(phi);
+        d.y.push(y);
+        let true_u = match unknown {
+            Some(j) if j > 0 => s.p[j - 1][k],
+            _ => s.ag[k],
+        };
+        let h0 = hp[0].step(true_u);
+        d.u_true.push(hp[1].step(h0));
+    }
+    d
+}
+
+/// As [`shear_data`], but the regressors Φ from the noiseless accelerations and y from the
+/// noisy ones: isolates the errors-in-variables bias (noise integrated into Φ).
+pub fn shear_data_clean_phi(
+    s: &Sampled,
+    masses: &[f64],
+    unknown: Option<usize>,
+    noise: f64,
+    seed: u64,
+    fc: f64,
+) -> ShearData {
+    let clean = shear_data(s, masses, unknown, 0.0, seed, fc);
+    let noisy = shear_data(s, masses, unknown, noise, seed, fc);
+    ShearData {
+        y: noisy.y,
+        ..clean
+    }
+}
+
+/// How much of the left side carries the overall scale of θ: with `y = Φθ` a change
+/// θ → (1 + s)θ changes the (input-eliminated) prediction by `s·Πy`, so the scale is fixed
+/// by `‖Πy‖` (the inertia) against the individual storey-force terms `Πφ_jθ_j` it is the
+/// small difference of. Returns `sqrt(Σ‖Πy‖² / Σ_j Σ‖Πφ_jθ_j‖²)` over `[t0, t1]`, j over the
+/// first `nk` (stiffness) columns.
+pub fn scale_information(
+    d: &ShearData,
+    t: &[f64],
+    t0: f64,
+    t1: f64,
+    theta: &DVector<f64>,
+    nk: usize,
+) -> f64 {
+    let u = d.eta.as_ref().map(complement);
+    let (mut num, mut den) = (0.0, 0.0);
+    for k in 0..t.len() {
+        if t[k] < t0 || t[k] > t1 {
+            continue;
+        }
+        let y = match &u {
+            Some(u) => u.transpose() * &d.y[k],
+            None => d.y[k].clone(),
+        };
+        num += y.norm_squared();
+        for j in 0..nk {
+            let fj = d.phi[k].column(j) * theta[j];
+            den += match &u {
+                Some(u) => (u.transpose() * fj).norm_squared(),
+                None => fj.norm_squared(),
+            };
+        }
+    }
+    (num / den).sqrt()
+}
+
+/// Off-line (batch) least squares on the samples of `d` with `t ∈ [t0, t1]`: with an
+/// unknown input the rows are first projected on the complement of range η (the input
+/// eliminated sample by sample, as the two-stage estimators do). Returns `θ` and the
+/// singular values of the (column-scaled) stacked regressor, largest first — the best any
+/// recursive estimator can do on these regressors, and how well they fix θ.
+pub fn batch_ls(d: &ShearData, t: &[f64], t0: f64, t1: f64) -> (DVector<f64>, Vec<f64>) {
+    let n = d.phi[0].ncols();
+    let u = d.eta.as_ref().map(complement);
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DVector::zeros(n);
+    for k in 0..t.len() {
+        if t[k] < t0 || t[k] > t1 {
+            continue;
+        }
+        let (phi, y) = match &u {
+            Some(u) => (u.transpose() * &d.phi[k], u.transpose() * &d.y[k]),
+            None => (d.phi[k].clone(), d.y[k].clone()),
+        };
+        a += phi.transpose() * &phi;
+        b += phi.transpose() * y;
+    }
+    let sc = DVector::from_fn(n, |i, _| 1.0 / a[(i, i)].sqrt().max(1e-300));
+    let an = DMatrix::from_fn(n, n, |i, j| a[(i, j)] * sc[i] * sc[j]);
+    let bn = DVector::from_fn(n, |i, _| b[i] * sc[i]);
+    let th = an
+        .clone()
+        .lu()
+        .solve(&bn)
+        .map(|x| x.component_mul(&sc))
+        .unwrap_or_else(|| DVector::from_element(n, f64::NAN));
+    let mut sv: Vec<f64> = an
+        .symmetric_eigenvalues()
+        .iter()
+        .map(|e| e.max(0.0).sqrt())
+        .collect();
+    sv.sort_by(|x, y| y.total_cmp(x));
+    (th, sv)
+}
+
+/// Orthonormal basis (m × (m − r)) of the complement of range η: the eigenvectors of the
+/// projector `I − η(ηᵀη)⁻¹ηᵀ` with eigenvalue 1.
+pub fn complement(eta: &DMatrix<f64>) -> DMatrix<f64> {
+    let m = eta.nrows();
+    let g = (eta.transpose() * eta).try_inverse().expect("ηᵀη regular");
+    let pr = DMatrix::identity(m, m) - eta * g * eta.transpose();
+    let ev = pr.symmetric_eigen();
+    let cols: Vec<DVector<f64>> = (0..m)
+        .filter(|&j| ev.eigenvalues[j] > 0.5)
+        .map(|j| ev.eigenvectors.column(j).into_owned())
+        .collect();
+    DMatrix::from_columns(&cols)
+}
+
+/// §5.4.3.2 / §5.4.3.3: N-storey linear shear building; θ = [k₁…k_N, c₁…c_N].
+/// `unknown`: `None` known input; `Some(0)` unknown ground motion (relative accelerations
+/// measured); `Some(j)` unknown load on floor j.
+#[allow(clippy::too_many_arguments)]
+pub fn shear(
+    s: &Sampled,
+    masses: &[f64],
+    est: Est,
+    theta0: &[f64],
+    p0: f64,
+    unknown: Option<usize>,
+    noise: f64,
+    seed: u64,
+    fc: f64,
+) -> Result<Histories, String> {
+    let nf = masses.len();
+    let data = shear_data(s, masses, unknown, noise, seed, fc);
+    let mut t_mem = vec![0.5; nf];
+    t_mem.extend(vec![2.0; nf]);
+    let mut d = Driver::new(
+        est,
+        theta0,
+        &vec![p0; 2 * nf],
+        s.dt,
+        &t_mem,
+        data.eta.clone(),
+    );
+    let mut names: Vec<String> = (1..=nf).map(|i| format!("k{i}")).collect();
+    names.extend((1..=nf).map(|i| format!("c{i}")));
+    names.extend((1..=nf).map(|i| format!("lambda_k{i}")));
+    names.push("u_hat".into());
+    let nref: Vec<&str> = names.iter().map(String::as_str).collect();
+    let mut h = Histories::new(&nref);
+    for k in 0..s.t.len() {
+        d.step(&data.phi[k], &data.y[k])?;
         let th = d.s.theta();
         let mut e: Vec<f64> = th.iter().copied().collect();
         let mut tr: Vec<f64> = (0..nf).map(|i| s.k[i][k]).collect();
@@ -274,14 +428,8 @@ pub fn shear(
             e.push(d.s.lambda(i));
             tr.push(1.0);
         }
-        let true_u = match unknown {
-            Some(j) if j > 0 => s.p[j - 1][k],
-            _ => s.ag[k],
-        };
-        let h0 = hp[0].step(true_u);
-        let hu = hp[1].step(h0);
         e.push(d.s.f_hat());
-        tr.push(hu);
+        tr.push(data.u_true[k]);
         h.push(s.t[k], &e, &tr);
     }
     Ok(h)
