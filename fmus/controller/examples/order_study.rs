@@ -1,12 +1,13 @@
 //! Design-order study: active LQG (ideal actuators) on the building crate through El Centro
 //! 1.0, Gauss–Seidel-like exchange at h = T = 0.005 s, for design variants.
-//! `cargo run --release -p controller --example order_study -- MODES VARIANT LAYOUT [SECONDS]`
+//! `cargo run --release -p controller --example order_study -- MODES VARIANT study|lower [SECONDS]`
+//! (VARIANT as in `spillover`; env FCAP = device capacity [N], TRACE = print every 2 s)
 
 use building::{FloorResponse, Frame, Params, Settings, Simulator};
 use controller::design::compute_gains;
 use controller::design_model::{condensed, storey_location};
 use controller::{
-    Config, Controller, DesignModel, Inputs, Law, Weights, DEFAULT_LAYOUT, DEFAULT_SENSORS, N,
+    Config, Controller, DesignModel, Inputs, Law, Weights, DEFAULT_SENSORS, LOWER_STOREYS_LAYOUT, N,
 };
 use nalgebra::DMatrix;
 use std::path::PathBuf;
@@ -21,7 +22,7 @@ fn main() {
     let layout = if a[3] == "study" {
         STUDY
     } else {
-        DEFAULT_LAYOUT
+        LOWER_STOREYS_LAYOUT
     };
     let secs: f64 = a.get(4).map(|s| s.parse().unwrap()).unwrap_or(60.0);
     let h = 0.005;
@@ -45,6 +46,9 @@ fn main() {
             let mut d = dm.clone();
             d.def = minv_g.clone();
             dm_r = Some(d);
+        } else if v == "keptD" {
+            // The kept modes' feedthrough ΦΦᵀG only (before the fix).
+            dm.def = &dm.phi * dm.phi.transpose() * storey_location();
         } else if v == "fullD" {
             dm.def = minv_g.clone();
         } else if let Some(g) = v.strip_prefix("gamma=") {

@@ -1,12 +1,13 @@
 //! Spillover check: the sampled LQG designed on r modes in closed loop with the 20-mode
 //! linear model of the building (the "truth"), one period of delay as in the co-simulation.
 //! Prints the spectral radius of the discrete closed loop (> 1: unstable).
-//! `cargo run --release -p controller --example spillover -- LAYOUT VARIANT MODES...`
+//! `cargo run --release -p controller --example spillover -- study|lower VARIANT MODES...`
+//! (VARIANT: `default`, `keptD` = the kept modes' feedthrough ΦΦᵀG only, `gamma=…`, joined by +)
 
 use controller::design::compute_gains;
 use controller::design_model::{condensed, storey_location};
 use controller::linalg::zoh;
-use controller::{DesignModel, Weights, DEFAULT_LAYOUT, DEFAULT_SENSORS, N};
+use controller::{DesignModel, Weights, DEFAULT_SENSORS, LOWER_STOREYS_LAYOUT, N};
 use nalgebra::DMatrix;
 
 const STUDY: [u32; N] = [2, 3, 0, 2, 0, 2, 1, 0, 3, 2, 1, 1, 2, 1, 1, 0, 1, 1, 1, 1];
@@ -16,7 +17,7 @@ fn main() {
     let layout = if a[1] == "study" {
         STUDY
     } else {
-        DEFAULT_LAYOUT
+        LOWER_STOREYS_LAYOUT
     };
     let variant = a[2].as_str();
     let h = 0.005;
@@ -32,7 +33,10 @@ fn main() {
         let mut dm = DesignModel::new(&building::Params::default(), r).unwrap();
         let mut w = Weights::default();
         for v in variant.split('+') {
-            if v == "fullD" {
+            if v == "keptD" {
+                // The kept modes' feedthrough ΦΦᵀG only (before the fix).
+                dm.def = &dm.phi * dm.phi.transpose() * storey_location();
+            } else if v == "fullD" {
                 dm.def = minv_g.clone();
             } else if let Some(g) = v.strip_prefix("gamma=") {
                 w.gamma_g = g.parse().unwrap();

@@ -11,7 +11,7 @@
 //! | 2 | clipped-optimal (COC) | v = V_max H((f_c − f) f) (4.19) |
 //! | 3 | modified clipped-optimal (MCOC) | v = V_c H((f_c − f) f), V_c = min(μ\|f_c\|, V_max), μ = V_max/f_max (4.20, 4.21) |
 //! | 4 | MaxMin | (4.41) with f_min, f_max from a forward damper model |
-//! | 5 | TSKInv | hook for the inverse TSK model of issue 5 (not available yet) |
+//! | 5 | TSKInv | inverse TSK model of the desired force ([`crate::tsk`]) |
 //! | 6 | Lyapunov | v = V_max H(−x̂ᵀ P B_i f) (4.7) |
 //! | 7 | decentralised bang-bang | v = V_max H(−(ẋ + Γẋ_g)ᵀΛ_i f) (4.10) |
 //! | 8 | maximum energy dissipation | v = V_max H(−ẋᵀΛ_i f) (4.13) |

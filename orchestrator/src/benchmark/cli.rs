@@ -35,10 +35,11 @@ pub struct BenchmarkArgs {
 
 /// The semi-active laws of the study, in the order of thesis Table 4-1 (TSKInv is left out
 /// until the controller has the TSK models: law 5 refuses to initialise).
-pub const STUDY: [&str; 6] = [
+pub const STUDY: [&str; 7] = [
     "active",
     "coc",
     "mcoc",
+    "tskinv",
     "maxmin",
     "passive-on",
     "passive-off",
