@@ -102,3 +102,85 @@ fn unusable_models_are_refused() {
     assert!(TskMap::new(&model, DT, true, "m").is_err());
     assert!(TskMap::load(&PathBuf::from("/nonexistent.json"), DT, true).is_err());
 }
+
+/// With a forward model, `Fmr(T-1)` is the forward model's force for the period ending at
+/// the sample (predicted one sample earlier), not the measured force.
+#[test]
+fn forward_model_replaces_the_measured_force() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../controller-fmu/resources");
+    let inv = TskModel::load(&dir.join("tskinv-inverse.json")).unwrap();
+    let fwd = TskModel::load(&dir.join("tskinv-forward.json")).unwrap();
+    let tsk = TskInv {
+        inverse: TskMap::new(&inv, DT, true, "inverse").unwrap(),
+        forward: Some(TskMap::new(&fwd, DT, false, "forward").unwrap()),
+    };
+    let lag = |name: &str| -> usize {
+        name.split_once('(')
+            .unwrap()
+            .1
+            .trim_end_matches(')')
+            .trim_start_matches('T')
+            .trim_start_matches('-')
+            .parse()
+            .unwrap_or(0)
+    };
+    let (ei, ef) = (inv.evaluator(), fwd.evaluator());
+    let mut st = TskState::new(&tsk);
+    let (mut dv, mut fd, mut pred) = (vec![], vec![], vec![0.0f64]);
+    let mut voltages = vec![];
+    let mut checked = 0;
+    for k in 0..120 {
+        let t = k as f64 * DT;
+        dv.push(0.05 * (2.3 * t).cos());
+        fd.push(2e5 * (2.3 * t + 0.5).sin());
+        // Measured force deliberately absurd: it must not reach the model.
+        let v = st.sample_mut(&tsk, fd[k], 1e12, 0.0, dv[k], DT, 10.0);
+        let acc = |s: usize| {
+            if s == 0 {
+                0.0
+            } else {
+                (dv[s] - dv[s - 1]) / DT
+            }
+        };
+        let back = |j: usize| (k + 1).checked_sub(j.max(1));
+        let mut full = true;
+        let x: Vec<f64> = inv
+            .inputs
+            .iter()
+            .map(|i| {
+                let j = lag(&i.name);
+                match i.name.split_once('(').unwrap().0 {
+                    "xdd" => back(j).map(acc).unwrap_or_else(|| {
+                        full = false;
+                        0.0
+                    }),
+                    "Fd" => fd[k] * 1e-3,
+                    "Fmr" => pred[k] * 1e-3,
+                    s => panic!("{s}"),
+                }
+            })
+            .collect();
+        // The forward prediction for T (used at the next sample), features from this history.
+        let xf: Vec<f64> = fwd
+            .inputs
+            .iter()
+            .map(|i| {
+                let j = lag(&i.name);
+                match i.name.split_once('(').unwrap().0 {
+                    "xdd" => back(j).map(acc).unwrap_or(0.0),
+                    "v" => v,
+                    s => panic!("{s}"),
+                }
+            })
+            .collect();
+        full &= k >= 70;
+        pred.push(ef.eval(&xf) * 1e3);
+        if full {
+            assert_eq!(v, ei.eval(&x).clamp(0.0, 10.0), "sample {k}");
+            checked += 1;
+        }
+        voltages.push(v);
+    }
+    assert!(checked > 40);
+    assert!(voltages.iter().all(|v| (0.0..=10.0).contains(v)));
+}
