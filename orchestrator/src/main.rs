@@ -107,7 +107,7 @@ enum Command {
         only: Option<String>,
     },
     /// Demonstrations: `mr-damper` (force-displacement loops at 0, 2.5, 5, 7.5, 10 V);
-    /// `semi-active` (the benchmark study: active, COC, MCOC, MaxMin, passive-on, passive-off on
+    /// `semi-active` (the benchmark study: active, COC, MCOC, TSKInv, MaxMin, passive-on, passive-off on
     /// the synthetic motion, or on the ten records with --records; J table printed, plots).
     Demo {
         /// Which demo: mr-damper or semi-active.
