@@ -108,12 +108,79 @@ impl BandMatrix {
     pub fn to_dense(&self) -> DMatrix<f64> {
         DMatrix::from_fn(self.n, self.n, |i, j| self.get(i, j))
     }
+
+    /// The nonzero entries of the whole (symmetric) matrix by rows, for products.
+    pub fn to_sparse(&self) -> SparseRows {
+        let (n, b) = (self.n, self.b);
+        let mut start = Vec::with_capacity(n + 1);
+        let (mut cols, mut vals) = (Vec::new(), Vec::new());
+        start.push(0);
+        for i in 0..n {
+            for j in i.saturating_sub(b)..(i + b + 1).min(n) {
+                let a = self.get(i, j);
+                if a != 0.0 {
+                    cols.push(j as u32);
+                    vals.push(a);
+                }
+            }
+            start.push(cols.len());
+        }
+        SparseRows {
+            n,
+            start,
+            cols,
+            vals,
+        }
+    }
+}
+
+/// A matrix by rows of its nonzero entries in ascending column order (compressed rows).
+///
+/// [`Self::mul_vec`] gives the same bits as [`BandMatrix::mul_vec`] of the band it came
+/// from: that one also sums each `y_i` from +0 in ascending column order (the lower part
+/// of row i, the diagonal, then the upper part collected from the later rows), and a
+/// skipped term is `0 · x_j = ±0`, which leaves a sum that started at +0 unchanged
+/// (`s + ±0 = s` for `s ≠ 0`, and `+0 + ±0 = +0`). Only a non-finite `x_j` next to a
+/// zero entry would differ (NaN there); such an `x` makes every caller fail anyway.
+/// Cost: one multiply-add per nonzero (here 2361 of the band's 14,841 entries for C).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SparseRows {
+    n: usize,
+    start: Vec<usize>,
+    cols: Vec<u32>,
+    vals: Vec<f64>,
+}
+
+impl SparseRows {
+    /// Number of stored (nonzero) entries.
+    pub fn nonzeros(&self) -> usize {
+        self.vals.len()
+    }
+
+    /// `y = A x`.
+    pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        let n = self.n;
+        let (x, y) = (&x[..n], &mut y[..n]);
+        for (yi, w) in y.iter_mut().zip(self.start.windows(2)) {
+            let (cols, vals) = (&self.cols[w[0]..w[1]], &self.vals[w[0]..w[1]]);
+            let mut acc = 0.0;
+            for (&j, &a) in cols.iter().zip(vals) {
+                // SAFETY: every stored column is < n = x.len() (built so by `to_sparse`,
+                // the fields are private).
+                acc += a * unsafe { *x.get_unchecked(j as usize) };
+            }
+            *yi = acc;
+        }
+    }
 }
 
 /// The Cholesky factor of a [`BandMatrix`].
 #[derive(Debug, Clone)]
 pub struct BandCholesky {
     l: BandMatrix,
+    /// Per row i, the first column k ≥ i − b with `L[i][k] ≠ 0` (the row's profile; the
+    /// entries left of it are ±0 because A's are, and Cholesky does not fill them in).
+    first: Vec<usize>,
 }
 
 impl BandCholesky {
@@ -143,28 +210,46 @@ impl BandCholesky {
                 }
             }
         }
-        Ok(Self { l })
+        let first = (0..n)
+            .map(|i| {
+                let lo = i.saturating_sub(b);
+                let row = &l.data[i * w + b - (i - lo)..(i + 1) * w];
+                lo + row.iter().position(|&x| x != 0.0).unwrap_or(i - lo)
+            })
+            .collect();
+        Ok(Self { l, first })
     }
 
     /// Solve `A x = rhs` in place.
+    ///
+    /// Each row's sums run over its profile only (`first[i]..i`): the skipped terms are
+    /// `±0 · x_k`, and subtracting ±0 leaves a nonzero sum unchanged, so the results are
+    /// the ones of the full band sums (up to the sign of an exact zero).
     pub fn solve_mut(&self, x: &mut [f64]) {
         let (n, b) = (self.l.n, self.l.b);
         let w = b + 1;
         let d = &self.l.data;
         let x = &mut x[..n];
-        // row i of L: d[i w + b - i + k] = L[i][k], k = lo..=i (slices: no bounds checks)
-        for i in 0..n {
-            let lo = i.saturating_sub(b);
+        // row i of L: d[i w + b - i + k] = L[i][k], k = first..=i (slices: no bounds checks)
+        for (i, &lo) in self.first.iter().enumerate() {
             let row = &d[i * w + b - (i - lo)..(i + 1) * w];
             let (before, rest) = x.split_at_mut(i);
             let mut s = rest[0];
-            for (l, xk) in row[..i - lo].iter().zip(&before[lo..]) {
+            // the same sequence of subtractions, four per loop trip (fewer loop overheads)
+            let (lc, xc) = (row[..i - lo].chunks_exact(4), before[lo..].chunks_exact(4));
+            let (lr, xr) = (lc.remainder(), xc.remainder());
+            for (l, xk) in lc.zip(xc) {
+                s -= l[0] * xk[0];
+                s -= l[1] * xk[1];
+                s -= l[2] * xk[2];
+                s -= l[3] * xk[3];
+            }
+            for (l, xk) in lr.iter().zip(xr) {
                 s -= l * xk;
             }
             rest[0] = s / row[i - lo];
         }
-        for i in (0..n).rev() {
-            let lo = i.saturating_sub(b);
+        for (i, &lo) in self.first.iter().enumerate().rev() {
             let row = &d[i * w + b - (i - lo)..(i + 1) * w];
             let (before, rest) = x.split_at_mut(i);
             rest[0] /= row[i - lo];
@@ -203,7 +288,13 @@ mod tests {
         for (n, b) in [(1, 0), (7, 2), (40, 5), (120, 26)] {
             let mut a = BandMatrix::zeros(n, b);
             for i in 0..n {
-                for j in i.saturating_sub(b)..i {
+                // some rows start right of the band (a profile inside the band)
+                let lo = if i % 4 == 1 {
+                    i.saturating_sub(b / 2)
+                } else {
+                    i.saturating_sub(b)
+                };
+                for j in lo..i {
                     a.add(i, j, rng(&mut st));
                 }
                 a.add(i, i, 2.0 * b as f64 + 1.0 + rng(&mut st));
@@ -224,6 +315,12 @@ mod tests {
             }
             let mut y = vec![0.0; n];
             a.mul_vec(&x, &mut y);
+            let mut ys = vec![1.0; n];
+            a.to_sparse().mul_vec(&x, &mut ys);
+            assert_eq!(
+                y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                ys.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+            );
             let yd = &dense * DVector::from_column_slice(&x);
             for i in 0..n {
                 assert!((y[i] - yd[i]).abs() < 1e-12 * (1.0 + yd[i].abs()));

@@ -22,7 +22,7 @@
 //! `½ vᵀ M v`, damping `Σ Δuᵀ C (v_n + v_{n+1})/2`, elastic (member strain energy plus
 //! `½ uᵀ K_G u`) and hysteretic (hinge plastic work, see [`crate::hinge`]).
 
-use crate::banded::{BandCholesky, BandMatrix};
+use crate::banded::{BandCholesky, BandMatrix, SparseRows};
 use crate::frame::{add_element, Frame};
 use crate::geometry::N_FLOORS;
 use crate::hinge::HingeTrial;
@@ -129,6 +129,10 @@ pub struct Simulator {
     /// Rayleigh coefficients (α, β).
     pub rayleigh: (f64, f64),
     c: BandMatrix,
+    /// C and K_G by nonzeros, for the products of every iteration (the same bits as the
+    /// band products, see [`SparseRows`]).
+    c_rows: SparseRows,
+    kg_rows: SparseRows,
     base: BandMatrix,
     initial_factor: BandCholesky,
     tangent_factor: Option<(Vec<u8>, BandCholesky)>,
@@ -208,6 +212,8 @@ impl Simulator {
         Ok(Self {
             settings,
             rayleigh,
+            c_rows: c.to_sparse(),
+            kg_rows: frame.k_geometric.to_sparse(),
             c,
             base,
             initial_factor,
@@ -299,6 +305,7 @@ impl Simulator {
     fn state_determination(&mut self, u: &[f64]) {
         let Self {
             frame,
+            kg_rows,
             pad_dofs,
             elements,
             trial,
@@ -306,7 +313,10 @@ impl Simulator {
             ..
         } = self;
         s_f.iter_mut().for_each(|x| *x = 0.0);
-        let u = &u[..=frame.n_dofs()];
+        let n = frame.n_dofs();
+        let u = &u[..=n];
+        assert_eq!(s_f.len(), n + 1);
+        debug_assert!(pad_dofs.iter().flatten().all(|&k| k <= n));
         for (((e, d), old), tr) in frame
             .elements
             .iter()
@@ -314,7 +324,10 @@ impl Simulator {
             .zip(elements.iter())
             .zip(trial.iter_mut())
         {
-            let ue = d.map(|k| u[k]);
+            // SAFETY: every entry of `pad_dofs` is ≤ n (built so in `with_rayleigh`, never
+            // changed) and `u` and `s_f` have n + 1 entries (checked above): the gathers
+            // and scatters of the hot loop run without bounds checks.
+            let ue = d.map(|k| unsafe { *u.get_unchecked(k) });
             let mut q = [0.0; 3];
             for (k, uk) in ue.iter().enumerate() {
                 for (r, qr) in q.iter_mut().enumerate() {
@@ -324,7 +337,9 @@ impl Simulator {
             let hinge = e.hinge.trial([q[1], q[2]], old.hinge.theta_p);
             let p = [e.axial_stiffness * q[0], hinge.moment[0], hinge.moment[1]];
             for (k, &dk) in d.iter().enumerate() {
-                s_f[dk] += e.t[0][k] * p[0] + e.t[1][k] * p[1] + e.t[2][k] * p[2];
+                let add = e.t[0][k] * p[0] + e.t[1][k] * p[1] + e.t[2][k] * p[2];
+                // SAFETY: as above (dk ≤ n < s_f.len()).
+                unsafe { *s_f.get_unchecked_mut(dk) += add };
             }
             *tr = ElementState {
                 deformation: q,
@@ -333,7 +348,7 @@ impl Simulator {
             };
         }
         if frame.params.p_delta {
-            frame.k_geometric.mul_vec(u, &mut self.s_tmp);
+            kg_rows.mul_vec(u, &mut self.s_tmp);
             for (f, g) in self.s_f.iter_mut().zip(&self.s_tmp) {
                 *f += g;
             }
@@ -373,9 +388,13 @@ impl Simulator {
             std::mem::take(&mut self.p_ground),
             std::mem::take(&mut self.p_dev),
         );
-        for i in 0..n {
-            p_ground[i] = -self.frame.mass[i] * self.frame.influence[i] * ag;
-            p_dev[i] = 0.0;
+        for ((pg, pd), (m, r)) in p_ground[..n]
+            .iter_mut()
+            .zip(&mut p_dev[..n])
+            .zip(self.frame.mass[..n].iter().zip(&self.frame.influence[..n]))
+        {
+            *pg = -m * r * ag;
+            *pd = 0.0;
         }
         self.frame.add_device_forces(forces, &mut p_dev);
 
@@ -384,10 +403,20 @@ impl Simulator {
         let mut it = 0;
         loop {
             let t0 = Instant::now();
-            for i in 0..n {
-                self.s_v[i] = c1 * self.s_du[i] - self.v[i];
-                self.s_a[i] = c2 * (self.s_du[i] - h * self.v[i]) - self.a[i];
-                self.s_u1[i] = self.u[i] + self.s_du[i];
+            for (((sv, sa), su1), ((du, v), (a, u))) in self.s_v[..n]
+                .iter_mut()
+                .zip(&mut self.s_a[..n])
+                .zip(&mut self.s_u1[..n])
+                .zip(
+                    self.s_du[..n]
+                        .iter()
+                        .zip(&self.v[..n])
+                        .zip(self.a[..n].iter().zip(&self.u[..n])),
+                )
+            {
+                *sv = c1 * du - v;
+                *sa = c2 * (du - h * v) - a;
+                *su1 = u + du;
             }
             if trial_is_committed {
                 // the first iterate is the committed state: its internal forces are f_int
@@ -399,7 +428,7 @@ impl Simulator {
                 let u1 = std::mem::take(&mut self.s_u1);
                 self.state_determination(&u1);
                 self.s_u1 = u1;
-                self.c.mul_vec(&self.s_v, &mut self.s_cv);
+                self.c_rows.mul_vec(&self.s_v, &mut self.s_cv);
             }
             let f_int = if trial_is_committed {
                 &self.f_int
@@ -496,8 +525,8 @@ impl Simulator {
                 _ => &self.initial_factor,
             };
             factor.solve_mut(&mut self.s_r);
-            for i in 0..n {
-                self.s_du[i] += self.s_r[i];
+            for (du, r) in self.s_du[..n].iter_mut().zip(&self.s_r[..n]) {
+                *du += r;
             }
             self.stats.solve += t1.elapsed();
             trial_is_committed = false;
@@ -520,12 +549,19 @@ impl Simulator {
         let n = self.frame.n_dofs();
         let e = &mut self.energies;
         let mut kinetic = 0.0;
-        for i in 0..n {
-            let du = self.s_du[i];
-            e.input_ground += du * 0.5 * (pg0[i] + pg1[i]);
-            e.input_devices += du * 0.5 * (pd0[i] + pd1[i]);
-            e.damping += du * 0.5 * (self.cv[i] + self.s_cv[i]);
-            kinetic += 0.5 * self.frame.mass[i] * self.s_v[i] * self.s_v[i];
+        let loads = pg0[..n]
+            .iter()
+            .zip(&pg1[..n])
+            .zip(pd0[..n].iter().zip(&pd1[..n]));
+        let rest = self.s_du[..n]
+            .iter()
+            .zip(self.cv[..n].iter().zip(&self.s_cv[..n]))
+            .zip(self.frame.mass[..n].iter().zip(&self.s_v[..n]));
+        for (((g0, g1), (d0, d1)), ((&du, (cv0, cv1)), (m, sv))) in loads.zip(rest) {
+            e.input_ground += du * 0.5 * (g0 + g1);
+            e.input_devices += du * 0.5 * (d0 + d1);
+            e.damping += du * 0.5 * (cv0 + cv1);
+            kinetic += 0.5 * m * sv * sv;
         }
         e.kinetic = kinetic;
         let mut elastic = 0.0;
@@ -541,11 +577,11 @@ impl Simulator {
                     + new.hinge.moment[0] * (q[1] - th[0])
                     + new.hinge.moment[1] * (q[2] - th[1]));
         }
-        for i in 0..n {
-            self.u[i] += self.s_du[i];
+        for (u, du) in self.u[..n].iter_mut().zip(&self.s_du[..n]) {
+            *u += du;
         }
         if self.frame.params.p_delta {
-            self.frame.k_geometric.mul_vec(&self.u, &mut self.s_tmp);
+            self.kg_rows.mul_vec(&self.u, &mut self.s_tmp);
             elastic += 0.5
                 * self
                     .u

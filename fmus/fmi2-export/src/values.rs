@@ -1,7 +1,8 @@
 //! `fmi2Get*` / `fmi2Set*`: value-reference lookup, the set rules and the value checks.
 //!
 //! Lookup: value references are per type (FMI 2.0 §2.2.7), so the index is keyed by
-//! `(ScalarType, vr)`. It is built once per instance from [`Fmi2Model::VARIABLES`]; a table
+//! `(ScalarType, vr)`: a direct table per type indexed by vr (see [`VarIndex`]), built once
+//! per instance from [`Fmi2Model::VARIABLES`] (microseconds, at `fmi2Instantiate`); a table
 //! with a duplicate `(type, vr)` makes `fmi2Instantiate` fail. An unknown vr, or a vr that
 //! only exists for another type, is refused with fmi2Error.
 //!
@@ -26,7 +27,6 @@
 //! Array pointers: `vr` and `value` may be null when `nvr == 0` (the call is then OK); with
 //! `nvr > 0` a null array is refused.
 
-use std::collections::HashMap;
 use std::ffi::CStr;
 
 use crate::ffi::fmi2String;
@@ -36,31 +36,91 @@ use crate::model::{
 };
 use crate::state::State;
 
-/// `(type, vr)` → row of the variable table.
+/// `(type, vr)` → row of the variable table: per type, a direct table indexed by the
+/// value reference (`None` = no variable), or, for a type whose largest vr is far beyond
+/// its number of variables (more than 16 slots a variable + 4096), a vr-sorted list
+/// searched by bisection. No hashing: a look-up
+/// is one bounds check and one load in the common (dense) case.
 #[derive(Debug, Clone)]
 pub struct VarIndex {
-    map: HashMap<(ScalarType, ValueRef), &'static VariableSpec>,
+    by_type: [TypeIndex; 4],
+}
+
+#[derive(Debug, Clone)]
+enum TypeIndex {
+    Dense(Vec<Option<&'static VariableSpec>>),
+    Sorted(Vec<(ValueRef, &'static VariableSpec)>),
+}
+
+impl TypeIndex {
+    fn get(&self, vr: ValueRef) -> Option<&'static VariableSpec> {
+        match self {
+            Self::Dense(d) => d.get(vr as usize).copied().flatten(),
+            Self::Sorted(s) => s
+                .binary_search_by_key(&vr, |&(r, _)| r)
+                .ok()
+                .map(|i| s[i].1),
+        }
+    }
+}
+
+fn type_slot(ty: ScalarType) -> usize {
+    match ty {
+        ScalarType::Real => 0,
+        ScalarType::Integer => 1,
+        ScalarType::Boolean => 2,
+        ScalarType::String => 3,
+    }
 }
 
 impl VarIndex {
     pub fn build(table: &'static [VariableSpec]) -> Result<Self, String> {
-        let mut map = HashMap::with_capacity(table.len());
+        let mut rows: [Vec<(ValueRef, &'static VariableSpec)>; 4] = Default::default();
         for v in table {
-            if let Some(prev) = map.insert((v.scalar_type, v.value_reference), v) {
+            rows[type_slot(v.scalar_type)].push((v.value_reference, v));
+        }
+        let mut by_type: [TypeIndex; 4] = std::array::from_fn(|_| TypeIndex::Sorted(Vec::new()));
+        for (slot, mut list) in rows.into_iter().enumerate() {
+            // stable: of two rows with one vr, the earlier comes first (named first below)
+            list.sort_by_key(|&(r, _)| r);
+            if let Some(w) = list.windows(2).find(|w| w[0].0 == w[1].0) {
+                let (prev, v) = (w[0].1, w[1].1);
                 return Err(format!(
                     "the variable table gives {:?} value reference {} to both '{}' and '{}'",
                     v.scalar_type, v.value_reference, prev.name, v.name
                 ));
             }
+            let len = list.last().map_or(0, |&(r, _)| r as usize + 1);
+            // dense up to 16 slots per variable plus 4096 (≤ 8 bytes a slot): every table
+            // of this project (e.g. the building's 150 vrs up to 1008) is dense
+            by_type[slot] = if len <= 16 * list.len() + 4096 {
+                let mut d = vec![None; len];
+                for (r, v) in list {
+                    d[r as usize] = Some(v);
+                }
+                TypeIndex::Dense(d)
+            } else {
+                TypeIndex::Sorted(list)
+            };
         }
-        Ok(Self { map })
+        Ok(Self { by_type })
+    }
+
+    fn get(&self, ty: ScalarType, vr: ValueRef) -> Option<&'static VariableSpec> {
+        self.by_type[type_slot(ty)].get(vr)
     }
 
     /// The row for `(ty, vr)`, or a message saying why there is none.
+    #[inline]
     pub fn lookup(&self, ty: ScalarType, vr: ValueRef) -> Result<&'static VariableSpec, Fail> {
-        if let Some(v) = self.map.get(&(ty, vr)) {
-            return Ok(v);
+        match self.get(ty, vr) {
+            Some(v) => Ok(v),
+            None => self.missing(ty, vr),
         }
+    }
+
+    #[cold]
+    fn missing(&self, ty: ScalarType, vr: ValueRef) -> Result<&'static VariableSpec, Fail> {
         let other: Vec<String> = [
             ScalarType::Real,
             ScalarType::Integer,
@@ -68,11 +128,7 @@ impl VarIndex {
             ScalarType::String,
         ]
         .into_iter()
-        .filter_map(|t| {
-            self.map
-                .get(&(t, vr))
-                .map(|v| format!("{t:?} '{}'", v.name))
-        })
+        .filter_map(|t| self.get(t, vr).map(|v| format!("{t:?} '{}'", v.name)))
         .collect();
         if other.is_empty() {
             rejected(format!("unknown {ty:?} value reference {vr}"))
@@ -237,4 +293,68 @@ pub unsafe fn c_strs<'a>(ptrs: &[fmi2String]) -> Result<Vec<&'a str>, Fail> {
                 .or_else(|_| rejected(format!("value[{i}] is not UTF-8")))
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(rows: &[(&'static str, ScalarType, ValueRef)]) -> &'static [VariableSpec] {
+        let v: Vec<VariableSpec> = rows
+            .iter()
+            .map(|&(name, ty, vr)| VariableSpec {
+                scalar_type: ty,
+                ..VariableSpec::real(
+                    name,
+                    vr,
+                    Causality::Output,
+                    Variability::Continuous,
+                    None,
+                    crate::model::Start::None,
+                    "",
+                )
+            })
+            .collect();
+        Box::leak(v.into_boxed_slice())
+    }
+
+    #[test]
+    fn dense_and_sorted_tables_find_the_same_rows() {
+        use ScalarType::*;
+        // Real: dense (vr up to 1008 for 3 rows); Integer: sparse enough to be sorted
+        let t = table(&[
+            ("a", Real, 0),
+            ("b", Real, 1008),
+            ("c", Real, 7),
+            ("i", Integer, 7),
+            ("j", Integer, 4_000_000_000),
+        ]);
+        let ix = VarIndex::build(t).unwrap();
+        assert!(matches!(ix.by_type[0], TypeIndex::Dense(_)));
+        assert!(matches!(ix.by_type[1], TypeIndex::Sorted(_)));
+        for v in t {
+            assert_eq!(
+                ix.lookup(v.scalar_type, v.value_reference).unwrap().name,
+                v.name
+            );
+        }
+        for (ty, vr) in [
+            (Real, 8),
+            (Real, 1009),
+            (Integer, 8),
+            (Boolean, 0),
+            (String, 7),
+        ] {
+            assert!(ix.lookup(ty, vr).is_err(), "{ty:?} {vr}");
+        }
+        assert!(ix.get(Real, u32::MAX).is_none());
+    }
+
+    #[test]
+    fn a_duplicate_reference_of_one_type_is_refused() {
+        use ScalarType::*;
+        let e = VarIndex::build(table(&[("a", Real, 3), ("b", Integer, 3), ("c", Real, 3)]))
+            .unwrap_err();
+        assert!(e.contains("'a' and 'c'"), "{e}");
+    }
 }

@@ -40,6 +40,12 @@ pub const STABILITY_LIMIT: f64 = 3.0;
 /// Sub-steps allowed in one communication step before the step fails.
 pub const MAX_SUBSTEPS: usize = 200_000;
 
+/// Errors at or below which the step-size factor is clamped to its maximum 5 (with a margin:
+/// 0.9 · (1.8e-4)^(−1/5) = 5.05), and at or above which it is clamped to its minimum 0.2
+/// (0.9 · 1900^(−1/5) = 0.199): the factor is then known without `powf`.
+const ERR_MAX_GROWTH: f64 = 1.8e-4;
+const ERR_MIN_SHRINK: f64 = 1900.0;
+
 /// An autonomous ODE with held inputs.
 pub trait System {
     /// The rate s' = f(s).
@@ -179,7 +185,9 @@ pub fn integrate_mut<S: System>(
             x = xn;
             k1 = k7;
             t = if last { h } else { t + d };
-            let fac = if err > 0.0 {
+            // 0.9·err^(−1/5) ≥ 5 for err ≤ 0.18⁵ = 1.89e-4: below ERR_MAX_GROWTH the clamp
+            // gives 5 without evaluating the power (the same value, no `powf`)
+            let fac = if err > ERR_MAX_GROWTH {
                 (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
             } else {
                 5.0
@@ -191,7 +199,9 @@ pub fn integrate_mut<S: System>(
             };
         } else {
             stats.rejected += 1;
-            let fac = if finite && err.is_finite() {
+            // 0.9·err^(−1/5) ≤ 0.2 for err ≥ 4.5⁵ = 1845: above ERR_MIN_SHRINK the clamp gives
+            // 0.2 (the same value, no `powf`)
+            let fac = if finite && err < ERR_MIN_SHRINK {
                 (0.9 * err.powf(-0.2)).clamp(0.2, 0.9)
             } else {
                 0.2
@@ -207,6 +217,13 @@ pub fn integrate_mut<S: System>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_clamp_thresholds_give_the_clamped_factors() {
+        // just inside the thresholds the power is already beyond the clamp
+        assert!(0.9 * ERR_MAX_GROWTH.powf(-0.2) > 5.0);
+        assert!(0.9 * ERR_MIN_SHRINK.powf(-0.2) < 0.2);
+    }
 
     /// s' = −λ (s − 1) in every component: exact solution 1 + (s0 − 1) e^(−λt).
     struct Linear(f64);

@@ -77,7 +77,37 @@ fn line_col(text: &str, pos: usize) -> (usize, usize) {
     (line, col)
 }
 
-fn start_element(text: &str, pos: usize, e: &BytesStart<'_>) -> Result<Element, XmlError> {
+/// The line of increasing byte offsets, counted incrementally: each call counts only the
+/// newlines since the previous one (a whole parse is linear in the text, not quadratic).
+#[derive(Default)]
+struct Lines {
+    pos: usize,
+    line: usize,
+}
+
+impl Lines {
+    /// 1-based line of byte offset `pos` (the same as `line_col(text, pos).0`).
+    fn at(&mut self, text: &str, pos: usize) -> usize {
+        let pos = pos.min(text.len());
+        if pos < self.pos {
+            *self = Self::default();
+        }
+        let new = text.as_bytes()[self.pos..pos]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        self.line += new;
+        self.pos = pos;
+        self.line + 1
+    }
+}
+
+fn start_element(
+    text: &str,
+    pos: usize,
+    e: &BytesStart<'_>,
+    lines: &mut Lines,
+) -> Result<Element, XmlError> {
     let err = |message: String| {
         let (line, column) = line_col(text, pos);
         XmlError {
@@ -100,7 +130,7 @@ fn start_element(text: &str, pos: usize, e: &BytesStart<'_>) -> Result<Element, 
         name,
         attrs,
         children: Vec::new(),
-        line: line_col(text, pos).0,
+        line: lines.at(text, pos),
     })
 }
 
@@ -110,6 +140,7 @@ pub fn parse(text: &str) -> Result<Element, XmlError> {
     reader.config_mut().check_end_names = true;
     let mut stack: Vec<Element> = Vec::new();
     let mut root: Option<Element> = None;
+    let mut lines = Lines::default();
     loop {
         let pos = reader.buffer_position() as usize;
         let event = reader.read_event().map_err(|e| {
@@ -121,9 +152,9 @@ pub fn parse(text: &str) -> Result<Element, XmlError> {
             }
         })?;
         match event {
-            Event::Start(e) => stack.push(start_element(text, pos, &e)?),
+            Event::Start(e) => stack.push(start_element(text, pos, &e, &mut lines)?),
             Event::Empty(e) => {
-                let el = start_element(text, pos, &e)?;
+                let el = start_element(text, pos, &e, &mut lines)?;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None if root.is_none() => root = Some(el),
@@ -180,6 +211,15 @@ mod tests {
         assert_eq!(root.children[0].line, 2);
         assert_eq!(root.child("c").unwrap().attr("y"), Some("3"));
         assert_eq!(root.children[1].line, 3);
+    }
+
+    #[test]
+    fn incremental_lines_match_line_col() {
+        let text = "<a>\n\n<b/>\r\n<c>\n</c>\n\n</a>\n";
+        let mut lines = Lines::default();
+        for pos in (0..=text.len() + 2).chain([3, 0, 7]) {
+            assert_eq!(lines.at(text, pos), line_col(text, pos).0, "{pos}");
+        }
     }
 
     #[test]
