@@ -329,6 +329,52 @@ mod tests {
         }
     }
 
+    /// The plain row-oriented band substitutions (over the whole band).
+    #[allow(clippy::needless_range_loop)]
+    fn reference_solve(f: &BandCholesky, x: &mut [f64]) {
+        let (n, b) = (f.l.n, f.l.b);
+        let l = |i: usize, k: usize| f.l.data[i * (b + 1) + b - (i - k)];
+        for i in 0..n {
+            let mut s = x[i];
+            for k in i.saturating_sub(b)..i {
+                s -= l(i, k) * x[k];
+            }
+            x[i] = s / l(i, i);
+        }
+        for i in (0..n).rev() {
+            x[i] /= l(i, i);
+            for k in i.saturating_sub(b)..i {
+                x[k] -= l(i, k) * x[i];
+            }
+        }
+    }
+
+    #[test]
+    fn profile_solves_give_the_bits_of_the_band_solve() {
+        let mut st = 0x2545_f491_4f6c_dd1d;
+        for (n, b) in [(1, 0), (9, 3), (60, 7), (291, 25)] {
+            let mut a = BandMatrix::zeros(n, b);
+            for i in 0..n {
+                let lo = match i % 5 {
+                    1 => i.saturating_sub(b / 3),
+                    3 => i,
+                    _ => i.saturating_sub(b),
+                };
+                for j in lo..i {
+                    a.add(i, j, rng(&mut st));
+                }
+                a.add(i, i, 2.0 * b as f64 + 1.0 + rng(&mut st));
+            }
+            let f = BandCholesky::new(a).unwrap();
+            let rhs: Vec<f64> = (0..n).map(|_| rng(&mut st)).collect();
+            let (mut x, mut y) = (rhs.clone(), rhs);
+            f.solve_mut(&mut x);
+            reference_solve(&f, &mut y);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&x), bits(&y), "n={n} b={b}");
+        }
+    }
+
     #[test]
     fn rejects_an_indefinite_matrix() {
         let mut a = BandMatrix::zeros(3, 1);
