@@ -107,6 +107,137 @@ impl VariableSpec {
         }
     }
 
+    /// A continuous Real input: causality `input`, variability `continuous`, no `initial`,
+    /// start 0. An empty `unit` omits the unit attribute.
+    pub const fn real_input(
+        name: &'static str,
+        value_reference: ValueRef,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Self::real(
+            name,
+            value_reference,
+            Causality::Input,
+            Variability::Continuous,
+            None,
+            Start::Real(0.0),
+            description,
+        )
+        .with_unit_if(unit)
+    }
+
+    /// A continuous Real output: causality `output`, variability `continuous`, initial
+    /// `calculated`, no start. An empty `unit` omits the unit attribute.
+    pub const fn real_output(
+        name: &'static str,
+        value_reference: ValueRef,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Self::real(
+            name,
+            value_reference,
+            Causality::Output,
+            Variability::Continuous,
+            Some(Initial::Calculated),
+            Start::None,
+            description,
+        )
+        .with_unit_if(unit)
+    }
+
+    /// A discrete Real output (changes only in `fmi2DoStep`): causality `output`,
+    /// variability `discrete`, initial `calculated`, no start. An empty `unit` omits the
+    /// unit attribute.
+    pub const fn real_discrete_output(
+        name: &'static str,
+        value_reference: ValueRef,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Self::real(
+            name,
+            value_reference,
+            Causality::Output,
+            Variability::Discrete,
+            Some(Initial::Calculated),
+            Start::None,
+            description,
+        )
+        .with_unit_if(unit)
+    }
+
+    /// A fixed Real parameter: causality `parameter`, variability `fixed`, initial `exact`,
+    /// start `start`. An empty `unit` omits the unit attribute.
+    pub const fn real_parameter(
+        name: &'static str,
+        value_reference: ValueRef,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Self::real(
+            name,
+            value_reference,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Start::Real(start),
+            description,
+        )
+        .with_unit_if(unit)
+    }
+
+    /// A fixed Integer parameter: causality `parameter`, variability `fixed`, initial
+    /// `exact`, start `start`, no bounds.
+    pub const fn integer_parameter(
+        name: &'static str,
+        value_reference: ValueRef,
+        start: i32,
+        description: &'static str,
+    ) -> Self {
+        Self::real(
+            name,
+            value_reference,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Start::Integer(start),
+            description,
+        )
+        .with_type(ScalarType::Integer)
+    }
+
+    /// A fixed String parameter: causality `parameter`, variability `fixed`, initial
+    /// `exact`, start `start`.
+    pub const fn string_parameter(
+        name: &'static str,
+        value_reference: ValueRef,
+        start: &'static str,
+        description: &'static str,
+    ) -> Self {
+        Self::real(
+            name,
+            value_reference,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Start::String(start),
+            description,
+        )
+        .with_type(ScalarType::String)
+    }
+
+    /// `with_unit(unit)` unless `unit` is empty.
+    const fn with_unit_if(self, unit: &'static str) -> Self {
+        if unit.is_empty() {
+            self
+        } else {
+            self.with_unit(unit)
+        }
+    }
+
     pub const fn with_type(mut self, scalar_type: ScalarType) -> Self {
         self.scalar_type = scalar_type;
         self

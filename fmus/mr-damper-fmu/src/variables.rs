@@ -4,9 +4,7 @@
 //! Numbering (per type, FMI 2.0 §2.2.7): Real inputs 0–2, Real outputs 10–16, Real
 //! parameters 100–122; Integer parameters 0–1.
 
-use fmi2_export::{
-    Causality as C, Initial as I, ScalarType, Start, ValueRef, Variability as V, VariableSpec,
-};
+use fmi2_export::{ValueRef, VariableSpec};
 
 pub const X: ValueRef = 0;
 pub const V_IN: ValueRef = 1;
@@ -60,111 +58,59 @@ pub const FEEDTHROUGH: &[(ValueRef, &[ValueRef])] = &[
     (ENERGY, &[]),
 ];
 
-const fn input(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    VariableSpec::real(name, vr, C::Input, V::Continuous, None, Start::Real(0.0), d).with_unit(unit)
-}
-
-const fn output(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Output,
-        V::Continuous,
-        Some(I::Calculated),
-        Start::None,
-        d,
-    )
-    .with_unit(unit)
-}
-
-const fn param(name: &'static str, vr: ValueRef, start: f64, d: &'static str) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Parameter,
-        V::Fixed,
-        Some(I::Exact),
-        Start::Real(start),
-        d,
-    )
-}
-
-const fn int_param(name: &'static str, vr: ValueRef, start: i32, d: &'static str) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Parameter,
-        V::Fixed,
-        Some(I::Exact),
-        Start::Integer(start),
-        d,
-    )
-    .with_type(ScalarType::Integer)
-}
-
 /// Every variable of the FMU, in the order of `<ModelVariables>`.
 pub const VARIABLES: &[VariableSpec] = &[
-    input("x", X, "m", "Stroke (storey drift) seen by the dampers"),
-    input("v", V_IN, "m/s", "Stroke velocity (storey drift velocity)"),
-    input(
+    VariableSpec::real_input("x", X, "m", "Stroke (storey drift) seen by the dampers"),
+    VariableSpec::real_input("v", V_IN, "m/s", "Stroke velocity (storey drift velocity)"),
+    VariableSpec::real_input(
         "voltage",
         VOLTAGE,
         "V",
         "Command voltage, clamped to [0, v_max]",
     ),
-    output(
+    VariableSpec::real_output(
         "force",
         FORCE,
         "N",
         "Total force of the n_devices dampers, positive when resisting positive v",
     ),
-    output(
+    VariableSpec::real_output(
         "u",
         U,
         "V",
         "Filtered (effective) voltage, du/dt = -eta (u - voltage)",
     ),
-    output(
+    VariableSpec::real_output(
         "z",
         Z,
         "m",
         "Bouc-Wen evolutionary variable (0 for the Bingham model)",
     ),
-    output(
+    VariableSpec::real_output(
         "power",
         POWER,
         "W",
         "Mechanical power absorbed by the dampers, force * v",
     ),
-    output(
+    VariableSpec::real_output(
         "y",
         Y,
         "m",
         "Internal displacement of the modified Bouc-Wen model (y0 for the others)",
     ),
-    output(
+    VariableSpec::real_output(
         "force_per_device",
         FORCE_PER_DEVICE,
         "N",
         "Force of one damper",
     ),
-    output(
+    VariableSpec::real_output(
         "energy",
         ENERGY,
         "J",
         "Energy absorbed by the dampers since the start, integral of force * v",
     ),
-    int_param(
+    VariableSpec::integer_parameter(
         "model",
         MODEL,
         1,
@@ -172,121 +118,137 @@ pub const VARIABLES: &[VariableSpec] = &[
     )
     .with_min(1.0)
     .with_max(3.0),
-    int_param(
+    VariableSpec::integer_parameter(
         "n_devices",
         N_DEVICES,
         1,
         "Number of identical dampers in the storey",
     )
     .with_min(1.0),
-    param("v_max", V_MAX, 10.0, "Saturation voltage")
-        .with_unit("V")
-        .with_min(0.0),
-    param(
+    VariableSpec::real_parameter("v_max", V_MAX, 10.0, "V", "Saturation voltage").with_min(0.0),
+    VariableSpec::real_parameter(
         "c0a",
         C0A,
         110e3,
+        "N.s/m",
         "c0 = c0a + c0b u: viscous damping at large velocity",
     )
-    .with_unit("N.s/m")
     .with_min(0.0),
-    param("c0b", C0B, 114.3e3, "Voltage slope of c0")
-        .with_unit("N.s/(m.V)")
+    VariableSpec::real_parameter("c0b", C0B, 114.3e3, "N.s/(m.V)", "Voltage slope of c0")
         .with_min(0.0),
-    param("k0", K0, 2.0, "Stiffness at large velocity")
-        .with_unit("N/m")
-        .with_min(0.0),
-    param(
+    VariableSpec::real_parameter("k0", K0, 2.0, "N/m", "Stiffness at large velocity").with_min(0.0),
+    VariableSpec::real_parameter(
         "c1a",
         C1A,
         8359.2e3,
+        "N.s/m",
         "c1 = c1a + c1b u: viscous damping at low velocity (model 1)",
     )
-    .with_unit("N.s/m")
     .with_min(0.0),
-    param("c1b", C1B, 7481.9e3, "Voltage slope of c1 (model 1)")
-        .with_unit("N.s/(m.V)")
+    VariableSpec::real_parameter(
+        "c1b",
+        C1B,
+        7481.9e3,
+        "N.s/(m.V)",
+        "Voltage slope of c1 (model 1)",
+    )
+    .with_min(0.0),
+    VariableSpec::real_parameter("k1", K1, 9.7, "N/m", "Accumulator stiffness (model 1)")
         .with_min(0.0),
-    param("k1", K1, 9.7, "Accumulator stiffness (model 1)")
-        .with_unit("N/m")
-        .with_min(0.0),
-    param(
+    VariableSpec::real_parameter(
         "x0",
         X0,
         0.18,
+        "m",
         "Initial displacement of the accumulator spring (k1 in model 1, k0 in model 2)",
-    )
-    .with_unit("m"),
-    param(
+    ),
+    VariableSpec::real_parameter(
         "alpha_a",
         ALPHA_A,
         46.2e3,
+        "N/m",
         "alpha = alpha_a + alpha_b u + alpha_c u^2: Bouc-Wen force coefficient",
-    )
-    .with_unit("N/m"),
-    param("alpha_b", ALPHA_B, 41.2e3, "Voltage slope of alpha").with_unit("N/(m.V)"),
-    param(
+    ),
+    VariableSpec::real_parameter(
+        "alpha_b",
+        ALPHA_B,
+        41.2e3,
+        "N/(m.V)",
+        "Voltage slope of alpha",
+    ),
+    VariableSpec::real_parameter(
         "alpha_c",
         ALPHA_C,
         0.0,
+        "N/(m.V2)",
         "Quadratic voltage coefficient of alpha (0 in eq. 2-4)",
-    )
-    .with_unit("N/(m.V2)"),
-    param(
+    ),
+    VariableSpec::real_parameter(
         "gamma",
         GAMMA,
         164.0,
+        "1/m2",
         "Bouc-Wen shape parameter gamma (unit 1/m^n; 1/m2 for n = 2)",
-    )
-    .with_unit("1/m2"),
-    param(
+    ),
+    VariableSpec::real_parameter(
         "beta",
         BETA,
         164.0,
+        "1/m2",
         "Bouc-Wen shape parameter beta (unit 1/m^n; 1/m2 for n = 2)",
-    )
-    .with_unit("1/m2"),
-    param("A", A, 1107.2, "Bouc-Wen shape parameter A").with_min(0.0),
-    param("n", N, 2.0, "Bouc-Wen exponent n").with_min(1.0),
-    param(
+    ),
+    VariableSpec::real_parameter("A", A, 1107.2, "", "Bouc-Wen shape parameter A").with_min(0.0),
+    VariableSpec::real_parameter("n", N, 2.0, "", "Bouc-Wen exponent n").with_min(1.0),
+    VariableSpec::real_parameter(
         "eta",
         ETA,
         100.0,
+        "1/s",
         "Rate of the first-order voltage filter (must be > 0)",
     )
-    .with_unit("1/s")
     .with_min(0.0),
-    param(
+    VariableSpec::real_parameter(
         "fc",
         FC,
         75.7e3,
+        "N/V",
         "Bingham Coulomb force per volt of u (alpha_b z_max)",
-    )
-    .with_unit("N/V"),
-    param(
+    ),
+    VariableSpec::real_parameter(
         "c_bingham",
         C_BINGHAM,
         110e3,
+        "N.s/m",
         "Bingham viscous damping (c0a)",
     )
-    .with_unit("N.s/m")
     .with_min(0.0),
-    param(
+    VariableSpec::real_parameter(
         "f0",
         F0,
         -1.746,
+        "N",
         "Bingham force offset of the accumulator (-k1 x0)",
-    )
-    .with_unit("N"),
-    param("y0", Y0, 0.0, "Initial internal displacement y (model 1)").with_unit("m"),
-    param("z0", Z0, 0.0, "Initial Bouc-Wen variable z (models 1, 2)").with_unit("m"),
-    param("u0", U0, 0.0, "Initial filtered voltage u")
-        .with_unit("V")
-        .with_min(0.0),
-    param(
+    ),
+    VariableSpec::real_parameter(
+        "y0",
+        Y0,
+        0.0,
+        "m",
+        "Initial internal displacement y (model 1)",
+    ),
+    VariableSpec::real_parameter(
+        "z0",
+        Z0,
+        0.0,
+        "m",
+        "Initial Bouc-Wen variable z (models 1, 2)",
+    ),
+    VariableSpec::real_parameter("u0", U0, 0.0, "V", "Initial filtered voltage u").with_min(0.0),
+    VariableSpec::real_parameter(
         "tolerance",
         TOLERANCE,
         1e-9,
+        "",
         "Relative tolerance of the internal DP5(4) integrator",
     )
     .with_min(1e-14)
