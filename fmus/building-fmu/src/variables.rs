@@ -58,63 +58,6 @@ pub const DAMPING_MODE_J: ValueRef = 2;
 /// Boolean value references.
 pub const P_DELTA: ValueRef = 0;
 
-const fn input(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    VariableSpec::real(name, vr, C::Input, V::Continuous, None, Start::Real(0.0), d).with_unit(unit)
-}
-
-const fn output(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Output,
-        V::Continuous,
-        Some(I::Calculated),
-        Start::None,
-        d,
-    )
-    .with_unit(unit)
-}
-
-const fn output1(name: &'static str, vr: ValueRef, d: &'static str) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Output,
-        V::Continuous,
-        Some(I::Calculated),
-        Start::None,
-        d,
-    )
-}
-
-const fn param(name: &'static str, vr: ValueRef, start: f64, d: &'static str) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Parameter,
-        V::Fixed,
-        Some(I::Exact),
-        Start::Real(start),
-        d,
-    )
-}
-
-const fn int_param(name: &'static str, vr: ValueRef, start: i32, d: &'static str) -> VariableSpec {
-    let mut s = param(name, vr, 0.0, d).with_type(ScalarType::Integer);
-    s.start = Start::Integer(start);
-    s
-}
-
 /// 20 rows of a per-floor family: `name[i]`, vr `base + i`.
 macro_rules! family {
     ($mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal) => {
@@ -122,36 +65,47 @@ macro_rules! family {
             1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20)
     };
     (@rows $mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal; $($i:literal)*) => {
-        [$($mk(concat!($name, "[", $i, "]"), $base + $i, $unit, concat!($desc, " ", $i)),)*]
+        [$(VariableSpec::$mk(concat!($name, "[", $i, "]"), $base + $i, $unit, concat!($desc, " ", $i)),)*]
     };
 }
 
-const SCALAR_IN: [VariableSpec; 1] = [input("ag", AG, "m/s2", "Ground acceleration")];
+const SCALAR_IN: [VariableSpec; 1] = [VariableSpec::real_input(
+    "ag",
+    AG,
+    "m/s2",
+    "Ground acceleration",
+)];
 const F: [VariableSpec; 20] = family!(
-    input,
+    real_input,
     "f",
     F0,
     "N",
     "Total device force (positive resists positive drift velocity; the frame receives -f on floor i and +f on floor i-1) of storey"
 );
-const A: [VariableSpec; 20] = family!(output, "a", A0, "m/s2", "Absolute acceleration of floor");
+const A: [VariableSpec; 20] = family!(
+    real_output,
+    "a",
+    A0,
+    "m/s2",
+    "Absolute acceleration of floor"
+);
 const X: [VariableSpec; 20] = family!(
-    output,
+    real_output,
     "x",
     X0,
     "m",
     "Displacement relative to the ground of floor"
 );
 const VEL: [VariableSpec; 20] = family!(
-    output,
+    real_output,
     "v",
     V0,
     "m/s",
     "Velocity relative to the ground of floor"
 );
-const D: [VariableSpec; 20] = family!(output, "d", D0, "m", "Drift x[i] - x[i-1] of storey");
+const D: [VariableSpec; 20] = family!(real_output, "d", D0, "m", "Drift x[i] - x[i-1] of storey");
 const DV: [VariableSpec; 20] = family!(
-    output,
+    real_output,
     "dv",
     DV0,
     "m/s",
@@ -159,93 +113,97 @@ const DV: [VariableSpec; 20] = family!(
 );
 
 const SCALAR_OUT: [VariableSpec; 16] = [
-    output(
+    VariableSpec::real_output(
         "base_shear",
         BASE_SHEAR,
         "N",
         "Base shear sum of m_i a[i] (frame masses)",
     ),
-    output1(
+    VariableSpec::real_output(
         "peak_drift_ratio",
         PEAK_DRIFT_RATIO,
+        "",
         "Peak so far of max_i |d[i]|/h_i (J1)",
     ),
-    output(
+    VariableSpec::real_output(
         "peak_accel",
         PEAK_ACCEL,
         "m/s2",
         "Peak so far of max_i |a[i]| (J2)",
     ),
-    output(
+    VariableSpec::real_output(
         "peak_base_shear",
         PEAK_BASE_SHEAR,
         "N",
         "Peak so far of |base_shear| (J3)",
     ),
-    output(
+    VariableSpec::real_output(
         "peak_disp",
         PEAK_DISP,
         "m",
         "Peak so far of max_i |x[i]| (J12)",
     ),
-    output(
+    VariableSpec::real_output(
         "peak_vel",
         PEAK_VEL,
         "m/s",
         "Peak so far of max_i |v[i]| (J13, J14)",
     ),
-    output1(
+    VariableSpec::real_output(
         "rms_drift_ratio",
         RMS_DRIFT_RATIO,
+        "",
         "max_i of the running RMS of d[i]/h_i (J4)",
     ),
-    output(
+    VariableSpec::real_output(
         "rms_accel",
         RMS_ACCEL,
         "m/s2",
         "max_i of the running RMS of a[i] (J5)",
     ),
-    output(
+    VariableSpec::real_output(
         "rms_base_shear",
         RMS_BASE_SHEAR,
         "N",
         "Running RMS of base_shear (J6)",
     ),
-    output1(
+    VariableSpec::real_output(
         "peak_ductility",
         PEAK_DUCTILITY,
+        "",
         "Peak so far of the member-end curvature ductility |phi|/phi_y (J7)",
     ),
-    output1(
+    VariableSpec::real_output(
         "rms_ductility",
         RMS_DUCTILITY,
+        "",
         "max over member ends of the running RMS of the curvature ductility (J10)",
     ),
-    output(
+    VariableSpec::real_output(
         "hysteretic_energy",
         HYSTERETIC_ENERGY,
         "J",
         "Plastic work of all hinges so far",
     ),
-    output(
+    VariableSpec::real_output(
         "energy_norm",
         ENERGY_NORM,
         "m",
         "max over member ends of the plastic work / (M_y phi_y) (J8)",
     ),
-    output(
+    VariableSpec::real_output(
         "input_energy",
         INPUT_ENERGY,
         "J",
         "Energy input by the ground motion so far",
     ),
-    output(
+    VariableSpec::real_output(
         "damping_energy",
         DAMPING_ENERGY,
         "J",
         "Energy dissipated by the Rayleigh damping so far",
     ),
-    output(
+    VariableSpec::real_output(
         "device_energy",
         DEVICE_ENERGY,
         "J",
@@ -265,39 +223,34 @@ const INT_OUT: [VariableSpec; 1] = [VariableSpec::real(
 .with_type(ScalarType::Integer)];
 
 const PARAMS: [VariableSpec; 12] = [
-    param("damping_ratio", DAMPING_RATIO, 0.02, "Rayleigh damping ratio at the two anchor modes")
+    VariableSpec::real_parameter("damping_ratio", DAMPING_RATIO, 0.02, "", "Rayleigh damping ratio at the two anchor modes")
         .with_min(0.0)
         .with_max(0.5),
-    param("post_yield_ratio", POST_YIELD_RATIO, 0.02, "Post-yield stiffness ratio of the plastic hinges (kinematic hardening)")
+    VariableSpec::real_parameter("post_yield_ratio", POST_YIELD_RATIO, 0.02, "", "Post-yield stiffness ratio of the plastic hinges (kinematic hardening)")
         .with_min(0.0)
         .with_max(0.5),
-    param("E", E, 199e9, "Young's modulus of the steel")
-        .with_unit("Pa")
+    VariableSpec::real_parameter("E", E, 199e9, "Pa", "Young's modulus of the steel")
         .with_min(1e9),
-    param("fy_column", FY_COLUMN, 345e6, "Yield stress of the columns")
-        .with_unit("Pa")
+    VariableSpec::real_parameter("fy_column", FY_COLUMN, 345e6, "Pa", "Yield stress of the columns")
         .with_min(1e6),
-    param("fy_beam", FY_BEAM, 248e6, "Yield stress of the beams")
-        .with_unit("Pa")
+    VariableSpec::real_parameter("fy_beam", FY_BEAM, 248e6, "Pa", "Yield stress of the beams")
         .with_min(1e6),
-    param("hinge_length_factor", HINGE_LENGTH_FACTOR, 0.5, "Plastic hinge length / section depth (curvature from the hinge rotation)")
+    VariableSpec::real_parameter("hinge_length_factor", HINGE_LENGTH_FACTOR, 0.5, "", "Plastic hinge length / section depth (curvature from the hinge rotation)")
         .with_min(0.01)
         .with_max(10.0),
-    param("step_size", STEP_SIZE, 0.005, "Largest internal Newmark step; a communication step is split into equal sub-steps no longer than this")
-        .with_unit("s")
+    VariableSpec::real_parameter("step_size", STEP_SIZE, 0.005, "s", "Largest internal Newmark step; a communication step is split into equal sub-steps no longer than this")
         .with_min(1e-5)
         .with_max(0.1),
-    param("rtol", RTOL, 1e-10, "Relative residual tolerance of the equilibrium iterations")
+    VariableSpec::real_parameter("rtol", RTOL, 1e-10, "", "Relative residual tolerance of the equilibrium iterations")
         .with_min(1e-14)
         .with_max(1e-3),
-    param("gravity", GRAVITY, 9.80665, "Gravity acceleration for the P-Delta loads")
-        .with_unit("m/s2")
+    VariableSpec::real_parameter("gravity", GRAVITY, 9.80665, "m/s2", "Gravity acceleration for the P-Delta loads")
         .with_min(0.0)
         .with_max(100.0),
-    int_param("damping_mode_i", DAMPING_MODE_I, 1, "First anchor mode of the Rayleigh damping (1-based)")
+    VariableSpec::integer_parameter("damping_mode_i", DAMPING_MODE_I, 1, "First anchor mode of the Rayleigh damping (1-based)")
         .with_min(1.0)
         .with_max(49.0),
-    int_param("damping_mode_j", DAMPING_MODE_J, 5, "Second anchor mode of the Rayleigh damping (1-based, > damping_mode_i)")
+    VariableSpec::integer_parameter("damping_mode_j", DAMPING_MODE_J, 5, "Second anchor mode of the Rayleigh damping (1-based, > damping_mode_i)")
         .with_min(2.0)
         .with_max(50.0),
     VariableSpec::real("p_delta", P_DELTA, C::Parameter, V::Fixed, Some(I::Exact), Start::Boolean(false), "Include the P-Delta geometric stiffness of the gravity loads")
