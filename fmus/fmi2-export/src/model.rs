@@ -209,6 +209,26 @@ impl VariableSpec {
         .with_type(ScalarType::Integer)
     }
 
+    /// A fixed Boolean parameter: causality `parameter`, variability `fixed`, initial
+    /// `exact`, start `start`.
+    pub const fn boolean_parameter(
+        name: &'static str,
+        value_reference: ValueRef,
+        start: bool,
+        description: &'static str,
+    ) -> Self {
+        Self::real(
+            name,
+            value_reference,
+            Causality::Parameter,
+            Variability::Fixed,
+            Some(Initial::Exact),
+            Start::Boolean(start),
+            description,
+        )
+        .with_type(ScalarType::Boolean)
+    }
+
     /// A fixed String parameter: causality `parameter`, variability `fixed`, initial
     /// `exact`, start `start`.
     pub const fn string_parameter(

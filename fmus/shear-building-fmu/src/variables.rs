@@ -12,9 +12,7 @@
 //! Integer: `n_storeys` 0, `preset` 1, `storey_law` 2, `harmonic_floor` 3,
 //! `damage[j].storey` 10+j, `damage[j].target` 20+j.
 
-use fmi2_export::{
-    Causality as C, Initial as I, ScalarType, Start, ValueRef, Variability as V, VariableSpec,
-};
+use fmi2_export::{ValueRef, VariableSpec};
 
 pub const N_MAX: usize = 20;
 pub const N_DAMAGE: usize = 8;
@@ -82,106 +80,46 @@ pub fn feedthrough() -> Vec<(ValueRef, Vec<ValueRef>)> {
     v
 }
 
-const fn real(
-    name: &'static str,
-    vr: ValueRef,
-    c: C,
-    start: Start,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    let (var, init) = match c {
-        C::Input => (V::Continuous, None),
-        C::Output => (V::Continuous, Some(I::Calculated)),
-        _ => (V::Fixed, Some(I::Exact)),
-    };
-    let s = VariableSpec::real(name, vr, c, var, init, start, d);
-    if unit.is_empty() {
-        s
-    } else {
-        s.with_unit(unit)
-    }
-}
-
-const fn input(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    real(name, vr, C::Input, Start::Real(0.0), unit, d)
-}
-const fn output(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    real(name, vr, C::Output, Start::None, unit, d)
-}
-const fn param(
-    name: &'static str,
-    vr: ValueRef,
-    s: f64,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    real(name, vr, C::Parameter, Start::Real(s), unit, d)
-}
-const fn int(
-    name: &'static str,
-    vr: ValueRef,
-    s: i32,
-    min: f64,
-    max: f64,
-    d: &'static str,
-) -> VariableSpec {
-    real(name, vr, C::Parameter, Start::Integer(s), "", d)
-        .with_type(ScalarType::Integer)
-        .with_min(min)
-        .with_max(max)
-}
-
 macro_rules! table {
     ([$($i:literal)*] [$($j:literal)*]) => {
         &[
-            input("ag", AG, "m/s2", "Ground acceleration"),
-            $(input(concat!("f[", $i, "]"), F + $i, "N", concat!("Device force in storey ", $i, " (positive resisting positive dv; floor ", $i, " receives -f)")),)*
-            $(input(concat!("p[", $i, "]"), P + $i, "N", concat!("External load on floor ", $i, ", positive along x")),)*
-            output("base_shear", BASE_SHEAR, "N", "Force of storey 1 into the foundation, s_1 + f[1]"),
-            output("energy_kinetic", E_KIN, "J", "Kinetic energy relative to the ground"),
-            output("energy_input", W_IN, "J", "Work of -m ag and p on the relative motion"),
-            output("energy_damping", W_DAMP, "J", "Energy dissipated by the storey dampers c"),
-            output("energy_restoring", W_REST, "J", "Work of the restoring forces r (elastic + hysteretic)"),
-            output("energy_device", W_DEV, "J", "Work absorbed by the device forces f"),
-            $(output(concat!("a[", $i, "]"), A + $i, "m/s2", concat!("Absolute acceleration of floor ", $i)),)*
-            $(output(concat!("x[", $i, "]"), X + $i, "m", concat!("Displacement of floor ", $i, " relative to the ground")),)*
-            $(output(concat!("v[", $i, "]"), VEL + $i, "m/s", concat!("Velocity of floor ", $i, " relative to the ground")),)*
-            $(output(concat!("d[", $i, "]"), D + $i, "m", concat!("Drift of storey ", $i)),)*
-            $(output(concat!("dv[", $i, "]"), DV + $i, "m/s", concat!("Drift velocity of storey ", $i)),)*
-            $(output(concat!("r[", $i, "]"), R + $i, "N", concat!("Restoring force of storey ", $i)),)*
-            $(output(concat!("k_now[", $i, "]"), K_NOW + $i, "N/m", concat!("Current stiffness of storey ", $i, " (damage schedule)")),)*
-            $(output(concat!("c_now[", $i, "]"), C_NOW + $i, "N.s/m", concat!("Current damping of storey ", $i, " (damage schedule)")),)*
-            int("n_storeys", N_STOREYS, 2, 1.0, 20.0, "Number of storeys N; floors above N output 0"),
-            int("preset", PRESET, 0, 0.0, 7.0, "0: use the parameters; 1-7: a thesis chapter 5 structure (docs/shear-building.md), replacing them"),
-            int("storey_law", STOREY_LAW, 0, 0.0, 2.0, "0 linear, 1 Bouc-Wen r = alpha k d + (1-alpha) k z, 2 Bouc-Wen force form (thesis 5-55)"),
-            int("harmonic_floor", HARMONIC_FLOOR, 0, 0.0, 20.0, "Floor of the built-in load harmonic_amp sin(harmonic_omega t); 0: none"),
-            param("harmonic_amp", HARMONIC_AMP, 0.0, "N", "Amplitude of the built-in harmonic floor load"),
-            param("harmonic_omega", HARMONIC_OMEGA, 0.0, "rad/s", "Circular frequency of the built-in harmonic floor load"),
-            param("tolerance", TOLERANCE, 1e-9, "", "Relative tolerance of the internal DP5(4) integrator").with_min(1e-14).with_max(0.01),
-            $(param(concat!("m[", $i, "]"), M + $i, 1.0, "kg", concat!("Mass of floor ", $i)).with_min(1e-300),)*
-            $(param(concat!("k[", $i, "]"), K + $i, 10.0, "N/m", concat!("Stiffness of storey ", $i)).with_min(0.0),)*
-            $(param(concat!("c[", $i, "]"), CD + $i, 0.5, "N.s/m", concat!("Damping of storey ", $i)).with_min(0.0),)*
-            $(param(concat!("alpha[", $i, "]"), ALPHA + $i, 0.0, "", concat!("Bouc-Wen post-yield stiffness ratio of storey ", $i)).with_min(0.0).with_max(1.0),)*
-            $(param(concat!("bw_a[", $i, "]"), BW_A + $i, 1.0, "", concat!("Bouc-Wen A of storey ", $i)),)*
-            $(param(concat!("beta[", $i, "]"), BETA + $i, 2.0, "", concat!("Bouc-Wen beta of storey ", $i, " (1/m^n, or N^(1-n)/m in the force form)")),)*
-            $(param(concat!("gamma[", $i, "]"), GAMMA + $i, 1.0, "", concat!("Bouc-Wen gamma of storey ", $i, " (units as beta)")),)*
-            $(param(concat!("bw_n[", $i, "]"), BW_N + $i, 2.0, "", concat!("Bouc-Wen exponent n of storey ", $i)).with_min(1.0),)*
-            $(int(concat!("damage[", $j, "].storey"), DMG_STOREY + $j, 0, 0.0, 20.0, concat!("Damage event ", $j, ": storey (0: unused)")),)*
-            $(int(concat!("damage[", $j, "].target"), DMG_TARGET + $j, 1, 1.0, 2.0, concat!("Damage event ", $j, ": 1 stiffness k, 2 damping c")),)*
-            $(param(concat!("damage[", $j, "].t0"), DMG_T0 + $j, 0.0, "s", concat!("Damage event ", $j, ": start time")),)*
-            $(param(concat!("damage[", $j, "].t1"), DMG_T1 + $j, 0.0, "s", concat!("Damage event ", $j, ": end of the ramp (= t0: a step)")),)*
-            $(param(concat!("damage[", $j, "].value"), DMG_VALUE + $j, 0.0, "", concat!("Damage event ", $j, ": new value of k [N/m] or c [N.s/m]")).with_min(0.0),)*
+            VariableSpec::real_input("ag", AG, "m/s2", "Ground acceleration"),
+            $(VariableSpec::real_input(concat!("f[", $i, "]"), F + $i, "N", concat!("Device force in storey ", $i, " (positive resisting positive dv; floor ", $i, " receives -f)")),)*
+            $(VariableSpec::real_input(concat!("p[", $i, "]"), P + $i, "N", concat!("External load on floor ", $i, ", positive along x")),)*
+            VariableSpec::real_output("base_shear", BASE_SHEAR, "N", "Force of storey 1 into the foundation, s_1 + f[1]"),
+            VariableSpec::real_output("energy_kinetic", E_KIN, "J", "Kinetic energy relative to the ground"),
+            VariableSpec::real_output("energy_input", W_IN, "J", "Work of -m ag and p on the relative motion"),
+            VariableSpec::real_output("energy_damping", W_DAMP, "J", "Energy dissipated by the storey dampers c"),
+            VariableSpec::real_output("energy_restoring", W_REST, "J", "Work of the restoring forces r (elastic + hysteretic)"),
+            VariableSpec::real_output("energy_device", W_DEV, "J", "Work absorbed by the device forces f"),
+            $(VariableSpec::real_output(concat!("a[", $i, "]"), A + $i, "m/s2", concat!("Absolute acceleration of floor ", $i)),)*
+            $(VariableSpec::real_output(concat!("x[", $i, "]"), X + $i, "m", concat!("Displacement of floor ", $i, " relative to the ground")),)*
+            $(VariableSpec::real_output(concat!("v[", $i, "]"), VEL + $i, "m/s", concat!("Velocity of floor ", $i, " relative to the ground")),)*
+            $(VariableSpec::real_output(concat!("d[", $i, "]"), D + $i, "m", concat!("Drift of storey ", $i)),)*
+            $(VariableSpec::real_output(concat!("dv[", $i, "]"), DV + $i, "m/s", concat!("Drift velocity of storey ", $i)),)*
+            $(VariableSpec::real_output(concat!("r[", $i, "]"), R + $i, "N", concat!("Restoring force of storey ", $i)),)*
+            $(VariableSpec::real_output(concat!("k_now[", $i, "]"), K_NOW + $i, "N/m", concat!("Current stiffness of storey ", $i, " (damage schedule)")),)*
+            $(VariableSpec::real_output(concat!("c_now[", $i, "]"), C_NOW + $i, "N.s/m", concat!("Current damping of storey ", $i, " (damage schedule)")),)*
+            VariableSpec::integer_parameter("n_storeys", N_STOREYS, 2, "Number of storeys N; floors above N output 0").with_min(1.0).with_max(20.0),
+            VariableSpec::integer_parameter("preset", PRESET, 0, "0: use the parameters; 1-7: a thesis chapter 5 structure (docs/shear-building.md), replacing them").with_min(0.0).with_max(7.0),
+            VariableSpec::integer_parameter("storey_law", STOREY_LAW, 0, "0 linear, 1 Bouc-Wen r = alpha k d + (1-alpha) k z, 2 Bouc-Wen force form (thesis 5-55)").with_min(0.0).with_max(2.0),
+            VariableSpec::integer_parameter("harmonic_floor", HARMONIC_FLOOR, 0, "Floor of the built-in load harmonic_amp sin(harmonic_omega t); 0: none").with_min(0.0).with_max(20.0),
+            VariableSpec::real_parameter("harmonic_amp", HARMONIC_AMP, 0.0, "N", "Amplitude of the built-in harmonic floor load"),
+            VariableSpec::real_parameter("harmonic_omega", HARMONIC_OMEGA, 0.0, "rad/s", "Circular frequency of the built-in harmonic floor load"),
+            VariableSpec::real_parameter("tolerance", TOLERANCE, 1e-9, "", "Relative tolerance of the internal DP5(4) integrator").with_min(1e-14).with_max(0.01),
+            $(VariableSpec::real_parameter(concat!("m[", $i, "]"), M + $i, 1.0, "kg", concat!("Mass of floor ", $i)).with_min(1e-300),)*
+            $(VariableSpec::real_parameter(concat!("k[", $i, "]"), K + $i, 10.0, "N/m", concat!("Stiffness of storey ", $i)).with_min(0.0),)*
+            $(VariableSpec::real_parameter(concat!("c[", $i, "]"), CD + $i, 0.5, "N.s/m", concat!("Damping of storey ", $i)).with_min(0.0),)*
+            $(VariableSpec::real_parameter(concat!("alpha[", $i, "]"), ALPHA + $i, 0.0, "", concat!("Bouc-Wen post-yield stiffness ratio of storey ", $i)).with_min(0.0).with_max(1.0),)*
+            $(VariableSpec::real_parameter(concat!("bw_a[", $i, "]"), BW_A + $i, 1.0, "", concat!("Bouc-Wen A of storey ", $i)),)*
+            $(VariableSpec::real_parameter(concat!("beta[", $i, "]"), BETA + $i, 2.0, "", concat!("Bouc-Wen beta of storey ", $i, " (1/m^n, or N^(1-n)/m in the force form)")),)*
+            $(VariableSpec::real_parameter(concat!("gamma[", $i, "]"), GAMMA + $i, 1.0, "", concat!("Bouc-Wen gamma of storey ", $i, " (units as beta)")),)*
+            $(VariableSpec::real_parameter(concat!("bw_n[", $i, "]"), BW_N + $i, 2.0, "", concat!("Bouc-Wen exponent n of storey ", $i)).with_min(1.0),)*
+            $(VariableSpec::integer_parameter(concat!("damage[", $j, "].storey"), DMG_STOREY + $j, 0, concat!("Damage event ", $j, ": storey (0: unused)")).with_min(0.0).with_max(20.0),)*
+            $(VariableSpec::integer_parameter(concat!("damage[", $j, "].target"), DMG_TARGET + $j, 1, concat!("Damage event ", $j, ": 1 stiffness k, 2 damping c")).with_min(1.0).with_max(2.0),)*
+            $(VariableSpec::real_parameter(concat!("damage[", $j, "].t0"), DMG_T0 + $j, 0.0, "s", concat!("Damage event ", $j, ": start time")),)*
+            $(VariableSpec::real_parameter(concat!("damage[", $j, "].t1"), DMG_T1 + $j, 0.0, "s", concat!("Damage event ", $j, ": end of the ramp (= t0: a step)")),)*
+            $(VariableSpec::real_parameter(concat!("damage[", $j, "].value"), DMG_VALUE + $j, 0.0, "", concat!("Damage event ", $j, ": new value of k [N/m] or c [N.s/m]")).with_min(0.0),)*
         ]
     };
 }
