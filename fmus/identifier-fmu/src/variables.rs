@@ -11,9 +11,7 @@
 //! `n_storeys` 1, `preset` 2, `structure` 3, `unknown_floor` 4, `seed` 5, `hysteresis` 6.
 //! No output depends directly on an input: estimates change only in `fmi2DoStep`.
 
-use fmi2_export::{
-    Causality as C, Initial as I, ScalarType, Start, ValueRef, Variability as V, VariableSpec,
-};
+use fmi2_export::{ValueRef, VariableSpec};
 
 pub const N_MAX: usize = 20;
 
@@ -65,100 +63,41 @@ pub fn feedthrough() -> Vec<(ValueRef, Vec<ValueRef>)> {
     v
 }
 
-const fn real(
-    name: &'static str,
-    vr: ValueRef,
-    c: C,
-    start: Start,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    let (var, init) = match c {
-        C::Input => (V::Continuous, None),
-        C::Output => (V::Discrete, Some(I::Calculated)),
-        _ => (V::Fixed, Some(I::Exact)),
-    };
-    let s = VariableSpec::real(name, vr, c, var, init, start, d);
-    if unit.is_empty() {
-        s
-    } else {
-        s.with_unit(unit)
-    }
-}
-const fn input(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    real(name, vr, C::Input, Start::Real(0.0), unit, d)
-}
-const fn output(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    real(name, vr, C::Output, Start::None, unit, d)
-}
-const fn param(
-    name: &'static str,
-    vr: ValueRef,
-    s: f64,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    real(name, vr, C::Parameter, Start::Real(s), unit, d)
-}
-const fn int(
-    name: &'static str,
-    vr: ValueRef,
-    s: i32,
-    min: f64,
-    max: f64,
-    d: &'static str,
-) -> VariableSpec {
-    real(name, vr, C::Parameter, Start::Integer(s), "", d)
-        .with_type(ScalarType::Integer)
-        .with_min(min)
-        .with_max(max)
-}
-
 macro_rules! table {
     ([$($i:literal)*]) => {
         &[
-            input("ag", AG, "m/s2", "Measured ground acceleration (ignored by AMFF-RLS-UI with unknown_floor = 0)"),
-            $(input(concat!("a_meas[", $i, "]"), A_MEAS + $i, "m/s2", concat!("Measured absolute acceleration of floor ", $i, " (relative to the ground for AMFF-RLS-UI with unknown_floor = 0)")),)*
-            $(input(concat!("p[", $i, "]"), P + $i, "N", concat!("Known external load on floor ", $i)),)*
-            output("u_hat", U_HAT, "", "AMFF-RLS-UI: estimated unknown input, high-passed (m/s2 for the ground motion, N for a floor load)"),
-            output("beta_hat", BETA_HAT, "", "Estimated Bouc-Wen beta (SDOF structures)"),
-            output("gamma_hat", GAMMA_HAT, "", "Estimated Bouc-Wen gamma (SDOF structures)"),
-            output("alpha_hat", ALPHA_HAT, "", "Estimated Bouc-Wen exponent alpha (structure 1, Kalman filters)"),
-            $(output(concat!("k_hat[", $i, "]"), K_HAT + $i, "N/m", concat!("Estimated stiffness of storey ", $i)),)*
-            $(output(concat!("c_hat[", $i, "]"), C_HAT + $i, "N.s/m", concat!("Estimated damping of storey ", $i)),)*
-            $(output(concat!("lambda_k[", $i, "]"), LAMBDA_K + $i, "", concat!("Forgetting factor of k_hat[", $i, "] (RLS family; 1 otherwise)")),)*
-            $(output(concat!("lambda_c[", $i, "]"), LAMBDA_C + $i, "", concat!("Forgetting factor of c_hat[", $i, "] (RLS family; 1 otherwise)")),)*
-            $(output(concat!("x_hat[", $i, "]"), X_HAT + $i, "m", concat!("Kalman filters: estimated displacement of floor ", $i, " relative to the ground")),)*
-            $(output(concat!("v_hat[", $i, "]"), V_HAT + $i, "m/s", concat!("Kalman filters: estimated velocity of floor ", $i, " relative to the ground")),)*
-            int("algorithm", ALGORITHM, 3, 1.0, 7.0, "1 EKF, 2 IEKF, 3 UKF, 4 IUKF, 5 RLS (one factor), 6 AMFF-RLS, 7 AMFF-RLS-UI"),
-            int("n_storeys", N_STOREYS, 2, 1.0, 20.0, "Number of storeys N"),
-            int("preset", PRESET, 0, 0.0, 7.0, "0: use the parameters; 1-7: the thesis chapter 5 structure and initial guess of shear_building preset 1-7 (docs/identifier.md)"),
-            int("structure", STRUCTURE, 0, 0.0, 2.0, "0 linear storeys, 1 SDOF Bouc-Wen (5-21, Kalman filters), 2 SDOF Bouc-Wen force form (5-55, AMFF-RLS)"),
-            int("unknown_floor", UNKNOWN_FLOOR, 0, 0.0, 20.0, "AMFF-RLS-UI: 0 ground motion unknown, j: load on floor j unknown"),
-            int("seed", SEED, 1, 0.0, 2147483647.0, "Seed of the internal measurement noise"),
-            int("hysteresis", HYSTERESIS, 0, 0.0, 1.0, "Structure 2: 1 also estimates beta and gamma"),
-            param("noise_ratio", NOISE_RATIO, 0.0, "", "RMS noise-to-signal ratio of noise added inside to a_meas and ag (0: none)").with_min(0.0),
-            param("p0", P0, 1e10, "", "RLS family: initial covariance of each parameter").with_min(1e-300),
-            param("lambda_sff", LAMBDA_SFF, 0.95, "", "RLS (algorithm 5): the forgetting factor").with_min(0.5).with_max(1.0),
-            param("fc", FC, 0.05, "Hz", "RLS family: corner of the leaky integrators and high-pass filters").with_min(1e-6),
-            param("sigma_a", SIGMA_A, 0.01, "m/s2", "Kalman filters: measurement noise standard deviation of a_meas").with_min(1e-12),
-            param("sigma_ag", SIGMA_AG, 0.005, "m/s2", "Kalman filters: noise standard deviation of ag (process noise)").with_min(0.0),
-            param("beta0", BETA0, 0.0, "", "Initial guess of Bouc-Wen beta"),
-            param("gamma0", GAMMA0, 0.5, "", "Initial guess of Bouc-Wen gamma"),
-            param("alpha0", ALPHA0, 1.0, "", "Initial guess of the Bouc-Wen exponent (structure 2: the known exponent n)").with_min(0.1),
-            $(param(concat!("m[", $i, "]"), M + $i, 1.0, "kg", concat!("Mass of floor ", $i, " (known)")).with_min(1e-300),)*
-            $(param(concat!("k0[", $i, "]"), K0 + $i, 5.0, "N/m", concat!("Initial guess of the stiffness of storey ", $i)),)*
-            $(param(concat!("c0[", $i, "]"), C0 + $i, 0.3, "N.s/m", concat!("Initial guess of the damping of storey ", $i)),)*
+            VariableSpec::real_input("ag", AG, "m/s2", "Measured ground acceleration (ignored by AMFF-RLS-UI with unknown_floor = 0)"),
+            $(VariableSpec::real_input(concat!("a_meas[", $i, "]"), A_MEAS + $i, "m/s2", concat!("Measured absolute acceleration of floor ", $i, " (relative to the ground for AMFF-RLS-UI with unknown_floor = 0)")),)*
+            $(VariableSpec::real_input(concat!("p[", $i, "]"), P + $i, "N", concat!("Known external load on floor ", $i)),)*
+            VariableSpec::real_discrete_output("u_hat", U_HAT, "", "AMFF-RLS-UI: estimated unknown input, high-passed (m/s2 for the ground motion, N for a floor load)"),
+            VariableSpec::real_discrete_output("beta_hat", BETA_HAT, "", "Estimated Bouc-Wen beta (SDOF structures)"),
+            VariableSpec::real_discrete_output("gamma_hat", GAMMA_HAT, "", "Estimated Bouc-Wen gamma (SDOF structures)"),
+            VariableSpec::real_discrete_output("alpha_hat", ALPHA_HAT, "", "Estimated Bouc-Wen exponent alpha (structure 1, Kalman filters)"),
+            $(VariableSpec::real_discrete_output(concat!("k_hat[", $i, "]"), K_HAT + $i, "N/m", concat!("Estimated stiffness of storey ", $i)),)*
+            $(VariableSpec::real_discrete_output(concat!("c_hat[", $i, "]"), C_HAT + $i, "N.s/m", concat!("Estimated damping of storey ", $i)),)*
+            $(VariableSpec::real_discrete_output(concat!("lambda_k[", $i, "]"), LAMBDA_K + $i, "", concat!("Forgetting factor of k_hat[", $i, "] (RLS family; 1 otherwise)")),)*
+            $(VariableSpec::real_discrete_output(concat!("lambda_c[", $i, "]"), LAMBDA_C + $i, "", concat!("Forgetting factor of c_hat[", $i, "] (RLS family; 1 otherwise)")),)*
+            $(VariableSpec::real_discrete_output(concat!("x_hat[", $i, "]"), X_HAT + $i, "m", concat!("Kalman filters: estimated displacement of floor ", $i, " relative to the ground")),)*
+            $(VariableSpec::real_discrete_output(concat!("v_hat[", $i, "]"), V_HAT + $i, "m/s", concat!("Kalman filters: estimated velocity of floor ", $i, " relative to the ground")),)*
+            VariableSpec::integer_parameter("algorithm", ALGORITHM, 3, "1 EKF, 2 IEKF, 3 UKF, 4 IUKF, 5 RLS (one factor), 6 AMFF-RLS, 7 AMFF-RLS-UI").with_min(1.0).with_max(7.0),
+            VariableSpec::integer_parameter("n_storeys", N_STOREYS, 2, "Number of storeys N").with_min(1.0).with_max(20.0),
+            VariableSpec::integer_parameter("preset", PRESET, 0, "0: use the parameters; 1-7: the thesis chapter 5 structure and initial guess of shear_building preset 1-7 (docs/identifier.md)").with_min(0.0).with_max(7.0),
+            VariableSpec::integer_parameter("structure", STRUCTURE, 0, "0 linear storeys, 1 SDOF Bouc-Wen (5-21, Kalman filters), 2 SDOF Bouc-Wen force form (5-55, AMFF-RLS)").with_min(0.0).with_max(2.0),
+            VariableSpec::integer_parameter("unknown_floor", UNKNOWN_FLOOR, 0, "AMFF-RLS-UI: 0 ground motion unknown, j: load on floor j unknown").with_min(0.0).with_max(20.0),
+            VariableSpec::integer_parameter("seed", SEED, 1, "Seed of the internal measurement noise").with_min(0.0).with_max(2147483647.0),
+            VariableSpec::integer_parameter("hysteresis", HYSTERESIS, 0, "Structure 2: 1 also estimates beta and gamma").with_min(0.0).with_max(1.0),
+            VariableSpec::real_parameter("noise_ratio", NOISE_RATIO, 0.0, "", "RMS noise-to-signal ratio of noise added inside to a_meas and ag (0: none)").with_min(0.0),
+            VariableSpec::real_parameter("p0", P0, 1e10, "", "RLS family: initial covariance of each parameter").with_min(1e-300),
+            VariableSpec::real_parameter("lambda_sff", LAMBDA_SFF, 0.95, "", "RLS (algorithm 5): the forgetting factor").with_min(0.5).with_max(1.0),
+            VariableSpec::real_parameter("fc", FC, 0.05, "Hz", "RLS family: corner of the leaky integrators and high-pass filters").with_min(1e-6),
+            VariableSpec::real_parameter("sigma_a", SIGMA_A, 0.01, "m/s2", "Kalman filters: measurement noise standard deviation of a_meas").with_min(1e-12),
+            VariableSpec::real_parameter("sigma_ag", SIGMA_AG, 0.005, "m/s2", "Kalman filters: noise standard deviation of ag (process noise)").with_min(0.0),
+            VariableSpec::real_parameter("beta0", BETA0, 0.0, "", "Initial guess of Bouc-Wen beta"),
+            VariableSpec::real_parameter("gamma0", GAMMA0, 0.5, "", "Initial guess of Bouc-Wen gamma"),
+            VariableSpec::real_parameter("alpha0", ALPHA0, 1.0, "", "Initial guess of the Bouc-Wen exponent (structure 2: the known exponent n)").with_min(0.1),
+            $(VariableSpec::real_parameter(concat!("m[", $i, "]"), M + $i, 1.0, "kg", concat!("Mass of floor ", $i, " (known)")).with_min(1e-300),)*
+            $(VariableSpec::real_parameter(concat!("k0[", $i, "]"), K0 + $i, 5.0, "N/m", concat!("Initial guess of the stiffness of storey ", $i)),)*
+            $(VariableSpec::real_parameter(concat!("c0[", $i, "]"), C0 + $i, 0.3, "N.s/m", concat!("Initial guess of the damping of storey ", $i)),)*
         ]
     };
 }
