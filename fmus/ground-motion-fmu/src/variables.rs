@@ -4,9 +4,7 @@
 //! Numbering (per type): Real output 0, calculated parameters 1–2, parameters 100–108;
 //! Integer parameter 0; String parameters 0–1.
 
-use fmi2_export::{
-    Causality as C, Initial as I, ScalarType, Start, ValueRef, Variability as V, VariableSpec,
-};
+use fmi2_export::{Causality as C, Initial as I, Start, ValueRef, Variability as V, VariableSpec};
 
 pub const AG: ValueRef = 0;
 pub const PGA: ValueRef = 1;
@@ -31,28 +29,6 @@ pub const UNITS: ValueRef = 1;
 /// `ag` depends on no input (the FMU has none).
 pub const FEEDTHROUGH: &[(ValueRef, &[ValueRef])] = &[(AG, &[])];
 
-const fn param(
-    name: &'static str,
-    vr: ValueRef,
-    start: f64,
-    unit: Option<&'static str>,
-    d: &'static str,
-) -> VariableSpec {
-    let v = VariableSpec::real(
-        name,
-        vr,
-        C::Parameter,
-        V::Fixed,
-        Some(I::Exact),
-        Start::Real(start),
-        d,
-    );
-    match unit {
-        Some(u) => v.with_unit(u),
-        None => v,
-    }
-}
-
 const fn calc(
     name: &'static str,
     vr: ValueRef,
@@ -71,72 +47,37 @@ const fn calc(
     .with_unit(unit)
 }
 
-const fn string(
-    name: &'static str,
-    vr: ValueRef,
-    start: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Parameter,
-        V::Fixed,
-        Some(I::Exact),
-        Start::String(start),
-        d,
-    )
-    .with_type(ScalarType::String)
-}
-
 /// Every variable, in the order of `<ModelVariables>`.
 pub const VARIABLES: &[VariableSpec] = &[
-    VariableSpec::real(
+    VariableSpec::real_output(
         "ag",
         AG,
-        C::Output,
-        V::Continuous,
-        Some(I::Calculated),
-        Start::None,
+        "",
         "Ground acceleration scale*a(t) at the current communication point (linear between samples, 0 outside the record)",
     )
     .with_unit("m/s2"),
     calc("pga", PGA, "m/s2", "Peak |ag| over the samples of the scaled record"),
     calc("record_end", END_TIME, "s", "Time of the last sample; ag = 0 after it"),
-    string(
-        "record",
-        RECORD,
-        "",
-        "Path of a two-column 'time accel' text file or a PEER NGA .AT2 file; empty: the synthetic record",
-    ),
-    string(
-        "units",
-        UNITS,
-        "auto",
-        "Unit of the file's values: auto (m/s2 for text, the header's for .AT2), m/s2, g (9.81 m/s2), cm/s2 or gal",
-    ),
-    param("scale", SCALE, 1.0, None, "Scale factor (intensity) applied to the record"),
-    param("omega_g", OMEGA_G, 15.6, Some("rad/s"), "Synthetic: Kanai-Tajimi ground frequency")
+    VariableSpec::string_parameter("record", RECORD, "", "Path of a two-column 'time accel' text file or a PEER NGA .AT2 file; empty: the synthetic record"),
+    VariableSpec::string_parameter("units", UNITS, "auto", "Unit of the file's values: auto (m/s2 for text, the header's for .AT2), m/s2, g (9.81 m/s2), cm/s2 or gal"),
+    VariableSpec::real_parameter("scale", SCALE, 1.0, "", "Scale factor (intensity) applied to the record"),
+    VariableSpec::real_parameter("omega_g", OMEGA_G, 15.6, "rad/s", "Synthetic: Kanai-Tajimi ground frequency")
         .with_min(1e-6),
-    param("zeta_g", ZETA_G, 0.6, None, "Synthetic: Kanai-Tajimi ground damping ratio").with_min(1e-6),
-    param("duration", DURATION, 20.0, Some("s"), "Synthetic: length of the record").with_min(1e-6),
-    param("env_t1", ENV_T1, 2.0, Some("s"), "Synthetic: end of the (t/t1)^2 rise of the Jennings envelope")
+    VariableSpec::real_parameter("zeta_g", ZETA_G, 0.6, "", "Synthetic: Kanai-Tajimi ground damping ratio").with_min(1e-6),
+    VariableSpec::real_parameter("duration", DURATION, 20.0, "s", "Synthetic: length of the record").with_min(1e-6),
+    VariableSpec::real_parameter("env_t1", ENV_T1, 2.0, "s", "Synthetic: end of the (t/t1)^2 rise of the Jennings envelope")
         .with_min(0.0),
-    param("env_t2", ENV_T2, 10.0, Some("s"), "Synthetic: end of the envelope's plateau").with_min(0.0),
-    param("env_decay", ENV_DECAY, 0.3, Some("1/s"), "Synthetic: decay rate c of exp(-c (t - t2)) after t2")
+    VariableSpec::real_parameter("env_t2", ENV_T2, 10.0, "s", "Synthetic: end of the envelope's plateau").with_min(0.0),
+    VariableSpec::real_parameter("env_decay", ENV_DECAY, 0.3, "1/s", "Synthetic: decay rate c of exp(-c (t - t2)) after t2")
         .with_min(0.0),
-    param("target_pga", TARGET_PGA, 0.3 * 9.81, Some("m/s2"), "Synthetic: peak |a| before scale (0.3 g)")
+    VariableSpec::real_parameter("target_pga", TARGET_PGA, 0.3 * 9.81, "m/s2", "Synthetic: peak |a| before scale (0.3 g)")
         .with_min(0.0),
-    param("synth_dt", SYNTH_DT, 0.005, Some("s"), "Synthetic: sample interval").with_min(1e-6),
-    VariableSpec::real(
+    VariableSpec::real_parameter("synth_dt", SYNTH_DT, 0.005, "s", "Synthetic: sample interval").with_min(1e-6),
+    VariableSpec::integer_parameter(
         "seed",
         SEED,
-        C::Parameter,
-        V::Fixed,
-        Some(I::Exact),
-        Start::Integer(1),
+        1,
         "Synthetic: seed of the white noise (same seed, same record)",
     )
-    .with_type(ScalarType::Integer)
     .with_min(0.0),
 ];
