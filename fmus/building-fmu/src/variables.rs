@@ -253,8 +253,7 @@ const PARAMS: [VariableSpec; 12] = [
     VariableSpec::integer_parameter("damping_mode_j", DAMPING_MODE_J, 5, "Second anchor mode of the Rayleigh damping (1-based, > damping_mode_i)")
         .with_min(2.0)
         .with_max(50.0),
-    VariableSpec::real("p_delta", P_DELTA, C::Parameter, V::Fixed, Some(I::Exact), Start::Boolean(false), "Include the P-Delta geometric stiffness of the gravity loads")
-        .with_type(ScalarType::Boolean),
+    VariableSpec::boolean_parameter("p_delta", P_DELTA, false, "Include the P-Delta geometric stiffness of the gravity loads"),
 ];
 
 const N_VARS: usize = 1 + 20 * 6 + 16 + 1 + 12;

@@ -13,9 +13,7 @@
 //!
 //! Outputs change only at samples inside `fmi2DoStep` (no direct feedthrough).
 
-use fmi2_export::{
-    Causality as C, Initial as I, ScalarType, Start, ValueRef, Variability as V, VariableSpec,
-};
+use fmi2_export::{ValueRef, VariableSpec};
 
 pub const AG: ValueRef = 0;
 pub const A0: ValueRef = 100;
@@ -55,148 +53,85 @@ pub const DESIGN: ValueRef = 0;
 pub const TSK_INVERSE: ValueRef = 1;
 pub const TSK_FORWARD: ValueRef = 2;
 
-const fn input(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    VariableSpec::real(name, vr, C::Input, V::Continuous, None, Start::Real(0.0), d).with_unit(unit)
-}
-
-const fn output(
-    name: &'static str,
-    vr: ValueRef,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Output,
-        V::Discrete,
-        Some(I::Calculated),
-        Start::None,
-        d,
-    )
-    .with_unit(unit)
-}
-
-const fn param(
-    name: &'static str,
-    vr: ValueRef,
-    start: f64,
-    unit: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Parameter,
-        V::Fixed,
-        Some(I::Exact),
-        Start::Real(start),
-        d,
-    )
-    .with_unit(unit)
-}
-
-const fn param1(name: &'static str, vr: ValueRef, start: f64, d: &'static str) -> VariableSpec {
-    VariableSpec::real(
-        name,
-        vr,
-        C::Parameter,
-        V::Fixed,
-        Some(I::Exact),
-        Start::Real(start),
-        d,
-    )
-}
-
-const fn int_param(name: &'static str, vr: ValueRef, start: i32, d: &'static str) -> VariableSpec {
-    let mut s = param1(name, vr, 0.0, d).with_type(ScalarType::Integer);
-    s.start = Start::Integer(start);
-    s
-}
-
 const fn n_dev(name: &'static str, vr: ValueRef, start: i32, d: &'static str) -> VariableSpec {
-    int_param(name, vr, start, d).with_min(0.0).with_max(100.0)
-}
-
-const fn sensor(name: &'static str, vr: ValueRef, start: bool, d: &'static str) -> VariableSpec {
-    let mut s = param1(name, vr, 0.0, d).with_type(ScalarType::Boolean);
-    s.start = Start::Boolean(start);
-    s
+    VariableSpec::integer_parameter(name, vr, start, d)
+        .with_min(0.0)
+        .with_max(100.0)
 }
 
 /// 20 rows of a per-floor family: `name[i]`, vr `base + i`.
 macro_rules! family {
-    ($mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal) => {
+    ($mk:path, $name:literal, $base:expr, $unit:literal, $desc:literal) => {
         family!(@rows $mk, $name, $base, $unit, $desc;
             1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20)
     };
-    (@rows $mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal; $($i:literal)*) => {
+    (@rows $mk:path, $name:literal, $base:expr, $unit:literal, $desc:literal; $($i:literal)*) => {
         [$($mk(concat!($name, "[", $i, "]"), $base + $i, $unit, concat!($desc, " ", $i)),)*]
     };
 }
 
 /// Per-floor family with per-row start values.
 macro_rules! family_start {
-    ($mk:ident, $name:literal, $base:expr, $desc:literal, [$($s:expr),*]) => {
+    ($mk:path, $name:literal, $base:expr, $desc:literal, [$($s:expr),*]) => {
         family_start!(@rows $mk, $name, $base, $desc;
             1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20; $($s),*)
     };
-    (@rows $mk:ident, $name:literal, $base:expr, $desc:literal; $($i:literal)*; $($s:expr),*) => {
+    (@rows $mk:path, $name:literal, $base:expr, $desc:literal; $($i:literal)*; $($s:expr),*) => {
         [$($mk(concat!($name, "[", $i, "]"), $base + $i, $s, concat!($desc, " ", $i)),)*]
     };
 }
 
-const IN_AG: [VariableSpec; 1] = [input(
+const IN_AG: [VariableSpec; 1] = [VariableSpec::real_input(
     "ag",
     AG,
     "m/s2",
     "Ground acceleration (used by the decentralised bang-bang law)",
 )];
-const IN_A: [VariableSpec; 20] = family!(input, "a", A0, "m/s2", "True absolute acceleration (the sensor model adds noise; only floors with sensor[i] are read) of floor");
+const IN_A: [VariableSpec; 20] = family!(VariableSpec::real_input, "a", A0, "m/s2", "True absolute acceleration (the sensor model adds noise; only floors with sensor[i] are read) of floor");
 const IN_F: [VariableSpec; 20] = family!(
-    input,
+    VariableSpec::real_input,
     "f_meas",
     F_MEAS0,
     "N",
     "Measured total device force (positive resists positive dv) of storey"
 );
 const IN_D: [VariableSpec; 20] = family!(
-    input,
+    VariableSpec::real_input,
     "d",
     D0,
     "m",
     "Measured drift (device stroke) of storey"
 );
-const IN_DV: [VariableSpec; 20] =
-    family!(input, "dv", DV0, "m/s", "Measured drift velocity of storey");
+const IN_DV: [VariableSpec; 20] = family!(
+    VariableSpec::real_input,
+    "dv",
+    DV0,
+    "m/s",
+    "Measured drift velocity of storey"
+);
 const OUT_V: [VariableSpec; 20] = family!(
-    output,
+    VariableSpec::real_discrete_output,
     "voltage",
     VOLTAGE0,
     "V",
     "Command voltage in [0, v_max] to the dampers of storey"
 );
 const OUT_FD: [VariableSpec; 20] = family!(
-    output,
+    VariableSpec::real_discrete_output,
     "f_des",
     F_DES0,
     "N",
     "Desired total force of the LQG primary controller of storey"
 );
 const OUT_FA: [VariableSpec; 20] = family!(
-    output,
+    VariableSpec::real_discrete_output,
     "f_act",
     F_ACT0,
     "N",
     "Active law only: ideal actuator force f_des clipped to n_dev*f_capacity (else 0) of storey"
 );
 const OUT_AM: [VariableSpec; 20] = family!(
-    output,
+    VariableSpec::real_discrete_output,
     "a_meas",
     A_MEAS0,
     "m/s2",
@@ -204,8 +139,9 @@ const OUT_AM: [VariableSpec; 20] = family!(
 );
 
 const REAL_PARAMS: [VariableSpec; 11] = [
-    param("v_max", V_MAX, 10.0, "V", "Maximum command voltage").with_min(0.0),
-    param(
+    VariableSpec::real_parameter("v_max", V_MAX, 10.0, "V", "Maximum command voltage")
+        .with_min(0.0),
+    VariableSpec::real_parameter(
         "f_capacity",
         F_CAPACITY,
         1e6,
@@ -213,7 +149,7 @@ const REAL_PARAMS: [VariableSpec; 11] = [
         "Capacity of one device (MCOC f_max per device, active clipping)",
     )
     .with_min(0.0),
-    param(
+    VariableSpec::real_parameter(
         "dt_control",
         DT_CONTROL,
         0.005,
@@ -221,8 +157,9 @@ const REAL_PARAMS: [VariableSpec; 11] = [
         "Control period: samples at t0 + k*dt_control, outputs held in between",
     )
     .with_min(1e-6),
-    param("noise_rms", NOISE_RMS, 0.03, "V", "Accelerometer noise RMS").with_min(0.0),
-    param(
+    VariableSpec::real_parameter("noise_rms", NOISE_RMS, 0.03, "V", "Accelerometer noise RMS")
+        .with_min(0.0),
+    VariableSpec::real_parameter(
         "sensitivity",
         SENSITIVITY,
         1.0197162129779282,
@@ -230,7 +167,7 @@ const REAL_PARAMS: [VariableSpec; 11] = [
         "Accelerometer sensitivity (10 V/g)",
     )
     .with_min(1e-9),
-    param(
+    VariableSpec::real_parameter(
         "adc_range",
         ADC_RANGE,
         10.0,
@@ -238,28 +175,31 @@ const REAL_PARAMS: [VariableSpec; 11] = [
         "A/D full-scale range +-adc_range",
     )
     .with_min(1e-9),
-    param1(
+    VariableSpec::real_parameter(
         "q_weight",
         Q_WEIGHT,
         3e9,
+        "",
         "LQG weight on each floor absolute acceleration (SI)",
     )
     .with_min(0.0),
-    param1(
+    VariableSpec::real_parameter(
         "r_weight",
         R_WEIGHT,
         0.0625,
+        "",
         "LQG weight on each per-device force (SI)",
     )
     .with_min(0.0),
-    param1(
+    VariableSpec::real_parameter(
         "gamma_g",
         GAMMA_G,
         25.0,
+        "",
         "Ratio of ground-acceleration to sensor-noise intensity for the Kalman filter",
     )
     .with_min(0.0),
-    param(
+    VariableSpec::real_parameter(
         "mhf_gain",
         MHF_GAIN,
         5e7,
@@ -267,21 +207,22 @@ const REAL_PARAMS: [VariableSpec; 11] = [
         "Modulated homogeneous friction gain g_n per device",
     )
     .with_min(0.0),
-    param1(
+    VariableSpec::real_parameter(
         "signum_k",
         SIGNUM_K,
         -0.1,
+        "",
         "Signum law constant K (eq. 4.23)",
     ),
 ];
 
 const INT_PARAMS: [VariableSpec; 6] = [
-    int_param("law", LAW, 2, "Voltage law: 0 passive-off, 1 passive-on, 2 COC, 3 MCOC, 4 MaxMin, 5 TSKInv, 6 Lyapunov, 7 decentralised bang-bang, 8 maximum energy dissipation, 9 modulated homogeneous friction, 10 signum, 11 active").with_min(0.0).with_max(11.0),
-    int_param("seed", SEED, 1, "Seed of the sensor noise"),
-    int_param("n_modes", N_MODES, 10, "Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation").with_min(1.0).with_max(20.0),
-    int_param("adc_bits", ADC_BITS, 12, "A/D resolution in bits; 0 = no quantisation").with_min(0.0).with_max(24.0),
-    int_param("signum_n", SIGNUM_N, 6, "Signum law N (eq. 4.23)").with_min(1.0).with_max(1000.0),
-    int_param("estimator_force", ESTIMATOR_FORCE, 0, "Forces fed to the Kalman estimator: 0 measured f_meas, 1 desired f_des (thesis 4.34)").with_min(0.0).with_max(1.0),
+    VariableSpec::integer_parameter("law", LAW, 2, "Voltage law: 0 passive-off, 1 passive-on, 2 COC, 3 MCOC, 4 MaxMin, 5 TSKInv, 6 Lyapunov, 7 decentralised bang-bang, 8 maximum energy dissipation, 9 modulated homogeneous friction, 10 signum, 11 active").with_min(0.0).with_max(11.0),
+    VariableSpec::integer_parameter("seed", SEED, 1, "Seed of the sensor noise"),
+    VariableSpec::integer_parameter("n_modes", N_MODES, 10, "Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation").with_min(1.0).with_max(20.0),
+    VariableSpec::integer_parameter("adc_bits", ADC_BITS, 12, "A/D resolution in bits; 0 = no quantisation").with_min(0.0).with_max(24.0),
+    VariableSpec::integer_parameter("signum_n", SIGNUM_N, 6, "Signum law N (eq. 4.23)").with_min(1.0).with_max(1000.0),
+    VariableSpec::integer_parameter("estimator_force", ESTIMATOR_FORCE, 0, "Forces fed to the Kalman estimator: 0 measured f_meas, 1 desired f_des (thesis 4.34)").with_min(0.0).with_max(1.0),
 ];
 
 const N_DEV: [VariableSpec; 20] = family_start!(
@@ -292,7 +233,7 @@ const N_DEV: [VariableSpec; 20] = family_start!(
     [2, 3, 0, 2, 0, 2, 1, 0, 3, 2, 1, 1, 2, 1, 1, 0, 1, 1, 1, 1]
 );
 const SENSOR: [VariableSpec; 20] = family_start!(
-    sensor,
+    VariableSpec::boolean_parameter,
     "sensor",
     SENSOR0,
     "Accelerometer on floor",
@@ -302,21 +243,10 @@ const SENSOR: [VariableSpec; 20] = family_start!(
     ]
 );
 
-const fn string_param(
-    name: &'static str,
-    vr: ValueRef,
-    start: &'static str,
-    d: &'static str,
-) -> VariableSpec {
-    let mut s = param1(name, vr, 0.0, d).with_type(ScalarType::String);
-    s.start = Start::String(start);
-    s
-}
-
 const DESIGN_PARAM: [VariableSpec; 3] = [
-    string_param("design", DESIGN, "", "Design file (JSON from cosim design); relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation"),
-    string_param("tsk_inverse", TSK_INVERSE, "tskinv-inverse.json", "Inverse TSK model of law 5 (TSKInv, JSON of tsk-fuzzy, one device, docs/tsk-model-format.md); relative paths resolve in the resources folder, then the working directory; read only when law = 5"),
-    string_param("tsk_forward", TSK_FORWARD, "", "Optional forward TSK model of the device force for law 5: when set its prediction replaces f_meas in the inverse model's force feedback; empty = measured force"),
+    VariableSpec::string_parameter("design", DESIGN, "", "Design file (JSON from cosim design); relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation"),
+    VariableSpec::string_parameter("tsk_inverse", TSK_INVERSE, "tskinv-inverse.json", "Inverse TSK model of law 5 (TSKInv, JSON of tsk-fuzzy, one device, docs/tsk-model-format.md); relative paths resolve in the resources folder, then the working directory; read only when law = 5"),
+    VariableSpec::string_parameter("tsk_forward", TSK_FORWARD, "", "Optional forward TSK model of the device force for law 5: when set its prediction replaces f_meas in the inverse model's force feedback; empty = measured force"),
 ];
 
 const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] {
