@@ -52,10 +52,9 @@ pub const VARIABLES: &[VariableSpec] = &[
     VariableSpec::real_output(
         "ag",
         AG,
-        "",
+        "m/s2",
         "Ground acceleration scale*a(t) at the current communication point (linear between samples, 0 outside the record)",
-    )
-    .with_unit("m/s2"),
+    ),
     calc("pga", PGA, "m/s2", "Peak |ag| over the samples of the scaled record"),
     calc("record_end", END_TIME, "s", "Time of the last sample; ag = 0 after it"),
     VariableSpec::string_parameter("record", RECORD, "", "Path of a two-column 'time accel' text file or a PEER NGA .AT2 file; empty: the synthetic record"),
