@@ -277,6 +277,21 @@ def common_rows(runs: dict[str, np.ndarray], a: str, b: str, output: str) -> tup
     return ya, yb
 
 
+def assert_time_grids(runs: dict[str, np.ndarray], n: int, h: float, outputs) -> None:
+    """cosim and fmpy have a row at t0 and one after each of the n steps of size h; the run
+    named "libcosim" has the n rows after the steps only; cosim and fmpy hold every output."""
+    grid = np.arange(n + 1) * h
+    assert len(runs["cosim"]) == n + 1, f"cosim: {len(runs['cosim'])} rows, expected t0 plus {n} steps"
+    assert len(runs["fmpy"]) == n + 1, f"fmpy: {len(runs['fmpy'])} rows"
+    assert len(runs["libcosim"]) == n, f"libcosim: {len(runs['libcosim'])} rows"
+    np.testing.assert_allclose(runs["cosim"]["time"], grid, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(runs["fmpy"]["time"], grid, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(runs["libcosim"]["time"], grid[1:], rtol=0, atol=1e-9)
+    for name in ("cosim", "fmpy"):
+        missing = [o for o in outputs if o not in runs[name].dtype.names]
+        assert not missing, f"{name} result lacks {missing}"
+
+
 SHARED_GROUND_MOTIONS = REPO_ROOT.parent / "shared" / "data" / "ground-motions"
 
 

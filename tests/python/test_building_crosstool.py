@@ -67,27 +67,7 @@ def runs(table, cosim, building_fmu, tmp_path_factory):
 
 
 def test_time_grids(runs):
-    r = runs
-    grid = np.arange(N + 1) * H
-    assert len(r["cosim"]) == N + 1, f"cosim: {len(r['cosim'])} rows, expected t0 plus {N} steps"
-    assert len(r["fmpy"]) == N + 1, f"fmpy: {len(r['fmpy'])} rows"
-    assert len(r["libcosim"]) == N, f"libcosim: {len(r['libcosim'])} rows"
-    np.testing.assert_allclose(r["cosim"]["time"], grid, rtol=0, atol=1e-9)
-    np.testing.assert_allclose(r["fmpy"]["time"], grid, rtol=0, atol=1e-9)
-    np.testing.assert_allclose(r["libcosim"]["time"], grid[1:], rtol=0, atol=1e-9)
-    for name in ("cosim", "fmpy"):
-        missing = [o for o in OUTPUTS if o not in r[name].dtype.names]
-        assert not missing, f"{name} result lacks {missing}"
-
-
-def aligned(r, a: str, b: str, output: str):
-    """The two series on their common rows (libcosim has no t0 row)."""
-    ya, yb = r[a][output], r[b][output]
-    if a == "libcosim":
-        yb = yb[1:]
-    elif b == "libcosim":
-        ya = ya[1:]
-    return ya, yb
+    helpers.assert_time_grids(runs, N, H, OUTPUTS)
 
 
 @pytest.mark.parametrize("pair", list(itertools.combinations(["cosim", "fmpy", "libcosim"], 2)), ids="-vs-".join)
@@ -96,7 +76,7 @@ def test_outputs_agree(runs, pair, record_metric):
     failures = []
     outputs = OUTPUTS if "libcosim" not in pair else REAL_OUTPUTS
     for output in outputs:
-        ya, yb = aligned(runs, a, b, output)
+        ya, yb = helpers.common_rows(runs, a, b, output)
         d = helpers.rel_peak_diff(ya, yb)
         record_metric(f"building: {output} {a}/{b}", d)
         if not d <= TOL:
