@@ -1,6 +1,6 @@
 //! The benchmark chain end to end on El Centro 1.0: the built-in systems packed from the
 //! release libraries (`cargo build --release` first), co-simulated, evaluated.
-//! - uncontrolled: J1–J10 against `examples/uncontrolled/normalisers.csv` (the building
+//! - uncontrolled: J1–J10 against `results/uncontrolled/normalisers.csv` (the building
 //!   crate's own run) within 1e-6 (the file's 7 significant digits are the limit);
 //! - passive-off / passive-on: the Table 4-1 columns, printed, with the thesis's El Centro 1.0
 //!   values as plausibility bounds.
@@ -36,7 +36,7 @@ fn options(case: &str) -> Options {
         records: Some(records),
         cases: bm::select(bm::ten_cases(), case).unwrap(),
         jobs: 2,
-        normalisers: Some(root.join("examples/uncontrolled/normalisers.csv")),
+        normalisers: Some(root.join("results/uncontrolled/normalisers.csv")),
         algorithm: Algorithm::GaussSeidel,
         progress: false,
     }

@@ -26,7 +26,7 @@ fn coc_and_active_on_el_centro() {
         records: Some(root.join("../shared/data/ground-motions")),
         cases: bm::select(bm::ten_cases(), "elcentro-1.0").unwrap(),
         jobs: 2,
-        normalisers: Some(root.join("examples/uncontrolled/normalisers.csv")),
+        normalisers: Some(root.join("results/uncontrolled/normalisers.csv")),
         algorithm: Algorithm::GaussSeidel,
         progress: false,
     };

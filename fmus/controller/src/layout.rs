@@ -9,7 +9,7 @@ pub type Layout = [u32; N];
 
 /// The default layout: 25 devices over 16 storeys, the thesis's Table 3-4 ("Optimal MR
 /// damper placements", trade-off scenario, 25 dampers), which chapter 4 uses for Figure 4.6.
-/// See `examples/benchmark/README.md` for how the row was read.
+/// See `results/benchmark/README.md` for how the row was read.
 pub const DEFAULT_LAYOUT: Layout = [2, 3, 0, 2, 0, 2, 1, 0, 3, 2, 1, 1, 2, 1, 1, 0, 1, 1, 1, 1];
 
 /// The earlier default (2 devices in storeys 1–9, 1 in 10–16), kept for comparisons.

@@ -148,7 +148,7 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     match (&records, &norm_file) {
         (Some(_), Some(f)) => eprintln!("normalisers: {f}"),
         (Some(_), None) => eprintln!(
-            "normalisers: no file (--normalisers FILE, {}, ./examples/uncontrolled/normalisers.csv): \
+            "normalisers: no file (--normalisers FILE, {}, ./results/uncontrolled/normalisers.csv): \
              co-simulating the uncontrolled system on the same cases",
             sources::NORMALISERS_ENV
         ),

@@ -15,7 +15,7 @@
 //! values of the frame's damage outputs give J7–J10. Cases run on `jobs` threads.
 //!
 //! Normalisers: with records, the file `--normalisers` or the one [`cosim_master::io::locate`] finds
-//! (`examples/uncontrolled/normalisers.csv`); with the synthetic motion, or when no file is
+//! (`results/uncontrolled/normalisers.csv`); with the synthetic motion, or when no file is
 //! found, the uncontrolled system co-simulated on the same cases.
 
 mod cli;

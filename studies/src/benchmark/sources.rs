@@ -3,7 +3,7 @@
 //!
 //! 1. the command-line flag (`--records DIR|synthetic`, `--normalisers FILE`);
 //! 2. the environment variable ([`RECORDS_ENV`], [`NORMALISERS_ENV`]);
-//! 3. normalisers only: the working directory's `examples/uncontrolled/normalisers.csv`;
+//! 3. normalisers only: the working directory's `results/uncontrolled/normalisers.csv`;
 //! 4. normalisers only: the executable's layout (the repository a cargo-built `cosim` lives
 //!    in).
 //!
@@ -69,13 +69,13 @@ pub fn records(flag: Option<&str>) -> Result<Records, String> {
     }))
 }
 
-/// The normalisers file (steps 1–4 with `examples/uncontrolled/normalisers.csv`), or None.
+/// The normalisers file (steps 1–4 with `results/uncontrolled/normalisers.csv`), or None.
 pub fn normalisers(flag: Option<&Path>) -> Result<Option<Found>, String> {
     Ok(search(
         flag,
         "--normalisers",
         NORMALISERS_ENV,
-        "examples/uncontrolled/normalisers.csv",
+        "results/uncontrolled/normalisers.csv",
         false,
     )?
     .ok())

@@ -11,7 +11,7 @@
 //!   (`fmus/building/src/response.rs`). t_f is the length of the excitation (the record), not
 //!   the run: `cosim benchmark` runs one step longer than the record because the ground
 //!   motion reaches the structure through a zero-order hold one step late (see
-//!   `examples/benchmark/README.md`), and the extra sample is at rest-equivalent zero
+//!   `results/benchmark/README.md`), and the extra sample is at rest-equivalent zero
 //!   excitation. Dividing by t_f keeps the norms those of the record.
 //!
 //! # Structure (i = storey/floor 1…20, h_i storey height, m_i floor mass of the frame)

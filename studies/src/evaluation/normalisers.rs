@@ -1,4 +1,4 @@
-//! The uncontrolled responses that normalise J1–J14: `examples/uncontrolled/normalisers.csv`
+//! The uncontrolled responses that normalise J1–J14: `results/uncontrolled/normalisers.csv`
 //! (written by `cargo run --release -p building --example uncontrolled`), one row per case.
 
 use std::path::Path;

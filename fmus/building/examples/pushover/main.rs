@@ -4,7 +4,7 @@
 //! ground level; column storey 1 runs from the ground to floor 1.
 //!
 //! ```text
-//! cargo run --release -p building --example pushover -- --out examples/uncontrolled
+//! cargo run --release -p building --example pushover -- --out results/uncontrolled
 //! ```
 
 #[path = "../uncontrolled/plot.rs"]
@@ -89,7 +89,7 @@ fn arg(args: &[String], key: &str) -> Option<String> {
 
 fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
-    let out = PathBuf::from(arg(&args, "--out").unwrap_or("examples/uncontrolled".into()));
+    let out = PathBuf::from(arg(&args, "--out").unwrap_or("results/uncontrolled".into()));
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let h = pushover::roof_height();
     let mut csv = String::new();

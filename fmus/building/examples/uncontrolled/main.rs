@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! cargo run --release -p building --example uncontrolled -- \
-//!     --records DIR --out examples/uncontrolled [--convergence]
+//!     --records DIR --out results/uncontrolled [--convergence]
 //! ```
 //!
 //! `--records DIR` (required) is the folder of the four record files (elcentro_1940_ns.txt,
@@ -96,7 +96,7 @@ fn main() -> Result<(), String> {
     if !records.is_dir() {
         return Err(format!("--records {}: not a folder", records.display()));
     }
-    let out = PathBuf::from(arg(&args, "--out").unwrap_or("examples/uncontrolled".into()));
+    let out = PathBuf::from(arg(&args, "--out").unwrap_or("results/uncontrolled".into()));
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let h = 0.005;
     let p = Params::default();

@@ -35,10 +35,10 @@ pub fn el_centro() -> PathBuf {
     }
 }
 
-/// `examples/identification/<study>` at the repository root (created).
+/// `results/identification/<study>` at the repository root (created).
 pub fn out_dir(study: &str) -> PathBuf {
     let d = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/identification")
+        .join("../../results/identification")
         .join(study);
     std::fs::create_dir_all(&d).expect("create output folder");
     d

@@ -53,7 +53,7 @@ pub struct Tuning {
 impl Default for Tuning {
     /// Two updates (one iteration after the UKF) with the thesis's covariance recursion: the
     /// setting that converged for all 10 seeds in §5.3.2.1 and both §5.3.2.2 cases at 5 %
-    /// (`examples/identification/kalman_2dof/iukf_sensitivity.md`).
+    /// (`results/identification/kalman_2dof/iukf_sensitivity.md`).
     fn default() -> Self {
         Self {
             iukf_updates: 2,

@@ -32,7 +32,7 @@ pub struct BenchmarkArgs {
     #[arg(long)]
     pub layout: Option<String>,
     /// Uncontrolled normalisers with records (default: COSIM_NORMALISERS, else
-    /// examples/uncontrolled/normalisers.csv of the working directory or of the
+    /// results/uncontrolled/normalisers.csv of the working directory or of the
     /// repository the executable was built in, else the uncontrolled system is
     /// co-simulated).
     #[arg(long)]
