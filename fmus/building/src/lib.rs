@@ -10,8 +10,10 @@
 //! - [`banded`]: banded Cholesky;
 //! - [`newmark`]: Newmark average acceleration with Newton iterations;
 //! - [`pushover`]: static displacement-controlled pushover (first yield, mechanism);
-//! - [`response`]: the floor outputs and the running peaks and norms of J1–J10;
-//! - [`record`]: two-column ground-motion files and their interpolation.
+//! - [`response`]: the floor outputs and the running peaks and norms of J1–J10.
+//!
+//! Ground-motion records are read and interpolated by the `ground-motion` crate
+//! (`ground_motion::Record`: `read`, `at`, `resample` to the analysis times).
 //!
 //! Conventions (docs/interface-contract.md): SI units; floors 1…20; displacements relative to the
 //! ground; storey i carries the device force F_i as −F_i on floor i and +F_i on floor i−1.
@@ -24,7 +26,6 @@ pub mod hinge;
 pub mod modal;
 pub mod newmark;
 pub mod pushover;
-pub mod record;
 pub mod response;
 pub mod sections;
 

@@ -32,8 +32,8 @@ fn main() {
         std::process::exit(2);
     };
     let path = PathBuf::from(dir).join("elcentro_1940_ns.txt");
-    let rec = building::record::Record::read(&path).unwrap_or_else(|e| {
-        eprintln!("error: {}: {e}", path.display());
+    let rec = ground_motion::Record::read(&path, ground_motion::Units::Auto).unwrap_or_else(|e| {
+        eprintln!("error: {e}");
         std::process::exit(2);
     });
     let mut ag = rec.resample(h, 1.0);

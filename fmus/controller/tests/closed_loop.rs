@@ -21,7 +21,7 @@ const SECONDS: f64 = 10.0;
 fn record() -> Vec<f64> {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../../shared/data/ground-motions/elcentro_1940_ns.txt");
-    let rec = building::record::Record::read(&path)
+    let rec = ground_motion::Record::read(&path, ground_motion::Units::Auto)
         .unwrap_or_else(|e| panic!("El Centro record required at {}: {e}", path.display()));
     let mut ag = rec.resample(DEFAULT_DT, 1.0);
     ag.truncate((SECONDS / DEFAULT_DT) as usize + 1);

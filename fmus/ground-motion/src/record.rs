@@ -23,6 +23,7 @@
 //! sample time it is exactly the sample.
 
 use std::fmt;
+use std::path::Path;
 
 /// Standard gravity used for records in g [m/s²] (benchmark convention).
 pub const G: f64 = 9.81;
@@ -181,16 +182,22 @@ impl Record {
         Ok(Self::uniform(0.0, dt, values))
     }
 
-    /// Read a file: `.AT2` (by extension, any case) or two-column text.
-    pub fn read(path: &str, units: Units) -> Result<Self, RecordError> {
+    /// Read a file: `.AT2` (by extension, any case) or two-column text. Every error names
+    /// the file (and, for a bad line, its number).
+    pub fn read(path: impl AsRef<Path>, units: Units) -> Result<Self, RecordError> {
+        let path = path.as_ref();
+        let shown = path.display().to_string();
         let text = std::fs::read_to_string(path)
-            .map_err(|e| RecordError(format!("cannot read record {path:?}: {e}")))?;
-        if path.to_ascii_lowercase().ends_with(".at2") {
+            .map_err(|e| RecordError(format!("cannot read record {shown:?}: {e}")))?;
+        let at2 = path
+            .extension()
+            .is_some_and(|x| x.eq_ignore_ascii_case("at2"));
+        if at2 {
             Self::parse_at2(&text, units)
         } else {
             Self::parse_two_column(&text, units)
         }
-        .map_err(|e| RecordError(format!("record {path:?}: {e}")))
+        .map_err(|e| RecordError(format!("record {shown:?}: {e}")))
     }
 
     /// Multiply every sample by `s`.
@@ -209,6 +216,14 @@ impl Record {
     /// Time of the last sample.
     pub fn end_time(&self) -> f64 {
         *self.times.last().unwrap_or(&0.0)
+    }
+
+    /// `scale · a(t_k)` at the analysis times t_k = k·h, k = 0 … ⌊t_end/h⌋ (t_end the last
+    /// sample's time; a 1e-9 tolerance keeps a last point that h divides), for integrators
+    /// that take the load at fixed steps.
+    pub fn resample(&self, h: f64, scale: f64) -> Vec<f64> {
+        let n = (self.end_time() / h + 1e-9).floor() as usize;
+        (0..=n).map(|k| scale * self.at(k as f64 * h)).collect()
     }
 
     /// The interpolated acceleration at `t` (see the module docs).

@@ -14,8 +14,8 @@
 
 mod plot;
 
-use building::record::Record;
 use building::{response, FloorResponse, Frame, Params, Settings, Simulator, Tracker};
+use ground_motion::{Record, Units};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -114,19 +114,19 @@ fn main() -> Result<(), String> {
     let mut drift_series = Vec::new();
     let mut accel_series = Vec::new();
     for (k, (name, file, scale)) in CASES.iter().enumerate() {
-        let rec = Record::read(&records.join(file))?;
+        let rec = Record::read(records.join(file), Units::Auto).map_err(|e| e.to_string())?;
         let r = run(&rec, *scale, h)?;
         let t = &r.tracker;
         let s = &r.sim;
         eprintln!(
             "[{:2}/10] {name} x{scale}: drift {:.4} %, accel {:.2} m/s2, base shear {:.0} kN, ductility {:.2}, plastic ends {}, {:.2} s wall ({:.0}x real time)",
             k + 1, 100.0 * t.peak_drift_ratio, t.peak_accel, t.peak_base_shear / 1e3, t.peak_ductility(),
-            response::plastic_connections(s), r.wall, rec.duration() / r.wall
+            response::plastic_connections(s), r.wall, rec.end_time() / r.wall
         );
         writeln!(
             csv,
             "{},{file},{scale},{:.4},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.6e},{:.2e},{:.3}",
-            name.replace(' ', "_"), scale * rec.peak(), t.peak_drift_ratio, t.peak_accel, t.peak_base_shear, t.peak_disp, t.peak_vel,
+            name.replace(' ', "_"), scale * rec.pga(), t.peak_drift_ratio, t.peak_accel, t.peak_base_shear, t.peak_disp, t.peak_vel,
             t.rms_drift_ratio(), t.rms_accel(), t.rms_base_shear(), t.peak_ductility(), t.rms_ductility(),
             response::hysteretic_energy(s), response::energy_norm(s), response::plastic_connections(s),
             s.energies.input_ground, s.energies.relative_error(), r.wall
@@ -175,7 +175,7 @@ fn convergence(records: &Path, out: &Path) -> Result<(), String> {
         "record,scale,h_s,peak_drift_ratio,rel_diff_peak,max_rel_diff_envelope,peak_ductility\n",
     );
     for file in ["elcentro_1940_ns.txt", "kobe_1995_jma_ns.txt"] {
-        let rec = Record::read(&records.join(file))?;
+        let rec = Record::read(records.join(file), Units::Auto).map_err(|e| e.to_string())?;
         let runs: Vec<(f64, Run)> = [0.005, 0.0025, 0.001]
             .into_iter()
             .map(|h| run(&rec, 1.0, h).map(|r| (h, r)))
@@ -207,7 +207,8 @@ fn convergence(records: &Path, out: &Path) -> Result<(), String> {
 
 /// Wall time, real-time factor and cost split of El Centro 1.0 (best of 3 runs).
 fn speed(records: &Path) -> Result<(), String> {
-    let rec = Record::read(&records.join("elcentro_1940_ns.txt"))?;
+    let rec = Record::read(records.join("elcentro_1940_ns.txt"), Units::Auto)
+        .map_err(|e| e.to_string())?;
     let best = (0..3)
         .map(|_| run(&rec, 1.0, 0.005))
         .collect::<Result<Vec<_>, _>>()?
@@ -219,7 +220,7 @@ fn speed(records: &Path) -> Result<(), String> {
     eprintln!(
         "speed: El Centro 1.0 ({:.2} s record, h = 0.005 s, {} steps): wall {:.3} s, {:.0}x real time, {:.1} us/step; \
          iterations/step {:.3}, factorisations {}; per step: assembly {:.1} us, factorisation {:.1} us, solves {:.1} us, rest (outputs, trackers, energies) {:.1} us",
-        rec.duration(), s.steps, best.wall, rec.duration() / best.wall, best.wall * 1e6 / s.steps as f64,
+        rec.end_time(), s.steps, best.wall, rec.end_time() / best.wall, best.wall * 1e6 / s.steps as f64,
         s.iterations as f64 / s.steps as f64, s.factorisations, per(s.assembly), per(s.factorisation), per(s.solve),
         best.wall * 1e6 / s.steps as f64 - per(s.assembly) - per(s.factorisation) - per(s.solve)
     );

@@ -2,7 +2,7 @@
 
 #![allow(dead_code)]
 
-use building::record::Record;
+use ground_motion::{Record, Units};
 use std::path::PathBuf;
 
 /// `../shared/data/ground-motions` relative to the repository root. Missing files fail
@@ -13,5 +13,5 @@ pub fn records_dir() -> PathBuf {
 
 pub fn record(name: &str) -> Record {
     let p = records_dir().join(name);
-    Record::read(&p).unwrap_or_else(|e| panic!("ground motion record required: {e}"))
+    Record::read(&p, Units::Auto).unwrap_or_else(|e| panic!("ground motion record required: {e}"))
 }
