@@ -534,6 +534,8 @@
       <Real unit="N.s/m" start="0.3"/></ScalarVariable>
     <!-- 241 --><ScalarVariable name="c0[20]" valueReference="1120" causality="parameter" variability="fixed" initial="exact" description="Initial guess of the damping of storey 20">
       <Real unit="N.s/m" start="0.3"/></ScalarVariable>
+    <!-- 242 --><ScalarVariable name="input_timing" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="When a_meas set before fmi2DoStep(t, h) was sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later, docs/identifier.md)">
+      <Integer start="0" min="0" max="1"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -4,8 +4,10 @@
 //! The variable table is in [`variables`]; the contract is `model-descriptions/identifier.xml`.
 //! Parameters are read at `fmi2ExitInitializationMode`, where the identifier is built and
 //! validated (an invalid combination, e.g. AMFF-RLS-UI on one storey, is an fmi2Error there).
-//! Each `fmi2DoStep(t, h)` processes the sample of the inputs set at t (see the `online`
-//! module) and the outputs then hold the estimates after that sample. `preset` 1–7 replaces
+//! Each `fmi2DoStep(t, h)` processes one sample (see the `online` module): with
+//! `input_timing` = 0 the inputs set at t, with 1 the excitation set at t and the responses
+//! set one step earlier (those set at t are the structure's at t + h under Gauss–Seidel);
+//! the outputs then hold the estimates after that sample. `preset` 1–7 replaces
 //! the structure parameters (masses, initial guesses, P₀, unknown floor) by those of the
 //! thesis study of `shear_building` preset 1–7 (docs/identifier.md).
 
@@ -15,12 +17,12 @@ use fmi2_export::{
     Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start, ValueRef,
     VariableSpec,
 };
-use identifier::online::{Algorithm, Online, Settings, Structure};
+use identifier::online::{Algorithm, InputTiming, Online, Settings, Structure};
 use variables::{self as vr, N_MAX};
 
 #[derive(Debug, Clone, Copy)]
 struct Params {
-    ints: [i32; 7],
+    ints: [i32; 8],
     reals: [f64; 9],
     m: [f64; N_MAX],
     k0: [f64; N_MAX],
@@ -53,6 +55,12 @@ impl IdentifierFmu {
             err(format!(
                 "algorithm = {} is not 1..7",
                 self.int(vr::ALGORITHM)
+            ))
+        })?;
+        let input_timing = InputTiming::from_code(self.int(vr::INPUT_TIMING)).ok_or_else(|| {
+            err(format!(
+                "input_timing = {} is not 0 (step start) or 1 (step end)",
+                self.int(vr::INPUT_TIMING)
             ))
         })?;
         let mut n = self.int(vr::N_STOREYS) as usize;
@@ -91,6 +99,7 @@ impl IdentifierFmu {
         let _ = n;
         Ok(Settings {
             algorithm,
+            input_timing,
             structure,
             m,
             k0,
@@ -181,7 +190,7 @@ impl Fmi2Model for IdentifierFmu {
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut s = Self {
             par: Params {
-                ints: [0; 7],
+                ints: [0; 8],
                 reals: [0.0; 9],
                 m: [0.0; N_MAX],
                 k0: [0.0; N_MAX],
@@ -208,14 +217,16 @@ impl Fmi2Model for IdentifierFmu {
 
     fn exit_initialization(&mut self) -> ModelResult<()> {
         let s = self.settings()?;
-        self.online = Some(Online::new(s).map_err(|e| err(format!("identifier: {e}")))?);
+        let mut o = Online::new(s).map_err(|e| err(format!("identifier: {e}")))?;
+        o.initial_response(&self.a);
+        self.online = Some(o);
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()> {
         let (a, ag, p) = (self.a, self.ag, self.p);
         let o = self.online.as_mut().ok_or_else(|| err("not initialised"))?;
-        o.step(t, h, &a, ag, &p)
+        o.received(t, h, &a, ag, &p)
             .map_err(|e| err(format!("identifier at t = {t}: {e}")))
     }
 

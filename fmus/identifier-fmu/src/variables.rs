@@ -8,7 +8,8 @@
 //! `a_meas[i]` 100+i, `p[i]` 200+i; outputs `k_hat[i]` 300+i, `c_hat[i]` 400+i,
 //! `lambda_k[i]` 500+i, `lambda_c[i]` 600+i, `x_hat[i]` 700+i, `v_hat[i]` 800+i;
 //! parameters `m[i]` 900+i, `k0[i]` 1000+i, `c0[i]` 1100+i. Integer: `algorithm` 0,
-//! `n_storeys` 1, `preset` 2, `structure` 3, `unknown_floor` 4, `seed` 5, `hysteresis` 6.
+//! `n_storeys` 1, `preset` 2, `structure` 3, `unknown_floor` 4, `seed` 5, `hysteresis` 6,
+//! `input_timing` 7 (last in `<ModelVariables>`).
 //! No output depends directly on an input: estimates change only in `fmi2DoStep`.
 
 use fmi2_export::{ValueRef, VariableSpec};
@@ -48,6 +49,7 @@ pub const STRUCTURE: ValueRef = 3;
 pub const UNKNOWN_FLOOR: ValueRef = 4;
 pub const SEED: ValueRef = 5;
 pub const HYSTERESIS: ValueRef = 6;
+pub const INPUT_TIMING: ValueRef = 7;
 
 /// Every output, with no direct dependencies.
 pub fn feedthrough() -> Vec<(ValueRef, Vec<ValueRef>)> {
@@ -98,6 +100,7 @@ macro_rules! table {
             $(VariableSpec::real_parameter(concat!("m[", $i, "]"), M + $i, 1.0, "kg", concat!("Mass of floor ", $i, " (known)")).with_min(1e-300),)*
             $(VariableSpec::real_parameter(concat!("k0[", $i, "]"), K0 + $i, 5.0, "N/m", concat!("Initial guess of the stiffness of storey ", $i)),)*
             $(VariableSpec::real_parameter(concat!("c0[", $i, "]"), C0 + $i, 0.3, "N.s/m", concat!("Initial guess of the damping of storey ", $i)),)*
+            VariableSpec::integer_parameter("input_timing", INPUT_TIMING, 0, "When a_meas set before fmi2DoStep(t, h) was sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later, docs/identifier.md)").with_min(0.0).with_max(1.0),
         ]
     };
 }

@@ -6,6 +6,27 @@
 //! ([`crate::regress`]) and updates. The estimates are those after the sample at t. The RLS
 //! family needs a constant sample period (the integrators are built for the first h).
 //!
+//! # Which samples are paired: [`InputTiming`]
+//! Step k needs the pair (ū_k, y_k): ū_k = (a_g, p) the excitation the structure holds over
+//! [t_k, t_k + h], y_k = a_meas(t_k) its response at the step's start:
+//!
+//! `x̂⁺_k = x̂⁻_k + K_k (y_k − h(x̂⁻_k, ū_k))`,  `x̂⁻_{k+1} = F(x̂⁺_k, ū_k)` (Kalman filters;
+//! the RLS family forms its regressors from y_k and y_k − a_g,k the same way).
+//!
+//! What a master delivers before `fmi2DoStep(t_k, h)` depends on its exchange
+//! ([`Online::received`] takes what was delivered):
+//! - [`InputTiming::StepStart`] (Jacobi, or any master that sets the values of the
+//!   communication point t_k, the FMI 2.0 convention): the inputs are (ū_k, y_k) as they are;
+//! - [`InputTiming::StepEnd`] (Gauss–Seidel with the identifier after the structure and after
+//!   the source of a_g): the structure has already stepped with the same a_g the identifier
+//!   receives, so the received `ag`, `p` are ū_k, but the received `a_meas` is y_{k+1}. The
+//!   identifier keeps it for the next step and uses the one received one step earlier (at
+//!   the first step the value set during initialisation, y_0 of the initial exchange).
+//!
+//! Both then run the same recursion on the same pairs, so on the same structure response
+//! they give the same estimates to round-off; the price of `StepEnd` is that the freshest
+//! response enters one step later than Gauss–Seidel could deliver it.
+//!
 //! | code | [`Algorithm`] | model | θ / state |
 //! |---|---|---|---|
 //! | 1–4 | EKF, IEKF, UKF, IUKF | linear storeys ([`crate::models::ShearLinear`]) or SDOF Bouc–Wen (5-21) | `[x, ẋ …, k…, c…]` / `[x, ẋ, r, c, k, β, γ, α]` |
@@ -48,6 +69,27 @@ impl Algorithm {
     }
 }
 
+/// When the responses set before a step were sampled (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InputTiming {
+    /// `a_meas` at the step's start t_k (Jacobi exchange; FMI 2.0's communication point).
+    #[default]
+    StepStart = 0,
+    /// `a_meas` at the step's end t_k + h (Gauss–Seidel, identifier after the structure).
+    StepEnd = 1,
+}
+
+impl InputTiming {
+    /// 0 → `StepStart`, 1 → `StepEnd`.
+    pub fn from_code(c: i32) -> Option<Self> {
+        match c {
+            0 => Some(InputTiming::StepStart),
+            1 => Some(InputTiming::StepEnd),
+            _ => None,
+        }
+    }
+}
+
 /// Storey law assumed by the identifier.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Structure {
@@ -61,6 +103,8 @@ pub enum Structure {
 #[derive(Debug, Clone)]
 pub struct Settings {
     pub algorithm: Algorithm,
+    /// When the received measured responses were sampled (module docs).
+    pub input_timing: InputTiming,
     pub structure: Structure,
     pub m: Vec<f64>,
     /// Initial guesses.
@@ -114,6 +158,8 @@ pub struct Online {
     sumsq: Vec<f64>,
     count: f64,
     dt: f64,
+    /// `StepEnd`: the response received at the previous step (y_k for the next one).
+    held: Vec<f64>,
 }
 
 fn diag(v: &[f64]) -> DMatrix<f64> {
@@ -157,6 +203,7 @@ impl Online {
             eng: None,
             est,
             dt: 0.0,
+            held: vec![0.0; n],
             s,
         })
     }
@@ -241,6 +288,32 @@ impl Online {
         t_mem.extend(vec![2.0; n]);
         let d = Driver::new(est, &th0, &vec![s.p0; 2 * n], h, &t_mem, eta);
         Engine::Shear(reg, d)
+    }
+
+    /// The responses set during initialisation (y_0 for `StepEnd`; ignored by `StepStart`).
+    pub fn initial_response(&mut self, a_meas: &[f64]) {
+        let n = self.held.len();
+        self.held.copy_from_slice(&a_meas[..n]);
+    }
+
+    /// One step with the inputs as the master delivered them before `fmi2DoStep(t, h)`:
+    /// pairs them by [`Settings::input_timing`] (module docs), then [`Online::step`].
+    pub fn received(
+        &mut self,
+        t: f64,
+        h: f64,
+        a_meas: &[f64],
+        ag: f64,
+        p: &[f64],
+    ) -> Result<(), String> {
+        match self.s.input_timing {
+            InputTiming::StepStart => self.step(t, h, a_meas, ag, p),
+            InputTiming::StepEnd => {
+                let n = self.held.len();
+                let y_k = std::mem::replace(&mut self.held, a_meas[..n].to_vec());
+                self.step(t, h, &y_k, ag, p)
+            }
+        }
     }
 
     fn noisy(&mut self, ch: usize, v: f64) -> f64 {
