@@ -719,6 +719,9 @@
     <!-- 221 --><ScalarVariable name="tsk_forward" valueReference="2" causality="parameter" variability="fixed" initial="exact"
       description="Optional forward TSK model of the device force for law 5: when set its prediction replaces f_meas in the inverse model's force feedback; empty = measured force">
       <String start=""/></ScalarVariable>
+    <!-- 222 --><ScalarVariable name="input_timing" valueReference="6" causality="parameter" variability="fixed" initial="exact"
+      description="When the inputs set before fmi2DoStep(t, h) were sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the controller after its sensors' sources): they are then used one step later, the first being those set during initialisation (docs/controller.md)">
+      <Integer start="0" min="0" max="1"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -14,6 +14,10 @@
 //! Discrete time: the controller samples at `t0 + k·dt_control`; `fmi2DoStep(t, h)` takes the
 //! samples in [t, t + h) with the inputs set at t, and the outputs are those of the last
 //! sample, held (so an output computed from the measurements at t is visible at t + h).
+//! `input_timing` = 1 is for a master that sets, before `fmi2DoStep(t, h)`, the sources'
+//! values at t + h (Gauss–Seidel with the controller after them): the step then uses the
+//! inputs set one step earlier (at the first step those set during initialisation), which
+//! are the measurements at t, so the output sequence is the one of the Jacobi exchange.
 
 pub mod variables;
 
@@ -30,7 +34,7 @@ use std::sync::Arc;
 use variables as vr;
 
 const N_REAL: usize = (vr::LAST_REAL_PARAM - vr::V_MAX + 1) as usize;
-const N_INT: usize = (vr::ESTIMATOR_FORCE + 1) as usize;
+const N_INT: usize = (vr::INPUT_TIMING + 1) as usize;
 
 /// The FMU's model.
 #[derive(Debug, Clone)]
@@ -45,6 +49,8 @@ pub struct ControllerFmu {
     resource_dir: Option<PathBuf>,
     start_time: f64,
     inputs: Inputs,
+    /// `input_timing` = 1: the inputs set at the previous step (those of this step's start).
+    held: Inputs,
     ctrl: Option<Controller>,
 }
 
@@ -64,6 +70,12 @@ impl ControllerFmu {
     }
 
     fn build(&self) -> ModelResult<Controller> {
+        let timing = self.ints[vr::INPUT_TIMING as usize];
+        if !(0..=1).contains(&timing) {
+            return Err(err(format!(
+                "input_timing = {timing} is not 0 (step start) or 1 (step end)"
+            )));
+        }
         let law_code = self.ints[vr::LAW as usize];
         let law =
             Law::from_code(law_code).ok_or_else(|| err(format!("law = {law_code} is not 0…11")))?;
@@ -196,6 +208,7 @@ impl Fmi2Model for ControllerFmu {
             resource_dir: ctx.resource_dir.clone(),
             start_time: 0.0,
             inputs: Inputs::default(),
+            held: Inputs::default(),
             ctrl: None,
         };
         for s in vr::VARIABLES {
@@ -231,11 +244,16 @@ impl Fmi2Model for ControllerFmu {
 
     fn exit_initialization(&mut self) -> ModelResult<()> {
         self.ctrl = Some(self.build()?);
+        self.held = self.inputs;
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()> {
-        let inputs = self.inputs;
+        let inputs = if self.ints[vr::INPUT_TIMING as usize] == 1 {
+            std::mem::replace(&mut self.held, self.inputs)
+        } else {
+            self.inputs
+        };
         let t_rel = t - self.start_time;
         let c = self
             .ctrl

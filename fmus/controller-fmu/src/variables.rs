@@ -7,7 +7,7 @@
 //!   `a_meas[i]` 800 + i;
 //! - Real parameters 1000–1010;
 //! - Integer parameters: `law` 0, `seed` 1, `n_modes` 2, `adc_bits` 3, `signum_n` 4,
-//!   `estimator_force` 5, `n_dev[i]` 100 + i;
+//!   `estimator_force` 5, `input_timing` 6 (last in `<ModelVariables>`), `n_dev[i]` 100 + i;
 //! - Boolean parameters `sensor[i]` 100 + i; String parameters `design` 0, `tsk_inverse` 1,
 //!   `tsk_forward` 2.
 //!
@@ -45,6 +45,7 @@ pub const N_MODES: ValueRef = 2;
 pub const ADC_BITS: ValueRef = 3;
 pub const SIGNUM_N: ValueRef = 4;
 pub const ESTIMATOR_FORCE: ValueRef = 5;
+pub const INPUT_TIMING: ValueRef = 6;
 pub const N_DEV0: ValueRef = 100;
 /// Boolean value references.
 pub const SENSOR0: ValueRef = 100;
@@ -249,6 +250,15 @@ const DESIGN_PARAM: [VariableSpec; 3] = [
     VariableSpec::string_parameter("tsk_forward", TSK_FORWARD, "", "Optional forward TSK model of the device force for law 5: when set its prediction replaces f_meas in the inverse model's force feedback; empty = measured force"),
 ];
 
+const TIMING_PARAM: [VariableSpec; 1] = [VariableSpec::integer_parameter(
+    "input_timing",
+    INPUT_TIMING,
+    0,
+    "When the inputs set before fmi2DoStep(t, h) were sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the controller after its sensors' sources): they are then used one step later, the first being those set during initialisation (docs/controller.md)",
+)
+.with_min(0.0)
+.with_max(1.0)];
+
 const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] {
     let mut out = [IN_AG[0]; N];
     let (mut k, mut p) = (0, 0);
@@ -265,7 +275,7 @@ const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] 
     out
 }
 
-const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3;
+const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3 + 1;
 
 /// All variables, in the order of the XML.
 pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
@@ -283,4 +293,5 @@ pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
     &N_DEV,
     &SENSOR,
     &DESIGN_PARAM,
+    &TIMING_PARAM,
 ]);
