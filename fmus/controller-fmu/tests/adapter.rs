@@ -194,3 +194,37 @@ fn tskinv_reads_its_model_from_the_resources_folder_and_equals_the_crate() {
         .unwrap();
     assert!(b.exit_initialization().is_err());
 }
+
+/// `input_timing` = 1: the inputs set before the step at t are used at the next step, the
+/// first step uses those set during initialisation; 2 is refused.
+#[test]
+fn input_timing_uses_the_inputs_one_step_later() {
+    let h = 0.005;
+    let a = |k: usize| 0.5 * (7.0 * k as f64 * h).sin() + 0.1;
+    let (mut start, mut end) = (fmu(), fmu());
+    end.set_integer(vr::INPUT_TIMING, 1).unwrap();
+    for f in [&mut start, &mut end] {
+        f.set_integer(vr::LAW, Law::Active as i32).unwrap();
+        f.set_real(vr::A0 + 20, a(0)).unwrap(); // the value of the initial exchange
+        f.exit_initialization().unwrap();
+    }
+    for k in 0..200 {
+        let t = k as f64 * h;
+        start.set_real(vr::A0 + 20, a(k)).unwrap();
+        end.set_real(vr::A0 + 20, a(k + 1)).unwrap(); // Gauss-Seidel: the value at t + h
+        start.do_step(t, h).unwrap();
+        end.do_step(t, h).unwrap();
+        for i in 1..=20 {
+            assert_eq!(
+                start.get_real(vr::F_DES0 + i).unwrap(),
+                end.get_real(vr::F_DES0 + i).unwrap(),
+                "f_des[{i}] after step {k}"
+            );
+        }
+    }
+    assert!(start.get_real(vr::F_DES0 + 1).unwrap() != 0.0);
+    let mut bad = fmu();
+    bad.set_integer(vr::INPUT_TIMING, 2).unwrap();
+    let e = bad.exit_initialization().unwrap_err();
+    assert!(format!("{e:?}").contains("input_timing = 2"), "{e:?}");
+}

@@ -118,3 +118,17 @@ fn invalid_combinations_are_refused_at_initialisation() {
     m.enter_initialization().unwrap();
     assert!(m.exit_initialization().is_err());
 }
+
+#[test]
+fn an_unknown_input_timing_is_refused_at_initialisation() {
+    let ctx = InstantiateContext {
+        instance_name: "id".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    let mut m = IdentifierFmu::instantiate(&ctx).unwrap();
+    set(&mut m, "input_timing", 2.0);
+    m.enter_initialization().unwrap();
+    let e = m.exit_initialization().unwrap_err();
+    assert!(format!("{e:?}").contains("input_timing = 2"), "{e:?}");
+}
