@@ -63,7 +63,7 @@ pub fn mr_damper(fmu_path: &Path, out: &Path) -> Result<(), String> {
             let (t, force) = (row[0], row[1]);
             let (x, v) = stroke(t);
             points.push((x * 1e3, force / 1e3));
-            csv.row(&[t, x, v, u, force]).map_err(|e| e.to_string())
+            Ok(csv.row(&[t, x, v, u, force])?)
         })?;
         series.push(Series {
             label: format!("{u} V"),

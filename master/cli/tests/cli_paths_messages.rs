@@ -303,6 +303,7 @@ fn system_messages_name_the_instance_once_and_the_reason() {
         Execution::new(s, cfg)
             .and_then(|ex| ex.run(&["gm.ag"], &mut []))
             .unwrap_err()
+            .to_string()
     };
     let mut s = SystemSpec::new("messages");
     s.component("gm", tmp.path().join("ground_motion.fmu"));

@@ -69,7 +69,7 @@ fn pack_validate_and_run_through_the_importer() {
         outputs: None,
         verbose: false,
     };
-    let e = Simulation::new(&fmu, None, bad).err().unwrap();
+    let e = Simulation::new(&fmu, None, bad).err().unwrap().to_string();
     assert!(e.contains("nope"), "{e}");
 }
 

@@ -261,7 +261,9 @@ fn instance_names_that_are_prefixes_are_refused_and_builtins_have_none() {
     s.component("damper_10", d.join("mr_damper.fmu"));
     s.param("damper_1", "n_devices", Value::Integer(2));
     let t = TempDir::new("ssp-prefix").unwrap();
-    let e = ssp::write_ssp(&s, &t.path().join("p.ssp")).unwrap_err();
+    let e = ssp::write_ssp(&s, &t.path().join("p.ssp"))
+        .unwrap_err()
+        .to_string();
     assert!(
         e.contains("\"damper_1\" is a prefix of damper_10") && e.contains("fmpy"),
         "{e}"

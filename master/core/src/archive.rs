@@ -56,12 +56,21 @@ pub enum ArchiveError {
         /// Why it is refused.
         reason: &'static str,
     },
+    /// An entry the archive must hold is not in it.
+    Missing {
+        /// The entry name (e.g. `modelDescription.xml`).
+        entry: String,
+        /// The message shown.
+        message: String,
+    },
 }
 
 impl std::fmt::Display for ArchiveError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            ArchiveError::Io(m) | ArchiveError::Zip(m) => f.write_str(m),
+            ArchiveError::Io(m)
+            | ArchiveError::Zip(m)
+            | ArchiveError::Missing { message: m, .. } => f.write_str(m),
             ArchiveError::UnsafeEntry { entry, reason } => {
                 write!(f, "refusing to unpack zip entry \"{entry}\": {reason}")
             }

@@ -7,14 +7,18 @@
 //! system in code.
 #![warn(missing_docs)]
 
+pub use error::{Error, FmuError, Result};
+
 pub mod algorithm;
 pub mod archive;
+pub mod error;
 pub mod import;
 pub mod io;
 pub mod model_description;
 pub mod observer;
 pub mod pack;
 pub mod run;
+pub mod slave;
 pub mod ssp;
 pub mod system;
 pub mod validate;

@@ -5,6 +5,8 @@
 //! `resources/` and `documentation/` folders of the FMU crate. Every packed archive is
 //! validated ([`crate::validate::validate_fmu`]); a problem fails the pack.
 
+use crate::archive::ArchiveError;
+use crate::error::{Error, Result};
 use crate::model_description::Problem;
 use std::fs;
 use std::io::Write;
@@ -97,9 +99,9 @@ fn add_tree(
     dir: &Path,
     prefix: &str,
     opts: SimpleFileOptions,
-) -> Result<(), String> {
+) -> Result<()> {
     let mut entries: Vec<_> = fs::read_dir(dir)
-        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .map_err(|e| Error::io("", dir, e))?
         .filter_map(Result::ok)
         .collect();
     entries.sort_by_key(|e| e.file_name());
@@ -109,23 +111,25 @@ fn add_tree(
         if path.is_dir() {
             add_tree(z, &path, &name, opts)?;
         } else {
-            let bytes = fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let bytes = fs::read(&path).map_err(|e| Error::io("", &path, e))?;
             z.start_file(name.as_str(), opts)
-                .map_err(|e| e.to_string())?;
-            z.write_all(&bytes).map_err(|e| e.to_string())?;
+                .map_err(|e| Error::Archive {
+                    archive: path.clone(),
+                    source: ArchiveError::Zip(e.to_string()),
+                })?;
+            z.write_all(&bytes)?;
         }
     }
     Ok(())
 }
 
 /// Pack `p` into `<out>/<id>.fmu` and validate it; returns the archive path.
-pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf, String> {
+pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf> {
     let xml_path = o
         .workspace
         .join("model-descriptions")
         .join(format!("{}.xml", p.id));
-    let xml =
-        fs::read(&xml_path).map_err(|e| format!("cannot read {}: {e}", xml_path.display()))?;
+    let xml = fs::read(&xml_path).map_err(|e| Error::io("cannot read", &xml_path, e))?;
     let so = o.cdylib_path(p);
     let binary = fs::read(&so).map_err(|_| {
         let flag = if o.profile == "release" {
@@ -133,23 +137,28 @@ pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf, String> {
         } else {
             String::new()
         };
-        format!("{} is missing: run `cargo build{flag}` first", so.display())
+        Error::config(format!(
+            "{} is missing: run `cargo build{flag}` first",
+            so.display()
+        ))
     })?;
-    fs::create_dir_all(&o.out).map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
+    fs::create_dir_all(&o.out).map_err(|e| Error::io("cannot create", &o.out, e))?;
     let fmu = o.out.join(format!("{}.fmu", p.id));
-    let file =
-        fs::File::create(&fmu).map_err(|e| format!("cannot create {}: {e}", fmu.display()))?;
+    let file = fs::File::create(&fmu).map_err(|e| Error::io("cannot create", &fmu, e))?;
     let mut z = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let err = |e: zip::result::ZipError| format!("writing {}: {e}", fmu.display());
+    let err = |e: zip::result::ZipError| Error::Archive {
+        archive: fmu.clone(),
+        source: ArchiveError::Zip(format!("writing {}: {e}", fmu.display())),
+    };
     z.start_file("modelDescription.xml", opts).map_err(err)?;
-    z.write_all(&xml).map_err(|e| e.to_string())?;
+    z.write_all(&xml)?;
     z.start_file(
         format!("binaries/linux64/{}.so", p.id),
         opts.unix_permissions(0o755),
     )
     .map_err(err)?;
-    z.write_all(&binary).map_err(|e| e.to_string())?;
+    z.write_all(&binary)?;
     for folder in ["resources", "documentation"] {
         let dir = o.workspace.join(p.crate_dir).join(folder);
         if dir.is_dir() {
@@ -160,28 +169,28 @@ pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf, String> {
     let problems: Vec<Problem> = crate::validate::validate_fmu(&fmu);
     if !problems.is_empty() {
         let list: Vec<String> = problems.iter().map(|p| format!("  {p}")).collect();
-        return Err(format!(
+        return Err(Error::config(format!(
             "{} was packed but fails validation:\n{}",
             fmu.display(),
             list.join("\n")
-        ));
+        )));
     }
     Ok(fmu)
 }
 
 /// Pack every registered FMU (or only `only`).
-pub fn pack_all(o: &PackOptions, only: Option<&str>) -> Result<Vec<PathBuf>, String> {
+pub fn pack_all(o: &PackOptions, only: Option<&str>) -> Result<Vec<PathBuf>> {
     let selected: Vec<&Packable> = REGISTRY
         .iter()
         .filter(|p| only.is_none_or(|id| id == p.id))
         .collect();
     if selected.is_empty() {
         let ids: Vec<&str> = REGISTRY.iter().map(|p| p.id).collect();
-        return Err(format!(
+        return Err(Error::config(format!(
             "no packable FMU called {}; known: {}",
             only.unwrap_or(""),
             ids.join(", ")
-        ));
+        )));
     }
     selected.into_iter().map(|p| pack_one(p, o)).collect()
 }

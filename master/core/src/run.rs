@@ -18,11 +18,13 @@
 //! Names are resolved to value references once ([`Simulation::new`]); the stepping loop
 //! only indexes arrays.
 
+use crate::error::{Error, FmuError, Result};
 use crate::import::{Fmu, Instance};
 use crate::io::{isclose, InputTable};
 use crate::model_description::{
     Causality, Initial, ModelDescription, ScalarVariable, VarType, Variability,
 };
+use crate::slave::Slave;
 use std::sync::Arc;
 
 /// What to simulate.
@@ -99,10 +101,14 @@ pub fn settable_in_initialization_mode(v: &ScalarVariable) -> bool {
 /// Values outside the variable's `min`/`max` are refused before the FMU sees them; errors
 /// read `NAME=VALUE: why; allowed: … (description)`, naming the variable (never only the
 /// instance). Shared by single-FMU and system runs.
-pub fn set_start_value(inst: &mut Instance, v: &ScalarVariable, value: &str) -> Result<(), String> {
-    let fail = |why: &str| format!("{}={value}: {why}{}", v.name, allowed(v));
+pub fn set_start_value<S: Slave + ?Sized>(
+    inst: &mut S,
+    v: &ScalarVariable,
+    value: &str,
+) -> Result<()> {
+    let fail = |why: &str| Error::config(format!("{}={value}: {why}{}", v.name, allowed(v)));
     let vr = [v.value_reference];
-    let in_range = |x: f64| -> Result<(), String> {
+    let in_range = |x: f64| -> Result<()> {
         match (v.min, v.max) {
             (Some(lo), _) if x < lo => Err(fail(&format!("{x} is below the minimum {lo}"))),
             (_, Some(hi)) if x > hi => Err(fail(&format!("{x} is above the maximum {hi}"))),
@@ -133,7 +139,7 @@ pub fn set_start_value(inst: &mut Instance, v: &ScalarVariable, value: &str) -> 
         }
         VarType::String => inst.set_string(v.value_reference, value),
     };
-    r.map_err(|e| {
+    r.map_err(|e: FmuError| {
         let why = e.reason().map_or_else(|| e.to_string(), str::to_string);
         fail(&format!("refused by the FMU: {why}"))
     })
@@ -201,12 +207,12 @@ impl Grid {
     }
 
     /// The error for an FMU (`who`) that cannot take the partial step, if there is one.
-    pub fn refuse_partial(&self, who: &str, t0: f64, stop: f64, h: f64) -> Result<(), String> {
+    pub fn refuse_partial(&self, who: &str, t0: f64, stop: f64, h: f64) -> Result<()> {
         match self.partial {
-            Some(p) => Err(format!(
+            Some(p) => Err(Error::config(format!(
                 "the step {h} s does not divide stop − start = {} s (a final step of {p:.3e} s                  would be needed) and {who} cannot change its step size                  (canHandleVariableCommunicationStepSize is false): choose a step that divides                  the run, or a stop time on the grid t0 + k·h",
                 stop - t0
-            )),
+            ))),
             None => Ok(()),
         }
     }
@@ -214,16 +220,15 @@ impl Grid {
 
 impl<'a> Simulation<'a> {
     /// Instantiate `fmu` and resolve every name; errors name the unknown variable.
-    pub fn new(
-        fmu: &Arc<Fmu>,
-        input: Option<&'a InputTable>,
-        opts: RunOptions,
-    ) -> Result<Self, String> {
+    pub fn new(fmu: &Arc<Fmu>, input: Option<&'a InputTable>, opts: RunOptions) -> Result<Self> {
         if opts.step.is_nan() || opts.step <= 0.0 || !opts.step.is_finite() {
-            return Err(format!("the step size must be > 0, not {}", opts.step));
+            return Err(Error::config(format!(
+                "the step size must be > 0, not {}",
+                opts.step
+            )));
         }
         if opts.stop_time < opts.start_time {
-            return Err("the stop time is before the start time".into());
+            return Err(Error::config("the stop time is before the start time"));
         }
         let md = &fmu.model_description;
         let variable_step = md
@@ -239,26 +244,30 @@ impl<'a> Simulation<'a> {
             )?;
         }
         for (name, _) in &opts.params {
-            let v = md
-                .variable(name)
-                .ok_or_else(|| format!("--param {name}: the FMU has no variable \"{name}\""))?;
+            let v = md.variable(name).ok_or_else(|| {
+                Error::config(format!(
+                    "--param {name}: the FMU has no variable \"{name}\""
+                ))
+            })?;
             if !settable_in_instantiated(v) && !settable_in_initialization_mode(v) {
-                return Err(format!(
+                return Err(Error::config(format!(
                     "--param {name}: variable \"{name}\" ({}, {}) cannot be set",
                     v.causality, v.variability
-                ));
+                )));
             }
         }
         let mut bindings = Vec::new();
         if let Some(t) = input {
             for (column, name) in t.names.iter().enumerate() {
                 let v = md.variable(name).ok_or_else(|| {
-                    format!("input column \"{name}\": the FMU has no such variable")
+                    Error::config(format!(
+                        "input column \"{name}\": the FMU has no such variable"
+                    ))
                 })?;
                 if v.causality != Causality::Input && v.variability != Variability::Tunable {
-                    return Err(format!(
+                    return Err(Error::config(format!(
                         "input column \"{name}\": the variable is neither an input nor tunable"
-                    ));
+                    )));
                 }
                 let continuous = v.var_type == VarType::Real
                     && !matches!(v.variability, Variability::Discrete | Variability::Tunable);
@@ -291,8 +300,9 @@ impl<'a> Simulation<'a> {
             Some(names) => names
                 .iter()
                 .map(|n| {
-                    md.variable(n)
-                        .ok_or_else(|| format!("--outputs: the FMU has no variable \"{n}\""))
+                    md.variable(n).ok_or_else(|| {
+                        Error::config(format!("--outputs: the FMU has no variable \"{n}\""))
+                    })
                 })
                 .collect::<Result<_, _>>()?,
             None => default_outputs(md),
@@ -344,11 +354,7 @@ impl<'a> Simulation<'a> {
             .collect()
     }
 
-    fn set_params(
-        &mut self,
-        phase: fn(&ScalarVariable) -> bool,
-        done: &mut [bool],
-    ) -> Result<(), String> {
+    fn set_params(&mut self, phase: fn(&ScalarVariable) -> bool, done: &mut [bool]) -> Result<()> {
         let fmu = self.inst.fmu().clone();
         for (i, (name, value)) in self.opts.params.iter().enumerate() {
             let v = fmu
@@ -358,7 +364,7 @@ impl<'a> Simulation<'a> {
             if done[i] || !phase(v) {
                 continue;
             }
-            set_start_value(&mut self.inst, v, value).map_err(|e| format!("--param {e}"))?;
+            set_start_value(&mut self.inst, v, value).map_err(|e| e.context("--param "))?;
             done[i] = true;
         }
         Ok(())
@@ -366,7 +372,7 @@ impl<'a> Simulation<'a> {
 
     /// Set every bound input at `t`.
     #[inline]
-    fn apply_inputs(&mut self, t: f64, after_event: bool) -> Result<(), String> {
+    fn apply_inputs(&mut self, t: f64, after_event: bool) -> Result<()> {
         let Some(table) = self.input else {
             return Ok(());
         };
@@ -378,31 +384,21 @@ impl<'a> Simulation<'a> {
                     self.real_in[r] = x;
                     r += 1;
                 }
-                VarType::Boolean => self
-                    .inst
-                    .set_boolean(&[b.vr], &[(x != 0.0) as i32])
-                    .map_err(|e| e.to_string())?,
-                _ => self
-                    .inst
-                    .set_integer(&[b.vr], &[x as i32])
-                    .map_err(|e| e.to_string())?,
+                VarType::Boolean => self.inst.set_boolean(&[b.vr], &[(x != 0.0) as i32])?,
+                _ => self.inst.set_integer(&[b.vr], &[x as i32])?,
             }
         }
         if !self.real_in_vr.is_empty() {
-            self.inst
-                .set_real(&self.real_in_vr, &self.real_in)
-                .map_err(|e| e.to_string())?;
+            self.inst.set_real(&self.real_in_vr, &self.real_in)?;
         }
         Ok(())
     }
 
     /// Read the recorded variables at `t` into `row` and `texts`.
-    fn sample(&mut self, t: f64) -> Result<(), String> {
+    fn sample(&mut self, t: f64) -> Result<()> {
         self.row[0] = t;
         if !self.rec_real_vr.is_empty() {
-            self.inst
-                .get_real(&self.rec_real_vr, &mut self.rec_real)
-                .map_err(|e| e.to_string())?;
+            self.inst.get_real(&self.rec_real_vr, &mut self.rec_real)?;
             for (&i, &x) in self.rec_real_pos.iter().zip(&self.rec_real) {
                 self.row[i + 1] = x;
             }
@@ -412,7 +408,7 @@ impl<'a> Simulation<'a> {
             let x = match ty {
                 VarType::Real => continue,
                 VarType::String => {
-                    self.texts[text] = self.inst.get_string(vr).map_err(|e| e.to_string())?;
+                    self.texts[text] = self.inst.get_string(vr)?;
                     text += 1;
                     Ok(f64::NAN)
                 }
@@ -429,7 +425,7 @@ impl<'a> Simulation<'a> {
                         .map(|_| f64::from(o[0]))
                 }
             };
-            self.row[i + 1] = x.map_err(|e| e.to_string())?;
+            self.row[i + 1] = x?;
         }
         Ok(())
     }
@@ -437,7 +433,7 @@ impl<'a> Simulation<'a> {
     /// Initialise, step to the stop time and terminate; `observe` gets every row (a String
     /// column as NaN: see [`Simulation::run_with_text`]). Returns the number of steps (the
     /// final partial one included, see [`Grid`]).
-    pub fn run(self, mut observe: impl FnMut(&[f64]) -> Result<(), String>) -> Result<u64, String> {
+    pub fn run(self, mut observe: impl FnMut(&[f64]) -> Result<()>) -> Result<u64> {
         self.run_with_text(|row, _| observe(row))
     }
 
@@ -445,19 +441,16 @@ impl<'a> Simulation<'a> {
     /// ([`Simulation::text_columns`]) in column order.
     pub fn run_with_text(
         mut self,
-        mut observe: impl FnMut(&[f64], &[String]) -> Result<(), String>,
-    ) -> Result<u64, String> {
+        mut observe: impl FnMut(&[f64], &[String]) -> Result<()>,
+    ) -> Result<u64> {
         let (t0, stop, h) = (self.opts.start_time, self.opts.stop_time, self.opts.step);
-        let e = |e: crate::import::FmuError| e.to_string();
-        self.inst
-            .setup_experiment(None, t0, Some(stop))
-            .map_err(e)?;
+        self.inst.setup_experiment(None, t0, Some(stop))?;
         let mut done = vec![false; self.opts.params.len()];
         self.set_params(settable_in_instantiated, &mut done)?;
-        self.inst.enter_initialization_mode().map_err(e)?;
+        self.inst.enter_initialization_mode()?;
         self.set_params(settable_in_initialization_mode, &mut done)?;
         self.apply_inputs(t0, false)?;
-        self.inst.exit_initialization_mode().map_err(e)?;
+        self.inst.exit_initialization_mode()?;
         self.sample(t0)?;
         observe(&self.row, &self.texts)?;
         let grid = Grid::new(t0, stop, h);
@@ -465,18 +458,18 @@ impl<'a> Simulation<'a> {
         for k in 0..grid.full {
             let next = t0 + (k + 1) as f64 * h;
             self.apply_inputs(t, true)?;
-            self.inst.do_step(t, next - t).map_err(e)?;
+            self.inst.do_step(t, next - t)?;
             t = next;
             self.sample(t)?;
             observe(&self.row, &self.texts)?;
         }
         if let Some(p) = grid.partial {
             self.apply_inputs(t, true)?;
-            self.inst.do_step(t, p).map_err(e)?;
+            self.inst.do_step(t, p)?;
             self.sample(stop)?;
             observe(&self.row, &self.texts)?;
         }
-        self.inst.terminate().map_err(e)?;
+        self.inst.terminate()?;
         Ok(grid.steps())
     }
 }

@@ -154,7 +154,8 @@ fn algebraic_loop_is_named_for_gauss_seidel_only() {
     let cfg = RunConfig::from_spec(&s).unwrap();
     let e = Execution::new(&s, cfg.clone().algorithm(Algorithm::GaussSeidel))
         .err()
-        .expect("a loop");
+        .expect("a loop")
+        .to_string();
     assert!(e.contains("algebraic loop"), "{e}");
     for n in ["d1.force", "d2.x", "d2.force", "d1.x"] {
         assert!(e.contains(n), "{e}");

@@ -96,8 +96,7 @@ pub fn run(a: RunArgs) -> Result<(), String> {
     };
     let mut w = CsvWriter::with_text_columns(sink, &names, &sim.text_columns())
         .map_err(|e| e.to_string())?;
-    let steps =
-        sim.run_with_text(|row, texts| w.row_with_text(row, texts).map_err(|e| e.to_string()))?;
+    let steps = sim.run_with_text(|row, texts| Ok(w.row_with_text(row, texts)?))?;
     w.finish().map_err(|e| e.to_string())?;
     if let Some(r) = result {
         r.commit()?;

@@ -1,20 +1,23 @@
 //! Loading a [`SystemSpec`]: FMUs unpacked and loaded once per source file, instances
-//! created, every name resolved to a value reference, connections checked (output → input,
-//! Real), the Gauss–Seidel order derived and algebraic loops refused.
+//! created ([`load`]); then, for FMU-backed and in-process slaves alike ([`bind`]), every name
+//! resolved to a value reference, connections checked (output → input, Real), the
+//! Gauss–Seidel order derived and algebraic loops refused.
 
 use super::{Algorithm, RunConfig};
+use crate::error::{Error, Result};
 use crate::import::{Fmu, Instance};
 use crate::model_description::{Causality, ModelDescription, ScalarVariable, VarType};
 use crate::run::{settable_in_initialization_mode, settable_in_instantiated};
+use crate::slave::Slave;
 use crate::system::{graph, SystemSpec, Value, VarRef};
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-/// One instance with its resolved exchange lists.
-pub(super) struct Slave {
+/// One slave with its resolved exchange lists.
+pub(super) struct Bound {
     pub name: String,
-    pub inst: Instance,
+    pub inst: Box<dyn Slave>,
     pub multiple: u64,
     /// Start values (variable, text) in application order.
     pub params: Vec<(ScalarVariable, String)>,
@@ -27,7 +30,7 @@ pub(super) struct Slave {
     pub out_vr: Vec<u32>,
 }
 
-impl Slave {
+impl Bound {
     /// Position of Real `vr` in the output cache, adding it if new.
     pub fn cache_pos(&mut self, vr: u32) -> usize {
         match self.out_vr.iter().position(|&x| x == vr) {
@@ -40,16 +43,16 @@ impl Slave {
     }
 
     pub fn md(&self) -> &ModelDescription {
-        &self.inst.fmu().model_description
+        self.inst.model_description()
     }
 
-    pub fn variable(&self, name: &str) -> Result<ScalarVariable, String> {
+    pub fn variable(&self, name: &str) -> Result<ScalarVariable> {
         self.md().variable(name).cloned().ok_or_else(|| {
-            format!(
+            Error::config(format!(
                 "instance {} ({}) has no variable \"{name}\"",
                 self.name,
                 self.md().model_name
-            )
+            ))
         })
     }
 }
@@ -67,27 +70,58 @@ fn value_text(v: &ScalarVariable, val: &Value) -> String {
 
 /// Everything an execution needs, resolved.
 pub(super) struct Built {
-    pub slaves: Vec<Slave>,
+    pub slaves: Vec<Bound>,
     pub order: Vec<usize>,
 }
 
-pub(super) fn build(spec: &SystemSpec, cfg: &RunConfig) -> Result<Built, String> {
+/// Load every component's FMU (once per source file) and instantiate it.
+pub(super) fn load(spec: &SystemSpec, cfg: &RunConfig) -> Result<Vec<Box<dyn Slave>>> {
     spec.check()?;
     let mut fmus: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
-    let mut slaves = Vec::new();
+    let mut slaves: Vec<Box<dyn Slave>> = Vec::new();
     for c in &spec.components {
         let key = std::path::absolute(&c.source).unwrap_or(c.source.clone());
         let fmu = match fmus.get(&key) {
             Some(f) => f.clone(),
             None => {
-                let f = Fmu::load(&c.source)
-                    .map_err(|e| format!("instance {}: {}: {e}", c.name, c.source.display()))?;
+                let f = Fmu::load(&c.source).map_err(|e| {
+                    e.context(format!("instance {}: {}: ", c.name, c.source.display()))
+                })?;
                 fmus.insert(key, f.clone());
                 f
             }
         };
-        let inst = Instance::new(&fmu, &c.name, cfg.verbose)?;
-        slaves.push(Slave {
+        slaves.push(Box::new(Instance::new(&fmu, &c.name, cfg.verbose)?));
+    }
+    Ok(slaves)
+}
+
+/// Bind `slaves` (one per component of `spec`, in its order, named as the components) to the
+/// system: start values, connections, exchange lists and the stepping order.
+pub(super) fn bind(
+    spec: &SystemSpec,
+    cfg: &RunConfig,
+    insts: Vec<Box<dyn Slave>>,
+) -> Result<Built> {
+    spec.check()?;
+    if insts.len() != spec.components.len() {
+        return Err(Error::config(format!(
+            "{} slaves for the {} components of system {}",
+            insts.len(),
+            spec.components.len(),
+            spec.name
+        )));
+    }
+    let mut slaves = Vec::new();
+    for (c, inst) in spec.components.iter().zip(insts) {
+        if inst.name() != c.name {
+            return Err(Error::config(format!(
+                "the slave for component {} is called {}",
+                c.name,
+                inst.name()
+            )));
+        }
+        slaves.push(Bound {
             name: c.name.clone(),
             inst,
             multiple: u64::from(c.step_multiple),
@@ -108,7 +142,7 @@ pub(super) fn build(spec: &SystemSpec, cfg: &RunConfig) -> Result<Built, String>
         index
             .get(r.instance.as_str())
             .copied()
-            .ok_or_else(|| format!("{r}: no instance \"{}\"", r.instance))
+            .ok_or_else(|| Error::config(format!("{r}: no instance \"{}\"", r.instance)))
     };
     // start values: the spec's, then the run's overrides
     let overrides = cfg.params.iter().map(|(r, v)| (r.clone(), v.clone()));
@@ -125,10 +159,10 @@ pub(super) fn build(spec: &SystemSpec, cfg: &RunConfig) -> Result<Built, String>
         let s = &mut slaves[slave_of(&r)?];
         let v = s.variable(&r.variable)?;
         if !settable_in_instantiated(&v) && !settable_in_initialization_mode(&v) {
-            return Err(format!(
+            return Err(Error::config(format!(
                 "{r}: the variable ({}, {}) cannot be set",
                 v.causality, v.variability
-            ));
+            )));
         }
         let text = value_text(&v, &val);
         match s.params.iter_mut().find(|(p, _)| p.name == v.name) {
@@ -144,23 +178,23 @@ pub(super) fn build(spec: &SystemSpec, cfg: &RunConfig) -> Result<Built, String>
         let vi = slaves[b].variable(&k.to.variable)?;
         let what = format!("connection {} → {}", k.from, k.to);
         if vo.causality != Causality::Output {
-            return Err(format!(
+            return Err(Error::config(format!(
                 "{what}: {} is not an output ({})",
                 k.from, vo.causality
-            ));
+            )));
         }
         if vi.causality != Causality::Input {
-            return Err(format!(
+            return Err(Error::config(format!(
                 "{what}: {} is not an input ({})",
                 k.to, vi.causality
-            ));
+            )));
         }
         if vo.var_type != VarType::Real || vi.var_type != VarType::Real {
-            return Err(format!(
+            return Err(Error::config(format!(
                 "{what}: only Real connections are supported ({} and {})",
                 vo.var_type.as_str(),
                 vi.var_type.as_str()
-            ));
+            )));
         }
         let pos = slaves[a].cache_pos(vo.value_reference);
         let s = &mut slaves[b];
@@ -194,9 +228,9 @@ fn feeds(md: &ModelDescription, output: &str, input: &str) -> bool {
 }
 
 fn gauss_seidel_order(
-    slaves: &[Slave],
+    slaves: &[Bound],
     edges: &[(usize, String, usize, String)],
-) -> Result<Vec<usize>, String> {
+) -> Result<Vec<usize>> {
     // variable graph over connected variables
     let mut names: Vec<(usize, String)> = Vec::new();
     let node = |s: usize, v: &str, names: &mut Vec<(usize, String)>| match names
@@ -254,11 +288,7 @@ fn gauss_seidel_order(
             .map(|&n| format!("{}.{}", slaves[names[n].0].name, names[n].1))
             .collect();
         path.push(path[0].clone());
-        return Err(format!(
-            "algebraic loop (Gauss–Seidel needs an acyclic direct-feedthrough graph; use \
-             --algorithm jacobi): {}",
-            path.join(" → ")
-        ));
+        return Err(Error::AlgebraicLoop { cycle: path });
     }
     Ok(graph::instance_order(slaves.len(), &strong, &weak))
 }

@@ -30,6 +30,19 @@
 //!    step size makes such a run an error before anything is instantiated;
 //! 6. `fmi2Terminate` and `fmi2FreeInstance` for every instance.
 //!
+//! # Failures
+//! A failed call ends the run with an [`Error`] that names the instance, the fmi2 function,
+//! the status, the slave's last message and, for `fmi2DoStep`, the communication point
+//! ([`crate::FmuError`]). Before the error is returned, every slave that has left
+//! initialisation mode is terminated (`fmi2Terminate`), except one whose last call returned
+//! fmi2Error or fmi2Fatal: FMI 2.0 allows only `fmi2FreeInstance` (or `fmi2Reset`) then.
+//!
+//! # Slaves
+//! The algorithms drive the [`crate::slave::Slave`] trait, not the FMU import directly:
+//! [`Execution::new`] loads the system's FMUs as [`crate::import::Instance`]s,
+//! [`Execution::with_slaves`] runs any slaves (in-process models, the mock slaves of the
+//! tests) under the same rules.
+//!
 //! With [`InitialExchange::Zero`] (fmpy's `simulate_ssp`) step 2 is skipped and the inputs of
 //! the first step are 0 (times the connection factor, plus its offset).
 //!
@@ -39,9 +52,11 @@
 
 mod build;
 
+use crate::error::{Error, FmuError, Result};
 use crate::model_description::VarType;
 use crate::observer::{Observer, Progress};
 use crate::run::Grid;
+use crate::slave::Slave;
 use crate::system::{SystemSpec, Value, VarRef};
 use std::time::{Duration, Instant};
 
@@ -56,12 +71,14 @@ pub enum Algorithm {
 }
 
 impl std::str::FromStr for Algorithm {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
         match s {
             "jacobi" => Ok(Algorithm::Jacobi),
             "gauss-seidel" | "gauss_seidel" | "gs" => Ok(Algorithm::GaussSeidel),
-            _ => Err(format!("unknown algorithm {s} (jacobi or gauss-seidel)")),
+            _ => Err(Error::config(format!(
+                "unknown algorithm {s} (jacobi or gauss-seidel)"
+            ))),
         }
     }
 }
@@ -99,14 +116,16 @@ pub struct RunConfig {
 
 impl RunConfig {
     /// Start, stop and step from the system's default experiment (errors if missing).
-    pub fn from_spec(spec: &SystemSpec) -> Result<RunConfig, String> {
+    pub fn from_spec(spec: &SystemSpec) -> Result<RunConfig> {
         let e = &spec.experiment;
         Ok(RunConfig {
             start: e.start,
-            stop: e
-                .stop
-                .ok_or("no stop time (DefaultExperiment stopTime or --stop-time)")?,
-            step: e.step.ok_or("no step (OSP baseStepSize or --step)")?,
+            stop: e.stop.ok_or_else(|| {
+                Error::config("no stop time (DefaultExperiment stopTime or --stop-time)")
+            })?,
+            step: e
+                .step
+                .ok_or_else(|| Error::config("no step (OSP baseStepSize or --step)"))?,
             algorithm: Algorithm::Jacobi,
             initial: InitialExchange::Propagate,
             params: Vec::new(),
@@ -147,7 +166,9 @@ impl RunStats {
 
 /// A loaded, ready-to-run system.
 pub struct Execution {
-    slaves: Vec<build::Slave>,
+    slaves: Vec<build::Bound>,
+    /// Per slave: whether it has left initialisation mode and may be terminated.
+    live: Vec<bool>,
     order: Vec<usize>,
     caches: Vec<Vec<f64>>,
     cfg: RunConfig,
@@ -160,28 +181,35 @@ enum Column {
     Other(usize, VarType, u32),
 }
 
-fn fmu_err(e: crate::import::FmuError) -> String {
-    e.to_string()
+/// A slave's failed call as an [`Error`]; a failed `fmi2DoStep` carries its time `t`.
+fn step_err(e: FmuError, t: f64) -> Error {
+    let mut e = e;
+    e.time.get_or_insert(t);
+    Error::Fmu(e)
 }
 
 impl Execution {
     /// Load every FMU, instantiate, resolve names, derive the order (see the module docs).
-    pub fn new(spec: &SystemSpec, cfg: RunConfig) -> Result<Execution, String> {
-        if !(cfg.step > 0.0 && cfg.step.is_finite()) {
-            return Err(format!("the step size must be > 0, not {}", cfg.step));
-        }
-        if cfg.stop < cfg.start {
-            return Err("the stop time is before the start time".into());
-        }
-        let b = build::build(spec, &cfg)?;
+    pub fn new(spec: &SystemSpec, cfg: RunConfig) -> Result<Execution> {
+        Self::check_config(&cfg)?;
+        let slaves = build::load(spec, &cfg)?;
+        Self::with_slaves(spec, slaves, cfg)
+    }
+
+    /// Run `slaves` (one per component of `spec`, in its order and named as its components;
+    /// their sources are not read) as the system `spec` describes: its start values,
+    /// connections and step multiples.
+    pub fn with_slaves(
+        spec: &SystemSpec,
+        slaves: Vec<Box<dyn Slave>>,
+        cfg: RunConfig,
+    ) -> Result<Execution> {
+        Self::check_config(&cfg)?;
+        let b = build::bind(spec, &cfg, slaves)?;
         let grid = Grid::new(cfg.start, cfg.stop, cfg.step);
         for sl in &b.slaves {
-            let variable = sl
-                .md()
-                .co_simulation
-                .as_ref()
-                .is_some_and(|c| c.can_handle_variable_communication_step_size);
-            if !variable {
+            let caps = sl.inst.capabilities();
+            if !caps.can_handle_variable_step_size {
                 grid.refuse_partial(
                     &format!("instance {}", sl.name),
                     cfg.start,
@@ -189,8 +217,17 @@ impl Execution {
                     cfg.step,
                 )?;
             }
+            let h = sl.multiple as f64 * cfg.step;
+            if let Some(max) = caps.max_step.filter(|&m| h > m) {
+                return Err(Error::config(format!(
+                    "instance {}: its communication step {h} s (step multiple {} × {} s) is \
+                     above the largest it accepts, {max} s",
+                    sl.name, sl.multiple, cfg.step
+                )));
+            }
         }
         Ok(Execution {
+            live: vec![false; b.slaves.len()],
             caches: Vec::new(),
             slaves: b.slaves,
             order: b.order,
@@ -207,23 +244,42 @@ impl Execution {
             .collect()
     }
 
-    fn resolve(&mut self, name: &str) -> Result<Column, String> {
+    fn check_config(cfg: &RunConfig) -> Result<()> {
+        if !(cfg.step > 0.0 && cfg.step.is_finite()) {
+            return Err(Error::config(format!(
+                "the step size must be > 0, not {}",
+                cfg.step
+            )));
+        }
+        if cfg.stop < cfg.start {
+            return Err(Error::config("the stop time is before the start time"));
+        }
+        Ok(())
+    }
+
+    fn resolve(&mut self, name: &str) -> Result<Column> {
         let r = VarRef::parse(name)?;
         let s = self
             .slaves
             .iter()
             .position(|s| s.name == r.instance)
-            .ok_or_else(|| format!("record {name}: no instance \"{}\"", r.instance))?;
+            .ok_or_else(|| {
+                Error::config(format!("record {name}: no instance \"{}\"", r.instance))
+            })?;
         let v = self.slaves[s].variable(&r.variable)?;
         Ok(match v.var_type.vr_space() {
             VarType::Real => Column::Cached(s, self.slaves[s].cache_pos(v.value_reference)),
-            VarType::String => return Err(format!("record {name}: a String cannot be recorded")),
+            VarType::String => {
+                return Err(Error::config(format!(
+                    "record {name}: a String cannot be recorded"
+                )))
+            }
             t => Column::Other(s, t, v.value_reference),
         })
     }
 
     #[inline]
-    fn set_inputs(&mut self, s: usize, zero: bool) -> Result<(), String> {
+    fn set_inputs(&mut self, s: usize, zero: bool) -> Result<()> {
         let caches = &self.caches;
         let sl = &mut self.slaves[s];
         for (x, &(src, pos, f, o)) in sl.in_val.iter_mut().zip(&sl.in_src) {
@@ -231,50 +287,49 @@ impl Execution {
             *x = f * y + o;
         }
         if !sl.in_vr.is_empty() {
-            sl.inst.set_real(&sl.in_vr, &sl.in_val).map_err(fmu_err)?;
+            sl.inst.set_real(&sl.in_vr, &sl.in_val)?;
         }
         Ok(())
     }
 
     #[inline]
-    fn get_outputs(&mut self, s: usize) -> Result<(), String> {
+    fn get_outputs(&mut self, s: usize) -> Result<()> {
         let sl = &mut self.slaves[s];
         if !sl.out_vr.is_empty() {
-            sl.inst
-                .get_real(&sl.out_vr, &mut self.caches[s])
-                .map_err(fmu_err)?;
+            sl.inst.get_real(&sl.out_vr, &mut self.caches[s])?;
         }
         Ok(())
     }
 
     /// Set the inputs of `s`, step it and (`get`) read its outputs.
     #[inline]
-    fn step_one(&mut self, s: usize, t: f64, h: f64, zero: bool, get: bool) -> Result<(), String> {
+    fn step_one(&mut self, s: usize, t: f64, h: f64, zero: bool, get: bool) -> Result<()> {
         self.set_inputs(s, zero)?;
-        self.slaves[s].inst.do_step(t, h).map_err(fmu_err)?;
+        self.slaves[s]
+            .inst
+            .do_step(t, h)
+            .map_err(|e| step_err(e, t))?;
         if get {
             self.get_outputs(s)?;
         }
         Ok(())
     }
 
-    fn initialize(&mut self) -> Result<(), String> {
+    fn initialize(&mut self) -> Result<()> {
         let (t0, stop) = (self.cfg.start, self.cfg.stop);
         for sl in &mut self.slaves {
-            sl.inst
-                .setup_experiment(None, t0, Some(stop))
-                .map_err(fmu_err)?;
+            sl.inst.setup_experiment(None, t0, Some(stop))?;
             for (v, text) in &sl.params {
                 if settable_phase1(v) {
-                    crate::run::set_start_value(&mut sl.inst, v, text)
-                        .map_err(|e| format!("start value {}.{e}", sl.name))?;
+                    crate::run::set_start_value(sl.inst.as_mut(), v, text)
+                        .map_err(|e| e.context(format!("start value {}.", sl.name)))?;
                 }
             }
-            sl.inst.enter_initialization_mode().map_err(fmu_err)?;
+            sl.inst.enter_initialization_mode()?;
             for (v, text) in &sl.params {
                 if !settable_phase1(v) {
-                    crate::run::set_start_value(&mut sl.inst, v, text)
-                        .map_err(|e| format!("start value {}.{e}", sl.name))?;
+                    crate::run::set_start_value(sl.inst.as_mut(), v, text)
+                        .map_err(|e| e.context(format!("start value {}.", sl.name)))?;
                 }
             }
         }
@@ -288,8 +343,9 @@ impl Execution {
                 }
             }
         }
-        for sl in &mut self.slaves {
-            sl.inst.exit_initialization_mode().map_err(fmu_err)?;
+        for (sl, live) in self.slaves.iter_mut().zip(&mut self.live) {
+            sl.inst.exit_initialization_mode()?;
+            *live = true;
         }
         for s in 0..self.slaves.len() {
             self.get_outputs(s)?;
@@ -297,7 +353,7 @@ impl Execution {
         Ok(())
     }
 
-    fn row(&mut self, cols: &[Column], t: f64, row: &mut [f64]) -> Result<(), String> {
+    fn row(&mut self, cols: &[Column], t: f64, row: &mut [f64]) -> Result<()> {
         row[0] = t;
         for (c, x) in cols.iter().zip(&mut row[1..]) {
             *x = match *c {
@@ -308,8 +364,7 @@ impl Execution {
                     match ty {
                         VarType::Boolean => inst.get_boolean(&[vr], &mut o),
                         _ => inst.get_integer(&[vr], &mut o),
-                    }
-                    .map_err(fmu_err)?;
+                    }?;
                     f64::from(o[0])
                 }
             };
@@ -318,13 +373,65 @@ impl Execution {
     }
 
     /// Run from t0 to the stop time, recording `record` (`instance.variable`) into every
-    /// observer after initialisation and after every base step; terminates the instances.
+    /// observer after initialisation and after every base step; terminates the instances
+    /// (after a failure too: see the module docs).
     pub fn run<S: AsRef<str>>(
         mut self,
         record: &[S],
         observers: &mut [&mut dyn Observer],
-    ) -> Result<RunStats, String> {
+    ) -> Result<RunStats> {
         let wall = Instant::now();
+        let steps = match self.step_all(record, observers) {
+            Ok(steps) => steps,
+            Err(e) => {
+                self.terminate_after(&e);
+                return Err(e);
+            }
+        };
+        let mut first = None;
+        for (sl, live) in self.slaves.iter_mut().zip(&mut self.live) {
+            if std::mem::take(live) {
+                if let Err(e) = sl.inst.terminate() {
+                    first.get_or_insert(e);
+                }
+            }
+        }
+        if let Some(e) = first {
+            return Err(e.into());
+        }
+        for o in observers.iter_mut() {
+            o.finish()?;
+        }
+        Ok(RunStats {
+            steps,
+            wall: wall.elapsed(),
+            in_fmu: self.in_fmu,
+        })
+    }
+
+    /// `fmi2Terminate` for every slave out of initialisation mode, after the run failed with
+    /// `e`, but not for the one whose call returned fmi2Error or fmi2Fatal (FMI 2.0 allows
+    /// only `fmi2FreeInstance` or `fmi2Reset` then). Their own errors are not reported: `e`
+    /// is.
+    fn terminate_after(&mut self, e: &Error) {
+        use fmi2_export::ffi::{fmi2Error, fmi2Fatal};
+        let broken = e
+            .fmu()
+            .filter(|f| f.status == fmi2Error || f.status == fmi2Fatal)
+            .map(|f| f.instance.as_str());
+        for (sl, live) in self.slaves.iter_mut().zip(&mut self.live) {
+            if std::mem::take(live) && broken != Some(sl.name.as_str()) {
+                let _ = sl.inst.terminate();
+            }
+        }
+    }
+
+    /// Initialise and step to the stop time, feeding the observers; the number of steps.
+    fn step_all<S: AsRef<str>>(
+        &mut self,
+        record: &[S],
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<u64> {
         let cols = record
             .iter()
             .map(|n| self.resolve(n.as_ref()))
@@ -345,7 +452,7 @@ impl Execution {
         let mut row = vec![0.0; names.len()];
         let t = Instant::now();
         self.initialize()
-            .map_err(|e| format!("initialisation: {e}"))?;
+            .map_err(|e| e.context("initialisation: "))?;
         self.in_fmu = t.elapsed(); // initialisation counted as FMU time
         self.row(&cols, t0, &mut row)?;
         for o in observers.iter_mut() {
@@ -414,17 +521,7 @@ impl Execution {
             bar.update(n + 1, stop);
         }
         self.order = order;
-        for sl in &mut self.slaves {
-            sl.inst.terminate().map_err(fmu_err)?;
-        }
-        for o in observers.iter_mut() {
-            o.finish()?;
-        }
-        Ok(RunStats {
-            steps: grid.steps(),
-            wall: wall.elapsed(),
-            in_fmu: self.in_fmu,
-        })
+        Ok(grid.steps())
     }
 }
 

@@ -2,52 +2,10 @@
 
 use super::logger::{callbacks, LogSink};
 use super::Fmu;
+use crate::error::{Error, FmuError, Result};
 use fmi2_export::ffi::*;
 use std::ffi::CString;
 use std::sync::Arc;
-
-/// An fmi2 call that returned Error, Fatal, Discard or Pending.
-#[derive(Debug, Clone)]
-pub struct FmuError {
-    /// Instance name.
-    pub instance: String,
-    /// The fmi2 function (e.g. "fmi2DoStep").
-    pub function: &'static str,
-    /// The returned `fmi2Status`.
-    pub status: fmi2Status,
-    /// The FMU's last logged Warning-or-worse message, if any.
-    pub last_message: Option<String>,
-}
-
-impl FmuError {
-    /// The FMU's reason: its last logged message without the `fmi2Xxx: ` prefix that
-    /// exporters (ours included) put in front.
-    pub fn reason(&self) -> Option<&str> {
-        let m = self.last_message.as_deref()?;
-        Some(match m.split_once(": ") {
-            Some((f, rest)) if f.starts_with("fmi2") && !f.contains(' ') => rest,
-            _ => m,
-        })
-    }
-}
-
-/// `instance: the FMU's reason (fmi2Xxx returned fmi2Error)`: the reason first, the call
-/// after it; without a logged message, `instance: fmi2Xxx returned fmi2Error`.
-impl std::fmt::Display for FmuError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let s = status_short_name(self.status);
-        match self.reason() {
-            Some(m) => write!(
-                f,
-                "{}: {m} ({} returned fmi2{s})",
-                self.instance, self.function
-            ),
-            None => write!(f, "{}: {} returned fmi2{s}", self.instance, self.function),
-        }
-    }
-}
-
-impl std::error::Error for FmuError {}
 
 /// One instance of an [`Fmu`]. Holds the Fmu alive; `fmi2FreeInstance` on drop.
 pub struct Instance {
@@ -62,18 +20,18 @@ pub struct Instance {
 
 impl Instance {
     /// `fmi2Instantiate` as Co-Simulation, with the resource location of `fmu`.
-    pub fn new(fmu: &Arc<Fmu>, name: &str, verbose: bool) -> Result<Instance, String> {
+    pub fn new(fmu: &Arc<Fmu>, name: &str, verbose: bool) -> Result<Instance> {
         let f = fmu.binary.functions;
         let sink = Box::new(LogSink {
             verbose,
             ..Default::default()
         });
         let cbs = Box::new(callbacks(&*sink));
-        let cname = CString::new(name).map_err(|_| "instance name contains NUL")?;
-        let guid =
-            CString::new(fmu.model_description.guid.as_str()).map_err(|_| "GUID contains NUL")?;
-        let res =
-            CString::new(fmu.resource_uri.as_str()).map_err(|_| "resource URI contains NUL")?;
+        let cname = CString::new(name).map_err(|_| Error::config("instance name contains NUL"))?;
+        let guid = CString::new(fmu.model_description.guid.as_str())
+            .map_err(|_| Error::config("GUID contains NUL"))?;
+        let res = CString::new(fmu.resource_uri.as_str())
+            .map_err(|_| Error::config("resource URI contains NUL"))?;
         // SAFETY: all pointers are valid NUL-terminated strings / a callback table that
         // lives as long as the instance.
         let c = unsafe {
@@ -88,11 +46,10 @@ impl Instance {
             )
         };
         if c.is_null() {
-            let last = sink.last_error.lock().ok().and_then(|l| l.clone());
-            return Err(format!(
-                "fmi2Instantiate of {name} returned NULL{}",
-                last.map(|m| format!(" ({m})")).unwrap_or_default()
-            ));
+            return Err(Error::Instantiate {
+                instance: name.into(),
+                last_message: sink.last_error.lock().ok().and_then(|l| l.clone()),
+            });
         }
         Ok(Instance {
             fmu: fmu.clone(),
@@ -115,6 +72,15 @@ impl Instance {
     }
 
     fn check(&self, function: &'static str, status: fmi2Status) -> Result<(), FmuError> {
+        self.check_at(function, status, None)
+    }
+
+    fn check_at(
+        &self,
+        function: &'static str,
+        status: fmi2Status,
+        time: Option<f64>,
+    ) -> Result<(), FmuError> {
         if status == fmi2OK || status == fmi2Warning {
             return Ok(());
         }
@@ -122,8 +88,19 @@ impl Instance {
             instance: self.name.clone(),
             function,
             status,
-            last_message: self.sink.last_error.lock().ok().and_then(|l| l.clone()),
+            last_message: self.last_message(),
+            time,
         })
+    }
+
+    /// The instance name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The FMU's last logged Warning-or-worse message, if any.
+    pub fn last_message(&self) -> Option<String> {
+        self.sink.last_error.lock().ok().and_then(|l| l.clone())
     }
 
     /// `fmi2SetupExperiment`.
@@ -166,7 +143,7 @@ impl Instance {
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmuError> {
         // SAFETY: live component.
         let s = unsafe { (self.f.do_step)(self.c, t, h, fmi2True) };
-        self.check("fmi2DoStep", s)
+        self.check_at("fmi2DoStep", s, Some(t))
     }
 
     /// `fmi2Terminate`.

@@ -7,6 +7,7 @@
 //! with `RTLD_NOW | RTLD_GLOBAL` before loading the FMU ([`preload_global`]).
 //! `LD_PRELOAD=/path/to/libpython3.x.so` works as well.
 
+use crate::error::{Error, Result};
 use fmi2_export::ffi::*;
 use libloading::os::unix::{Library, RTLD_GLOBAL, RTLD_LOCAL, RTLD_NOW};
 use std::path::Path;
@@ -16,18 +17,22 @@ pub const PRELOAD_ENV: &str = "COSIM_PRELOAD";
 
 /// Load each library of the colon-separated `list` with `RTLD_NOW | RTLD_GLOBAL` and keep it
 /// loaded for the life of the process.
-pub fn preload_global(list: &str) -> Result<(), String> {
+pub fn preload_global(list: &str) -> Result<()> {
     for path in list.split(':').filter(|p| !p.is_empty()) {
         // SAFETY: loading a library runs its initialisers; the user asked for this library.
-        let lib = unsafe { Library::open(Some(path), RTLD_NOW | RTLD_GLOBAL) }
-            .map_err(|e| format!("cannot preload {path} globally: {e}"))?;
+        let lib = unsafe { Library::open(Some(path), RTLD_NOW | RTLD_GLOBAL) }.map_err(|e| {
+            Error::Binary {
+                path: path.into(),
+                message: format!("cannot preload {path} globally: {e}"),
+            }
+        })?;
         std::mem::forget(lib);
     }
     Ok(())
 }
 
 /// Preload what `COSIM_PRELOAD` names, if set.
-pub fn preload_from_env() -> Result<(), String> {
+pub fn preload_from_env() -> Result<()> {
     match std::env::var(PRELOAD_ENV) {
         Ok(list) => preload_global(&list),
         Err(_) => Ok(()),
@@ -52,10 +57,13 @@ macro_rules! resolve {
             };
         )*
         if !missing.is_empty() {
-            return Err(format!(
-                "{} does not export {} of the 34 fmi2 functions: {}",
-                $path.display(), missing.len(), missing.join(", ")
-            ));
+            return Err(Error::Binary {
+                path: $path.to_path_buf(),
+                message: format!(
+                    "{} does not export {} of the 34 fmi2 functions: {}",
+                    $path.display(), missing.len(), missing.join(", ")
+                ),
+            });
         }
         Fmi2Functions { $($field: $field.unwrap()),* }
     }};
@@ -64,13 +72,16 @@ macro_rules! resolve {
 impl Binary {
     /// Load the shared library at `path` (`RTLD_NOW | RTLD_LOCAL`) and resolve all 34
     /// functions; a missing symbol is an error naming it.
-    pub fn load(path: &Path) -> Result<Binary, String> {
+    pub fn load(path: &Path) -> Result<Binary> {
         // SAFETY: loading an FMU binary runs its initialisers; that is what importing means.
         let lib = unsafe { Library::open(Some(path), RTLD_NOW | RTLD_LOCAL) }.map_err(|e| {
-            format!(
-                "cannot load {}: {e} (a pythonfmu FMU needs libpython loaded globally: set {PRELOAD_ENV} or pass --preload)",
-                path.display()
-            )
+            Error::Binary {
+                path: path.to_path_buf(),
+                message: format!(
+                    "cannot load {}: {e} (a pythonfmu FMU needs libpython loaded globally: set {PRELOAD_ENV} or pass --preload)",
+                    path.display()
+                ),
+            }
         })?;
         let functions = resolve!(
             lib,

@@ -12,11 +12,13 @@ mod instance;
 pub mod library;
 mod logger;
 
-pub use instance::{FmuError, Instance};
+pub use crate::error::FmuError;
+pub use instance::Instance;
 pub use library::{preload_from_env, preload_global, Binary, PRELOAD_ENV};
 pub use logger::LogSink;
 
-use crate::archive::{unpack, TempDir};
+use crate::archive::{unpack, ArchiveError, TempDir};
+use crate::error::{Error, Result};
 use crate::model_description::ModelDescription;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -36,30 +38,45 @@ pub struct Fmu {
 
 impl Fmu {
     /// Unpack `path` (an .fmu) into a temp folder and load it.
-    pub fn load(path: &Path) -> Result<Arc<Fmu>, String> {
-        let tmp = unpack(path).map_err(|e| e.to_string())?;
+    pub fn load(path: &Path) -> Result<Arc<Fmu>> {
+        let tmp = unpack(path).map_err(|source| Error::Archive {
+            archive: path.to_path_buf(),
+            source,
+        })?;
         let dir = tmp.path().to_path_buf();
-        Self::load_dir(&dir, Some(tmp))
+        Self::load_dir(&dir, path, Some(tmp))
     }
 
     /// Load an already unpacked FMU folder.
-    pub fn load_unpacked(dir: &Path) -> Result<Arc<Fmu>, String> {
-        Self::load_dir(dir, None)
+    pub fn load_unpacked(dir: &Path) -> Result<Arc<Fmu>> {
+        Self::load_dir(dir, dir, None)
     }
 
-    fn load_dir(dir: &Path, tmp: Option<TempDir>) -> Result<Arc<Fmu>, String> {
-        let md = ModelDescription::from_file(&dir.join("modelDescription.xml"))
-            .map_err(|e| e.to_string())?;
+    /// Load the FMU unpacked in `dir`; errors about its archive name `archive`.
+    fn load_dir(dir: &Path, archive: &Path, tmp: Option<TempDir>) -> Result<Arc<Fmu>> {
+        let file = dir.join("modelDescription.xml");
+        let text =
+            std::fs::read_to_string(&file).map_err(|e| Error::io("cannot read", &file, e))?;
+        let md = ModelDescription::parse(&text)
+            .map_err(|source| Error::ModelDescription { file, source })?;
         let id = md
             .model_identifier()
-            .ok_or("the FMU does not support Co-Simulation (no <CoSimulation>)")?
+            .ok_or_else(|| {
+                Error::config("the FMU does not support Co-Simulation (no <CoSimulation>)")
+            })?
             .to_string();
         let so = dir
             .join("binaries")
             .join("linux64")
             .join(format!("{id}.so"));
         if !so.is_file() {
-            return Err(format!("the FMU has no binary binaries/linux64/{id}.so"));
+            return Err(Error::Archive {
+                archive: archive.to_path_buf(),
+                source: ArchiveError::Missing {
+                    entry: format!("binaries/linux64/{id}.so"),
+                    message: format!("the FMU has no binary binaries/linux64/{id}.so"),
+                },
+            });
         }
         let binary = Binary::load(&so)?;
         let resource_uri = file_uri(&dir.join("resources"), true);

@@ -13,6 +13,8 @@
 //! - discrete (Integer, Boolean, Enumeration, discrete or tunable Real): held; the value of
 //!   the last row with time < t (`after_event = false`) or ≤ t (`after_event = true`).
 
+use crate::error::{Error, Result};
+
 /// Relative closeness as Python's `math.isclose` with its defaults.
 pub fn isclose(a: f64, b: f64) -> bool {
     a == b || (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
@@ -42,15 +44,21 @@ fn unquote(s: &str) -> String {
 
 impl InputTable {
     /// Parse CSV text (comma separated; blank lines ignored).
-    pub fn parse_csv(text: &str) -> Result<InputTable, String> {
+    pub fn parse_csv(text: &str) -> Result<InputTable> {
+        let bad = |line: Option<usize>, message: String| Error::InputTable { line, message };
         let mut lines = text
             .lines()
             .enumerate()
             .filter(|(_, l)| !l.trim().is_empty());
-        let (_, header) = lines.next().ok_or("the input CSV is empty")?;
+        let (_, header) = lines
+            .next()
+            .ok_or_else(|| bad(None, "the input CSV is empty".into()))?;
         let header: Vec<String> = header.split(',').map(unquote).collect();
         if header.len() < 2 {
-            return Err("the input CSV needs a time column and at least one input column".into());
+            return Err(bad(
+                None,
+                "the input CSV needs a time column and at least one input column".into(),
+            ));
         }
         let mut t = InputTable {
             time: Vec::new(),
@@ -60,11 +68,9 @@ impl InputTable {
         for (i, line) in lines {
             let cells: Vec<&str> = line.split(',').collect();
             if cells.len() != header.len() {
-                return Err(format!(
-                    "input CSV line {}: {} values, the header has {}",
-                    i + 1,
-                    cells.len(),
-                    header.len()
+                return Err(bad(
+                    Some(i + 1),
+                    format!("{} values, the header has {}", cells.len(), header.len()),
                 ));
             }
             let mut row = Vec::with_capacity(cells.len());
@@ -73,18 +79,17 @@ impl InputTable {
                 let v = match c.to_ascii_lowercase().as_str() {
                     "true" => 1.0,
                     "false" => 0.0,
-                    _ => c.parse::<f64>().map_err(|_| {
-                        format!("input CSV line {}: \"{c}\" is not a number", i + 1)
-                    })?,
+                    _ => c
+                        .parse::<f64>()
+                        .map_err(|_| bad(Some(i + 1), format!("\"{c}\" is not a number")))?,
                 };
                 row.push(v);
             }
             if let Some(&last) = t.time.last() {
                 if row[0] < last {
-                    return Err(format!(
-                        "input CSV line {}: time {} is before the previous time {last}",
-                        i + 1,
-                        row[0]
+                    return Err(bad(
+                        Some(i + 1),
+                        format!("time {} is before the previous time {last}", row[0]),
                     ));
                 }
             }
@@ -94,7 +99,7 @@ impl InputTable {
             }
         }
         if t.time.is_empty() {
-            return Err("the input CSV has a header but no rows".into());
+            return Err(bad(None, "the input CSV has a header but no rows".into()));
         }
         Ok(t)
     }
@@ -176,14 +181,16 @@ mod tests {
 
     #[test]
     fn bad_csv_is_reported_with_line() {
-        assert!(InputTable::parse_csv("time,u\n0,1\n1,x\n")
-            .unwrap_err()
-            .contains("line 3"));
+        let e = InputTable::parse_csv("time,u\n0,1\n1,x\n").unwrap_err();
+        assert_eq!(e.line(), Some(3));
+        assert_eq!(e.to_string(), "input CSV line 3: \"x\" is not a number");
         assert!(InputTable::parse_csv("time,u\n1,1\n0,1\n")
             .unwrap_err()
+            .to_string()
             .contains("before"));
         assert!(InputTable::parse_csv("time,u\n0,1,2\n")
             .unwrap_err()
+            .to_string()
             .contains("3 values"));
     }
 }

@@ -11,6 +11,7 @@
 //! A flag or variable that names a missing folder is an error (never a silent fallback).
 //! [`Found`] says where a path came from; the commands print it.
 
+use crate::error::{Error, Result};
 use std::path::{Path, PathBuf};
 
 /// Environment variable: the folder of packed FMUs.
@@ -75,7 +76,7 @@ pub fn search(
     env_name: &str,
     rel: &str,
     dir: bool,
-) -> Result<Result<Found, Vec<PathBuf>>, String> {
+) -> Result<Result<Found, Vec<PathBuf>>> {
     let ok = |p: &Path| if dir { p.is_dir() } else { p.is_file() };
     let kind = if dir { "folder" } else { "file" };
     if let Some(p) = flag {
@@ -84,7 +85,10 @@ pub fn search(
                 path: p.to_path_buf(),
                 from: flag_name.to_string(),
             })),
-            false => Err(format!("{flag_name} {}: not a {kind}", p.display())),
+            false => Err(Error::config(format!(
+                "{flag_name} {}: not a {kind}",
+                p.display()
+            ))),
         };
     }
     if let Some(v) = env(env_name) {
@@ -94,7 +98,7 @@ pub fn search(
                 path: p,
                 from: env_name.to_string(),
             })),
-            false => Err(format!("{env_name}={v}: not a {kind}")),
+            false => Err(Error::config(format!("{env_name}={v}: not a {kind}"))),
         };
     }
     let mut tried = vec![(PathBuf::from(rel), "the working directory".to_string())];
@@ -125,18 +129,18 @@ pub fn shown(paths: &[PathBuf]) -> String {
 }
 
 /// The folder of packed FMUs (steps 1–4 with `dist`); the error says how to give one.
-pub fn fmus(flag: Option<&Path>) -> Result<Found, String> {
+pub fn fmus(flag: Option<&Path>) -> Result<Found> {
     search(flag, "--fmus", FMUS_ENV, "dist", true)?.map_err(|tried| {
-        format!(
+        Error::config(format!(
             "no folder of packed FMUs: give --fmus DIR or set {FMUS_ENV}=DIR \
              (`cosim pack --out DIR` makes one); looked in {}",
             shown(&tried)
-        )
+        ))
     })
 }
 
 /// Check that every one of `files` is in the folder `dir`; one error lists the missing.
-pub fn require(dir: &Found, files: &[&str]) -> Result<(), String> {
+pub fn require(dir: &Found, files: &[&str]) -> Result<()> {
     let missing: Vec<&str> = files
         .iter()
         .copied()
@@ -144,7 +148,7 @@ pub fn require(dir: &Found, files: &[&str]) -> Result<(), String> {
         .collect();
     match missing.as_slice() {
         [] => Ok(()),
-        m => Err(format!(
+        m => Err(Error::config(format!(
             "{} has no {}{}",
             dir,
             m.join(", "),
@@ -153,7 +157,7 @@ pub fn require(dir: &Found, files: &[&str]) -> Result<(), String> {
             } else {
                 " (give the folder of packed FMUs with --fmus DIR)".to_string()
             }
-        )),
+        ))),
     }
 }
 
@@ -163,7 +167,9 @@ mod tests {
 
     #[test]
     fn a_flag_naming_nothing_is_an_error() {
-        let e = fmus(Some(Path::new("/nonexistent/dist"))).unwrap_err();
+        let e = fmus(Some(Path::new("/nonexistent/dist")))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("--fmus /nonexistent/dist: not a folder"), "{e}");
     }
 
@@ -179,7 +185,8 @@ mod tests {
             },
             &["surely_not_here.fmu"],
         )
-        .unwrap_err();
+        .unwrap_err()
+        .to_string();
         assert!(missing.contains("surely_not_here.fmu"), "{missing}");
     }
 }

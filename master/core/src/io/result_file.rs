@@ -3,6 +3,7 @@
 //! [`ResultFile::commit`]; dropped without a commit (a failed run), the temporary file is
 //! removed and the target is left as it was (no header-only CSV behind).
 
+use crate::error::{Error, Result};
 use std::path::{Path, PathBuf};
 
 /// The temporary file of one run's result.
@@ -34,14 +35,13 @@ impl ResultFile {
     }
 
     /// Create the temporary file for writing; the error names the target.
-    pub fn create(&self) -> Result<std::fs::File, String> {
-        std::fs::File::create(&self.tmp).map_err(|e| format!("{}: {e}", self.target.display()))
+    pub fn create(&self) -> Result<std::fs::File> {
+        std::fs::File::create(&self.tmp).map_err(|e| Error::io("", &self.target, e))
     }
 
     /// Move the finished file onto the target.
-    pub fn commit(mut self) -> Result<PathBuf, String> {
-        std::fs::rename(&self.tmp, &self.target)
-            .map_err(|e| format!("{}: {e}", self.target.display()))?;
+    pub fn commit(mut self) -> Result<PathBuf> {
+        std::fs::rename(&self.tmp, &self.target).map_err(|e| Error::io("", &self.target, e))?;
         self.done = true;
         Ok(self.target.clone())
     }

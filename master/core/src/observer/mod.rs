@@ -11,20 +11,21 @@
 //! The progress bar and the FMU log lines (prefixed `[instance]`) go to stderr from the
 //! execution and the logger callback.
 
+use crate::error::{Error, Result};
 use crate::io::CsvWriter;
 use std::io::Write;
 
 /// Receives the recorded rows of a run.
 pub trait Observer {
     /// Called once before the first row with `time` and the recorded names.
-    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+    fn start(&mut self, columns: &[String]) -> Result<()> {
         let _ = columns;
         Ok(())
     }
     /// Row after base step `step` (0: after initialisation); `last` on the final row.
-    fn sample(&mut self, step: u64, row: &[f64], last: bool) -> Result<(), String>;
+    fn sample(&mut self, step: u64, row: &[f64], last: bool) -> Result<()>;
     /// Called once after the last row.
-    fn finish(&mut self) -> Result<(), String> {
+    fn finish(&mut self) -> Result<()> {
         Ok(())
     }
 }
@@ -40,7 +41,7 @@ pub struct CsvObserver<W: Write + Send + 'static> {
     back: Option<std::sync::mpsc::Receiver<Vec<f64>>>,
     batch: Vec<f64>,
     width: usize,
-    worker: Option<std::thread::JoinHandle<Result<(), String>>>,
+    worker: Option<std::thread::JoinHandle<Result<()>>>,
     decimate: u64,
 }
 
@@ -62,11 +63,14 @@ impl<W: Write + Send + 'static> CsvObserver<W> {
     }
 
     /// Hand the current batch to the writer (a recycled buffer replaces it).
-    fn flush_batch(&mut self) -> Result<(), String> {
+    fn flush_batch(&mut self) -> Result<()> {
         if self.batch.is_empty() {
             return Ok(());
         }
-        let tx = self.tx.as_ref().ok_or("CSV observer not started")?;
+        let tx = self
+            .tx
+            .as_ref()
+            .ok_or_else(|| Error::config("CSV observer not started"))?;
         let next = match self.back.as_ref().map(|b| b.try_recv()) {
             Some(Ok(v)) => v,
             _ => Vec::with_capacity(self.width * CSV_BATCH),
@@ -75,15 +79,20 @@ impl<W: Write + Send + 'static> CsvObserver<W> {
         if tx.send(full).is_err() {
             // the writer stopped: report its error
             self.tx = None;
-            return self.finish().and(Err("the CSV writer stopped".into()));
+            return self
+                .finish()
+                .and(Err(Error::config("the CSV writer stopped")));
         }
         Ok(())
     }
 }
 
 impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
-    fn start(&mut self, columns: &[String]) -> Result<(), String> {
-        let out = self.out.take().ok_or("CSV observer started twice")?;
+    fn start(&mut self, columns: &[String]) -> Result<()> {
+        let out = self
+            .out
+            .take()
+            .ok_or_else(|| Error::config("CSV observer started twice"))?;
         let names = columns.to_vec();
         let width = names.len();
         // Room for up to ~32 MB of queued rows, so that a writer thread that is briefly
@@ -94,7 +103,11 @@ impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
         self.worker = Some(std::thread::spawn(move || {
             lower_this_threads_priority();
             let names: Vec<&str> = names.iter().map(String::as_str).collect();
-            let e = |e: std::io::Error| format!("writing CSV: {e}");
+            let e = |source| Error::Io {
+                path: None,
+                action: "writing CSV",
+                source,
+            };
             let mut w = CsvWriter::new(std::io::BufWriter::with_capacity(1 << 16, out), &names)
                 .map_err(e)?;
             for mut batch in rx {
@@ -113,10 +126,10 @@ impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
         self.back = Some(back);
         Ok(())
     }
-    fn sample(&mut self, step: u64, row: &[f64], last: bool) -> Result<(), String> {
+    fn sample(&mut self, step: u64, row: &[f64], last: bool) -> Result<()> {
         if step.is_multiple_of(self.decimate) || last {
             if self.tx.is_none() {
-                return Err("CSV observer not started".into());
+                return Err(Error::config("CSV observer not started"));
             }
             self.batch.extend_from_slice(row);
             if self.batch.len() >= self.width * CSV_BATCH || last {
@@ -125,7 +138,7 @@ impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
         }
         Ok(())
     }
-    fn finish(&mut self) -> Result<(), String> {
+    fn finish(&mut self) -> Result<()> {
         if self.tx.is_some() {
             self.flush_batch()?;
         }
@@ -133,7 +146,7 @@ impl<W: Write + Send + 'static> Observer for CsvObserver<W> {
         match self.worker.take() {
             Some(h) => h
                 .join()
-                .map_err(|_| "the CSV writer panicked".to_string())?,
+                .map_err(|_| Error::config("the CSV writer panicked"))?,
             None => Ok(()),
         }
     }
@@ -180,13 +193,13 @@ impl TimeSeries {
 }
 
 impl Observer for TimeSeries {
-    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+    fn start(&mut self, columns: &[String]) -> Result<()> {
         self.names = columns[1..].to_vec();
         self.time.clear();
         self.values = vec![Vec::new(); self.names.len()];
         Ok(())
     }
-    fn sample(&mut self, _step: u64, row: &[f64], _last: bool) -> Result<(), String> {
+    fn sample(&mut self, _step: u64, row: &[f64], _last: bool) -> Result<()> {
         self.time.push(row[0]);
         for (c, &x) in self.values.iter_mut().zip(&row[1..]) {
             c.push(x);
@@ -215,11 +228,11 @@ impl LastValue {
 }
 
 impl Observer for LastValue {
-    fn start(&mut self, columns: &[String]) -> Result<(), String> {
+    fn start(&mut self, columns: &[String]) -> Result<()> {
         self.names = columns[1..].to_vec();
         Ok(())
     }
-    fn sample(&mut self, step: u64, row: &[f64], _last: bool) -> Result<(), String> {
+    fn sample(&mut self, step: u64, row: &[f64], _last: bool) -> Result<()> {
         self.step = step;
         self.row.clear();
         self.row.extend_from_slice(row);

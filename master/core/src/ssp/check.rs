@@ -91,7 +91,7 @@ pub fn check(spec: &SystemSpec, map: &SsdMap) -> Vec<SspError> {
             }
         }
     }
-    let mut mds: HashMap<PathBuf, Result<ModelDescription, String>> = HashMap::new();
+    let mut mds: HashMap<PathBuf, crate::Result<ModelDescription>> = HashMap::new();
     for (i, c) in spec.components.iter().enumerate() {
         let line = map.components.get(i).copied();
         let md = mds

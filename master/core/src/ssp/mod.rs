@@ -38,6 +38,8 @@ pub use read::{
 };
 pub use write::{ssv_file, write_ssd, write_ssp, write_ssv, write_ssvs};
 
+use crate::archive::ArchiveError;
+use crate::error::{Error, Result};
 use crate::model_description::ModelDescription;
 use std::fmt;
 use std::io::Read;
@@ -52,17 +54,33 @@ pub fn validate(path: &Path) -> Vec<SspError> {
     }
 }
 
-/// `modelDescription.xml` of an `.fmu`, read without unpacking it.
-pub fn fmu_model_description(fmu: &Path) -> Result<ModelDescription, String> {
-    let e = |m: &dyn fmt::Display| format!("{}: {m}", fmu.display());
-    let f = std::fs::File::open(fmu).map_err(|x| e(&x))?;
-    let mut z = zip::ZipArchive::new(f).map_err(|x| e(&x))?;
+/// `modelDescription.xml` of an `.fmu`, read without unpacking it; every error starts with
+/// the archive's path.
+pub fn fmu_model_description(fmu: &Path) -> Result<ModelDescription> {
+    let shown = |m: &dyn fmt::Display| format!("{}: {m}", fmu.display());
+    let f = std::fs::File::open(fmu).map_err(|e| Error::io("", fmu, e))?;
+    let mut z = zip::ZipArchive::new(f).map_err(|e| Error::Archive {
+        archive: fmu.to_path_buf(),
+        source: ArchiveError::Zip(shown(&e)),
+    })?;
     let mut text = String::new();
     z.by_name("modelDescription.xml")
-        .map_err(|x| e(&x))?
+        .map_err(|e| Error::Archive {
+            archive: fmu.to_path_buf(),
+            source: ArchiveError::Missing {
+                entry: "modelDescription.xml".into(),
+                message: shown(&e),
+            },
+        })?
         .read_to_string(&mut text)
-        .map_err(|x| e(&x))?;
-    ModelDescription::parse(&text).map_err(|x| e(&x))
+        .map_err(|e| Error::io("", fmu, e))?;
+    ModelDescription::parse(&text).map_err(|source| {
+        Error::ModelDescription {
+            file: fmu.join("modelDescription.xml"),
+            source,
+        }
+        .context(format!("{}: ", fmu.display()))
+    })
 }
 
 /// A problem in an SSD or SSV file, with where it is.

@@ -208,7 +208,7 @@ pub fn parse_ssd_mapped(
                 element: Some("Parameter".into()),
                 message: m,
             };
-            let r = VarRef::parse(&name).map_err(here)?;
+            let r = VarRef::parse(&name).map_err(|e| here(e.to_string()))?;
             let c = spec
                 .find_mut(&r.instance)
                 .ok_or_else(|| here(format!("{name}: no component {}", r.instance)))?;

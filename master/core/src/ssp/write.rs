@@ -1,6 +1,8 @@
 //! Writing SSD, SSV and self-contained `.ssp` archives (see the [module docs](super)).
 
 use super::ns;
+use crate::archive::ArchiveError;
+use crate::error::{Error, Result};
 use crate::model_description::{Causality, ScalarVariable, VarType};
 use crate::system::{Component, SystemSpec, Value};
 use std::collections::HashMap;
@@ -18,9 +20,9 @@ fn esc(s: &str) -> String {
 use super::fmu_model_description as model_description;
 
 /// `<ssv:Real value=".."/>` etc. for `val` as a value of `v`.
-fn typed(v: &ScalarVariable, val: &Value) -> Result<String, String> {
+fn typed(v: &ScalarVariable, val: &Value) -> Result<String> {
     let t = val.to_text();
-    let bad = |ty: &str| format!("{}={t}: not {ty}", v.name);
+    let bad = |ty: &str| Error::config(format!("{}={t}: not {ty}", v.name));
     Ok(match v.var_type {
         VarType::Real => {
             let x: f64 = t.trim().parse().map_err(|_| bad("a real"))?;
@@ -55,10 +57,10 @@ fn kind(c: Causality) -> &'static str {
 /// component with start values binds them from its own `.ssv` ([`ssv_file`], written by
 /// [`write_ssv`]), the only place they are written. Refuses instance names that are
 /// prefixes of one another (fmpy matches parameter names by prefix).
-pub fn write_ssd(spec: &SystemSpec, sources: &[String]) -> Result<String, String> {
+pub fn write_ssd(spec: &SystemSpec, sources: &[String]) -> Result<String> {
     spec.check()?;
     if let Some((_, m)) = super::check::prefix_problems(spec).into_iter().next() {
-        return Err(format!("{}: {m}", spec.name));
+        return Err(Error::config(format!("{}: {m}", spec.name)));
     }
     let mut s = String::new();
     let name = esc(&spec.name);
@@ -93,7 +95,11 @@ pub fn write_ssd(spec: &SystemSpec, sources: &[String]) -> Result<String, String
             let _ = writeln!(s, "        <ssd:Connectors>");
             for n in names {
                 let v = md.variable(n).ok_or_else(|| {
-                    format!("{}: {} has no variable {n}", c.name, c.source.display())
+                    Error::config(format!(
+                        "{}: {} has no variable {n}",
+                        c.name,
+                        c.source.display()
+                    ))
                 })?;
                 let ty = match v.var_type {
                     VarType::Enumeration => "Integer",
@@ -201,7 +207,7 @@ pub fn ssv_file(spec: &SystemSpec, name: &str) -> String {
 /// The `ssv:ParameterSet` of one component: its start values by variable name, typed by its
 /// FMU's model description (what `ParameterBinding source=` reads in `cosim`, libcosim and
 /// fmpy's `read_ssd`).
-pub fn write_ssv(c: &Component) -> Result<String, String> {
+pub fn write_ssv(c: &Component) -> Result<String> {
     let mut s = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet version=\"1.0\" name=\"{}\" xmlns:ssv=\"{}\">\n  <ssv:Parameters>\n",
         esc(&c.name),
@@ -209,9 +215,13 @@ pub fn write_ssv(c: &Component) -> Result<String, String> {
     );
     let md = model_description(&c.source)?;
     for (n, val) in &c.params {
-        let v = md
-            .variable(n)
-            .ok_or_else(|| format!("{}: {} has no variable {n}", c.name, c.source.display()))?;
+        let v = md.variable(n).ok_or_else(|| {
+            Error::config(format!(
+                "{}: {} has no variable {n}",
+                c.name,
+                c.source.display()
+            ))
+        })?;
         let _ = writeln!(
             s,
             "    <ssv:Parameter name=\"{}\">{}</ssv:Parameter>",
@@ -224,7 +234,7 @@ pub fn write_ssv(c: &Component) -> Result<String, String> {
 }
 
 /// `(path in the SSP, text)` of every component's `.ssv`.
-pub fn write_ssvs(spec: &SystemSpec) -> Result<Vec<(String, String)>, String> {
+pub fn write_ssvs(spec: &SystemSpec) -> Result<Vec<(String, String)>> {
     spec.components
         .iter()
         .filter(|c| !c.params.is_empty())
@@ -265,39 +275,42 @@ fn resource_names(spec: &SystemSpec) -> (Vec<String>, Vec<(PathBuf, String)>) {
 /// Write `spec` as a self-contained SSP: a `.ssp` zip when `out` ends in `.ssp`, otherwise a
 /// folder; `SystemStructure.ssd`, `resources/*.fmu` and one `resources/<instance>.ssv` per
 /// component with start values (bound from the SSD). Returns `out`.
-pub fn write_ssp(spec: &SystemSpec, out: &Path) -> Result<PathBuf, String> {
+pub fn write_ssp(spec: &SystemSpec, out: &Path) -> Result<PathBuf> {
     let (names, files) = resource_names(spec);
     let ssd = write_ssd(spec, &names)?;
     let ssvs = write_ssvs(spec)?;
-    let err = |e: &dyn std::fmt::Display| format!("writing {}: {e}", out.display());
+    let err = |e: std::io::Error| Error::io("writing", out, e);
+    let zerr = |e: zip::result::ZipError| Error::Archive {
+        archive: out.to_path_buf(),
+        source: ArchiveError::Zip(format!("writing {}: {e}", out.display())),
+    };
     if out.extension().is_some_and(|e| e == "ssp") {
-        let f = std::fs::File::create(out).map_err(|e| err(&e))?;
+        let f = std::fs::File::create(out).map_err(err)?;
         let mut z = zip::ZipWriter::new(f);
         let deflate = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated);
         let stored = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Stored);
-        z.start_file("SystemStructure.ssd", deflate)
-            .map_err(|e| err(&e))?;
-        z.write_all(ssd.as_bytes()).map_err(|e| err(&e))?;
+        z.start_file("SystemStructure.ssd", deflate).map_err(zerr)?;
+        z.write_all(ssd.as_bytes()).map_err(err)?;
         for (name, text) in &ssvs {
-            z.start_file(name.as_str(), deflate).map_err(|e| err(&e))?;
-            z.write_all(text.as_bytes()).map_err(|e| err(&e))?;
+            z.start_file(name.as_str(), deflate).map_err(zerr)?;
+            z.write_all(text.as_bytes()).map_err(err)?;
         }
         for (src, name) in &files {
-            let bytes = std::fs::read(src).map_err(|e| format!("{}: {e}", src.display()))?;
-            z.start_file(name.as_str(), stored).map_err(|e| err(&e))?;
-            z.write_all(&bytes).map_err(|e| err(&e))?;
+            let bytes = std::fs::read(src).map_err(|e| Error::io("", src, e))?;
+            z.start_file(name.as_str(), stored).map_err(zerr)?;
+            z.write_all(&bytes).map_err(err)?;
         }
-        z.finish().map_err(|e| err(&e))?;
+        z.finish().map_err(zerr)?;
     } else {
-        std::fs::create_dir_all(out.join("resources")).map_err(|e| err(&e))?;
-        std::fs::write(out.join("SystemStructure.ssd"), ssd).map_err(|e| err(&e))?;
+        std::fs::create_dir_all(out.join("resources")).map_err(err)?;
+        std::fs::write(out.join("SystemStructure.ssd"), ssd).map_err(err)?;
         for (name, text) in &ssvs {
-            std::fs::write(out.join(name), text).map_err(|e| err(&e))?;
+            std::fs::write(out.join(name), text).map_err(err)?;
         }
         for (src, name) in &files {
-            std::fs::copy(src, out.join(name)).map_err(|e| format!("{}: {e}", src.display()))?;
+            std::fs::copy(src, out.join(name)).map_err(|e| Error::io("", src, e))?;
         }
     }
     Ok(out.to_path_buf())

@@ -6,6 +6,7 @@
 //! every output of every instance, named `instance.variable`.
 
 use crate::algorithm::{Algorithm, Execution, InitialExchange, RunConfig, RunStats};
+use crate::error::{Error, Result};
 use crate::observer::CsvObserver;
 use crate::system::{Value, VarRef};
 use std::path::{Path, PathBuf};
@@ -45,7 +46,7 @@ pub fn is_system(path: &Path) -> bool {
 }
 
 /// Read, load and run; returns the timing.
-pub fn run(a: &RunArgs) -> Result<RunStats, String> {
+pub fn run(a: &RunArgs) -> Result<RunStats> {
     let ssp = crate::ssp::read(&a.system)?;
     let mut spec = ssp.spec.clone();
     if let Some(t) = a.start_time {
@@ -64,8 +65,8 @@ pub fn run(a: &RunArgs) -> Result<RunStats, String> {
     for p in &a.params {
         let (k, v) = p
             .split_once('=')
-            .ok_or(format!("--param {p}: expected INSTANCE.NAME=VALUE"))?;
-        let r = VarRef::parse(k.trim()).map_err(|e| format!("--param {p}: {e}"))?;
+            .ok_or_else(|| Error::config(format!("--param {p}: expected INSTANCE.NAME=VALUE")))?;
+        let r = VarRef::parse(k.trim()).map_err(|e| e.context(format!("--param {p}: ")))?;
         cfg.params.push((r, Value::Text(v.to_string())));
     }
     let record: Vec<String> = match &a.record {
@@ -75,7 +76,7 @@ pub fn run(a: &RunArgs) -> Result<RunStats, String> {
     let ex = Execution::new(&spec, cfg)?;
     let sink: Box<dyn std::io::Write + Send> = match &a.output {
         Some(p) => Box::new(std::io::BufWriter::new(
-            std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
+            std::fs::File::create(p).map_err(|e| Error::io("", p, e))?,
         )),
         None => Box::new(std::io::BufWriter::new(std::io::stdout())),
     };
@@ -83,22 +84,10 @@ pub fn run(a: &RunArgs) -> Result<RunStats, String> {
     ex.run(&record, &mut [&mut csv])
 }
 
-fn default_record(spec: &crate::system::SystemSpec) -> Result<Vec<String>, String> {
+fn default_record(spec: &crate::system::SystemSpec) -> Result<Vec<String>> {
     let mut out = Vec::new();
     for c in &spec.components {
-        let f =
-            std::fs::File::open(&c.source).map_err(|e| format!("{}: {e}", c.source.display()))?;
-        let mut z = zip::ZipArchive::new(f).map_err(|e| format!("{}: {e}", c.source.display()))?;
-        let mut text = String::new();
-        std::io::Read::read_to_string(
-            &mut z
-                .by_name("modelDescription.xml")
-                .map_err(|e| format!("{}: {e}", c.source.display()))?,
-            &mut text,
-        )
-        .map_err(|e| e.to_string())?;
-        let md = crate::model_description::ModelDescription::parse(&text)
-            .map_err(|e| format!("{}: {e}", c.source.display()))?;
+        let md = crate::ssp::fmu_model_description(&c.source)?;
         for v in &md.model_variables {
             if v.causality == crate::model_description::Causality::Output
                 && v.var_type != crate::model_description::VarType::String

@@ -28,6 +28,7 @@
 pub mod cli;
 pub mod graph;
 
+use crate::error::{Error, Result};
 use std::path::{Path, PathBuf};
 
 /// A start value of a parameter (or of any variable settable before the run).
@@ -84,13 +85,15 @@ pub struct VarRef {
 
 impl VarRef {
     /// Parse `instance.variable` (split at the first `.`).
-    pub fn parse(s: &str) -> Result<VarRef, String> {
+    pub fn parse(s: &str) -> Result<VarRef> {
         match s.split_once('.') {
             Some((i, v)) if !i.is_empty() && !v.is_empty() => Ok(VarRef {
                 instance: i.into(),
                 variable: v.into(),
             }),
-            _ => Err(format!("\"{s}\": expected INSTANCE.VARIABLE")),
+            _ => Err(Error::config(format!(
+                "\"{s}\": expected INSTANCE.VARIABLE"
+            ))),
         }
     }
 }
@@ -184,7 +187,7 @@ impl SystemSpec {
     }
 
     /// Connect `from` (`inst.output`) to `to` (`inst.input`).
-    pub fn connect(&mut self, from: &str, to: &str) -> Result<&mut Connection, String> {
+    pub fn connect(&mut self, from: &str, to: &str) -> Result<&mut Connection> {
         self.connect_linear(from, to, 1.0, 0.0)
     }
 
@@ -195,11 +198,14 @@ impl SystemSpec {
         to: &str,
         factor: f64,
         offset: f64,
-    ) -> Result<&mut Connection, String> {
+    ) -> Result<&mut Connection> {
         let (from, to) = (VarRef::parse(from)?, VarRef::parse(to)?);
         for r in [&from, &to] {
             if self.find(&r.instance).is_none() {
-                return Err(format!("connection {r}: no instance \"{}\"", r.instance));
+                return Err(Error::config(format!(
+                    "connection {r}: no instance \"{}\"",
+                    r.instance
+                )));
             }
         }
         self.connections.push(Connection {
@@ -213,34 +219,37 @@ impl SystemSpec {
 
     /// Structural checks that need no FMU: unique names without `.`, connections between
     /// existing instances, each input driven at most once, step multiples ≥ 1.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<()> {
         let mut seen = std::collections::HashSet::new();
         for c in &self.components {
             if c.name.is_empty() || c.name.contains('.') {
-                return Err(format!(
+                return Err(Error::config(format!(
                     "instance name \"{}\" is empty or has a '.'",
                     c.name
-                ));
+                )));
             }
             if !seen.insert(c.name.as_str()) {
-                return Err(format!("two instances are called \"{}\"", c.name));
+                return Err(Error::config(format!(
+                    "two instances are called \"{}\"",
+                    c.name
+                )));
             }
             if c.step_multiple == 0 {
-                return Err(format!("{}: step multiple 0", c.name));
+                return Err(Error::config(format!("{}: step multiple 0", c.name)));
             }
         }
         let mut driven = std::collections::HashSet::new();
         for k in &self.connections {
             for r in [&k.from, &k.to] {
                 if self.find(&r.instance).is_none() {
-                    return Err(format!(
+                    return Err(Error::config(format!(
                         "connection {} → {}: no instance \"{}\"",
                         k.from, k.to, r.instance
-                    ));
+                    )));
                 }
             }
             if !driven.insert(&k.to) {
-                return Err(format!("input {} is connected twice", k.to));
+                return Err(Error::config(format!("input {} is connected twice", k.to)));
             }
         }
         Ok(())
