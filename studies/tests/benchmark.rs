@@ -9,10 +9,15 @@
 
 use cosim_master::algorithm::Algorithm;
 use cosim_master::archive::TempDir;
-use cosim_master::pack::{pack_one, PackOptions, REGISTRY};
+use cosim_master::pack::{pack_one, PackOptions};
 use cosim_studies::benchmark::{self as bm, systems, CaseResult, Options};
 use cosim_studies::evaluation::{self as ev, CaseColumn};
 use std::path::PathBuf;
+
+// The workspace's FMU list, which the `cosim` binary owns.
+#[path = "../../master/cli/src/fmus.rs"]
+mod fmus;
+use fmus::FMUS as REGISTRY;
 
 fn fmus(dir: &TempDir) -> PathBuf {
     let o = PackOptions::new(dir.path().to_path_buf(), "release", None);

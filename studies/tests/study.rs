@@ -6,8 +6,13 @@
 
 use cosim_master::algorithm::Algorithm;
 use cosim_master::archive::TempDir;
-use cosim_master::pack::{pack_one, PackOptions, REGISTRY};
+use cosim_master::pack::{pack_one, PackOptions};
 use cosim_studies::benchmark::{self as bm, systems};
+
+// The workspace's FMU list, which the `cosim` binary owns.
+#[path = "../../master/cli/src/fmus.rs"]
+mod fmus;
+use fmus::FMUS as REGISTRY;
 
 #[test]
 fn coc_and_active_on_el_centro() {

@@ -9,6 +9,7 @@ use cosim_master::import::{preload_from_env, preload_global};
 use std::process::ExitCode;
 
 mod cmd;
+mod fmus;
 
 const EXPORT_AFTER_HELP: &str =
     "Built-in systems (20-storey benchmark building, default layout of 25 MR dampers, \

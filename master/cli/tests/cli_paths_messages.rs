@@ -5,9 +5,14 @@
 //! Release FMUs packed into a temporary folder (`cargo build --release` first).
 
 use cosim_master::archive::TempDir;
-use cosim_master::pack::{pack_one, PackOptions, REGISTRY};
+use cosim_master::pack::{pack_one, PackOptions};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+
+// The workspace's FMU list, which the `cosim` binary owns.
+#[path = "../src/fmus.rs"]
+mod fmus;
+use fmus::FMUS as REGISTRY;
 
 fn pack(dir: &Path, ids: &[&str]) {
     let o = PackOptions::new(dir.to_path_buf(), "release", None);

@@ -5,10 +5,15 @@
 use cosim_master::archive::TempDir;
 use cosim_master::import::Fmu;
 use cosim_master::io::InputTable;
-use cosim_master::pack::{pack_one, PackOptions, REGISTRY};
+use cosim_master::pack::{pack_one, PackOptions};
 use cosim_master::run::{RunOptions, Simulation};
 use std::path::PathBuf;
 use std::process::Command;
+
+// The workspace's FMU list, which the `cosim` binary owns.
+#[path = "../src/fmus.rs"]
+mod fmus;
+use fmus::FMUS as REGISTRY;
 
 fn packed(dir: &TempDir) -> PathBuf {
     let o = PackOptions::new(dir.path().to_path_buf(), "release", None);

@@ -1,4 +1,5 @@
-//! `cosim pack`: build-output → `.fmu` archives, one per entry of [`REGISTRY`].
+//! Packing FMUs from a cargo workspace's build output: one `.fmu` archive per [`Packable`]
+//! (the list of a workspace's FMUs is the caller's: `cosim pack` holds its own).
 //!
 //! An FMU is `modelDescription.xml` (the hand-written `model-descriptions/<id>.xml`, copied
 //! verbatim), `binaries/linux64/<id>.so` (cargo's `lib<crate>.so`, renamed), and the optional
@@ -13,7 +14,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
-/// One packable FMU of this workspace.
+/// One packable FMU of a workspace.
 #[derive(Debug, Clone, Copy)]
 pub struct Packable {
     /// modelIdentifier (archive `<id>.fmu`, binary `<id>.so`, XML `model-descriptions/<id>.xml`).
@@ -23,40 +24,6 @@ pub struct Packable {
     /// The FMU crate folder (may hold `resources/` and `documentation/`).
     pub crate_dir: &'static str,
 }
-
-/// Every FMU this workspace packs; a new FMU is one line here.
-pub const REGISTRY: &[Packable] = &[
-    Packable {
-        id: "mr_damper",
-        cdylib: "libmr_damper_fmu.so",
-        crate_dir: "fmus/mr-damper-fmu",
-    },
-    Packable {
-        id: "building",
-        cdylib: "libbuilding_fmu.so",
-        crate_dir: "fmus/building-fmu",
-    },
-    Packable {
-        id: "shear_building",
-        cdylib: "libshear_building_fmu.so",
-        crate_dir: "fmus/shear-building-fmu",
-    },
-    Packable {
-        id: "ground_motion",
-        cdylib: "libground_motion_fmu.so",
-        crate_dir: "fmus/ground-motion-fmu",
-    },
-    Packable {
-        id: "controller",
-        cdylib: "libcontroller_fmu.so",
-        crate_dir: "fmus/controller-fmu",
-    },
-    Packable {
-        id: "identifier",
-        cdylib: "libidentifier_fmu.so",
-        crate_dir: "fmus/identifier-fmu",
-    },
-];
 
 /// Where to find the workspace and its build output.
 #[derive(Debug, Clone)]
@@ -178,14 +145,14 @@ pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf> {
     Ok(fmu)
 }
 
-/// Pack every registered FMU (or only `only`).
-pub fn pack_all(o: &PackOptions, only: Option<&str>) -> Result<Vec<PathBuf>> {
-    let selected: Vec<&Packable> = REGISTRY
+/// Pack every FMU of `fmus` (or only the one whose id is `only`).
+pub fn pack_all(fmus: &[Packable], o: &PackOptions, only: Option<&str>) -> Result<Vec<PathBuf>> {
+    let selected: Vec<&Packable> = fmus
         .iter()
         .filter(|p| only.is_none_or(|id| id == p.id))
         .collect();
     if selected.is_empty() {
-        let ids: Vec<&str> = REGISTRY.iter().map(|p| p.id).collect();
+        let ids: Vec<&str> = fmus.iter().map(|p| p.id).collect();
         return Err(Error::config(format!(
             "no packable FMU called {}; known: {}",
             only.unwrap_or(""),

@@ -12,10 +12,15 @@ use cosim_master::algorithm::{Algorithm, Execution, RunConfig};
 use cosim_master::archive::TempDir;
 use cosim_master::import::Fmu;
 use cosim_master::observer::TimeSeries;
-use cosim_master::pack::{pack_one, PackOptions, REGISTRY};
+use cosim_master::pack::{pack_one, PackOptions};
 use cosim_master::run::{Grid, RunOptions, Simulation};
 use cosim_master::system::{SystemSpec, Value};
 use std::path::PathBuf;
+
+// The workspace's FMU list, which the `cosim` binary owns.
+#[path = "../../cli/src/fmus.rs"]
+mod fmus;
+use fmus::FMUS as REGISTRY;
 
 const STATES: [(&str, &str); 3] = [("y0", "0.01"), ("z0", "0.001"), ("u0", "5")];
 const OUT: [&str; 3] = ["force", "u", "z"];

@@ -7,12 +7,17 @@
 use cosim_master::algorithm::{Execution, RunConfig};
 use cosim_master::archive::{ArchiveError, TempDir};
 use cosim_master::import::Fmu;
-use cosim_master::pack::{pack_one, PackOptions, REGISTRY};
+use cosim_master::pack::{pack_one, PackOptions};
 use cosim_master::system::{SystemSpec, Value};
 use cosim_master::Error;
 use fmi2_export::ffi::fmi2Error;
 use std::io::Write;
 use std::path::PathBuf;
+
+// The workspace's FMU list, which the `cosim` binary owns.
+#[path = "../../cli/src/fmus.rs"]
+mod fmus;
+use fmus::FMUS as REGISTRY;
 
 fn packed(dir: &TempDir, id: &str) -> PathBuf {
     let o = PackOptions::new(dir.path().to_path_buf(), "release", None);

@@ -20,10 +20,10 @@ pub struct PackArgs {
     pub only: Option<String>,
 }
 
-/// Pack every registered FMU (or `--only` one) into `--out`.
+/// Pack every FMU of the workspace ([`crate::fmus::FMUS`]), or `--only` one, into `--out`.
 pub fn run(a: PackArgs) -> Result<(), String> {
     let o = cosim_master::pack::PackOptions::new(a.out, &a.profile, a.workspace);
-    for f in cosim_master::pack::pack_all(&o, a.only.as_deref())? {
+    for f in cosim_master::pack::pack_all(crate::fmus::FMUS, &o, a.only.as_deref())? {
         println!("packed and validated {}", f.display());
     }
     Ok(())
