@@ -18,6 +18,6 @@ pub struct BenchArgs {
 pub fn run(a: BenchArgs) -> Result<(), String> {
     let fmu = super::fmu_or_default(a.fmu, "mr_damper.fmu")?;
     let r = cosim_studies::bench::master_overhead(&fmu, a.steps)?;
-    println!("{r}");
+    super::say(format_args!("{r}"))?;
     Ok(())
 }

@@ -60,7 +60,7 @@ pub fn run(a: BenchmarkArgs) -> Result<(), String> {
         algorithm: a.algorithm.parse()?,
     };
     for f in cosim_studies::benchmark::benchmark(&b)? {
-        println!("wrote {}", f.display());
+        super::say(format_args!("wrote {}", f.display()))?;
     }
     Ok(())
 }

@@ -45,7 +45,7 @@ pub fn run(a: DemoArgs) -> Result<(), String> {
             });
             let files = cosim_studies::benchmark::semi_active_demo(a.records, &out, dir, a.jobs)?;
             for f in files {
-                println!("wrote {}", f.display());
+                super::say(format_args!("wrote {}", f.display()))?;
             }
             Ok(())
         }

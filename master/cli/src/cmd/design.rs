@@ -36,6 +36,6 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
         modes: a.modes,
         dt: a.dt,
     })?;
-    println!("{s}");
+    super::say(format_args!("{s}"))?;
     Ok(())
 }

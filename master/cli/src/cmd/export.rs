@@ -41,6 +41,6 @@ pub fn run(a: ExportArgs) -> Result<(), String> {
         None => cosim_master::ssp::read(&a.system)?.spec,
     };
     let p = cosim_master::ssp::write_ssp(&spec, &a.out)?;
-    println!("wrote {}", p.display());
+    super::say(format_args!("wrote {}", p.display()))?;
     Ok(())
 }

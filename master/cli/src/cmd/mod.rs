@@ -12,6 +12,18 @@ pub mod validate;
 
 use std::path::PathBuf;
 
+/// Print `line` on the standard output. A reader that closed the pipe early (`cosim validate
+/// … | head`) is no error: the rest of the output is dropped quietly (never a panic).
+pub fn say(line: impl std::fmt::Display) -> Result<(), String> {
+    use std::io::Write;
+    match writeln!(std::io::stdout().lock(), "{line}") {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("writing to the standard output: {e}"))
+        }
+        _ => Ok(()),
+    }
+}
+
 /// `--fmu FILE`, else `NAME` in the FMU folder ([`cosim_master::io::locate::fmus`]).
 fn fmu_or_default(fmu: Option<PathBuf>, name: &str) -> Result<PathBuf, String> {
     use cosim_master::io::locate;

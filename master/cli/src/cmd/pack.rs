@@ -24,7 +24,7 @@ pub struct PackArgs {
 pub fn run(a: PackArgs) -> Result<(), String> {
     let o = cosim_master::pack::PackOptions::new(a.out, &a.profile, a.workspace);
     for f in cosim_master::pack::pack_all(crate::fmus::FMUS, &o, a.only.as_deref())? {
-        println!("packed and validated {}", f.display());
+        super::say(format_args!("packed and validated {}", f.display()))?;
     }
     Ok(())
 }

@@ -27,12 +27,16 @@ pub fn run(a: ValidateArgs) -> Result<ExitCode, String> {
                 .collect()
         };
         if problems.is_empty() {
-            println!("{}: no problems found", f.display());
+            super::say(format_args!("{}: no problems found", f.display()))?;
         } else {
             bad += 1;
-            println!("{}: {} problem(s)", f.display(), problems.len());
+            super::say(format_args!(
+                "{}: {} problem(s)",
+                f.display(),
+                problems.len()
+            ))?;
             for p in problems {
-                println!("  {p}");
+                super::say(format_args!("  {p}"))?;
             }
         }
     }
