@@ -12,65 +12,64 @@ pub struct TskArgs {
 #[derive(Subcommand)]
 pub enum TskAction {
     /// Evolve a TSK model (NSGA-II) and validate it on held-out data.
-    Train {
-        /// inverse-numerical | forward-accel | inverse-controller.
-        #[arg(long)]
-        case: String,
-        /// Output folder.
-        #[arg(long, default_value = "out/tsk")]
-        out: std::path::PathBuf,
-        /// Seed of the excitations and of the GA.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Population size.
-        #[arg(long, default_value_t = 40)]
-        pop: usize,
-        /// Generations.
-        #[arg(long, default_value_t = 60)]
-        gens: usize,
-        /// Fitness-evaluation threads.
-        #[arg(long, default_value_t = 2)]
-        threads: usize,
-        /// Excitation family: narrowband | broadband (docs/tsk.md).
-        #[arg(long, default_value = "narrowband")]
-        excitation: String,
-        /// Spacing of the acceleration-lag candidates in lag units of 5 ms (1 = thesis).
-        #[arg(long, default_value_t = 8)]
-        lag_step: usize,
-        /// Clustering space: joint (input-output, chromosome 2m+1) | inputs (2m).
-        #[arg(long, default_value = "joint")]
-        clustering: String,
-        /// Reject ratio of the subtractive clustering (Chiu: 0.15).
-        #[arg(long, default_value_t = 0.15)]
-        reject: f64,
-    },
+    Train(Train),
+}
+
+/// The fields of [`cosim_studies::tsk::TrainArgs`], written once: the macro declares them as
+/// clap arguments of [`Train`] and converts them field by field (a field missing on either
+/// side fails to compile).
+macro_rules! train_args {
+    ($($(#[$attr:meta])* $field:ident: $ty:ty,)*) => {
+        /// The options of `cosim tsk train`.
+        #[derive(Args)]
+        pub struct Train {
+            $($(#[$attr])* pub $field: $ty,)*
+        }
+
+        impl From<Train> for cosim_studies::tsk::TrainArgs {
+            fn from(a: Train) -> Self {
+                cosim_studies::tsk::TrainArgs { $($field: a.$field,)* }
+            }
+        }
+    };
+}
+
+train_args! {
+    /// inverse-numerical | forward-accel | inverse-controller.
+    #[arg(long)]
+    case: String,
+    /// Output folder.
+    #[arg(long, default_value = "out/tsk")]
+    out: std::path::PathBuf,
+    /// Seed of the excitations and of the GA.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Population size.
+    #[arg(long, default_value_t = 40)]
+    pop: usize,
+    /// Generations.
+    #[arg(long, default_value_t = 60)]
+    gens: usize,
+    /// Fitness-evaluation threads.
+    #[arg(long, default_value_t = 2)]
+    threads: usize,
+    /// Excitation family: narrowband | broadband (docs/tsk.md).
+    #[arg(long, default_value = "narrowband")]
+    excitation: String,
+    /// Spacing of the acceleration-lag candidates in lag units of 5 ms (1 = thesis).
+    #[arg(long, default_value_t = 8)]
+    lag_step: usize,
+    /// Clustering space: joint (input-output, chromosome 2m+1) | inputs (2m).
+    #[arg(long, default_value = "joint")]
+    clustering: String,
+    /// Reject ratio of the subtractive clustering (Chiu: 0.15).
+    #[arg(long, default_value_t = 0.15)]
+    reject: f64,
 }
 
 /// Run a `cosim tsk` action.
 pub fn run(a: TskArgs) -> Result<(), String> {
     match a.action {
-        TskAction::Train {
-            case,
-            out,
-            seed,
-            pop,
-            gens,
-            threads,
-            excitation,
-            lag_step,
-            clustering,
-            reject,
-        } => cosim_studies::tsk::train_from(&cosim_studies::tsk::TrainArgs {
-            case,
-            out,
-            seed,
-            pop,
-            gens,
-            threads,
-            excitation,
-            lag_step,
-            clustering,
-            reject,
-        }),
+        TskAction::Train(t) => cosim_studies::tsk::train_from(&t.into()),
     }
 }
