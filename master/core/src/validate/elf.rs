@@ -2,6 +2,8 @@
 //! symbols of `.dynsym`), read from its bytes without loading it: validation must not run
 //! an FMU's code, and some binaries (pythonfmu) cannot even be loaded without libpython.
 
+use crate::error::{Error, Result};
+
 fn u16_at(b: &[u8], o: usize) -> Option<u16> {
     Some(u16::from_le_bytes(b.get(o..o + 2)?.try_into().ok()?))
 }
@@ -13,14 +15,14 @@ fn u64_at(b: &[u8], o: usize) -> Option<usize> {
 }
 
 /// Exported symbol names, or why the bytes are not a readable ELF64 LE shared object.
-pub fn exported_symbols(b: &[u8]) -> Result<Vec<String>, String> {
+pub fn exported_symbols(b: &[u8]) -> Result<Vec<String>> {
     if b.get(0..4) != Some(b"\x7fELF") {
-        return Err("not an ELF file".into());
+        return Err(Error::config("not an ELF file"));
     }
     if b.get(4) != Some(&2) || b.get(5) != Some(&1) {
-        return Err("not a 64-bit little-endian ELF file".into());
+        return Err(Error::config("not a 64-bit little-endian ELF file"));
     }
-    let bad = || "truncated ELF headers".to_string();
+    let bad = || Error::config("truncated ELF headers");
     let shoff = u64_at(b, 0x28).ok_or_else(bad)?;
     let shentsize = u16_at(b, 0x3A).ok_or_else(bad)? as usize;
     let shnum = u16_at(b, 0x3C).ok_or_else(bad)? as usize;
@@ -38,7 +40,7 @@ pub fn exported_symbols(b: &[u8]) -> Result<Vec<String>, String> {
     let dynsym = (0..shnum)
         .filter_map(section)
         .find(|s| s.0 == SHT_DYNSYM)
-        .ok_or("the library has no dynamic symbol table")?;
+        .ok_or_else(|| Error::config("the library has no dynamic symbol table"))?;
     let (_, off, size, link, entsize) = dynsym;
     let (_, str_off, str_size, _, _) = section(link as usize).ok_or_else(bad)?;
     let strtab = b.get(str_off..str_off + str_size).ok_or_else(bad)?;

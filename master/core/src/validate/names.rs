@@ -11,6 +11,8 @@
 //! arrayIndices  = "[" unsignedInteger {"," unsignedInteger} "]"
 //! ```
 
+use crate::error::{Error, Result};
+
 struct Cursor<'a> {
     s: &'a [u8],
     i: usize,
@@ -30,22 +32,22 @@ impl Cursor<'_> {
         }
     }
 
-    fn unsigned(&mut self) -> Result<(), String> {
+    fn unsigned(&mut self) -> Result<()> {
         let start = self.i;
         while self.peek().is_some_and(|c| c.is_ascii_digit()) {
             self.i += 1;
         }
         if self.i == start {
-            Err(format!(
+            Err(Error::config(format!(
                 "expected an unsigned integer at position {}",
                 start + 1
-            ))
+            )))
         } else {
             Ok(())
         }
     }
 
-    fn b_name(&mut self) -> Result<(), String> {
+    fn b_name(&mut self) -> Result<()> {
         match self.peek() {
             Some(b'\'') => self.q_name(),
             Some(c) if c == b'_' || c.is_ascii_alphabetic() => {
@@ -57,24 +59,24 @@ impl Cursor<'_> {
                 }
                 Ok(())
             }
-            _ => Err(format!(
+            _ => Err(Error::config(format!(
                 "expected a letter, '_' or a quoted name at position {}",
                 self.i + 1
-            )),
+            ))),
         }
     }
 
-    fn q_name(&mut self) -> Result<(), String> {
+    fn q_name(&mut self) -> Result<()> {
         let start = self.i;
         self.i += 1;
         let mut n = 0;
         loop {
             match self.peek() {
                 None => {
-                    return Err(format!(
+                    return Err(Error::config(format!(
                         "the quoted name at position {} is not closed",
                         start + 1
-                    ))
+                    )))
                 }
                 Some(b'\'') => {
                     self.i += 1;
@@ -87,7 +89,9 @@ impl Cursor<'_> {
                             b'\'' | b'"' | b'?' | b'\\' | b'a' | b'b' | b'f' | b'n' | b'r' | b't'
                             | b'v',
                         ) => self.i += 1,
-                        _ => return Err(format!("bad escape at position {}", self.i)),
+                        _ => {
+                            return Err(Error::config(format!("bad escape at position {}", self.i)))
+                        }
                     }
                 }
                 Some(c)
@@ -97,35 +101,38 @@ impl Cursor<'_> {
                     self.i += 1
                 }
                 Some(c) => {
-                    return Err(format!(
+                    return Err(Error::config(format!(
                         "character {:?} at position {} is not allowed in a quoted name",
                         c as char,
                         self.i + 1
-                    ))
+                    )))
                 }
             }
             n += 1;
         }
         if n == 0 {
-            return Err("empty quoted name".into());
+            return Err(Error::config("empty quoted name"));
         }
         Ok(())
     }
 
-    fn array_indices(&mut self) -> Result<(), String> {
+    fn array_indices(&mut self) -> Result<()> {
         if self.eat(b'[') {
             self.unsigned()?;
             while self.eat(b',') {
                 self.unsigned()?;
             }
             if !self.eat(b']') {
-                return Err(format!("expected ']' at position {}", self.i + 1));
+                return Err(Error::config(format!(
+                    "expected ']' at position {}",
+                    self.i + 1
+                )));
             }
         }
         Ok(())
     }
 
-    fn identifier(&mut self) -> Result<(), String> {
+    fn identifier(&mut self) -> Result<()> {
         self.b_name()?;
         self.array_indices()?;
         while self.eat(b'.') {
@@ -137,7 +144,7 @@ impl Cursor<'_> {
 }
 
 /// Check `name` against the structured-name grammar; Err says where it fails.
-pub fn check_structured_name(name: &str) -> Result<(), String> {
+pub fn check_structured_name(name: &str) -> Result<()> {
     let mut c = Cursor {
         s: name.as_bytes(),
         i: 0,
@@ -149,13 +156,19 @@ pub fn check_structured_name(name: &str) -> Result<(), String> {
             c.unsigned()?;
         }
         if !c.eat(b')') {
-            return Err(format!("expected ')' at position {}", c.i + 1));
+            return Err(Error::config(format!(
+                "expected ')' at position {}",
+                c.i + 1
+            )));
         }
     } else {
         c.identifier()?;
     }
     if c.i != name.len() {
-        return Err(format!("unexpected character at position {}", c.i + 1));
+        return Err(Error::config(format!(
+            "unexpected character at position {}",
+            c.i + 1
+        )));
     }
     Ok(())
 }
