@@ -40,7 +40,7 @@ fn reader(name: &str, log: &Log) -> Mock {
     Mock::new(name, &vars, &[&["u"]], step, log)
 }
 
-fn calls<'a>(log: &'a Log, instance: &str, function: &str) -> Vec<Call> {
+fn calls(log: &Log, instance: &str, function: &str) -> Vec<Call> {
     log.borrow()
         .iter()
         .filter(|c| c.instance == instance && c.function == function)

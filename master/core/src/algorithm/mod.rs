@@ -26,9 +26,9 @@
 //! 5. when h does not divide stop − t0 ([`crate::run::Grid`]): one final round in which
 //!    every instance steps from its last communication point to the stop time (a shorter
 //!    step, the same exchange as above), then the row at the stop time — the rule fmpy's
-//!    `simulate_fmu` applies to one FMU. A slave that cannot handle a variable
-//!    step size (or a slave whose largest step is below its m_i·h) makes such a run an error
-//!    before any slave is initialised;
+//!    `simulate_fmu` applies to one FMU. A slave that cannot handle a variable step size
+//!    makes such a run an error before any slave is initialised (as does, for any run, a
+//!    slave whose largest step is below its m_i·h);
 //! 6. `fmi2Terminate` and `fmi2FreeInstance` for every instance.
 //!
 //! # Failures
