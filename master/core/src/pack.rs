@@ -1,17 +1,20 @@
-//! `cosim pack`: build-output → `.fmu` archives, one per entry of [`REGISTRY`].
+//! Packing FMUs from a cargo workspace's build output: one `.fmu` archive per [`Packable`]
+//! (the list of a workspace's FMUs is the caller's: `cosim pack` holds its own).
 //!
 //! An FMU is `modelDescription.xml` (the hand-written `model-descriptions/<id>.xml`, copied
 //! verbatim), `binaries/linux64/<id>.so` (cargo's `lib<crate>.so`, renamed), and the optional
 //! `resources/` and `documentation/` folders of the FMU crate. Every packed archive is
 //! validated ([`crate::validate::validate_fmu`]); a problem fails the pack.
 
+use crate::archive::ArchiveError;
+use crate::error::{Error, Result};
 use crate::model_description::Problem;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
-/// One packable FMU of this workspace.
+/// One packable FMU of a workspace.
 #[derive(Debug, Clone, Copy)]
 pub struct Packable {
     /// modelIdentifier (archive `<id>.fmu`, binary `<id>.so`, XML `model-descriptions/<id>.xml`).
@@ -21,40 +24,6 @@ pub struct Packable {
     /// The FMU crate folder (may hold `resources/` and `documentation/`).
     pub crate_dir: &'static str,
 }
-
-/// Every FMU this workspace packs; a new FMU is one line here.
-pub const REGISTRY: &[Packable] = &[
-    Packable {
-        id: "mr_damper",
-        cdylib: "libmr_damper_fmu.so",
-        crate_dir: "fmus/mr-damper-fmu",
-    },
-    Packable {
-        id: "building",
-        cdylib: "libbuilding_fmu.so",
-        crate_dir: "fmus/building-fmu",
-    },
-    Packable {
-        id: "shear_building",
-        cdylib: "libshear_building_fmu.so",
-        crate_dir: "fmus/shear-building-fmu",
-    },
-    Packable {
-        id: "ground_motion",
-        cdylib: "libground_motion_fmu.so",
-        crate_dir: "fmus/ground-motion-fmu",
-    },
-    Packable {
-        id: "controller",
-        cdylib: "libcontroller_fmu.so",
-        crate_dir: "fmus/controller-fmu",
-    },
-    Packable {
-        id: "identifier",
-        cdylib: "libidentifier_fmu.so",
-        crate_dir: "fmus/identifier-fmu",
-    },
-];
 
 /// Where to find the workspace and its build output.
 #[derive(Debug, Clone)]
@@ -97,9 +66,9 @@ fn add_tree(
     dir: &Path,
     prefix: &str,
     opts: SimpleFileOptions,
-) -> Result<(), String> {
+) -> Result<()> {
     let mut entries: Vec<_> = fs::read_dir(dir)
-        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .map_err(|e| Error::io("", dir, e))?
         .filter_map(Result::ok)
         .collect();
     entries.sort_by_key(|e| e.file_name());
@@ -109,23 +78,25 @@ fn add_tree(
         if path.is_dir() {
             add_tree(z, &path, &name, opts)?;
         } else {
-            let bytes = fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let bytes = fs::read(&path).map_err(|e| Error::io("", &path, e))?;
             z.start_file(name.as_str(), opts)
-                .map_err(|e| e.to_string())?;
-            z.write_all(&bytes).map_err(|e| e.to_string())?;
+                .map_err(|e| Error::Archive {
+                    archive: path.clone(),
+                    source: ArchiveError::Zip(e.to_string()),
+                })?;
+            z.write_all(&bytes)?;
         }
     }
     Ok(())
 }
 
 /// Pack `p` into `<out>/<id>.fmu` and validate it; returns the archive path.
-pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf, String> {
+pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf> {
     let xml_path = o
         .workspace
         .join("model-descriptions")
         .join(format!("{}.xml", p.id));
-    let xml =
-        fs::read(&xml_path).map_err(|e| format!("cannot read {}: {e}", xml_path.display()))?;
+    let xml = fs::read(&xml_path).map_err(|e| Error::io("cannot read", &xml_path, e))?;
     let so = o.cdylib_path(p);
     let binary = fs::read(&so).map_err(|_| {
         let flag = if o.profile == "release" {
@@ -133,23 +104,28 @@ pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf, String> {
         } else {
             String::new()
         };
-        format!("{} is missing: run `cargo build{flag}` first", so.display())
+        Error::config(format!(
+            "{} is missing: run `cargo build{flag}` first",
+            so.display()
+        ))
     })?;
-    fs::create_dir_all(&o.out).map_err(|e| format!("cannot create {}: {e}", o.out.display()))?;
+    fs::create_dir_all(&o.out).map_err(|e| Error::io("cannot create", &o.out, e))?;
     let fmu = o.out.join(format!("{}.fmu", p.id));
-    let file =
-        fs::File::create(&fmu).map_err(|e| format!("cannot create {}: {e}", fmu.display()))?;
+    let file = fs::File::create(&fmu).map_err(|e| Error::io("cannot create", &fmu, e))?;
     let mut z = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let err = |e: zip::result::ZipError| format!("writing {}: {e}", fmu.display());
+    let err = |e: zip::result::ZipError| Error::Archive {
+        archive: fmu.clone(),
+        source: ArchiveError::Zip(format!("writing {}: {e}", fmu.display())),
+    };
     z.start_file("modelDescription.xml", opts).map_err(err)?;
-    z.write_all(&xml).map_err(|e| e.to_string())?;
+    z.write_all(&xml)?;
     z.start_file(
         format!("binaries/linux64/{}.so", p.id),
         opts.unix_permissions(0o755),
     )
     .map_err(err)?;
-    z.write_all(&binary).map_err(|e| e.to_string())?;
+    z.write_all(&binary)?;
     for folder in ["resources", "documentation"] {
         let dir = o.workspace.join(p.crate_dir).join(folder);
         if dir.is_dir() {
@@ -160,28 +136,28 @@ pub fn pack_one(p: &Packable, o: &PackOptions) -> Result<PathBuf, String> {
     let problems: Vec<Problem> = crate::validate::validate_fmu(&fmu);
     if !problems.is_empty() {
         let list: Vec<String> = problems.iter().map(|p| format!("  {p}")).collect();
-        return Err(format!(
+        return Err(Error::config(format!(
             "{} was packed but fails validation:\n{}",
             fmu.display(),
             list.join("\n")
-        ));
+        )));
     }
     Ok(fmu)
 }
 
-/// Pack every registered FMU (or only `only`).
-pub fn pack_all(o: &PackOptions, only: Option<&str>) -> Result<Vec<PathBuf>, String> {
-    let selected: Vec<&Packable> = REGISTRY
+/// Pack every FMU of `fmus` (or only the one whose id is `only`).
+pub fn pack_all(fmus: &[Packable], o: &PackOptions, only: Option<&str>) -> Result<Vec<PathBuf>> {
+    let selected: Vec<&Packable> = fmus
         .iter()
         .filter(|p| only.is_none_or(|id| id == p.id))
         .collect();
     if selected.is_empty() {
-        let ids: Vec<&str> = REGISTRY.iter().map(|p| p.id).collect();
-        return Err(format!(
+        let ids: Vec<&str> = fmus.iter().map(|p| p.id).collect();
+        return Err(Error::config(format!(
             "no packable FMU called {}; known: {}",
             only.unwrap_or(""),
             ids.join(", ")
-        ));
+        )));
     }
     selected.into_iter().map(|p| pack_one(p, o)).collect()
 }
