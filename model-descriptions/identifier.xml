@@ -4,7 +4,7 @@
   (joint state-parameter), RLS with one forgetting factor, AMFF-RLS and AMFF-RLS-UI (unknown
   input). Inputs: measured floor accelerations a_meas[i], ground acceleration ag, known loads
   p[i]; outputs: estimates k_hat[i], c_hat[i], Bouc-Wen parameters, the unknown input u_hat,
-  forgetting factors lambda_k[i], lambda_c[i]. All 20 floors are always present; entries above
+  forgetting factors lambda_k[i], lambda_c[i], standard deviations sd_k[i], sd_c[i]. All 20 floors are always present; entries above
   n_storeys are ignored (inputs) or 0 (outputs). Estimates change only in fmi2DoStep (no direct
   feedthrough). The contract: fmus/identifier-fmu/tests/contract.rs checks it against
   fmus/identifier-fmu/src/variables.rs, both ways. See docs/identifier.md.
@@ -536,6 +536,88 @@
       <Real unit="N.s/m" start="0.3"/></ScalarVariable>
     <!-- 242 --><ScalarVariable name="input_timing" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="When a_meas set before fmi2DoStep(t, h) was sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later, docs/identifier.md)">
       <Integer start="0" min="0" max="1"/></ScalarVariable>
+    <!-- 243 --><ScalarVariable name="update" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="RLS family (algorithms 5-7): 0 the thesis's forgetting, 1 excitation-aware (forgets only in excited directions and on evidence of change, docs/identifier.md)">
+      <Integer start="0" min="0" max="1"/></ScalarVariable>
+    <!-- 244 --><ScalarVariable name="sd_k[1]" valueReference="1201" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[1] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 245 --><ScalarVariable name="sd_k[2]" valueReference="1202" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[2] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 246 --><ScalarVariable name="sd_k[3]" valueReference="1203" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[3] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 247 --><ScalarVariable name="sd_k[4]" valueReference="1204" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[4] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 248 --><ScalarVariable name="sd_k[5]" valueReference="1205" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[5] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 249 --><ScalarVariable name="sd_k[6]" valueReference="1206" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[6] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 250 --><ScalarVariable name="sd_k[7]" valueReference="1207" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[7] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 251 --><ScalarVariable name="sd_k[8]" valueReference="1208" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[8] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 252 --><ScalarVariable name="sd_k[9]" valueReference="1209" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[9] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 253 --><ScalarVariable name="sd_k[10]" valueReference="1210" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[10] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 254 --><ScalarVariable name="sd_k[11]" valueReference="1211" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[11] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 255 --><ScalarVariable name="sd_k[12]" valueReference="1212" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[12] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 256 --><ScalarVariable name="sd_k[13]" valueReference="1213" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[13] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 257 --><ScalarVariable name="sd_k[14]" valueReference="1214" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[14] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 258 --><ScalarVariable name="sd_k[15]" valueReference="1215" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[15] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 259 --><ScalarVariable name="sd_k[16]" valueReference="1216" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[16] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 260 --><ScalarVariable name="sd_k[17]" valueReference="1217" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[17] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 261 --><ScalarVariable name="sd_k[18]" valueReference="1218" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[18] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 262 --><ScalarVariable name="sd_k[19]" valueReference="1219" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[19] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 263 --><ScalarVariable name="sd_k[20]" valueReference="1220" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[20] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 264 --><ScalarVariable name="sd_c[1]" valueReference="1301" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[1] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 265 --><ScalarVariable name="sd_c[2]" valueReference="1302" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[2] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 266 --><ScalarVariable name="sd_c[3]" valueReference="1303" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[3] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 267 --><ScalarVariable name="sd_c[4]" valueReference="1304" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[4] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 268 --><ScalarVariable name="sd_c[5]" valueReference="1305" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[5] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 269 --><ScalarVariable name="sd_c[6]" valueReference="1306" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[6] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 270 --><ScalarVariable name="sd_c[7]" valueReference="1307" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[7] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 271 --><ScalarVariable name="sd_c[8]" valueReference="1308" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[8] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 272 --><ScalarVariable name="sd_c[9]" valueReference="1309" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[9] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 273 --><ScalarVariable name="sd_c[10]" valueReference="1310" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[10] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 274 --><ScalarVariable name="sd_c[11]" valueReference="1311" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[11] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 275 --><ScalarVariable name="sd_c[12]" valueReference="1312" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[12] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 276 --><ScalarVariable name="sd_c[13]" valueReference="1313" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[13] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 277 --><ScalarVariable name="sd_c[14]" valueReference="1314" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[14] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 278 --><ScalarVariable name="sd_c[15]" valueReference="1315" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[15] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 279 --><ScalarVariable name="sd_c[16]" valueReference="1316" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[16] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 280 --><ScalarVariable name="sd_c[17]" valueReference="1317" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[17] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 281 --><ScalarVariable name="sd_c[18]" valueReference="1318" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[18] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 282 --><ScalarVariable name="sd_c[19]" valueReference="1319" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[19] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 283 --><ScalarVariable name="sd_c[20]" valueReference="1320" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[20] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
+      <Real unit="N.s/m"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -664,6 +746,46 @@
       <Unknown index="163" dependencies=""/>
       <Unknown index="164" dependencies=""/>
       <Unknown index="165" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies=""/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies=""/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies=""/>
+      <Unknown index="263" dependencies=""/>
+      <Unknown index="264" dependencies=""/>
+      <Unknown index="265" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
+      <Unknown index="267" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="42"/>
@@ -790,6 +912,46 @@
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

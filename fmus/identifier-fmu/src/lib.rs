@@ -22,7 +22,7 @@ use variables::{self as vr, N_MAX};
 
 #[derive(Debug, Clone, Copy)]
 struct Params {
-    ints: [i32; 8],
+    ints: [i32; 9],
     reals: [f64; 9],
     m: [f64; N_MAX],
     k0: [f64; N_MAX],
@@ -114,6 +114,15 @@ impl IdentifierFmu {
             sigma_ag: self.real(vr::SIGMA_AG),
             noise_ratio: self.real(vr::NOISE_RATIO),
             seed: self.int(vr::SEED) as u64,
+            excitation_aware: match self.int(vr::UPDATE) {
+                0 => false,
+                1 => true,
+                u => {
+                    return Err(err(format!(
+                        "update = {u} is not 0 (thesis) or 1 (excitation-aware)"
+                    )))
+                }
+            },
         })
     }
 
@@ -168,6 +177,8 @@ impl IdentifierFmu {
                 6 => get(&e.lambda_c),
                 7 => get(&e.x),
                 8 => get(&e.v),
+                12 => get(&e.sd_k),
+                13 => get(&e.sd_c),
                 _ => return None,
             },
         })
@@ -190,7 +201,7 @@ impl Fmi2Model for IdentifierFmu {
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut s = Self {
             par: Params {
-                ints: [0; 8],
+                ints: [0; 9],
                 reals: [0.0; 9],
                 m: [0.0; N_MAX],
                 k0: [0.0; N_MAX],

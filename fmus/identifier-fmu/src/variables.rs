@@ -9,7 +9,8 @@
 //! `lambda_k[i]` 500+i, `lambda_c[i]` 600+i, `x_hat[i]` 700+i, `v_hat[i]` 800+i;
 //! parameters `m[i]` 900+i, `k0[i]` 1000+i, `c0[i]` 1100+i. Integer: `algorithm` 0,
 //! `n_storeys` 1, `preset` 2, `structure` 3, `unknown_floor` 4, `seed` 5, `hysteresis` 6,
-//! `input_timing` 7 (last in `<ModelVariables>`).
+//! `input_timing` 7, `update` 8; then outputs `sd_k[i]` 1200+i, `sd_c[i]` 1300+i (the last
+//! in `<ModelVariables>`).
 //! No output depends directly on an input: estimates change only in `fmi2DoStep`.
 
 use fmi2_export::{ValueRef, VariableSpec};
@@ -41,6 +42,8 @@ pub const V_HAT: ValueRef = 800;
 pub const M: ValueRef = 900;
 pub const K0: ValueRef = 1000;
 pub const C0: ValueRef = 1100;
+pub const SD_K: ValueRef = 1200;
+pub const SD_C: ValueRef = 1300;
 
 pub const ALGORITHM: ValueRef = 0;
 pub const N_STOREYS: ValueRef = 1;
@@ -50,6 +53,7 @@ pub const UNKNOWN_FLOOR: ValueRef = 4;
 pub const SEED: ValueRef = 5;
 pub const HYSTERESIS: ValueRef = 6;
 pub const INPUT_TIMING: ValueRef = 7;
+pub const UPDATE: ValueRef = 8;
 
 /// Every output, with no direct dependencies.
 pub fn feedthrough() -> Vec<(ValueRef, Vec<ValueRef>)> {
@@ -57,7 +61,7 @@ pub fn feedthrough() -> Vec<(ValueRef, Vec<ValueRef>)> {
         .iter()
         .map(|o| (*o, vec![]))
         .collect();
-    for base in [K_HAT, C_HAT, LAMBDA_K, LAMBDA_C, X_HAT, V_HAT] {
+    for base in [K_HAT, C_HAT, LAMBDA_K, LAMBDA_C, X_HAT, V_HAT, SD_K, SD_C] {
         for i in 1..=N_MAX as ValueRef {
             v.push((base + i, vec![]));
         }
@@ -101,6 +105,9 @@ macro_rules! table {
             $(VariableSpec::real_parameter(concat!("k0[", $i, "]"), K0 + $i, 5.0, "N/m", concat!("Initial guess of the stiffness of storey ", $i)),)*
             $(VariableSpec::real_parameter(concat!("c0[", $i, "]"), C0 + $i, 0.3, "N.s/m", concat!("Initial guess of the damping of storey ", $i)),)*
             VariableSpec::integer_parameter("input_timing", INPUT_TIMING, 0, "When a_meas set before fmi2DoStep(t, h) was sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later, docs/identifier.md)").with_min(0.0).with_max(1.0),
+            VariableSpec::integer_parameter("update", UPDATE, 0, "RLS family (algorithms 5-7): 0 the thesis's forgetting, 1 excitation-aware (forgets only in excited directions and on evidence of change, docs/identifier.md)").with_min(0.0).with_max(1.0),
+            $(VariableSpec::real_discrete_output(concat!("sd_k[", $i, "]"), SD_K + $i, "N/m", concat!("Standard deviation of k_hat[", $i, "] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)")),)*
+            $(VariableSpec::real_discrete_output(concat!("sd_c[", $i, "]"), SD_C + $i, "N.s/m", concat!("Standard deviation of c_hat[", $i, "] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)")),)*
         ]
     };
 }

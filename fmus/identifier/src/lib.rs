@@ -8,6 +8,7 @@
 //! | [`ukf`] | UKF and IUKF | (5-14) – (5-20) |
 //! | [`rls`] | RLS with a single forgetting factor | (5-26) – (5-33) |
 //! | [`mff`] | RLS-MFF, AMFF-RLS, AMFF-RLS-UI | (5-37) – (5-53) |
+//! | [`excite`] | excitation-aware (directional) forgetting for the RLS family | Kulhavý 1987 |
 //! | [`models`] | Bouc–Wen SDOF and N-storey linear joint models | (5-21) – (5-25) |
 //! | [`regress`] | RLS regressors from noisy accelerations (leaky integration) | (5-55) – (5-60) |
 //! | [`study`] | simulated, noisy measurements from the `shear-building` presets | §5.3.2, §5.4.3 |
@@ -17,6 +18,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod ekf;
+pub mod excite;
 pub mod linalg;
 pub mod mff;
 pub mod model;

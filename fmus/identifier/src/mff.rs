@@ -41,6 +41,7 @@
 //! identifiable only when m > r (the thesis's condition (i)): for m = r the residual is
 //! absorbed entirely by f̂* and θ never moves (shown in the SDOF study).
 
+use crate::excite::Excitation;
 use crate::linalg::inv_spd;
 use nalgebra::{DMatrix, DVector};
 
@@ -64,6 +65,9 @@ pub struct Mff {
     /// Ceiling on P_i (anti-windup: with φ ≈ 0 and λ < 1, P_i/λ would grow without bound
     /// while the structure is at rest); default P₀.
     pub p_ceiling: DVector<f64>,
+    /// Excitation-aware (directional) forgetting, [`crate::excite`]; `None` = the thesis's
+    /// update.
+    pub excitation: Option<Excitation>,
 }
 
 impl Mff {
@@ -81,6 +85,7 @@ impl Mff {
             f_hat: DVector::zeros(0),
             p_floor: 1e-300,
             p_ceiling: DVector::from_element(n, p0),
+            excitation: None,
         }
     }
 
@@ -118,15 +123,33 @@ impl Mff {
         self
     }
 
+    /// Forget only in excited directions ([`crate::excite`]), sample period `dt`.
+    pub fn excitation_aware(mut self, dt: f64) -> Self {
+        self.excitation = Some(Excitation::new(self.theta.len(), dt));
+        self
+    }
+
     /// One update; returns the error `e_k` (minus `η f̂*` with unknown input).
     pub fn update(&mut self, phi: &DMatrix<f64>, y: &DVector<f64>) -> Result<DVector<f64>, String> {
         let (m, n) = (phi.nrows(), phi.ncols());
-        let d = DVector::from_fn(n, |i, _| self.p[i] / self.lambda[i]);
+        let phi2: Vec<f64> = (0..n).map(|i| phi.column(i).norm_squared()).collect();
+        // the factor applied: λ (thesis) or 1 − (1 − λ)g (excitation-aware)
+        let lam: Vec<f64> = match &mut self.excitation {
+            None => self.lambda.iter().copied().collect(),
+            Some(x) => {
+                let c = x.change((y - phi * &self.theta).norm_squared());
+                x.gates(&phi2)
+                    .iter()
+                    .zip(self.lambda.iter())
+                    .map(|(g, l)| 1.0 - (1.0 - l) * g * c)
+                    .collect()
+            }
+        };
+        let d = DVector::from_fn(n, |i, _| self.p[i] / lam[i]);
         let dphit = DMatrix::from_fn(n, m, |i, j| d[i] * phi[(j, i)]);
         let s = DMatrix::identity(m, m) + phi * &dphit;
         let lstar = &dphit * inv_spd(&s)?;
         let e = y - phi * &self.theta;
-        let phi2: Vec<f64> = (0..n).map(|i| phi.column(i).norm_squared()).collect();
         let mut add = vec![0.0; n];
         let e_used = match &self.eta {
             None => e.clone(),
@@ -148,7 +171,7 @@ impl Mff {
         self.theta += &lstar * &e_used;
         let err2 = e_used.norm_squared();
         for i in 0..n {
-            let (pi, li) = (self.p[i], self.lambda[i]);
+            let (pi, li) = (self.p[i], lam[i]);
             let denom = li + pi * phi2[i];
             if self.adaptive {
                 let lam = 1.0 - err2 / self.xi * (1.0 - pi * phi2[i] / denom);

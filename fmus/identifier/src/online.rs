@@ -126,6 +126,9 @@ pub struct Settings {
     pub sigma_ag: f64,
     pub noise_ratio: f64,
     pub seed: u64,
+    /// RLS family: forgetting only in excited directions ([`crate::excite`]) instead of
+    /// the thesis's update.
+    pub excitation_aware: bool,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -140,6 +143,10 @@ pub struct Estimates {
     /// Kalman filters only: estimated relative displacements and velocities.
     pub x: Vec<f64>,
     pub v: Vec<f64>,
+    /// Standard deviations of k̂, ĉ: Kalman filters `sqrt(P_θθ)`; RLS family
+    /// `sqrt(σ̂² P_θθ)` with σ̂² the running mean squared residual (P is for unit noise).
+    pub sd_k: Vec<f64>,
+    pub sd_c: Vec<f64>,
 }
 
 #[allow(clippy::large_enum_variant)]
@@ -183,6 +190,12 @@ impl Online {
             }
             _ => {}
         }
+        if s.excitation_aware && s.algorithm.is_kalman() {
+            return Err(
+                "the excitation-aware update (update = 1) is for the RLS family (algorithms 5-7)"
+                    .into(),
+            );
+        }
         if s.algorithm == Algorithm::AmffUi && (s.unknown_floor > n || n < 2) {
             return Err("AMFF-RLS-UI needs n_storeys >= 2 (more measurements than unknown inputs) and unknown_floor <= n_storeys".into());
         }
@@ -195,6 +208,8 @@ impl Online {
             u_hat: 0.0,
             x: vec![0.0; n],
             v: vec![0.0; n],
+            sd_k: vec![0.0; n],
+            sd_c: vec![0.0; n],
         };
         Ok(Self {
             rng: Rng::new(s.seed),
@@ -274,7 +289,10 @@ impl Online {
             let t_mem = [2.0, 0.5, 0.5, 0.5];
             // P₀ in the thesis's kN units: SI P_{i,0} = p0·s_i², s = (1e3, 1e3, 1e-3, 1e-3)
             let p0 = [s.p0 * 1e6, s.p0 * 1e6, s.p0 * 1e-6, s.p0 * 1e-6];
-            let d = Driver::new(est, &th0[..np], &p0[..np], h, &t_mem[..np], None);
+            let mut d = Driver::new(est, &th0[..np], &p0[..np], h, &t_mem[..np], None);
+            if s.excitation_aware {
+                d = d.excitation_aware(h);
+            }
             return Engine::Sdof(CorrectorSdof::new(s.m[0], s.bw0[2], h, s.fc), d);
         }
         let reg = ShearRegressor::new(s.m.clone(), h, s.fc);
@@ -286,7 +304,10 @@ impl Online {
         th0.extend(&s.c0);
         let mut t_mem = vec![0.5; n];
         t_mem.extend(vec![2.0; n]);
-        let d = Driver::new(est, &th0, &vec![s.p0; 2 * n], h, &t_mem, eta);
+        let mut d = Driver::new(est, &th0, &vec![s.p0; 2 * n], h, &t_mem, eta);
+        if s.excitation_aware {
+            d = d.excitation_aware(h);
+        }
         Engine::Shear(reg, d)
     }
 
@@ -358,28 +379,33 @@ impl Online {
                     &m_lin
                 };
                 let y = DVector::from_column_slice(&a[..model.ny()]);
-                let x = match self.eng.as_mut().expect("built") {
+                let (x, pd) = match self.eng.as_mut().expect("built") {
                     Engine::E(f) => {
                         f.update(model, &y, &u)?;
                         let x = f.x.as_slice().to_vec();
+                        let pd: Vec<f64> = f.p.diagonal().iter().copied().collect();
                         f.predict(model, &u, t, h);
-                        x
+                        (x, pd)
                     }
                     Engine::U(f) => {
                         f.update(model, &y, &u)?;
                         let x = f.x.as_slice().to_vec();
+                        let pd: Vec<f64> = f.p.diagonal().iter().copied().collect();
                         f.predict(model, &u, t, h)?;
-                        x
+                        (x, pd)
                     }
                     _ => unreachable!(),
                 };
+                let sd = |j: usize| pd[j].max(0.0).sqrt();
                 if s.structure == Structure::BoucWen {
                     (e.x[0], e.v[0], e.c[0], e.k[0]) = (x[0], x[1], x[3], x[4]);
+                    (e.sd_c[0], e.sd_k[0]) = (sd(3), sd(4));
                     e.bw = [x[5], x[6], x[7]];
                 } else {
                     for i in 0..n {
                         (e.x[i], e.v[i]) = (x[2 * i], x[2 * i + 1]);
                         (e.k[i], e.c[i]) = (x[2 * n + i], x[3 * n + i]);
+                        (e.sd_k[i], e.sd_c[i]) = (sd(2 * n + i), sd(3 * n + i));
                     }
                 }
             }
@@ -394,6 +420,7 @@ impl Online {
                     (e.bw[0], e.bw[1]) = (th[2], th[3]);
                 }
                 (e.lambda_c[0], e.lambda_k[0]) = (d.s.lambda(0), d.s.lambda(1));
+                (e.sd_c[0], e.sd_k[0]) = (d.sd(0), d.sd(1));
             }
             Engine::Shear(reg, d) => {
                 let ui = s.algorithm == Algorithm::AmffUi;
@@ -418,6 +445,7 @@ impl Online {
                 for i in 0..n {
                     (e.k[i], e.c[i]) = (th[i], th[n + i]);
                     (e.lambda_k[i], e.lambda_c[i]) = (d.s.lambda(i), d.s.lambda(n + i));
+                    (e.sd_k[i], e.sd_c[i]) = (d.sd(i), d.sd(n + i));
                 }
                 e.u_hat = d.s.f_hat();
             }

@@ -10,6 +10,7 @@
 //!     evaluated in Joseph form (I − LΦ)(P/λ)(I − LΦ)ᵀ + LLᵀ (equal in exact arithmetic)
 //! ```
 
+use crate::excite::Excitation;
 use crate::linalg::{inv_spd, symmetrise};
 use nalgebra::{DMatrix, DVector};
 
@@ -21,6 +22,8 @@ pub struct Rls {
     /// Unknown-input influence matrix η (m × r): Yang, Pan & Lin's LSE-UI with full P.
     pub eta: Option<DMatrix<f64>>,
     pub f_hat: DVector<f64>,
+    /// Excitation-aware forgetting on `‖Φ‖²_F` ([`crate::excite`]); `None` = constant λ.
+    pub excitation: Option<Excitation>,
 }
 
 impl Rls {
@@ -33,6 +36,7 @@ impl Rls {
             lambda,
             eta: None,
             f_hat: DVector::zeros(0),
+            excitation: None,
         }
     }
 
@@ -45,11 +49,24 @@ impl Rls {
         self
     }
 
+    /// Forget only while the data excite ([`crate::excite`]), sample period `dt`.
+    pub fn excitation_aware(mut self, dt: f64) -> Self {
+        self.excitation = Some(Excitation::new(1, dt));
+        self
+    }
+
     /// One update; returns the prior residual `y − Φθ̂_{k−1}`.
     pub fn update(&mut self, phi: &DMatrix<f64>, y: &DVector<f64>) -> Result<DVector<f64>, String> {
         let m = y.len();
         let e = y - phi * &self.theta;
-        let s = DMatrix::identity(m, m) * self.lambda + phi * &self.p * phi.transpose();
+        let lam = match &mut self.excitation {
+            None => self.lambda,
+            Some(x) => {
+                let c = x.change(e.norm_squared());
+                1.0 - (1.0 - self.lambda) * x.gates(&[phi.norm_squared()])[0] * c
+            }
+        };
+        let s = DMatrix::identity(m, m) * lam + phi * &self.p * phi.transpose();
         let l = &self.p * phi.transpose() * inv_spd(&s)?;
         let n = self.theta.len();
         let mut extra = DMatrix::zeros(n, n);
@@ -69,7 +86,7 @@ impl Rls {
         self.theta += &l * &e_used;
         // Joseph form of (I − LΦ)P/λ (unit noise): stays symmetric PSD under round-off
         let ilp = DMatrix::identity(n, n) - &l * phi;
-        self.p = &ilp * &self.p * ilp.transpose() / self.lambda + &l * l.transpose() + extra;
+        self.p = &ilp * &self.p * ilp.transpose() / lam + &l * l.transpose() + extra;
         symmetrise(&mut self.p);
         Ok(e_used)
     }

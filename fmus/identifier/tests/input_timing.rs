@@ -43,6 +43,7 @@ fn settings(algorithm: Algorithm, n: usize, timing: InputTiming) -> Settings {
         sigma_ag: 0.005,
         noise_ratio: 0.02,
         seed: 3,
+        excitation_aware: false,
     }
 }
 

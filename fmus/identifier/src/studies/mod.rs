@@ -7,6 +7,7 @@
 
 pub mod kalman;
 pub mod rls;
+pub mod robust;
 
 /// Time histories of named estimates against the truth.
 #[derive(Debug, Clone, Default)]

@@ -79,6 +79,13 @@ impl Solver {
             Solver::S(s) => s.lambda,
         }
     }
+    /// Diagonal of the (unit-noise) covariance P.
+    pub(crate) fn p_diag(&self, i: usize) -> f64 {
+        match self {
+            Solver::M(m) => m.p[i],
+            Solver::S(s) => s.p[(i, i)],
+        }
+    }
     pub(crate) fn f_hat(&self) -> f64 {
         match self {
             Solver::M(m) => m.f_hat.get(0).copied().unwrap_or(0.0),
@@ -96,6 +103,9 @@ pub(crate) struct Driver {
     ybar: f64,
     w: f64,
     xi_rel: f64,
+    /// Running mean of the squared residual per row, σ̂² (time constant 2 s).
+    sig2: f64,
+    w_sig: f64,
 }
 
 impl Driver {
@@ -135,24 +145,40 @@ impl Driver {
             ybar: 0.0,
             w: dt,
             xi_rel: XI_REL,
+            sig2: 0.0,
+            w_sig: (dt / 2.0).min(1.0),
         }
+    }
+    /// Excitation-aware forgetting ([`crate::excite`]) instead of the thesis's update.
+    pub(crate) fn excitation_aware(mut self, dt: f64) -> Self {
+        self.s = match self.s {
+            Solver::M(m) => Solver::M(m.excitation_aware(dt)),
+            Solver::S(s) => Solver::S(s.excitation_aware(dt)),
+        };
+        self
+    }
+    /// Standard deviation of θ̂_i: `sqrt(σ̂² P_ii)`, σ̂² the running mean squared residual
+    /// per measurement row (P is the covariance for unit noise).
+    pub(crate) fn sd(&self, i: usize) -> f64 {
+        (self.sig2 * self.s.p_diag(i)).max(0.0).sqrt()
     }
     pub(crate) fn step(&mut self, phi: &DMatrix<f64>, y: &DVector<f64>) -> Result<(), String> {
         self.ybar += self.w * (y.norm_squared() - self.ybar);
-        match &mut self.s {
-            Solver::S(s) => {
-                s.update(phi, y)?;
-            }
+        let e = match &mut self.s {
+            Solver::S(s) => s.update(phi, y)?,
             Solver::M(m) => {
                 let lmin = m.lambda_min.clone();
                 if self.k < self.warm {
                     m.lambda_min.fill(1.0);
                 }
                 m.xi = (self.xi_rel * self.ybar).max(1e-300);
-                m.update(phi, y)?;
+                let e = m.update(phi, y)?;
                 m.lambda_min = lmin;
+                e
             }
-        }
+        };
+        let r2 = e.norm_squared() / e.len().max(1) as f64;
+        self.sig2 += self.w_sig * (r2 - self.sig2);
         self.k += 1;
         Ok(())
     }
