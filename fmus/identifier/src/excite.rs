@@ -1,45 +1,61 @@
-//! Excitation-aware forgetting for the RLS family: forget only in the directions the data
-//! currently excite.
+//! Excitation-aware update for the RLS family: learn from what the data say, hold what they
+//! do not.
 //!
-//! With forgetting factor λ < 1 the RLS information `R = P⁻¹` decays as `R_k = λR_{k−1} +
-//! ΦᵀΦ` whether or not the new sample carries information. When the shaking fades, `ΦᵀΦ`
-//! falls to the noise floor, `R` decays to it, `P` grows (to its ceiling), and the estimate
-//! follows the noisy regressors — whose errors-in-variables bias pulls the stiffnesses toward
-//! zero: a false stiffness loss. This is the "estimator wind-up" of exponential forgetting.
+//! # Why the thesis's update drifts
+//! With forgetting factors λ < 1 the information `R = P⁻¹` decays as `R_k = ΛR_{k−1}Λ + ΦᵀΦ`
+//! whether or not the new sample carries information. When the shaking fades the left side
+//! `y` (the inertia forces, white measurement noise on top) falls toward its noise floor, but
+//! the regressors `Φ` (displacements and velocities integrated from noisy accelerations, see
+//! [`crate::regress`]) keep the low-frequency power of the integrated noise. The estimator
+//! keeps forgetting, the old information is replaced by samples that are mostly noise in Φ,
+//! and the errors-in-variables bias of least squares pulls the stiffnesses toward zero: a
+//! false stiffness loss (measured: `results/identification/robust/`).
 //!
-//! The remedy used here is *directional forgetting* (Kulhavý 1987; Bittanti, Bolzern &
-//! Campi 1990): information is discounted only in the directions that the current data
-//! renew, so information about directions the data no longer excite is kept. For the
-//! diagonal (per-parameter) covariances of the multiple-forgetting-factor RLS the direction
-//! of parameter i is its regressor column φ_i, and the rule reads, per parameter,
+//! # The update (`update` = 1 of the FMU)
+//! Per sample, with `π_j` the running power (time constant [`T_POWER`]) of the regressor
+//! column φ_j (j ≤ n) and of the left side y (j = n + 1), `π̄_j` its largest value so far:
 //!
 //! ```text
-//! π_{i,k}  = π_{i,k−1} + w (‖φ_{i,k}‖² − π_{i,k−1})        running power, w = Δt/T_π
-//! π̄_i      = max_{j ≤ k} π_{i,j}                          the strongest excitation so far
-//! g_{i,k}  = min(1, π_{i,k} / (ρ π̄_i))                     excitation of direction i ∈ [0, 1]
-//! λ̃_{i,k} = 1 − (1 − λ_{i,k}) g_{i,k}                     the factor actually applied
+//! g_j   = min(1, π_j / (ρ π̄_j))                      excitation of direction j   (1)
+//! z_k   = ⟨‖e‖²⟩_short / ⟨‖e‖²⟩_long                   residual-power ratio        (2)
+//! c_k   = clamp((z_k − 1)/(z_full − 1), c_min, 1)     evidence of a change
+//! λ̃_i  = 1 − (1 − λ_i) · min(g_i, g_y) · c_k         the factor applied           (3)
+//! w_k   = g_y                                         weight of the sample         (4)
+//! D     = W P W,  W = diag(λ̃_i^{−1/2})               forgetting, full covariance  (5)
+//! Φ̃, ỹ, ẽ = √w (Φ, y, e);  L = DΦ̃ᵀ(I + Φ̃DΦ̃ᵀ)⁻¹;  θ̂ += L ẽ
+//! P     = (I − LΦ̃) D (I − LΦ̃)ᵀ + LLᵀ,  P_ii ≤ P_max (row and column i scaled)   (6)
 //! ```
 //!
-//! i.e. the forgetting rate `1 − λ` is scaled by how strongly direction i is excited now,
-//! relative to the strongest excitation seen (ρ = [`RHO`]: below ρ of the peak power the
-//! data are taken as saying little). With `g = 1` this is the thesis's update; with `g → 0`
-//! it is RLS without forgetting: `P_i` shrinks as information accumulates, never grows, and
-//! the estimate holds. For the single-factor RLS with full P the same gate is applied to
-//! the scalar λ with `π = ‖Φ‖²_F` (the trace of the information added).
+//! λ_i itself still adapts by the thesis's rule (5-43). (1)+(3) are *directional forgetting*
+//! (Kulhavý 1987, "Restricted exponential forgetting in real-time identification",
+//! Automatica 23; Cao & Schwartz 2000, Automatica 36): information is discounted only in
+//! directions the current data renew, measured on the left side y as well because the
+//! integrated noise in Φ looks like excitation. (2) makes the forgetting rate follow the
+//! evidence of a change, as the variable forgetting of Fortescue, Kershenbaum & Ydstie (1981,
+//! Automatica 17) does: with no change the memory is T/c_min. (4) is information weighting:
+//! a sample whose left side is at the noise floor adds (almost) no information, so it can
+//! neither move θ̂ nor shrink P. (6) is the upper bound of the two-sided covariance bound of
+//! Salgado, Goodwin & Middleton (1988, "EFRA", Int. J. Control 47); the lower bound is the
+//! accumulated information itself, which (3) no longer erodes in quiet periods. The full
+//! covariance (the thesis's MFF keeps only its diagonal) is what lets the estimates converge
+//! once the memory is long: with a diagonal P and λ = 1 the gain decays before the coupled
+//! parameters have converged (measured: the estimates froze 10–15 % off).
 //!
-//! The covariance then stays bounded between a lower bound set by the accumulated
-//! information and the upper bound `P₀` (the ceiling of [`crate::mff::Mff`]), the
-//! two-sided bound that Salgado, Goodwin & Middleton (1988, "EFRA") impose explicitly.
+//! With `update` = 0 none of this runs: the thesis's AMFF-RLS, bit for bit.
 
 /// Power averaging time T_π \[s\].
 pub const T_POWER: f64 = 1.0;
 /// Fraction ρ of the peak power below which forgetting is scaled down.
-pub const RHO: f64 = 0.1;
+pub const RHO: f64 = 0.3;
 /// Short and long averaging times of the residual power \[s\].
 pub const T_SHORT: f64 = 0.5;
 pub const T_LONG: f64 = 5.0;
 /// Residual-power ratio z at which forgetting is fully on.
 pub const Z_FULL: f64 = 2.0;
+/// Floor of the change evidence (memory without evidence of change: T/C_MIN).
+pub const C_MIN: f64 = 0.1;
+/// Exponent of the sample weight.
+pub const Q: f64 = 1.0;
 
 /// Per-direction excitation gate `g_i` (module docs).
 #[derive(Debug, Clone)]
@@ -51,6 +67,10 @@ pub struct Excitation {
     e_long: f64,
     /// Residual-power ratio at which forgetting is fully on.
     pub z_full: f64,
+    /// Floor of the change evidence: without evidence, forgetting at this fraction.
+    pub c_min: f64,
+    /// Exponent q of the sample weight `w = g_y^q`.
+    pub q: f64,
     rho: f64,
     bar: Vec<f64>,
     peak: Vec<f64>,
@@ -70,6 +90,8 @@ impl Excitation {
             e_short: 0.0,
             e_long: 0.0,
             z_full: Z_FULL,
+            c_min: C_MIN,
+            q: Q,
             rho,
             bar: vec![0.0; n],
             peak: vec![0.0; n],
@@ -84,7 +106,7 @@ impl Excitation {
             return 1.0;
         }
         let z = self.e_short / self.e_long;
-        ((z - 1.0) / (self.z_full - 1.0)).clamp(0.0, 1.0)
+        ((z - 1.0) / (self.z_full - 1.0)).clamp(self.c_min, 1.0)
     }
 
     /// Update with the powers `‖φ_i‖²` of this sample; returns the gates `g_i`.

@@ -42,7 +42,7 @@
 //! absorbed entirely by f̂* and θ never moves (shown in the SDOF study).
 
 use crate::excite::Excitation;
-use crate::linalg::inv_spd;
+use crate::linalg::{inv_spd, symmetrise};
 use nalgebra::{DMatrix, DVector};
 
 #[derive(Debug, Clone)]
@@ -68,7 +68,12 @@ pub struct Mff {
     /// Excitation-aware (directional) forgetting, [`crate::excite`]; `None` = the thesis's
     /// update.
     pub excitation: Option<Excitation>,
+    /// Full covariance of the excitation-aware update (its diagonal is `p`).
+    pub p_full: Option<DMatrix<f64>>,
 }
+
+/// Largest initial variance of the full covariance (beyond it round-off breaks definiteness).
+pub const P_FULL_MAX: f64 = 1e14;
 
 impl Mff {
     pub fn new(theta0: DVector<f64>, p0: f64, lambda0: f64) -> Self {
@@ -86,6 +91,7 @@ impl Mff {
             p_floor: 1e-300,
             p_ceiling: DVector::from_element(n, p0),
             excitation: None,
+            p_full: None,
         }
     }
 
@@ -125,26 +131,18 @@ impl Mff {
 
     /// Forget only in excited directions ([`crate::excite`]), sample period `dt`.
     pub fn excitation_aware(mut self, dt: f64) -> Self {
-        self.excitation = Some(Excitation::new(self.theta.len(), dt));
+        self.excitation = Some(Excitation::new(self.theta.len() + 1, dt));
         self
     }
 
     /// One update; returns the error `e_k` (minus `η f̂*` with unknown input).
     pub fn update(&mut self, phi: &DMatrix<f64>, y: &DVector<f64>) -> Result<DVector<f64>, String> {
+        if self.excitation.is_some() {
+            return self.update_full(phi, y);
+        }
         let (m, n) = (phi.nrows(), phi.ncols());
         let phi2: Vec<f64> = (0..n).map(|i| phi.column(i).norm_squared()).collect();
-        // the factor applied: λ (thesis) or 1 − (1 − λ)g (excitation-aware)
-        let lam: Vec<f64> = match &mut self.excitation {
-            None => self.lambda.iter().copied().collect(),
-            Some(x) => {
-                let c = x.change((y - phi * &self.theta).norm_squared());
-                x.gates(&phi2)
-                    .iter()
-                    .zip(self.lambda.iter())
-                    .map(|(g, l)| 1.0 - (1.0 - l) * g * c)
-                    .collect()
-            }
-        };
+        let lam: Vec<f64> = self.lambda.iter().copied().collect();
         let d = DVector::from_fn(n, |i, _| self.p[i] / lam[i]);
         let dphit = DMatrix::from_fn(n, m, |i, j| d[i] * phi[(j, i)]);
         let s = DMatrix::identity(m, m) + phi * &dphit;
@@ -180,5 +178,84 @@ impl Mff {
             self.p[i] = (pi / denom + add[i]).clamp(self.p_floor, self.p_ceiling[i]);
         }
         Ok(e_used)
+    }
+
+    /// The excitation-aware update ([`crate::excite`]): the factors `λ̃_i` applied to a full
+    /// covariance, `D = W P W` with `W = diag(λ̃_i^{−1/2})`, then the RLS step on D
+    /// (Joseph form); the unknown input as [`crate::rls::Rls::unknown_input`]; the factors
+    /// adapted by (5-43) from the diagonal of P; `P_ii` bounded by the ceiling (row and
+    /// column i scaled down).
+    fn update_full(
+        &mut self,
+        phi: &DMatrix<f64>,
+        y: &DVector<f64>,
+    ) -> Result<DVector<f64>, String> {
+        let (m, n) = (phi.nrows(), phi.ncols());
+        let phi2: Vec<f64> = (0..n).map(|i| phi.column(i).norm_squared()).collect();
+        let e = y - phi * &self.theta;
+        let x = self.excitation.as_mut().ok_or("no excitation gate")?;
+        let c = x.change(e.norm_squared());
+        let mut pw = phi2.clone();
+        pw.push(y.norm_squared());
+        let g = x.gates(&pw);
+        let lam: Vec<f64> = (0..n)
+            .map(|i| 1.0 - (1.0 - self.lambda[i]) * g[i].min(g[n]) * c)
+            .collect();
+        // information weighting: the sample counts with weight w = g_y^q
+        let sw = g[n].powf(0.5 * x.q);
+        let phi = &(phi * sw);
+        let e = &e * sw;
+        let p = self
+            .p_full
+            .get_or_insert_with(|| DMatrix::from_diagonal(&self.p.map(|v| v.min(P_FULL_MAX))));
+        let p_prior: Vec<f64> = (0..n).map(|i| p[(i, i)]).collect();
+        let d = DMatrix::from_fn(n, n, |i, j| p[(i, j)] / (lam[i] * lam[j]).sqrt());
+        let s = DMatrix::identity(m, m) + phi * &d * phi.transpose();
+        let l = &d * phi.transpose() * inv_spd(&s)?;
+        let mut extra = DMatrix::zeros(n, n);
+        let e_used = match &self.eta {
+            None => e,
+            Some(eta) => {
+                let a = DMatrix::identity(m, m) - phi * &l;
+                let sk = (eta.transpose() * &a * eta)
+                    .try_inverse()
+                    .ok_or("AMFF-RLS-UI: ηᵀ(I − ΦL)η is singular")?;
+                self.f_hat = &sk * eta.transpose() * &a * &e;
+                let le = &l * eta;
+                extra = &le * &sk * le.transpose();
+                &e - eta * &self.f_hat
+            }
+        };
+        self.theta += &l * &e_used;
+        let ilp = DMatrix::identity(n, n) - &l * phi;
+        let mut pn = &ilp * &d * ilp.transpose() + &l * l.transpose() + extra;
+        symmetrise(&mut pn);
+        for i in 0..n {
+            let cap = self.p_ceiling[i].min(P_FULL_MAX);
+            if pn[(i, i)] > cap {
+                let f = (cap / pn[(i, i)]).sqrt();
+                for j in 0..n {
+                    pn[(i, j)] *= f;
+                    pn[(j, i)] *= f;
+                }
+            }
+        }
+        let err2 = e_used.norm_squared();
+        for i in 0..n {
+            if self.adaptive {
+                let (pi, li) = (p_prior[i], self.lambda[i]);
+                let lam = 1.0 - err2 / self.xi * (1.0 - pi * phi2[i] / (li + pi * phi2[i]));
+                self.lambda[i] = lam.clamp(self.lambda_min[i], self.lambda_max[i]);
+            }
+            self.p[i] = pn[(i, i)].max(self.p_floor);
+        }
+        self.p_full = Some(pn);
+        // back to the unweighted sample: residual and unknown input
+        if sw > 0.0 {
+            self.f_hat /= sw;
+            Ok(e_used / sw)
+        } else {
+            Ok(e_used)
+        }
     }
 }

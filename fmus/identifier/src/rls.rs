@@ -51,7 +51,7 @@ impl Rls {
 
     /// Forget only while the data excite ([`crate::excite`]), sample period `dt`.
     pub fn excitation_aware(mut self, dt: f64) -> Self {
-        self.excitation = Some(Excitation::new(1, dt));
+        self.excitation = Some(Excitation::new(2, dt));
         self
     }
 
@@ -59,13 +59,16 @@ impl Rls {
     pub fn update(&mut self, phi: &DMatrix<f64>, y: &DVector<f64>) -> Result<DVector<f64>, String> {
         let m = y.len();
         let e = y - phi * &self.theta;
-        let lam = match &mut self.excitation {
-            None => self.lambda,
+        // excitation-aware ([`crate::excite`]): factor (3) and sample weight (4)
+        let (lam, sw) = match &mut self.excitation {
+            None => (self.lambda, 1.0),
             Some(x) => {
                 let c = x.change(e.norm_squared());
-                1.0 - (1.0 - self.lambda) * x.gates(&[phi.norm_squared()])[0] * c
+                let g = x.gates(&[phi.norm_squared(), y.norm_squared()]);
+                (1.0 - (1.0 - self.lambda) * g[0].min(g[1]) * c, g[1].sqrt())
             }
         };
+        let (phi, e) = (&(phi * sw), &e * sw);
         let s = DMatrix::identity(m, m) * lam + phi * &self.p * phi.transpose();
         let l = &self.p * phi.transpose() * inv_spd(&s)?;
         let n = self.theta.len();
@@ -88,6 +91,12 @@ impl Rls {
         let ilp = DMatrix::identity(n, n) - &l * phi;
         self.p = &ilp * &self.p * ilp.transpose() / lam + &l * l.transpose() + extra;
         symmetrise(&mut self.p);
-        Ok(e_used)
+        // back to the unweighted sample: residual and unknown input
+        if sw > 0.0 {
+            self.f_hat /= sw;
+            Ok(e_used / sw)
+        } else {
+            Ok(e_used)
+        }
     }
 }

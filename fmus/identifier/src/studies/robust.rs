@@ -177,3 +177,21 @@ pub fn score(h: &Histories, nk: usize) -> Score {
         false_drops,
     }
 }
+
+/// Fraction of the samples with `t ≥ t0` at which every stiffness error is within `z`
+/// standard deviations (`sd_k_i` of [`amff`]): how often the confidence output is honest.
+pub fn coverage(h: &Histories, nk: usize, t0: f64, z: f64) -> f64 {
+    let (mut ok, mut all) = (0usize, 0usize);
+    for k in 0..h.t.len() {
+        if h.t[k] < t0 {
+            continue;
+        }
+        all += 1;
+        let inside = (1..=nk).all(|j| {
+            let (i, s) = (h.index(&format!("k{j}")), h.index(&format!("sd_k{j}")));
+            (h.est[i][k] - h.truth[i][k]).abs() <= z * h.est[s][k]
+        });
+        ok += usize::from(inside);
+    }
+    ok as f64 / all.max(1) as f64
+}

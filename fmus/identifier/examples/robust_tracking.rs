@@ -1,0 +1,164 @@
+//! Damage tracking when the excitation fades: the thesis's AMFF-RLS against the
+//! excitation-aware update on the 2DOF and 3DOF damage cases, seeds 1–N (default 20), noise
+//! 1, 3, 5 %; the Kalman filters (UKF, IUKF, their thesis tuning) on the 2DOF cases.
+//! Writes `results/identification/robust/` (`runs.csv` per run, `summary.csv`/`.md`).
+//! `SEEDS=n` runs seeds 1–n.
+
+mod common;
+
+use identifier::studies::kalman::{self, Kf, TWODOF_X0_NEAR};
+use identifier::studies::robust::{amff, coverage, score, Case, Score};
+
+fn main() {
+    let rec = common::el_centro();
+    let n_seeds: u64 = std::env::var("SEEDS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(20);
+    let dir = common::out_dir("robust");
+    let mut runs = common::Table::new(&[
+        "case",
+        "estimator",
+        "noise",
+        "seed",
+        "track_s",
+        "worst_after",
+        "false_drops",
+        "cover_2sd",
+    ]);
+    let mut sum = common::Table::new(&[
+        "case",
+        "estimator",
+        "noise",
+        "drops tracked ≤ 3 s",
+        "median / max tracking time",
+        "median / max worst error after tracking",
+        "runs with no false drop",
+        "false drops (total)",
+        "runs meeting all three targets",
+        "median share of samples within 2 sd",
+    ]);
+    for case in Case::ALL {
+        let s = case.plant(Some(&rec)).expect("plant");
+        let nk = case.masses().len();
+        let mut ests: Vec<(&str, Option<Kf>, bool)> = vec![
+            ("AMFF-RLS (thesis)", None, false),
+            ("AMFF-RLS excitation-aware", None, true),
+        ];
+        if case != Case::ThreeDof {
+            ests.push(("UKF (thesis tuning)", Some(Kf::Ukf), false));
+            ests.push(("IUKF (thesis tuning)", Some(Kf::Iukf), false));
+        }
+        for noise in [0.01, 0.03, 0.05] {
+            for (name, kf, robust) in &ests {
+                let mut sc: Vec<Score> = Vec::new();
+                let mut cov: Vec<f64> = Vec::new();
+                for seed in 1..=n_seeds {
+                    let h = match kf {
+                        None => amff(&s, case, *robust, noise, seed).expect("amff"),
+                        Some(k) => {
+                            kalman::twodof(&s, *k, noise, &TWODOF_X0_NEAR, seed).expect("kf")
+                        }
+                    };
+                    let r = score(&h, nk);
+                    let c = if kf.is_none() {
+                        coverage(&h, nk, 2.0, 2.0)
+                    } else {
+                        f64::NAN
+                    };
+                    runs.row(vec![
+                        case.name().into(),
+                        name.to_string(),
+                        format!("{noise}"),
+                        seed.to_string(),
+                        r.track.map_or("never".into(), |t| format!("{t:.2}")),
+                        format!("{:.4}", r.worst_after),
+                        r.false_drops.to_string(),
+                        format!("{c:.3}"),
+                    ]);
+                    sc.push(r);
+                    cov.push(c);
+                }
+                let n = sc.len();
+                let tracked = sc
+                    .iter()
+                    .filter(|r| r.track.is_some_and(|t| t <= 3.0))
+                    .count();
+                let tt: Vec<f64> = sc
+                    .iter()
+                    .map(|r| r.track.unwrap_or(f64::INFINITY))
+                    .collect();
+                let wa: Vec<f64> = sc
+                    .iter()
+                    .map(|r| {
+                        if r.worst_after.is_nan() {
+                            f64::INFINITY
+                        } else {
+                            r.worst_after
+                        }
+                    })
+                    .collect();
+                let nofalse = sc.iter().filter(|r| r.false_drops == 0).count();
+                let total: usize = sc.iter().map(|r| r.false_drops).sum();
+                let all = sc
+                    .iter()
+                    .filter(|r| {
+                        r.track.is_some_and(|t| t <= 3.0)
+                            && r.worst_after <= 0.10
+                            && r.false_drops == 0
+                    })
+                    .count();
+                let fmt_t = |v: f64| {
+                    if v.is_finite() {
+                        format!("{v:.2} s")
+                    } else {
+                        "never".into()
+                    }
+                };
+                let fmt_e = |v: f64| {
+                    if v.is_finite() {
+                        format!("{:.1} %", 100.0 * v)
+                    } else {
+                        "–".into()
+                    }
+                };
+                sum.row(vec![
+                    case.name().into(),
+                    name.to_string(),
+                    format!("{:.0} %", 100.0 * noise),
+                    format!("{tracked}/{n}"),
+                    format!("{} / {}", fmt_t(median(&tt)), fmt_t(max(&tt))),
+                    format!("{} / {}", fmt_e(median(&wa)), fmt_e(max(&wa))),
+                    format!("{nofalse}/{n}"),
+                    total.to_string(),
+                    format!("{all}/{n}"),
+                    if kf.is_none() {
+                        format!("{:.2}", median(&cov))
+                    } else {
+                        "–".into()
+                    },
+                ]);
+            }
+        }
+    }
+    runs.write(&dir, "runs", "");
+    sum.write(
+        &dir,
+        "summary",
+        &format!(
+            "Seeds 1–{n_seeds} per row. Targets: a real stiffness drop tracked within 10 % in ≤ 3 s; \
+             after that every stiffness within 10 % of the truth to the end; no false drop \
+             larger than 10 %. Scores as defined in the `robust` study module."
+        ),
+    );
+}
+
+fn median(v: &[f64]) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    s[s.len() / 2]
+}
+
+fn max(v: &[f64]) -> f64 {
+    v.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+}
