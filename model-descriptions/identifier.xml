@@ -536,7 +536,7 @@
       <Real unit="N.s/m" start="0.3"/></ScalarVariable>
     <!-- 242 --><ScalarVariable name="input_timing" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="When a_meas set before fmi2DoStep(t, h) was sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later, docs/identifier.md)">
       <Integer start="0" min="0" max="1"/></ScalarVariable>
-    <!-- 243 --><ScalarVariable name="update" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="RLS family (algorithms 5-7): 0 the thesis's forgetting, 1 excitation-aware (forgets only in excited directions and on evidence of change, docs/identifier.md)">
+    <!-- 243 --><ScalarVariable name="update" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="0 the thesis's update, 1 excitation-aware: RLS family forgets, Kalman filters open the parameter noise, only while the data excite and show a change (docs/identifier.md)">
       <Integer start="0" min="0" max="1"/></ScalarVariable>
     <!-- 244 --><ScalarVariable name="sd_k[1]" valueReference="1201" causality="output" variability="discrete" initial="calculated" description="Standard deviation of k_hat[1] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
       <Real unit="N/m"/></ScalarVariable>

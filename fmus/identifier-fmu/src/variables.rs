@@ -105,7 +105,7 @@ macro_rules! table {
             $(VariableSpec::real_parameter(concat!("k0[", $i, "]"), K0 + $i, 5.0, "N/m", concat!("Initial guess of the stiffness of storey ", $i)),)*
             $(VariableSpec::real_parameter(concat!("c0[", $i, "]"), C0 + $i, 0.3, "N.s/m", concat!("Initial guess of the damping of storey ", $i)),)*
             VariableSpec::integer_parameter("input_timing", INPUT_TIMING, 0, "When a_meas set before fmi2DoStep(t, h) was sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later, docs/identifier.md)").with_min(0.0).with_max(1.0),
-            VariableSpec::integer_parameter("update", UPDATE, 0, "RLS family (algorithms 5-7): 0 the thesis's forgetting, 1 excitation-aware (forgets only in excited directions and on evidence of change, docs/identifier.md)").with_min(0.0).with_max(1.0),
+            VariableSpec::integer_parameter("update", UPDATE, 0, "0 the thesis's update, 1 excitation-aware: RLS family forgets, Kalman filters open the parameter noise, only while the data excite and show a change (docs/identifier.md)").with_min(0.0).with_max(1.0),
             $(VariableSpec::real_discrete_output(concat!("sd_k[", $i, "]"), SD_K + $i, "N/m", concat!("Standard deviation of k_hat[", $i, "] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)")),)*
             $(VariableSpec::real_discrete_output(concat!("sd_c[", $i, "]"), SD_C + $i, "N.s/m", concat!("Standard deviation of c_hat[", $i, "] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)")),)*
         ]

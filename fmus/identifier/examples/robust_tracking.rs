@@ -1,6 +1,7 @@
 //! Damage tracking when the excitation fades: the thesis's AMFF-RLS against the
 //! excitation-aware update on the 2DOF and 3DOF damage cases, seeds 1–N (default 20), noise
-//! 1, 3, 5 %; the Kalman filters (UKF, IUKF, their thesis tuning) on the 2DOF cases.
+//! 1, 3, 5 %; the four Kalman filters (thesis tuning) and their excitation-aware parameter
+//! noise on the 2DOF cases.
 //! Writes `results/identification/robust/` (`runs.csv` per run, `summary.csv`/`.md`).
 //! `SEEDS=n` runs seeds 1–n.
 
@@ -42,12 +43,14 @@ fn main() {
         let s = case.plant(Some(&rec)).expect("plant");
         let nk = case.masses().len();
         let mut ests: Vec<(&str, Option<Kf>, bool)> = vec![
-            ("AMFF-RLS (thesis)", None, false),
+            ("AMFF-RLS", None, false),
             ("AMFF-RLS excitation-aware", None, true),
         ];
         if case != Case::ThreeDof {
-            ests.push(("UKF (thesis tuning)", Some(Kf::Ukf), false));
-            ests.push(("IUKF (thesis tuning)", Some(Kf::Iukf), false));
+            for kf in Kf::ALL {
+                ests.push((kf.name(), Some(kf), false));
+                ests.push((kf_robust_name(kf), Some(kf), true));
+            }
         }
         for noise in [0.01, 0.03, 0.05] {
             for (name, kf, robust) in &ests {
@@ -57,7 +60,8 @@ fn main() {
                     let h = match kf {
                         None => amff(&s, case, *robust, noise, seed).expect("amff"),
                         Some(k) => {
-                            kalman::twodof(&s, *k, noise, &TWODOF_X0_NEAR, seed).expect("kf")
+                            kalman::twodof_robust(&s, *k, noise, &TWODOF_X0_NEAR, seed, *robust)
+                                .expect("kf")
                         }
                     };
                     let r = score(&h, nk);
@@ -151,6 +155,15 @@ fn main() {
              larger than 10 %. Scores as defined in the `robust` study module."
         ),
     );
+}
+
+fn kf_robust_name(kf: Kf) -> &'static str {
+    match kf {
+        Kf::Ekf => "EKF excitation-aware",
+        Kf::Iekf => "IEKF excitation-aware",
+        Kf::Ukf => "UKF excitation-aware",
+        Kf::Iukf => "IUKF excitation-aware",
+    }
 }
 
 fn median(v: &[f64]) -> f64 {

@@ -39,6 +39,7 @@
 //! `RMS_so_far` is the running RMS from the start (the study code uses the whole-record RMS,
 //! which an online block cannot know). Or add noise upstream and leave `noise_ratio` = 0.
 
+use crate::excite_kf::ParamNoise;
 use crate::models::{BoucWenSdof, ShearLinear};
 use crate::regress::{CorrectorSdof, ShearRegressor};
 use crate::studies::rls::{Driver, Est};
@@ -126,8 +127,9 @@ pub struct Settings {
     pub sigma_ag: f64,
     pub noise_ratio: f64,
     pub seed: u64,
-    /// RLS family: forgetting only in excited directions ([`crate::excite`]) instead of
-    /// the thesis's update.
+    /// RLS family: forgetting only in excited directions ([`crate::excite`]); Kalman
+    /// filters: parameter noise on evidence of a change ([`crate::excite_kf`]); `false`: the
+    /// thesis's update.
     pub excitation_aware: bool,
 }
 
@@ -167,6 +169,8 @@ pub struct Online {
     dt: f64,
     /// `StepEnd`: the response received at the previous step (y_k for the next one).
     held: Vec<f64>,
+    /// Kalman filters with `excitation_aware`: the parameter noise ([`crate::excite_kf`]).
+    kf_gate: Option<ParamNoise>,
 }
 
 fn diag(v: &[f64]) -> DMatrix<f64> {
@@ -189,12 +193,6 @@ impl Online {
                 return Err("structure 2 (force form): only AMFF-RLS (6); with unknown ground motion it is not identifiable".into())
             }
             _ => {}
-        }
-        if s.excitation_aware && s.algorithm.is_kalman() {
-            return Err(
-                "the excitation-aware update (update = 1) is for the RLS family (algorithms 5-7)"
-                    .into(),
-            );
         }
         if s.algorithm == Algorithm::AmffUi && (s.unknown_floor > n || n < 2) {
             return Err("AMFF-RLS-UI needs n_storeys >= 2 (more measurements than unknown inputs) and unknown_floor <= n_storeys".into());
@@ -219,6 +217,7 @@ impl Online {
             est,
             dt: 0.0,
             held: vec![0.0; n],
+            kf_gate: None,
             s,
         })
     }
@@ -227,7 +226,7 @@ impl Online {
         &self.est
     }
 
-    fn build(&self, h: f64) -> Engine {
+    fn build(&mut self, h: f64) -> Engine {
         let s = &self.s;
         let n = s.m.len();
         let sc = |v: f64, d: f64| if v.abs() > 0.0 { 2.0 * v.abs() } else { d };
@@ -268,6 +267,16 @@ impl Online {
                 n
             };
             let r = vec![s.sigma_a.powi(2).max(1e-12); ny];
+            if s.excitation_aware {
+                let idx: Vec<usize> = if s.structure == Structure::BoucWen {
+                    (3..8).collect()
+                } else {
+                    (2 * n..4 * n).collect()
+                };
+                let s2: Vec<f64> = idx.iter().map(|&j| p0[j]).collect();
+                let qb: Vec<f64> = idx.iter().map(|&j| q[j]).collect();
+                self.kf_gate = Some(ParamNoise::new(h, idx, s2, qb));
+            }
             let x0 = DVector::from_vec(x0);
             return match s.algorithm {
                 Algorithm::Ekf => Engine::E(Ekf::new(x0, diag(&p0), diag(&q), diag(&r))),
@@ -379,6 +388,17 @@ impl Online {
                     &m_lin
                 };
                 let y = DVector::from_column_slice(&a[..model.ny()]);
+                if let Some(g) = self.kf_gate.as_mut() {
+                    let (x, q, pm) = match self.eng.as_mut().expect("built") {
+                        Engine::E(f) => (&f.x, &mut f.q, &mut f.p),
+                        Engine::U(f) => (&f.x, &mut f.q, &mut f.p),
+                        _ => unreachable!(),
+                    };
+                    let mut yh = vec![0.0; model.ny()];
+                    model.h(x.as_slice(), &u, &mut yh);
+                    let innov2: f64 = y.iter().zip(&yh).map(|(a, b)| (a - b).powi(2)).sum();
+                    g.apply(innov2, y.norm_squared(), q, pm);
+                }
                 let (x, pd) = match self.eng.as_mut().expect("built") {
                     Engine::E(f) => {
                         f.update(model, &y, &u)?;

@@ -9,6 +9,7 @@
 //! [`Tuning::default`], η = 0.5.
 
 use super::Histories;
+use crate::excite_kf::ParamNoise;
 use crate::models::{BoucWenSdof, ShearLinear};
 use crate::study::{el_centro, measure, simulate, Sampled};
 use crate::{Ekf, Model, Ukf};
@@ -76,6 +77,24 @@ pub fn run<M: Model>(
     u: &[Vec<f64>],
     dt: f64,
 ) -> Result<Vec<Vec<f64>>, String> {
+    run_gated(m, kf, tune, x0, p0, q, r, y, u, dt, None)
+}
+
+/// [`run`] with the excitation-aware parameter noise of [`crate::excite_kf`] (`None`: [`run`]).
+#[allow(clippy::too_many_arguments)]
+pub fn run_gated<M: Model>(
+    m: &M,
+    kf: Kf,
+    tune: Tuning,
+    x0: &[f64],
+    p0: &[f64],
+    q: &[f64],
+    r: &[f64],
+    y: &[Vec<f64>],
+    u: &[Vec<f64>],
+    dt: f64,
+    mut gate: Option<ParamNoise>,
+) -> Result<Vec<Vec<f64>>, String> {
     let d = |v: &[f64]| DMatrix::from_diagonal(&DVector::from_column_slice(v));
     let x0 = DVector::from_column_slice(x0);
     let mut f = match kf {
@@ -92,6 +111,16 @@ pub fn run<M: Model>(
     for k in 0..y.len() {
         let yk = DVector::from_column_slice(&y[k]);
         let t = k as f64 * dt;
+        if let Some(g) = gate.as_mut() {
+            let (x, q, p) = match &mut f {
+                Filter::E(e) => (&e.x, &mut e.q, &mut e.p),
+                Filter::U(e) => (&e.x, &mut e.q, &mut e.p),
+            };
+            let mut yh = vec![0.0; y[k].len()];
+            m.h(x.as_slice(), &u[k], &mut yh);
+            let innov2: f64 = y[k].iter().zip(&yh).map(|(a, b)| (a - b).powi(2)).sum();
+            g.apply(innov2, yk.norm_squared(), q, p);
+        }
         match &mut f {
             Filter::E(e) => {
                 e.update(m, &yk, &u[k])?;
@@ -166,6 +195,18 @@ pub fn twodof(s: &Sampled, kf: Kf, noise: f64, x0: &[f64], seed: u64) -> Result<
     twodof_with(s, kf, Tuning::default(), noise, x0, seed)
 }
 
+/// [`twodof`] with the excitation-aware parameter noise ([`crate::excite_kf`]) if `robust`.
+pub fn twodof_robust(
+    s: &Sampled,
+    kf: Kf,
+    noise: f64,
+    x0: &[f64],
+    seed: u64,
+    robust: bool,
+) -> Result<Histories, String> {
+    twodof_impl(s, kf, Tuning::default(), noise, x0, seed, robust)
+}
+
 /// [`twodof`] with IUKF settings.
 pub fn twodof_with(
     s: &Sampled,
@@ -174,6 +215,18 @@ pub fn twodof_with(
     noise: f64,
     x0: &[f64],
     seed: u64,
+) -> Result<Histories, String> {
+    twodof_impl(s, kf, tune, noise, x0, seed, false)
+}
+
+fn twodof_impl(
+    s: &Sampled,
+    kf: Kf,
+    tune: Tuning,
+    noise: f64,
+    x0: &[f64],
+    seed: u64,
+    robust: bool,
 ) -> Result<Histories, String> {
     let me = measure(s, noise, seed);
     let m = ShearLinear { m: vec![1.0, 1.0] };
@@ -191,7 +244,17 @@ pub fn twodof_with(
         .map(|k| vec![me.a[0][k], me.a[1][k]])
         .collect();
     let u: Vec<Vec<f64>> = me.ag.iter().map(|v| vec![*v, 0.0, 0.0]).collect();
-    let xs = run(&m, kf, tune, x0, &p0, &q, &r, &y, &u, s.dt)?;
+    let gate = robust.then(|| {
+        let idx: Vec<usize> = (4..8).collect();
+        let s2: Vec<f64> = idx.iter().map(|&j| sc[j] * sc[j]).collect();
+        ParamNoise::new(
+            s.dt,
+            idx,
+            s2.clone(),
+            s2.iter().map(|v| 1e-10 * v).collect(),
+        )
+    });
+    let xs = run_gated(&m, kf, tune, x0, &p0, &q, &r, &y, &u, s.dt, gate)?;
     let mut h = Histories::new(&["x1", "v1", "x2", "v2", "k1", "k2", "c1", "c2"]);
     for (k, x) in xs.iter().enumerate() {
         let tr = [

@@ -10,8 +10,8 @@
 //! - worst error after tracking: the largest |relative error| of *every* stiffness estimate
 //!   from the moment the last real drop is tracked to the end of the record;
 //! - false drops: episodes in which a stiffness estimate falls more than 10 % below its
-//!   truth, counted once it has first come within 10 % and outside the 3 s after each real
-//!   step of that stiffness.
+//!   truth, counted once it has first stayed within 10 % for 1 s (initial convergence is not
+//!   monitoring) and outside the 3 s after each real step of that stiffness.
 
 use super::rls::{plant, Driver, Est};
 use super::Histories;
@@ -147,10 +147,16 @@ pub fn score(h: &Histories, nk: usize) -> Score {
         }
         let excluded = |k: usize| steps.iter().any(|&s| t[k] >= t[s] && t[k] < t[s] + 3.0);
         let mut converged = false;
+        let mut since: Option<f64> = None;
         let mut low = false;
         for k in 0..n {
             let rel = (est[k] - tr[k]) / tr[k];
-            if rel.abs() <= 0.10 {
+            since = if rel.abs() <= 0.10 {
+                since.or(Some(t[k]))
+            } else {
+                None
+            };
+            if since.is_some_and(|s| t[k] - s >= 1.0) {
                 converged = true;
             }
             let now_low = converged && rel < -0.10 && !excluded(k);

@@ -1,0 +1,172 @@
+//! The excitation-aware update of the RLS family against the thesis's AMFF-RLS on the
+//! chapter-5 damage cases (two noise seeds per case and noise level), and its confidence
+//! output, and the excitation-aware Kalman filters. Needs `../shared/data/ground-motions/elcentro_1940_ns.txt` beside the repository
+//! (a missing record fails, it does not skip). The truth is the simulated structure's own
+//! stiffness history (`shear-building` presets 5–7), independent of the estimators.
+
+use identifier::online::{Algorithm, InputTiming, Online, Settings, Structure};
+use identifier::studies::robust::{amff, score, Case};
+use identifier::studies::Histories;
+use identifier::study::EL_CENTRO_FILE;
+use std::path::PathBuf;
+
+fn record() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/data/ground-motions")
+        .join(EL_CENTRO_FILE)
+}
+
+/// Largest |relative error| of every stiffness estimate over `t ≥ t0`.
+fn worst_from(h: &Histories, nk: usize, t0: f64) -> f64 {
+    let mut w: f64 = 0.0;
+    for j in 1..=nk {
+        let i = h.index(&format!("k{j}"));
+        for k in 0..h.t.len() {
+            if h.t[k] >= t0 {
+                w = w.max(((h.est[i][k] - h.truth[i][k]) / h.truth[i][k]).abs());
+            }
+        }
+    }
+    w
+}
+
+#[test]
+fn excitation_aware_update_tracks_real_drops_within_3s_where_the_thesis_update_does_not() {
+    let cases = [
+        (Case::TwoDof1, [0.01, 0.03]),
+        (Case::TwoDof2, [0.01, 0.03]),
+        (Case::ThreeDof, [0.01, 0.01]),
+    ];
+    for (case, noises) in cases {
+        let s = case.plant(Some(&record())).expect("plant");
+        let nk = case.masses().len();
+        for noise in noises {
+            for seed in [1, 2] {
+                let new = score(&amff(&s, case, true, noise, seed).unwrap(), nk);
+                assert!(
+                    new.track.is_some_and(|t| t <= 3.0),
+                    "{} {noise} seed {seed}: new update tracked after {:?}",
+                    case.name(),
+                    new.track
+                );
+                let old = score(&amff(&s, case, false, noise, seed).unwrap(), nk);
+                assert!(
+                    !old.track.is_some_and(|t| t <= 3.0),
+                    "{} {noise} seed {seed}: thesis update tracked after {:?}",
+                    case.name(),
+                    old.track
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn excitation_aware_update_holds_the_2dof_estimates_when_the_shaking_fades() {
+    // 2DOF case 1 at 3 % noise: from 15 s to the end the El Centro shaking fades
+    let case = Case::TwoDof1;
+    let s = case.plant(Some(&record())).expect("plant");
+    for seed in [1, 2] {
+        let new = amff(&s, case, true, 0.03, seed).unwrap();
+        let w = worst_from(&new, 2, 15.0);
+        assert!(w < 0.10, "seed {seed}: new update off by {w:.3} after 15 s");
+        let old = amff(&s, case, false, 0.03, seed).unwrap();
+        let w = worst_from(&old, 2, 15.0);
+        assert!(
+            w > 0.30,
+            "seed {seed}: thesis update off by only {w:.3} after 15 s"
+        );
+    }
+}
+
+#[test]
+fn standard_deviations_shrink_with_information_and_grow_after_a_change() {
+    let case = Case::TwoDof1;
+    let s = case.plant(Some(&record())).expect("plant");
+    let h = amff(&s, case, true, 0.01, 1).unwrap();
+    let sd = h.index("sd_k2");
+    let at = |t: f64| h.est[sd][h.t.iter().position(|x| *x >= t).unwrap()];
+    // before the drop the estimate is informed (sd < 1 % of k2 = 10)
+    assert!(at(4.9) > 0.0 && at(4.9) < 0.1, "sd before: {}", at(4.9));
+    // the drop at 5 s raises the residual, hence σ̂ and the forgotten P: a larger sd
+    assert!(at(5.5) > 3.0 * at(4.9), "sd {} → {}", at(4.9), at(5.5));
+}
+
+fn settings(algorithm: Algorithm, excitation_aware: bool) -> Settings {
+    Settings {
+        algorithm,
+        input_timing: InputTiming::StepStart,
+        structure: Structure::Linear,
+        m: vec![1.0; 2],
+        k0: vec![5.0; 2],
+        c0: vec![0.2; 2],
+        bw0: [0.0, 0.5, 1.0],
+        hysteresis: false,
+        unknown_floor: 0,
+        p0: 1e10,
+        lambda_sff: 0.95,
+        fc: 0.05,
+        sigma_a: 0.01,
+        sigma_ag: 0.005,
+        noise_ratio: 0.0,
+        seed: 1,
+        excitation_aware,
+    }
+}
+
+#[test]
+fn excitation_aware_kalman_filters_track_the_2dof_drop_and_hold() {
+    use identifier::studies::kalman::{twodof_robust, Kf, TWODOF_X0_NEAR};
+    let case = Case::TwoDof1;
+    let s = case.plant(Some(&record())).expect("plant");
+    for noise in [0.01, 0.03] {
+        for seed in [1, 2] {
+            let h = twodof_robust(&s, Kf::Ukf, noise, &TWODOF_X0_NEAR, seed, true).unwrap();
+            let new = score(&h, 2);
+            assert!(
+                new.track.is_some_and(|t| t <= 3.0)
+                    && new.worst_after <= 0.10
+                    && new.false_drops == 0,
+                "UKF {noise} seed {seed}: {new:?}"
+            );
+            let h = twodof_robust(&s, Kf::Ukf, noise, &TWODOF_X0_NEAR, seed, false).unwrap();
+            let old = score(&h, 2);
+            assert!(
+                !old.track.is_some_and(|t| t <= 3.0),
+                "thesis UKF {noise} seed {seed}: {old:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_algorithm_accepts_the_excitation_aware_update_online() {
+    // on a constant-free-vibration record the update runs for every algorithm and reports
+    // finite estimates and standard deviations
+    for a in [
+        Algorithm::Ekf,
+        Algorithm::Iekf,
+        Algorithm::Ukf,
+        Algorithm::Iukf,
+        Algorithm::Rls,
+        Algorithm::Amff,
+        Algorithm::AmffUi,
+    ] {
+        let mut o = Online::new(settings(a, true)).expect("settings");
+        for k in 0..200 {
+            let t = k as f64 * 0.01;
+            let ag = (7.0 * t).sin();
+            o.step(t, 0.01, &[-0.5 * ag, -0.8 * ag], ag, &[0.0, 0.0])
+                .expect("step");
+        }
+        let e = o.estimates();
+        assert!(
+            e.k.iter()
+                .chain(&e.sd_k)
+                .chain(&e.sd_c)
+                .all(|v| v.is_finite()),
+            "{a:?}: {e:?}"
+        );
+        assert!(e.sd_k.iter().all(|v| *v > 0.0), "{a:?}: sd {:?}", e.sd_k);
+    }
+}
