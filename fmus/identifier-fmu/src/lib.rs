@@ -9,7 +9,9 @@
 //! set one step earlier (those set at t are the structure's at t + h under Gauss–Seidel);
 //! the outputs then hold the estimates after that sample. `preset` 1–7 replaces
 //! the structure parameters (masses, initial guesses, P₀, unknown floor) by those of the
-//! thesis study of `shear_building` preset 1–7 (docs/identifier.md).
+//! thesis study of `shear_building` preset 1–7 (docs/identifier.md). `update` 0 runs the
+//! thesis's update, 1 the excitation-aware one; `sd_k[i]`, `sd_c[i]` are the estimates'
+//! standard deviations.
 
 pub mod variables;
 

@@ -37,6 +37,11 @@ fn ag(t: f64) -> f64 {
 
 /// The identifier FMU (preset, algorithm) on the shear_building preset, 20 s at 100 Hz.
 fn run(plant: i32, algorithm: i32, noise: f64) -> IdentifierFmu {
+    run_with(plant, algorithm, noise, &[])
+}
+
+/// [`run`] with further parameters set before initialisation.
+fn run_with(plant: i32, algorithm: i32, noise: f64, extra: &[(&str, f64)]) -> IdentifierFmu {
     let cfg = (preset(plant).unwrap().build)();
     let n = cfg.n();
     let mut b = ShearBuilding::new(cfg, 0.0).unwrap();
@@ -50,6 +55,9 @@ fn run(plant: i32, algorithm: i32, noise: f64) -> IdentifierFmu {
     set(&mut m, "algorithm", algorithm as f64);
     set(&mut m, "noise_ratio", noise);
     set(&mut m, "sigma_a", 0.02);
+    for (name, v) in extra {
+        set(&mut m, name, *v);
+    }
     m.setup_experiment(&Experiment {
         start_time: 0.0,
         stop_time: None,
@@ -131,4 +139,38 @@ fn an_unknown_input_timing_is_refused_at_initialisation() {
     m.enter_initialization().unwrap();
     let e = m.exit_initialization().unwrap_err();
     assert!(format!("{e:?}").contains("input_timing = 2"), "{e:?}");
+}
+
+#[test]
+fn the_excitation_aware_update_and_the_standard_deviations_through_the_adapter() {
+    // AMFF-RLS and UKF with update = 1 on the 2DOF damage case (k2 10 → 5 at 5 s)
+    for alg in [6, 3] {
+        let m = run_with(5, alg, 0.01, &[("update", 1.0)]);
+        let k2 = m.get_real(vr::K_HAT + 2).unwrap();
+        let sd2 = m.get_real(vr::SD_K + 2).unwrap();
+        assert!(
+            (k2 - 5.0).abs() < 0.05 * 5.0,
+            "algorithm {alg}: k_hat[2] = {k2}"
+        );
+        assert!(
+            sd2 > 0.0 && sd2 < 0.05 * 5.0,
+            "algorithm {alg}: sd_k[2] = {sd2}"
+        );
+        // storeys above n_storeys report 0
+        assert_eq!(m.get_real(vr::SD_K + 3).unwrap(), 0.0);
+    }
+}
+
+#[test]
+fn an_unknown_update_is_refused_at_initialisation() {
+    let ctx = InstantiateContext {
+        instance_name: "id".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    let mut m = IdentifierFmu::instantiate(&ctx).unwrap();
+    set(&mut m, "update", 2.0);
+    m.enter_initialization().unwrap();
+    let e = m.exit_initialization().unwrap_err();
+    assert!(format!("{e:?}").contains("update = 2"), "{e:?}");
 }

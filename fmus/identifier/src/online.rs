@@ -34,6 +34,11 @@
 //! | 6 | AMFF-RLS | linear storeys, or SDOF force form (5-55) | `[k…, c…]` / `[c, k(, β, γ)]` |
 //! | 7 | AMFF-RLS-UI | linear storeys | `[k…, c…]` + unknown input |
 //!
+//! [`Settings::excitation_aware`] (`update` = 1 of the FMU) replaces the thesis's update by the
+//! excitation-aware one: [`crate::excite`] for the RLS family, [`crate::excite_kf`] for the
+//! Kalman filters. [`Estimates::sd_k`], [`Estimates::sd_c`] are the standard deviations of the
+//! estimates (Kalman filters from their covariance; RLS family scaled by σ̂²).
+//!
 //! Measurement noise may be added here (`noise_ratio` > 0): each channel gets
 //! `ratio · RMS_so_far(channel) · N(0,1)` with a seeded generator ([`ground_motion::Rng`]);
 //! `RMS_so_far` is the running RMS from the start (the study code uses the whole-record RMS,
