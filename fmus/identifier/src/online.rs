@@ -34,11 +34,17 @@
 //! | 6 | AMFF-RLS | linear storeys, or SDOF force form (5-55) | `[k…, c…]` / `[c, k(, β, γ)]` |
 //! | 7 | AMFF-RLS-UI | linear storeys | `[k…, c…]` + unknown input |
 //!
+//! [`Settings::excitation_aware`] (`update` = 1 of the FMU) replaces the thesis's update by the
+//! excitation-aware one: [`crate::excite`] for the RLS family, [`crate::excite_kf`] for the
+//! Kalman filters. [`Estimates::sd_k`], [`Estimates::sd_c`] are the standard deviations of the
+//! estimates (Kalman filters from their covariance; RLS family scaled by σ̂²).
+//!
 //! Measurement noise may be added here (`noise_ratio` > 0): each channel gets
 //! `ratio · RMS_so_far(channel) · N(0,1)` with a seeded generator ([`ground_motion::Rng`]);
 //! `RMS_so_far` is the running RMS from the start (the study code uses the whole-record RMS,
 //! which an online block cannot know). Or add noise upstream and leave `noise_ratio` = 0.
 
+use crate::excite_kf::ParamNoise;
 use crate::models::{BoucWenSdof, ShearLinear};
 use crate::regress::{CorrectorSdof, ShearRegressor};
 use crate::studies::rls::{Driver, Est};
@@ -126,6 +132,10 @@ pub struct Settings {
     pub sigma_ag: f64,
     pub noise_ratio: f64,
     pub seed: u64,
+    /// RLS family: forgetting only in excited directions ([`crate::excite`]); Kalman
+    /// filters: parameter noise on evidence of a change ([`crate::excite_kf`]); `false`: the
+    /// thesis's update.
+    pub excitation_aware: bool,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -140,6 +150,10 @@ pub struct Estimates {
     /// Kalman filters only: estimated relative displacements and velocities.
     pub x: Vec<f64>,
     pub v: Vec<f64>,
+    /// Standard deviations of k̂, ĉ: Kalman filters `sqrt(P_θθ)`; RLS family
+    /// `sqrt(σ̂² P_θθ)` with σ̂² the running mean squared residual (P is for unit noise).
+    pub sd_k: Vec<f64>,
+    pub sd_c: Vec<f64>,
 }
 
 #[allow(clippy::large_enum_variant)]
@@ -160,6 +174,8 @@ pub struct Online {
     dt: f64,
     /// `StepEnd`: the response received at the previous step (y_k for the next one).
     held: Vec<f64>,
+    /// Kalman filters with `excitation_aware`: the parameter noise ([`crate::excite_kf`]).
+    kf_gate: Option<ParamNoise>,
 }
 
 fn diag(v: &[f64]) -> DMatrix<f64> {
@@ -195,6 +211,8 @@ impl Online {
             u_hat: 0.0,
             x: vec![0.0; n],
             v: vec![0.0; n],
+            sd_k: vec![0.0; n],
+            sd_c: vec![0.0; n],
         };
         Ok(Self {
             rng: Rng::new(s.seed),
@@ -204,6 +222,7 @@ impl Online {
             est,
             dt: 0.0,
             held: vec![0.0; n],
+            kf_gate: None,
             s,
         })
     }
@@ -212,7 +231,7 @@ impl Online {
         &self.est
     }
 
-    fn build(&self, h: f64) -> Engine {
+    fn build(&mut self, h: f64) -> Engine {
         let s = &self.s;
         let n = s.m.len();
         let sc = |v: f64, d: f64| if v.abs() > 0.0 { 2.0 * v.abs() } else { d };
@@ -253,6 +272,16 @@ impl Online {
                 n
             };
             let r = vec![s.sigma_a.powi(2).max(1e-12); ny];
+            if s.excitation_aware {
+                let idx: Vec<usize> = if s.structure == Structure::BoucWen {
+                    (3..8).collect()
+                } else {
+                    (2 * n..4 * n).collect()
+                };
+                let s2: Vec<f64> = idx.iter().map(|&j| p0[j]).collect();
+                let qb: Vec<f64> = idx.iter().map(|&j| q[j]).collect();
+                self.kf_gate = Some(ParamNoise::new(h, idx, s2, qb));
+            }
             let x0 = DVector::from_vec(x0);
             return match s.algorithm {
                 Algorithm::Ekf => Engine::E(Ekf::new(x0, diag(&p0), diag(&q), diag(&r))),
@@ -274,7 +303,10 @@ impl Online {
             let t_mem = [2.0, 0.5, 0.5, 0.5];
             // P₀ in the thesis's kN units: SI P_{i,0} = p0·s_i², s = (1e3, 1e3, 1e-3, 1e-3)
             let p0 = [s.p0 * 1e6, s.p0 * 1e6, s.p0 * 1e-6, s.p0 * 1e-6];
-            let d = Driver::new(est, &th0[..np], &p0[..np], h, &t_mem[..np], None);
+            let mut d = Driver::new(est, &th0[..np], &p0[..np], h, &t_mem[..np], None);
+            if s.excitation_aware {
+                d = d.excitation_aware(h);
+            }
             return Engine::Sdof(CorrectorSdof::new(s.m[0], s.bw0[2], h, s.fc), d);
         }
         let reg = ShearRegressor::new(s.m.clone(), h, s.fc);
@@ -286,7 +318,10 @@ impl Online {
         th0.extend(&s.c0);
         let mut t_mem = vec![0.5; n];
         t_mem.extend(vec![2.0; n]);
-        let d = Driver::new(est, &th0, &vec![s.p0; 2 * n], h, &t_mem, eta);
+        let mut d = Driver::new(est, &th0, &vec![s.p0; 2 * n], h, &t_mem, eta);
+        if s.excitation_aware {
+            d = d.excitation_aware(h);
+        }
         Engine::Shear(reg, d)
     }
 
@@ -358,28 +393,44 @@ impl Online {
                     &m_lin
                 };
                 let y = DVector::from_column_slice(&a[..model.ny()]);
-                let x = match self.eng.as_mut().expect("built") {
+                if let Some(g) = self.kf_gate.as_mut() {
+                    let (x, q, pm) = match self.eng.as_mut().expect("built") {
+                        Engine::E(f) => (&f.x, &mut f.q, &mut f.p),
+                        Engine::U(f) => (&f.x, &mut f.q, &mut f.p),
+                        _ => unreachable!(),
+                    };
+                    let mut yh = vec![0.0; model.ny()];
+                    model.h(x.as_slice(), &u, &mut yh);
+                    let innov2: f64 = y.iter().zip(&yh).map(|(a, b)| (a - b).powi(2)).sum();
+                    g.apply(innov2, y.norm_squared(), q, pm);
+                }
+                let (x, pd) = match self.eng.as_mut().expect("built") {
                     Engine::E(f) => {
                         f.update(model, &y, &u)?;
                         let x = f.x.as_slice().to_vec();
+                        let pd: Vec<f64> = f.p.diagonal().iter().copied().collect();
                         f.predict(model, &u, t, h);
-                        x
+                        (x, pd)
                     }
                     Engine::U(f) => {
                         f.update(model, &y, &u)?;
                         let x = f.x.as_slice().to_vec();
+                        let pd: Vec<f64> = f.p.diagonal().iter().copied().collect();
                         f.predict(model, &u, t, h)?;
-                        x
+                        (x, pd)
                     }
                     _ => unreachable!(),
                 };
+                let sd = |j: usize| pd[j].max(0.0).sqrt();
                 if s.structure == Structure::BoucWen {
                     (e.x[0], e.v[0], e.c[0], e.k[0]) = (x[0], x[1], x[3], x[4]);
+                    (e.sd_c[0], e.sd_k[0]) = (sd(3), sd(4));
                     e.bw = [x[5], x[6], x[7]];
                 } else {
                     for i in 0..n {
                         (e.x[i], e.v[i]) = (x[2 * i], x[2 * i + 1]);
                         (e.k[i], e.c[i]) = (x[2 * n + i], x[3 * n + i]);
+                        (e.sd_k[i], e.sd_c[i]) = (sd(2 * n + i), sd(3 * n + i));
                     }
                 }
             }
@@ -394,6 +445,7 @@ impl Online {
                     (e.bw[0], e.bw[1]) = (th[2], th[3]);
                 }
                 (e.lambda_c[0], e.lambda_k[0]) = (d.s.lambda(0), d.s.lambda(1));
+                (e.sd_c[0], e.sd_k[0]) = (d.sd(0), d.sd(1));
             }
             Engine::Shear(reg, d) => {
                 let ui = s.algorithm == Algorithm::AmffUi;
@@ -418,6 +470,7 @@ impl Online {
                 for i in 0..n {
                     (e.k[i], e.c[i]) = (th[i], th[n + i]);
                     (e.lambda_k[i], e.lambda_c[i]) = (d.s.lambda(i), d.s.lambda(n + i));
+                    (e.sd_k[i], e.sd_c[i]) = (d.sd(i), d.sd(n + i));
                 }
                 e.u_hat = d.s.f_hat();
             }
