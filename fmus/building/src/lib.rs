@@ -8,7 +8,8 @@
 //! - [`frame`]: assembly, P-Δ, the linear model (M, C, K, r, G, floor DOFs);
 //! - [`modal`]: undamped modes and Rayleigh damping;
 //! - [`banded`]: banded Cholesky;
-//! - [`newmark`]: Newmark average acceleration with Newton iterations;
+//! - [`newmark`]: Newmark average acceleration with Newton iterations (and a snapshot of the
+//!   committed state, to take a step again with other loads);
 //! - [`pushover`]: static displacement-controlled pushover (first yield, mechanism);
 //! - [`response`]: the floor outputs and the running peaks and norms of J1–J10;
 //! - [`record`]: two-column ground-motion files and their interpolation.
@@ -29,5 +30,5 @@ pub mod response;
 pub mod sections;
 
 pub use frame::{Frame, LinearModel, Params};
-pub use newmark::{Settings, Simulator, StepError};
+pub use newmark::{Settings, Simulator, Snapshot, StepError};
 pub use response::{FloorResponse, Tracker};

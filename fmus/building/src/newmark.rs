@@ -29,6 +29,9 @@ use crate::hinge::HingeTrial;
 use crate::modal;
 use std::time::{Duration, Instant};
 
+mod snapshot;
+pub use snapshot::Snapshot;
+
 /// Integration settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {

@@ -8,6 +8,10 @@
 //! Given the held inputs, the result does not depend on how [t, t + h] is split into
 //! communication steps (up to the integrator tolerance).
 //!
+//! [`MrDamper::step_ramp_mut`] instead follows a stroke that varies over the step ([`Ramp`]:
+//! constant stroke acceleration), for a solver that advances the damper inside its own
+//! time step.
+//!
 //! ## Outputs
 //! [`MrDamper::outputs`] evaluates the outputs at the current state for given inputs, so the
 //! force has direct feedthrough from x and ẋ (not from the voltage, which acts through u):
@@ -40,6 +44,31 @@ pub struct Inputs {
     pub v: f64,
     /// Command voltage before clamping \[V\].
     pub voltage: f64,
+}
+
+/// A stroke prescribed over a step of length h, for [`MrDamper::step_ramp_mut`]: constant
+/// stroke acceleration from (x, ẋ) at the step's start,
+/// `x(τ) = x + v τ + accel τ²/2`, `ẋ(τ) = v + accel τ`, τ ∈ [0, h] — the motion of a
+/// Newmark average-acceleration step between its end points.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Ramp {
+    /// Stroke at the step's start \[m\].
+    pub x: f64,
+    /// Stroke velocity at the step's start [m/s].
+    pub v: f64,
+    /// Stroke acceleration over the step [m/s²].
+    pub accel: f64,
+}
+
+impl Ramp {
+    /// (x(τ), ẋ(τ)).
+    #[inline]
+    pub fn at(&self, tau: f64) -> (f64, f64) {
+        (
+            self.x + tau * (self.v + 0.5 * self.accel * tau),
+            self.v + self.accel * tau,
+        )
+    }
 }
 
 /// Outputs at a communication point (see the module docs).
@@ -192,6 +221,72 @@ impl MrDamper {
                 let sys = Bingham { params: p, hold };
                 integrator::integrate_mut(&sys, s, h, hs, tol)
             }
+        }
+    }
+
+    /// Advance from t to t + h along the stroke `ramp` (x and ẋ varying over the step, see
+    /// [`Ramp`]) with the command `voltage` held. The same checks and failure rules as
+    /// [`MrDamper::step_mut`]; with `ramp.accel = 0` and `ramp.v = 0` it is that step.
+    pub fn step_ramp_mut(
+        &mut self,
+        ramp: &Ramp,
+        voltage: f64,
+        h: f64,
+    ) -> Result<StepStats, DamperError> {
+        for (name, value) in [
+            ("x", ramp.x),
+            ("v", ramp.v),
+            ("accel", ramp.accel),
+            ("voltage", voltage),
+        ] {
+            if !value.is_finite() {
+                return Err(DamperError::NonFiniteInput { name, value });
+            }
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(DamperError::InvalidStepSize(h));
+        }
+        let v = filter::clamp_command(voltage, self.params.v_max);
+        let hold = move |t: f64| {
+            let (x, xdot) = ramp.at(t);
+            Hold { x, xdot, v }
+        };
+        let shape = self.shape();
+        let p = &self.params;
+        let (s, hs, tol) = (&mut self.state, &mut self.h_sub, &self.tolerance);
+        match self.kind {
+            ModelKind::ModifiedBoucWen => integrator::integrate_varying_mut(
+                |t| ModifiedBoucWen {
+                    params: p,
+                    shape,
+                    hold: hold(t),
+                },
+                s,
+                h,
+                hs,
+                tol,
+            ),
+            ModelKind::BoucWen => integrator::integrate_varying_mut(
+                |t| BoucWen {
+                    params: p,
+                    shape,
+                    hold: hold(t),
+                },
+                s,
+                h,
+                hs,
+                tol,
+            ),
+            ModelKind::Bingham => integrator::integrate_varying_mut(
+                |t| Bingham {
+                    params: p,
+                    hold: hold(t),
+                },
+                s,
+                h,
+                hs,
+                tol,
+            ),
         }
     }
 

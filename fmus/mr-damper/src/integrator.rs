@@ -128,6 +128,62 @@ pub fn integrate_mut<S: System>(
     })
 }
 
+/// A model whose inputs change along the step: `make(t)` is the model with the inputs at
+/// time t ∈ [0, h] of the step.
+struct Varying<M> {
+    make: M,
+    /// Time of the last right-hand side, where the stiffness bound is taken.
+    t: f64,
+}
+
+impl<S: System, M: Fn(f64) -> S> ode::System for Varying<M> {
+    #[inline(always)]
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        let y: &State = y.try_into().expect("a damper state has N components");
+        self.t = t;
+        dy.copy_from_slice(&(self.make)(t).rhs(y));
+    }
+
+    #[inline(always)]
+    fn stiffness(&mut self, y: &[f64]) -> Option<f64> {
+        let y: &State = y.try_into().expect("a damper state has N components");
+        Some((self.make)(self.t).stiffness(y))
+    }
+}
+
+/// As [`integrate_mut`], with inputs that vary over the step: `make(t)` gives the model with
+/// its inputs at t ∈ [0, h] (for a stroke prescribed along the step instead of held). The
+/// stiffness cap of a sub-step uses the inputs at the last right-hand-side evaluation.
+pub fn integrate_varying_mut<S: System, M: Fn(f64) -> S>(
+    make: M,
+    s: &mut State,
+    h: f64,
+    h_sub: &mut f64,
+    tol: &Tolerance,
+) -> Result<StepStats, DamperError> {
+    let mut x = *s;
+    let mut dp = ode::Dp54::with_storage([0.0; N]);
+    dp.h_next = *h_sub;
+    let mut stats = ode::Stats::default();
+    let scale = ode::Scale::Reference {
+        rtol: tol.rtol,
+        reference: &tol.reference,
+    };
+    let mut sys = Varying { make, t: 0.0 };
+    dp.integrate(&mut sys, &mut x, 0.0, h, scale, &SETTINGS, &mut stats)
+        .map_err(|e| DamperError::IntegrationFailed {
+            h,
+            substeps: e.attempts() as usize,
+        })?;
+    *s = x;
+    *h_sub = dp.h_next;
+    Ok(StepStats {
+        accepted: stats.accepted as usize,
+        rejected: stats.rejected as usize,
+        evaluations: stats.evaluations as usize,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -30,7 +30,7 @@ pub mod integrator;
 pub mod models;
 pub mod params;
 
-pub use damper::{Inputs, MrDamper, Outputs, DEFAULT_RTOL};
+pub use damper::{Inputs, MrDamper, Outputs, Ramp, DEFAULT_RTOL};
 pub use error::DamperError;
 pub use integrator::StepStats;
 pub use params::{ModelKind, Params};
