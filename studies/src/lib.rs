@@ -8,4 +8,5 @@ pub mod benchmark;
 pub mod demo;
 pub mod evaluation;
 pub mod plot;
+pub mod reference;
 pub mod tsk;

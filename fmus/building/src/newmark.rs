@@ -29,6 +29,7 @@ use crate::hinge::HingeTrial;
 use crate::modal;
 use std::time::{Duration, Instant};
 
+mod jump;
 mod snapshot;
 pub use snapshot::Snapshot;
 

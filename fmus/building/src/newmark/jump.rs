@@ -1,0 +1,82 @@
+//! A jump of the device forces at the current time (a zero-order-hold actuator command that
+//! changes at a sample instant).
+//!
+//! [`Simulator::step_mut`] takes the loads at the step's end and, through the committed
+//! acceleration a_n, those at its start: a force held over [t_k, t_k + T) that jumps at t_k
+//! would enter the step as a ramp from the old to the new value (first-order error in h).
+//! [`Simulator::jump_device_forces_mut`] instead makes the new forces act from the current
+//! time on: the committed loads become `p_n⁺ = p_ground + G F⁺` and the acceleration jumps
+//! with them, `a_n⁺ = a_n + M⁻¹ G (F⁺ − F_n)` (G acts on the massive floor DOFs only),
+//! displacement and velocity unchanged. Energies: the device input of the next step uses
+//! p_n⁺ (the work of a force jump over zero displacement is zero).
+
+use super::Simulator;
+use crate::geometry::N_FLOORS;
+
+impl Simulator {
+    /// Let `forces` act from the current time on (see the module docs). Non-finite forces
+    /// are refused and change nothing.
+    pub fn jump_device_forces_mut(
+        &mut self,
+        forces: &[f64; N_FLOORS],
+    ) -> Result<(), super::StepError> {
+        if forces.iter().any(|f| !f.is_finite()) {
+            return Err(super::StepError::NonFinite);
+        }
+        let mut delta = [0.0; N_FLOORS];
+        for (d, (new, old)) in delta.iter_mut().zip(forces.iter().zip(&self.forces)) {
+            *d = new - old;
+        }
+        let n = self.frame.n_dofs();
+        let mut dp = vec![0.0; n];
+        self.frame.add_device_forces(&delta, &mut dp);
+        for (k, &x) in dp.iter().enumerate() {
+            if x != 0.0 {
+                let m = self.frame.mass[k];
+                if m > 0.0 {
+                    self.a[k] += x / m;
+                }
+                self.p_dev[k] += x;
+            }
+        }
+        self.forces = *forces;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Frame, Params, Settings, Simulator};
+
+    /// A force switched on at t = 0 and held: the jump route converges at second order in h
+    /// against a fine run, the ramp route (the force given as the first step's end load) at
+    /// first order.
+    #[test]
+    fn held_force_from_a_jump_converges_faster_than_a_ramp() {
+        let frame = Frame::benchmark(Params::default());
+        let base = Simulator::new(frame, Settings::default()).unwrap();
+        let mut f = [0.0; 20];
+        f[19] = 5e5;
+        f[9] = -3e5;
+        let run = |h: f64, jump: bool| {
+            let mut s = base.clone();
+            s.set_dt_mut(h).unwrap();
+            if jump {
+                s.jump_device_forces_mut(&f).unwrap();
+            }
+            let steps = (0.2 / h).round() as usize;
+            for _ in 0..steps {
+                s.step_mut(0.0, &f).unwrap();
+            }
+            let k = s.frame.floor_dofs[19];
+            s.u[k]
+        };
+        let fine = run(0.0001, true);
+        let e = |h: f64, j: bool| (run(h, j) - fine).abs();
+        let (j1, j2) = (e(0.004, true), e(0.002, true));
+        let (r1, r2) = (e(0.004, false), e(0.002, false));
+        assert!(j2 < j1 / 3.0, "jump: {j1:e} then {j2:e}");
+        assert!(r2 > r1 / 3.0, "ramp: {r1:e} then {r2:e}");
+        assert!(j2 < r2, "jump {j2:e} vs ramp {r2:e}");
+    }
+}

@@ -1,0 +1,328 @@
+//! One earthquake case through the monolithic reference (see the module docs of
+//! [`super`]).
+
+use super::control;
+use super::coupled::Plant;
+use crate::benchmark::systems::{self, Layout, Variant};
+use crate::benchmark::{Case, CaseResult, Envelopes, Trace, TRACE_STOREY};
+use crate::evaluation::{self as ev, CaseSignals, Damage, DeviceGroup};
+use building::geometry::N_FLOORS;
+use building::{FloorResponse, Frame, Params, Simulator, Tracker};
+use ground_motion::{GroundMotion, Synthetic, Units};
+use mr_damper::{ModelKind, MrDamper};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// How the reference integrates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// Integration step h \[s\] (Newmark step of the frame = coupling step).
+    pub h: f64,
+    /// Control period T \[s\], an integer multiple of h.
+    pub dt_control: f64,
+    /// Coupling tolerance per device \[N\].
+    pub tol: f64,
+    /// Records folder (None: the synthetic motion of the `ground_motion` FMU's defaults).
+    pub records: Option<PathBuf>,
+    /// TSKInv's inverse model file.
+    pub tsk_inverse: PathBuf,
+    /// Devices per storey.
+    pub layout: Layout,
+}
+
+impl Settings {
+    /// h and T with the defaults of everything else (records from `records`, TSK model from
+    /// the repository `root`).
+    pub fn new(h: f64, dt_control: f64, records: Option<PathBuf>, root: &Path) -> Self {
+        Self {
+            h,
+            dt_control,
+            tol: 10.0,
+            records,
+            tsk_inverse: root.join("fmus/controller-fmu/resources/tskinv-inverse.json"),
+            layout: systems::DEFAULT_LAYOUT,
+        }
+    }
+
+    /// T / h as an integer, or an error naming both.
+    pub fn control_multiple(&self) -> Result<u64, String> {
+        control_multiple(self.h, self.dt_control)
+    }
+}
+
+/// T / h when T is an integer multiple (≥ 1) of h (to 1e-9 relative), else an error.
+pub fn control_multiple(h: f64, dt_control: f64) -> Result<u64, String> {
+    if !(h.is_finite() && h > 0.0 && dt_control.is_finite() && dt_control > 0.0) {
+        return Err(format!(
+            "step {h} s and control step {dt_control} s must be finite and > 0"
+        ));
+    }
+    let m = (dt_control / h).round();
+    if m < 1.0 || (m * h - dt_control).abs() > 1e-9 * dt_control {
+        return Err(format!(
+            "the control step {dt_control} s is not an integer multiple (>= 1) of the step {h} s"
+        ));
+    }
+    Ok(m as u64)
+}
+
+fn motion(case: &Case, records: Option<&Path>) -> Result<GroundMotion, String> {
+    match records {
+        Some(dir) if !case.file.is_empty() => {
+            let p = dir.join(&case.file);
+            GroundMotion::load(
+                &p.display().to_string(),
+                Units::Auto,
+                case.scale,
+                &Synthetic::default(),
+            )
+        }
+        _ => GroundMotion::load("", Units::Auto, case.scale, &Synthetic::default()),
+    }
+}
+
+/// Run `case` through `variant` (not `uncontrolled` only: every system of
+/// [`systems::Variant`]).
+pub fn run_case(variant: Variant, case: &Case, s: &Settings) -> Result<CaseResult, String> {
+    let m = s.control_multiple()?;
+    let gm = motion(case, s.records.as_deref())?;
+    let stop = gm.record.end_time();
+    let frame = Frame::benchmark(Params::default());
+    let settings = building::Settings {
+        dt: s.h,
+        ..building::Settings::default()
+    };
+    let n_el = frame.elements.len();
+    let sim = Simulator::new(frame, settings).map_err(|e| format!("frame: {e}"))?;
+    let law = match variant {
+        Variant::Controlled(c) => Some(c),
+        _ => None,
+    };
+    let active = law == Some(systems::ACTIVE);
+    let with_dampers = !active && variant != Variant::Uncontrolled;
+    let mut dampers = vec![None; N_FLOORS];
+    if with_dampers {
+        for (i, &n) in s.layout.iter().enumerate().filter(|(_, &n)| n > 0) {
+            dampers[i] = Some(
+                MrDamper::new(ModelKind::ModifiedBoucWen, mr_damper::Params::default(), n)
+                    .map_err(|e| format!("dampers of storey {}: {e}", i + 1))?,
+            );
+        }
+    }
+    let mut plant = Plant::new(sim, dampers, gm.at(0.0), s.tol);
+    if let Some(v) = variant.voltage() {
+        plant.voltage = [v; N_FLOORS];
+    }
+    let mut ctrl = match law {
+        Some(c) => Some(control::build(c, &s.layout, s.dt_control, &s.tsk_inverse)?),
+        None => None,
+    };
+    // the step grid: N full steps and, if h does not divide the record, a shorter last one
+    let full = ((stop / s.h) * (1.0 + 1e-12)).floor() as u64;
+    let rest = stop - full as f64 * s.h;
+    let last = (rest > 1e-9 * s.h).then_some(rest);
+    let n_steps = full + u64::from(last.is_some());
+    let cap = n_steps as usize + 1;
+    let mut drift = (0..N_FLOORS)
+        .map(|_| Vec::with_capacity(cap))
+        .collect::<Vec<Vec<f64>>>();
+    let mut dv = (0..N_FLOORS)
+        .map(|_| Vec::with_capacity(cap))
+        .collect::<Vec<Vec<f64>>>();
+    let mut accel = (0..N_FLOORS)
+        .map(|_| Vec::with_capacity(cap))
+        .collect::<Vec<Vec<f64>>>();
+    let mut base_shear = Vec::with_capacity(cap);
+    let storeys: Vec<usize> = (0..N_FLOORS).filter(|&i| s.layout[i] > 0).collect();
+    let mut force = (0..storeys.len())
+        .map(|_| Vec::with_capacity(cap))
+        .collect::<Vec<Vec<f64>>>();
+    let traced = storeys.iter().position(|&i| i + 1 == TRACE_STOREY);
+    let (mut f_des, mut volt) = (Vec::new(), Vec::new());
+    let mut tracker = Tracker::new(n_el);
+    let mut record = |p: &Plant, fd: Option<(f64, f64)>, f_des: &mut Vec<f64>, v: &mut Vec<f64>| {
+        let r = &p.response;
+        for i in 0..N_FLOORS {
+            drift[i].push(r.d[i]);
+            dv[i].push(r.dv[i]);
+            accel[i].push(r.a[i]);
+        }
+        base_shear.push(r.base_shear);
+        for (k, &i) in storeys.iter().enumerate() {
+            force[k].push(p.forces[i]);
+        }
+        if let Some((a, b)) = fd {
+            f_des.push(a);
+            v.push(b);
+        }
+    };
+    let t0 = Instant::now();
+    let mut applied = [0.0; N_FLOORS];
+    let (mut jump_peak, mut jump_shear) = ([0.0f64; N_FLOORS], 0.0f64);
+    let trace_now = |c: &Option<controller::Controller>| {
+        c.as_ref().map(|c| {
+            let o = c.outputs();
+            (o.f_des[TRACE_STOREY - 1], o.voltage[TRACE_STOREY - 1])
+        })
+    };
+    for n in 0..n_steps {
+        if let (Some(c), true) = (ctrl.as_mut(), n % m == 0) {
+            let r = &plant.response;
+            let inp = controller::Inputs {
+                a: r.a,
+                ag: gm.at(plant.sim.time),
+                f_meas: plant.forces,
+                d: r.d,
+                dv: r.dv,
+            };
+            c.sample_mut(&inp);
+            let o = c.outputs();
+            plant.voltage = o.voltage;
+            applied = o.f_act;
+            if active {
+                // the actuators' new forces act from t_k on (a jump, not a ramp over the step)
+                plant
+                    .sim
+                    .jump_device_forces_mut(&applied)
+                    .map_err(|e| format!("actuator forces at t = {:.4} s: {e}", plant.sim.time))?;
+                plant.forces = applied;
+                // the right limits at t_k count for the peaks (J2, J3)
+                let r = FloorResponse::of(&plant.sim);
+                for (p, a) in jump_peak.iter_mut().zip(&r.a) {
+                    *p = p.max(a.abs());
+                }
+                jump_shear = jump_shear.max(r.base_shear.abs());
+            }
+        }
+        if n == 0 {
+            record(&plant, trace_now(&ctrl), &mut f_des, &mut volt);
+        }
+        let h = match (n + 1 == n_steps, last) {
+            (true, Some(r)) => r,
+            _ => s.h,
+        };
+        if h != plant.h() {
+            plant.sim.set_dt_mut(h).map_err(|e| format!("frame: {e}"))?;
+        }
+        let t1 = if n + 1 == n_steps {
+            stop
+        } else {
+            (n + 1) as f64 * s.h
+        };
+        plant.step_mut(gm.at(t1), active.then_some(&applied))?;
+        tracker.update(&plant.sim, &plant.response, h);
+        record(&plant, trace_now(&ctrl), &mut f_des, &mut volt);
+    }
+    let wall = t0.elapsed().as_secs_f64();
+    let sim = &plant.sim;
+    let damage = Damage {
+        peak_ductility: tracker.peak_ductility(),
+        rms_ductility: tracker.rms_ductility(),
+        energy_norm: building::response::energy_norm(sim),
+        plastic_connections: building::response::plastic_connections(sim) as f64,
+        run_time: tracker.duration,
+    };
+    let devices: Vec<DeviceGroup> = storeys
+        .iter()
+        .zip(force)
+        .map(|(&i, f)| DeviceGroup {
+            storey: i + 1,
+            n_devices: s.layout[i],
+            force: f,
+            stroke: drift[i].clone(),
+            velocity: dv[i].clone(),
+        })
+        .collect();
+    let trace = match (traced, &ctrl) {
+        (Some(k), Some(_)) => Some(Trace {
+            storey: TRACE_STOREY,
+            h: s.h,
+            f_des,
+            force: devices[k].force.clone(),
+            voltage: volt,
+        }),
+        _ => None,
+    };
+    let signals = CaseSignals {
+        h: s.h,
+        duration: stop,
+        accel,
+        base_shear,
+        damage,
+        peak_disp: tracker.peak_disp,
+        peak_vel: tracker.peak_vel,
+        devices: if variant == Variant::Uncontrolled {
+            Vec::new()
+        } else {
+            devices
+        },
+        control: control_counts(variant, &s.layout),
+        drift,
+    };
+    let envelopes = Envelopes {
+        drift_ratio: (0..N_FLOORS)
+            .map(|i| ev::peak(&signals.drift[i]) / ev::STOREY_HEIGHTS[i])
+            .collect(),
+        accel: signals
+            .accel
+            .iter()
+            .zip(&jump_peak)
+            .map(|(a, j)| ev::peak(a).max(*j))
+            .collect(),
+    };
+    let mut responses = signals.responses(&ev::STOREY_HEIGHTS)?;
+    responses.peak_accel = responses
+        .peak_accel
+        .max(jump_peak.iter().fold(0.0, |m, &x| m.max(x)));
+    responses.peak_base_shear = responses.peak_base_shear.max(jump_shear);
+    Ok(CaseResult {
+        case: case.clone(),
+        responses,
+        control: signals.control,
+        steps: plant.steps,
+        wall,
+        overhead: plant.frame_steps as f64 / plant.steps.max(1) as f64,
+        envelopes,
+        trace,
+        tracking: None,
+    })
+}
+
+/// J15–J17 as [`systems::control_counts`] counts them for the co-simulated system.
+fn control_counts(variant: Variant, layout: &Layout) -> ev::ControlSystem {
+    let spec = systems::build(variant, layout, Path::new(""), 0.005);
+    let devices = systems::device_forces(&spec);
+    systems::control_counts(&spec, &devices)
+}
+
+/// Every case of `cases` on `jobs` threads, in case order; the first error stops the run.
+pub fn run_cases(
+    variant: Variant,
+    cases: &[Case],
+    s: &Settings,
+    jobs: usize,
+) -> Result<Vec<CaseResult>, String> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Mutex;
+    let next = AtomicUsize::new(0);
+    let out: Mutex<Vec<Option<Result<CaseResult, String>>>> =
+        Mutex::new((0..cases.len()).map(|_| None).collect());
+    std::thread::scope(|sc| {
+        for _ in 0..jobs.clamp(1, cases.len().max(1)) {
+            sc.spawn(|| loop {
+                let k = next.fetch_add(1, Ordering::SeqCst);
+                if k >= cases.len() {
+                    break;
+                }
+                let r = run_case(variant, &cases[k], s)
+                    .map_err(|e| format!("[reference {}] {}: {e}", variant.name(), cases[k].id));
+                out.lock().unwrap_or_else(|e| e.into_inner())[k] = Some(r);
+            });
+        }
+    });
+    out.into_inner()
+        .unwrap_or_else(|e| e.into_inner())
+        .into_iter()
+        .map(|r| r.unwrap_or_else(|| Err("case not run".into())))
+        .collect()
+}
