@@ -65,6 +65,10 @@ enum Command {
     Tsk(cmd::tsk::TskArgs),
     /// Master overhead per step against bare DoStep calls.
     Bench(cmd::bench::BenchArgs),
+    /// The monolithic reference of the 20-storey benchmark (frame, dampers and controller in
+    /// one solve, no FMI) and the accuracy studies: `convergence` (in its step h), `rate`
+    /// (J1-J6 against the control step), `coupling` (co-simulation error per scheme and step).
+    Accuracy(cmd::accuracy::AccuracyArgs),
 }
 
 /// Preload the libraries asked for, then run the command.
@@ -84,6 +88,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         Command::Design(a) => done(cmd::design::run(a)),
         Command::Tsk(a) => done(cmd::tsk::run(a)),
         Command::Bench(a) => done(cmd::bench::run(a)),
+        Command::Accuracy(a) => done(cmd::accuracy::run(a)),
     }
 }
 

@@ -33,8 +33,11 @@ pub struct BenchmarkArgs {
     pub normalisers: Option<PathBuf>,
     /// Exchange algorithm.
     pub algorithm: Algorithm,
-    /// Base step h \[s\] (built-in systems; also the controller's dt_control).
+    /// Coupling step h \[s\] (built-in systems: the master's base step).
     pub step: f64,
+    /// Control step T \[s\] (built-in systems: the controller's `dt_control`, an integer
+    /// multiple of `step`).
+    pub control_step: f64,
 }
 
 /// The semi-active laws of the study, in the order of thesis Table 4-1 (TSKInv is left out
@@ -56,6 +59,7 @@ pub fn semi_active_demo(
     out: &Path,
     fmus: Option<PathBuf>,
     jobs: usize,
+    steps: systems::Steps,
 ) -> Result<Vec<PathBuf>, String> {
     let a = BenchmarkArgs {
         systems: STUDY.iter().map(|s| s.to_string()).collect(),
@@ -67,7 +71,8 @@ pub fn semi_active_demo(
         layout: None,
         normalisers: None,
         algorithm: Algorithm::GaussSeidel,
-        step: 0.005,
+        step: steps.coupling,
+        control_step: steps.control,
     };
     benchmark(&a)
 }
@@ -104,6 +109,7 @@ fn fmu_files(systems: &[String], uncontrolled: bool, layout: &systems::Layout) -
 /// normalisers come from ([`locate`]) before anything runs.
 pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let start = Instant::now();
+    let steps = systems::Steps::new(a.step, a.control_step)?;
     let found = sources::records(a.records.as_deref())?;
     let layout = match &a.layout {
         Some(l) => systems::parse_layout(l)?,
@@ -168,10 +174,10 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let loaded = a
         .systems
         .iter()
-        .map(|s| super::load_system(s, &fmu_dir, &layout, a.step).map(|l| (s, l)))
+        .map(|s| super::load_system(s, &fmu_dir, &layout, steps).map(|l| (s, l)))
         .collect::<Result<Vec<_>, _>>()?;
     let uncontrolled = if opts.normalisers.is_none() {
-        let (spec, _) = super::load_system("uncontrolled", &fmu_dir, &layout, a.step)?;
+        let (spec, _) = super::load_system("uncontrolled", &fmu_dir, &layout, steps)?;
         Some(run_cases(&spec, &opts)?)
     } else {
         None
@@ -187,18 +193,21 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     }
     let wall = start.elapsed().as_secs_f64();
     let header = format!(
-        "# J1–J17 of the 20-storey benchmark\n\nMade by `cosim benchmark {}{} --records {} --cases {} --jobs {}` \
-         ({} exchange, h = {} s; records: {}; normalisers: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
+        "# J1–J17 of the 20-storey benchmark\n\nMade by `cosim benchmark {}{} --records {} --cases {} --jobs {} --coupling-step {} --control-step {}` \
+         ({} exchange, coupling step h = {} s, control step T = {} s (built-in systems); records: {}; normalisers: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
         a.systems.join(" "),
         a.layout.as_ref().map(|l| format!(" --layout {l}")).unwrap_or_default(),
         if records.is_some() { "DIR" } else { "synthetic" },
         a.cases,
         opts.jobs,
+        a.step,
+        a.control_step,
         match a.algorithm {
             Algorithm::Jacobi => "Jacobi",
             Algorithm::GaussSeidel => "Gauss–Seidel",
         },
         a.step,
+        a.control_step,
         match &records {
             Some(_) => "the files elcentro_1940_ns.txt, hachinohe_1968_ns.txt, \
                         northridge_1994_sylmar_360.txt, kobe_1995_jma_ns.txt of the folder DIR",

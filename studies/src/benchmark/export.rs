@@ -24,6 +24,18 @@ pub const STEP: f64 = 0.005;
 /// layout, h = [`STEP`], stop = the ground motion's `duration` start value; every floor's
 /// `bldg.a[i]` and `bldg.d[i]` is exposed as a connector (what fmpy's `simulate_ssp` records).
 pub fn builtin_spec(name: &str, fmu_dir: &Path) -> Result<SystemSpec, String> {
+    builtin_spec_steps(name, fmu_dir, systems::Steps::same(STEP))
+}
+
+/// [`builtin_spec`] with the coupling step `steps.coupling` (the SSD's base step) and the
+/// controller's `dt_control = steps.control` (checked: an integer multiple of the coupling
+/// step).
+pub fn builtin_spec_steps(
+    name: &str,
+    fmu_dir: &Path,
+    steps: systems::Steps,
+) -> Result<SystemSpec, String> {
+    let steps = systems::Steps::new(steps.coupling, steps.control)?;
     let v = Variant::parse(name).ok_or_else(|| {
         let mut known = vec!["uncontrolled", "passive-off", "passive-on"];
         known.extend(systems::LAWS.iter().map(|(n, _)| *n));
@@ -32,7 +44,7 @@ pub fn builtin_spec(name: &str, fmu_dir: &Path) -> Result<SystemSpec, String> {
             known.join(", ")
         )
     })?;
-    let mut spec = systems::build(v, &systems::DEFAULT_LAYOUT, fmu_dir, STEP);
+    let mut spec = systems::build_steps(v, &systems::DEFAULT_LAYOUT, fmu_dir, steps);
     if let Some(b) = spec.find_mut("bldg") {
         for i in 1..=20 {
             for q in ["a", "d"] {
@@ -52,7 +64,7 @@ pub fn builtin_spec(name: &str, fmu_dir: &Path) -> Result<SystemSpec, String> {
         .ok_or("gm: no start value of duration")?;
     spec.experiment.start = 0.0;
     spec.experiment.stop = Some(duration);
-    spec.experiment.step = Some(STEP);
+    spec.experiment.step = Some(steps.coupling);
     Ok(spec)
 }
 

@@ -144,16 +144,17 @@ pub struct Options {
     pub progress: bool,
 }
 
-/// The system of a SYSTEM argument: a built-in name or an SSP file/folder (kept alive with
-/// the system: a `.ssp` archive is unpacked into a temporary folder).
+/// The system of a SYSTEM argument: a built-in name (with the coupling and control steps
+/// `steps`) or an SSP file/folder (its own steps; kept alive with the system: a `.ssp`
+/// archive is unpacked into a temporary folder).
 pub fn load_system(
     arg: &str,
     fmu_dir: &Path,
     layout: &systems::Layout,
-    h: f64,
+    steps: systems::Steps,
 ) -> Result<(SystemSpec, Option<cosim_master::ssp::Ssp>), String> {
     match systems::Variant::parse(arg) {
-        Some(v) => Ok((systems::build(v, layout, fmu_dir, h), None)),
+        Some(v) => Ok((systems::build_steps(v, layout, fmu_dir, steps), None)),
         None => {
             let ssp = cosim_master::ssp::read(Path::new(arg)).map_err(|e| e.to_string())?;
             Ok((ssp.spec.clone(), Some(ssp)))

@@ -9,7 +9,8 @@
 //! damper_i (damper_01 … damper_20): n_devices = n_i, voltage (input, start value) = 0 or 10 V
 //! ```
 //! Controlled systems ([`Variant::Controlled`], law codes of the `controller` FMU) add `ctrl`
-//! (n_dev\[i\] = the layout, dt_control = h, default sensor mask 2, 4, …, 20):
+//! (n_dev\[i\] = the layout, dt_control = the control step T ([`Steps`]: an integer multiple
+//! of the coupling step h), default sensor mask 2, 4, …, 20):
 //! ```text
 //! gm.ag → ctrl.ag     bldg.a[j] → ctrl.a[j] (j = 2, 4, …, 20)
 //! bldg.d[i] → ctrl.d[i]     bldg.dv[i] → ctrl.dv[i]
@@ -105,10 +106,97 @@ pub fn damper_instance(storey: usize) -> String {
     format!("damper_{storey:02}")
 }
 
+/// The controller's default sampling step T \[s\]: 5 ms, the sampling of the benchmark's
+/// digital controller in the benchmark statement's sources and the step of the data the
+/// TSK models are trained on (thesis Fig. 2.8: 0.005 s). The thesis's own chapter-4 runs use
+/// 0.01 s; `--control-step 0.01` gives them (docs/benchmark-accuracy.md has J1–J6 of every
+/// law against T).
+pub const DEFAULT_CONTROL_STEP: f64 = 0.005;
+
+/// The default coupling (communication) step of the built-in systems \[s\].
+pub const DEFAULT_COUPLING_STEP: f64 = 0.005;
+
+/// The coupling step h of the co-simulation (the master's base step, the frame's and the
+/// dampers' communication step) and the controller's sampling step T (`ctrl.dt_control`):
+/// T must be an integer multiple m ≥ 1 of h, so that every sample falls on a communication
+/// point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Steps {
+    /// Coupling step h \[s\].
+    pub coupling: f64,
+    /// Control step T \[s\].
+    pub control: f64,
+}
+
+impl Default for Steps {
+    fn default() -> Self {
+        Self {
+            coupling: DEFAULT_COUPLING_STEP,
+            control: DEFAULT_CONTROL_STEP,
+        }
+    }
+}
+
+impl Steps {
+    /// Checked steps (see [`control_multiple`]).
+    pub fn new(coupling: f64, control: f64) -> Result<Self, String> {
+        control_multiple(coupling, control)?;
+        Ok(Self { coupling, control })
+    }
+
+    /// T = h (the controller sampling at every coupling step).
+    pub fn same(h: f64) -> Self {
+        Self {
+            coupling: h,
+            control: h,
+        }
+    }
+}
+
+/// T / h when the control step T is an integer multiple (≥ 1) of the coupling step h (to
+/// 1e-9 relative), else an error that names both.
+pub fn control_multiple(h: f64, dt_control: f64) -> Result<u64, String> {
+    if !(h.is_finite() && h > 0.0) {
+        return Err(format!("the coupling step {h} s must be finite and > 0"));
+    }
+    if !(dt_control.is_finite() && dt_control > 0.0) {
+        return Err(format!(
+            "the control step {dt_control} s must be finite and > 0"
+        ));
+    }
+    let m = (dt_control / h).round();
+    if dt_control < h * (1.0 - 1e-9) {
+        return Err(format!(
+            "the control step {dt_control} s is smaller than the coupling step {h} s: the \
+             controller samples at communication points, so T must be h or a multiple of it \
+             (e.g. --coupling-step {dt_control})"
+        ));
+    }
+    if (m * h - dt_control).abs() > 1e-9 * dt_control {
+        return Err(format!(
+            "the control step {dt_control} s is not an integer multiple of the coupling step \
+             {h} s (T/h = {:.4}); choose the coupling step T/m for an integer m, e.g. \
+             {dt_control}/{} = {:.6} s",
+            dt_control / h,
+            (dt_control / h).ceil(),
+            dt_control / (dt_control / h).ceil()
+        ));
+    }
+    Ok(m as u64)
+}
+
 /// The system `variant` with `layout`, FMUs from `fmu_dir` (`building.fmu`,
-/// `mr_damper.fmu`, `ground_motion.fmu`), base step `h`. The ground motion's `record` and
-/// `scale` and the stop time are set per case by the benchmark driver.
+/// `mr_damper.fmu`, `ground_motion.fmu`), base step `h` and the controller sampling at the
+/// same step (see [`build_steps`] for a control step of its own). The ground motion's
+/// `record` and `scale` and the stop time are set per case by the benchmark driver.
 pub fn build(variant: Variant, layout: &Layout, fmu_dir: &Path, h: f64) -> SystemSpec {
+    build_steps(variant, layout, fmu_dir, Steps::same(h))
+}
+
+/// [`build`] with the coupling step `steps.coupling` as base step and
+/// `ctrl.dt_control = steps.control` (checked by the caller: [`Steps::new`]).
+pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Steps) -> SystemSpec {
+    let h = steps.coupling;
     let mut s = SystemSpec::new(variant.name());
     s.component("gm", fmu_dir.join("ground_motion.fmu"));
     s.component("bldg", fmu_dir.join("building.fmu"));
@@ -120,7 +208,7 @@ pub fn build(variant: Variant, layout: &Layout, fmu_dir: &Path, h: f64) -> Syste
     if let Some(c) = law {
         s.component(CONTROLLER, fmu_dir.join("controller.fmu"));
         s.param(CONTROLLER, "law", Value::Integer(c));
-        s.param(CONTROLLER, "dt_control", Value::Real(h));
+        s.param(CONTROLLER, "dt_control", Value::Real(steps.control));
         s.param(CONTROLLER, "n_modes", Value::Integer(STUDY_MODES));
         for (k, &n) in layout.iter().enumerate() {
             s.param(
@@ -291,5 +379,47 @@ pub fn control_counts(s: &SystemSpec, devices: &[(usize, String, u32)]) -> Contr
         } else {
             2 * int_param(c, "n_modes").unwrap_or(10) as u32
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn control_step_must_be_a_multiple_of_the_coupling_step() {
+        assert_eq!(control_multiple(0.005, 0.005), Ok(1));
+        assert_eq!(control_multiple(0.0005, 0.005), Ok(10));
+        assert_eq!(control_multiple(0.001, 0.01), Ok(10));
+        assert_eq!(control_multiple(0.00025, 0.0025), Ok(10));
+        let e = control_multiple(0.01, 0.005).unwrap_err();
+        assert!(e.contains("smaller than the coupling step"), "{e}");
+        let e = control_multiple(0.002, 0.005).unwrap_err();
+        assert!(
+            e.contains("not an integer multiple") && e.contains("0.005/3"),
+            "{e}"
+        );
+        assert!(control_multiple(0.0, 0.005).is_err());
+        assert!(control_multiple(0.001, f64::NAN).is_err());
+        assert!(Steps::new(0.001, 0.005).is_ok());
+    }
+
+    #[test]
+    fn the_control_step_reaches_the_controller_and_the_coupling_step_the_experiment() {
+        let v = Variant::parse("coc").unwrap();
+        let s = build_steps(
+            v,
+            &DEFAULT_LAYOUT,
+            Path::new(""),
+            Steps::new(0.001, 0.005).unwrap(),
+        );
+        assert_eq!(s.experiment.step, Some(0.001));
+        let c = s.find(CONTROLLER).unwrap();
+        let dt = c
+            .params
+            .iter()
+            .find(|(p, _)| p == "dt_control")
+            .map(|(_, v)| v.clone());
+        assert_eq!(dt, Some(Value::Real(0.005)));
     }
 }

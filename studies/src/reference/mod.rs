@@ -29,5 +29,6 @@
 pub mod control;
 pub mod coupled;
 mod run;
+pub mod study;
 
 pub use run::{run_case, run_cases, Settings};

@@ -46,24 +46,8 @@ impl Settings {
 
     /// T / h as an integer, or an error naming both.
     pub fn control_multiple(&self) -> Result<u64, String> {
-        control_multiple(self.h, self.dt_control)
+        systems::control_multiple(self.h, self.dt_control)
     }
-}
-
-/// T / h when T is an integer multiple (≥ 1) of h (to 1e-9 relative), else an error.
-pub fn control_multiple(h: f64, dt_control: f64) -> Result<u64, String> {
-    if !(h.is_finite() && h > 0.0 && dt_control.is_finite() && dt_control > 0.0) {
-        return Err(format!(
-            "step {h} s and control step {dt_control} s must be finite and > 0"
-        ));
-    }
-    let m = (dt_control / h).round();
-    if m < 1.0 || (m * h - dt_control).abs() > 1e-9 * dt_control {
-        return Err(format!(
-            "the control step {dt_control} s is not an integer multiple (>= 1) of the step {h} s"
-        ));
-    }
-    Ok(m as u64)
 }
 
 fn motion(case: &Case, records: Option<&Path>) -> Result<GroundMotion, String> {

@@ -40,15 +40,22 @@ pub struct BenchmarkArgs {
     /// jacobi or gauss-seidel.
     #[arg(long, default_value = "gauss-seidel")]
     pub algorithm: String,
-    /// Base step h [s] of the built-in systems (and the controller's dt_control).
-    #[arg(long, default_value_t = 0.005)]
+    /// Coupling step h [s] of the built-in systems: the master's communication step between
+    /// frame, dampers and controller (alias --step).
+    #[arg(long = "coupling-step", visible_alias = "step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_COUPLING_STEP)]
     pub step: f64,
+    /// Control step T [s] of the built-in systems: the controller's sampling period
+    /// (dt_control), an integer multiple of the coupling step (default 0.005, the
+    /// benchmark controller's sampling).
+    #[arg(long = "control-step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_CONTROL_STEP)]
+    pub control_step: f64,
 }
 
 /// Run the benchmark and print the files written.
 pub fn run(a: BenchmarkArgs) -> Result<(), String> {
     let b = cosim_studies::benchmark::BenchmarkArgs {
         step: a.step,
+        control_step: a.control_step,
         systems: a.systems,
         records: a.records,
         out: a.out,

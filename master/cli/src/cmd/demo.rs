@@ -24,6 +24,13 @@ pub struct DemoArgs {
     /// semi-active: cases run in parallel.
     #[arg(long, default_value_t = 2)]
     pub jobs: usize,
+    /// semi-active: coupling step h [s] (the master's communication step).
+    #[arg(long = "coupling-step", visible_alias = "step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_COUPLING_STEP)]
+    pub coupling_step: f64,
+    /// semi-active: control step T [s] (the controller's sampling period), an integer
+    /// multiple of the coupling step.
+    #[arg(long = "control-step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_CONTROL_STEP)]
+    pub control_step: f64,
 }
 
 /// Run the demo named `a.name`.
@@ -43,7 +50,10 @@ pub fn run(a: DemoArgs) -> Result<(), String> {
                         .map_or_else(|| PathBuf::from("."), PathBuf::from)
                 })
             });
-            let files = cosim_studies::benchmark::semi_active_demo(a.records, &out, dir, a.jobs)?;
+            let steps =
+                cosim_studies::benchmark::systems::Steps::new(a.coupling_step, a.control_step)?;
+            let files =
+                cosim_studies::benchmark::semi_active_demo(a.records, &out, dir, a.jobs, steps)?;
             for f in files {
                 println!("wrote {}", f.display());
             }

@@ -19,6 +19,13 @@ pub struct ExportArgs {
     /// instead of copying them (examples/benchmark/ssp/).
     #[arg(long)]
     pub ssd_only: bool,
+    /// Built-in systems: coupling step h [s], the SSD's base step (alias --step).
+    #[arg(long = "coupling-step", visible_alias = "step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_COUPLING_STEP)]
+    pub coupling_step: f64,
+    /// Built-in systems: control step T [s] (the controller's dt_control), an integer
+    /// multiple of the coupling step.
+    #[arg(long = "control-step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_CONTROL_STEP)]
+    pub control_step: f64,
 }
 
 /// Export the system (a file, or a built-in benchmark system name).
@@ -36,7 +43,9 @@ pub fn run(a: ExportArgs) -> Result<(), String> {
         Some(v) => {
             let dist = cosim_master::io::locate::fmus(a.fmus.as_deref())?;
             eprintln!("FMUs: {dist}");
-            cosim_studies::benchmark::export::builtin_spec(v.name(), &dist.path)?
+            let steps =
+                cosim_studies::benchmark::systems::Steps::new(a.coupling_step, a.control_step)?;
+            cosim_studies::benchmark::export::builtin_spec_steps(v.name(), &dist.path, steps)?
         }
         None => cosim_master::ssp::read(&a.system)?.spec,
     };

@@ -1,5 +1,6 @@
 //! One module per `cosim` command: its clap arguments and the function that runs it.
 
+pub mod accuracy;
 pub mod bench;
 pub mod benchmark;
 pub mod demo;

@@ -1,0 +1,174 @@
+//! `cosim accuracy`: the monolithic reference of the 20-storey benchmark and the accuracy
+//! studies around it (its convergence in h, J1–J6 against the control step, the
+//! co-simulation's coupling error).
+
+use clap::Args;
+use cosim_studies::benchmark::{self as bm, sources, systems::Variant};
+use cosim_studies::reference::study::{self, Inputs};
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct AccuracyArgs {
+    /// convergence (the reference at every --steps h, fixed --control-step), rate (J1-J6
+    /// against every --control-steps T: reference at --reference-step and Gauss-Seidel
+    /// co-simulation at --coupling-step) or coupling (co-simulation at every --steps h and
+    /// --algorithms scheme against the reference at --reference-step, same --control-step).
+    pub study: String,
+    /// Systems, comma-separated: passive-off, passive-on, coc, mcoc, maxmin, tskinv, active, ...
+    #[arg(long, default_value = "passive-on,coc")]
+    pub systems: String,
+    /// Folder of the ten benchmark records (default: COSIM_RECORDS).
+    #[arg(long)]
+    pub records: Option<String>,
+    /// all, or ids such as elcentro-1.0,northridge-1.0.
+    #[arg(long, default_value = "elcentro-1.0,northridge-1.0")]
+    pub cases: String,
+    /// Steps h [s], comma-separated (convergence: the reference's; coupling: the
+    /// co-simulation's coupling steps).
+    #[arg(long, default_value = "0.005,0.002,0.001,0.0005,0.00025")]
+    pub steps: String,
+    /// Control step T [s] (convergence, coupling).
+    #[arg(long = "control-step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_CONTROL_STEP)]
+    pub control_step: f64,
+    /// Control steps T [s], comma-separated (rate).
+    #[arg(long = "control-steps", default_value = "0.01,0.005,0.0025,0.001")]
+    pub control_steps: String,
+    /// The reference's integration step [s] (rate, coupling).
+    #[arg(long = "reference-step", default_value_t = 0.0005)]
+    pub reference_step: f64,
+    /// The co-simulation's coupling step [s] (rate; 0: reference only).
+    #[arg(long = "coupling-step", default_value_t = 0.0005)]
+    pub coupling_step: f64,
+    /// Exchange schemes, comma-separated (coupling): jacobi, gauss-seidel.
+    #[arg(long, default_value = "jacobi,gauss-seidel")]
+    pub algorithms: String,
+    /// Uncontrolled normalisers (default: COSIM_NORMALISERS, else
+    /// examples/uncontrolled/normalisers.csv as `cosim benchmark` finds it).
+    #[arg(long)]
+    pub normalisers: Option<PathBuf>,
+    /// Folder of the packed FMUs for the co-simulation runs (default: COSIM_FMUS, else ./dist,
+    /// else dist/ of the executable's layout).
+    #[arg(long)]
+    pub fmus: Option<PathBuf>,
+    /// Cases run in parallel.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Output folder.
+    #[arg(long, default_value = "out/accuracy")]
+    pub out: PathBuf,
+}
+
+fn list(s: &str, what: &str) -> Result<Vec<f64>, String> {
+    s.split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("--{what}: {x:?} is not a number"))
+        })
+        .collect()
+}
+
+/// Run the study and print the files written.
+pub fn run(a: AccuracyArgs) -> Result<(), String> {
+    let systems = a
+        .systems
+        .split(',')
+        .map(|s| Variant::parse(s.trim()).ok_or_else(|| format!("--systems: unknown system {s:?}")))
+        .collect::<Result<Vec<_>, _>>()?;
+    let records = match sources::records(a.records.as_deref())? {
+        sources::Records::Folder(d) => d.path,
+        sources::Records::Synthetic { .. } => {
+            return Err("the accuracy studies need the record folder: --records DIR".into())
+        }
+    };
+    let cases = bm::select(bm::ten_cases(), &a.cases)?;
+    let file = sources::normalisers(a.normalisers.as_deref())?
+        .ok_or("no normalisers file found: --normalisers FILE")?
+        .path;
+    let table = cosim_studies::evaluation::NormaliserTable::read(&file)?;
+    let normalisers = cases
+        .iter()
+        .map(|c| {
+            table
+                .get(&c.file, c.scale)
+                .copied()
+                .ok_or_else(|| format!("{}: no row for {} x{}", file.display(), c.file, c.scale))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let needs_fmus = a.study == "coupling" || (a.study == "rate" && a.coupling_step > 0.0);
+    let fmus = if needs_fmus {
+        let f = cosim_master::io::locate::fmus(a.fmus.as_deref())?;
+        eprintln!("fmus: {f}");
+        Some(f.path)
+    } else {
+        None
+    };
+    let inputs = Inputs {
+        records,
+        cases,
+        normalisers,
+        normalisers_file: file,
+        jobs: a.jobs.max(1),
+        fmus,
+        root: bm::repo_root(),
+    };
+    let cmd = std::env::args().skip(1).collect::<Vec<_>>().join(" ");
+    let note = format!(
+        "Made by `cosim {cmd}` (cases {}; J normalised by the uncontrolled normalisers file).",
+        a.cases
+    );
+    let files = match a.study.as_str() {
+        "convergence" => {
+            study::convergence(&systems, &list(&a.steps, "steps")?, a.control_step, &inputs)?
+                .write(
+                    &a.out,
+                    "convergence",
+                    "The monolithic reference's convergence in its step h",
+                    &note,
+                )?
+        }
+        "rate" => study::rate(
+            &systems,
+            &list(&a.control_steps, "control-steps")?,
+            a.reference_step,
+            (a.coupling_step > 0.0).then_some(a.coupling_step),
+            &inputs,
+        )?
+        .write(
+            &a.out,
+            "control-rate",
+            "J1–J6 against the control step",
+            &note,
+        )?,
+        "coupling" => {
+            let algorithms = a
+                .algorithms
+                .split(',')
+                .map(|s| s.trim().parse())
+                .collect::<Result<Vec<_>, _>>()?;
+            study::coupling(
+                &systems,
+                &list(&a.steps, "steps")?,
+                &algorithms,
+                a.control_step,
+                a.reference_step,
+                &inputs,
+            )?
+            .write(
+                &a.out,
+                "coupling-error",
+                "Co-simulation against the monolithic reference",
+                &note,
+            )?
+        }
+        other => {
+            return Err(format!(
+                "unknown study {other}; known: convergence, rate, coupling"
+            ))
+        }
+    };
+    for f in files {
+        println!("wrote {}", f.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,318 @@
+//! The accuracy studies around the monolithic reference (`cosim accuracy`), each written as
+//! CSV + markdown:
+//!
+//! - [`convergence`]: the reference's own convergence in its integration step h at a fixed
+//!   control step T — worst-case J1–J6 per h and the largest relative change against the
+//!   finest h over the cases;
+//! - [`rate`]: J1–J6 (worst case over the cases) against the control step T, from the
+//!   reference and from the Gauss–Seidel co-simulation at a given coupling step;
+//! - [`coupling`]: the co-simulation's error against the reference at the same T, per
+//!   exchange scheme and coupling step: the largest relative error over the cases of J1–J7
+//!   and J10, the largest absolute error of J8 and J9, and the wall time (× real time).
+//!
+//! Every J is normalised by the same uncontrolled normalisers (the benchmark's file), so a
+//! relative difference of two J is the relative difference of the raw responses.
+
+use crate::benchmark::systems::{self, Steps, Variant};
+use crate::benchmark::{self as bm, Case, CaseResult, Options};
+use crate::evaluation::{Criteria, Normalisers};
+use cosim_master::algorithm::Algorithm;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use super::{run_cases, Settings};
+
+/// What every study needs.
+#[derive(Debug, Clone)]
+pub struct Inputs {
+    /// Records folder.
+    pub records: PathBuf,
+    /// The cases.
+    pub cases: Vec<Case>,
+    /// Uncontrolled normalisers, one per case.
+    pub normalisers: Vec<Normalisers>,
+    /// The normalisers file (co-simulation runs read it again).
+    pub normalisers_file: PathBuf,
+    /// Threads.
+    pub jobs: usize,
+    /// Folder of the packed FMUs (co-simulation studies).
+    pub fmus: Option<PathBuf>,
+    /// Repository root (TSKInv's model).
+    pub root: PathBuf,
+}
+
+/// A table of text cells.
+#[derive(Debug, Clone, Default)]
+pub struct Table {
+    /// Column names.
+    pub header: Vec<String>,
+    /// Rows.
+    pub rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    /// CSV (cells contain no commas).
+    pub fn csv(&self) -> String {
+        let mut s = self.header.join(",") + "\n";
+        for r in &self.rows {
+            s += &(r.join(",") + "\n");
+        }
+        s
+    }
+
+    /// A markdown table.
+    pub fn markdown(&self) -> String {
+        let mut s = format!("| {} |\n", self.header.join(" | "));
+        let _ = writeln!(s, "|{}", "---|".repeat(self.header.len()));
+        for r in &self.rows {
+            let _ = writeln!(s, "| {} |", r.join(" | "));
+        }
+        s
+    }
+
+    /// Write `name.csv` and `name.md` (with `title` and `note` above the table) into `out`.
+    pub fn write(
+        &self,
+        out: &Path,
+        name: &str,
+        title: &str,
+        note: &str,
+    ) -> Result<Vec<PathBuf>, String> {
+        std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+        let (c, m) = (
+            out.join(format!("{name}.csv")),
+            out.join(format!("{name}.md")),
+        );
+        std::fs::write(&c, self.csv()).map_err(|e| format!("{}: {e}", c.display()))?;
+        let md = format!("# {title}\n\n{note}\n\n{}", self.markdown());
+        std::fs::write(&m, md).map_err(|e| format!("{}: {e}", m.display()))?;
+        Ok(vec![c, m])
+    }
+}
+
+fn criteria(r: &[CaseResult], n: &[Normalisers]) -> Vec<Criteria> {
+    r.iter().zip(n).map(|(r, n)| r.criteria(n)).collect()
+}
+
+fn worst(c: &[Criteria], j: usize) -> f64 {
+    c.iter().map(|c| c[j]).fold(f64::NEG_INFINITY, f64::max)
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    if a == b {
+        0.0
+    } else {
+        (a - b).abs() / b.abs()
+    }
+}
+
+/// The largest relative difference of J_{j+1} over the cases.
+fn max_rel(a: &[Criteria], b: &[Criteria], j: usize) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| rel(x[j], y[j]))
+        .fold(0.0, f64::max)
+}
+
+fn max_abs(a: &[Criteria], b: &[Criteria], j: usize) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x[j] - y[j]).abs())
+        .fold(0.0, f64::max)
+}
+
+fn reference(v: Variant, h: f64, t: f64, i: &Inputs) -> Result<Vec<CaseResult>, String> {
+    let mut s = Settings::new(h, t, Some(i.records.clone()), &i.root);
+    s.layout = systems::DEFAULT_LAYOUT;
+    let r = run_cases(v, &i.cases, &s, i.jobs)?;
+    eprintln!(
+        "reference {} h = {h} s, T = {t} s: {:.1} s wall over {} case(s)",
+        v.name(),
+        r.iter().map(|c| c.wall).sum::<f64>(),
+        r.len()
+    );
+    Ok(r)
+}
+
+fn cosim(
+    v: Variant,
+    steps: Steps,
+    algorithm: Algorithm,
+    i: &Inputs,
+) -> Result<Vec<CaseResult>, String> {
+    let dir = i
+        .fmus
+        .as_ref()
+        .ok_or("the co-simulation runs need the packed FMUs (--fmus DIR)")?;
+    let spec = systems::build_steps(v, &systems::DEFAULT_LAYOUT, dir, steps);
+    let o = Options {
+        records: Some(i.records.clone()),
+        cases: i.cases.clone(),
+        jobs: i.jobs,
+        normalisers: Some(i.normalisers_file.clone()),
+        algorithm,
+        progress: false,
+    };
+    let r = bm::run_cases(&spec, &o)?;
+    eprintln!(
+        "co-simulation {} {algorithm:?} h = {} s, T = {} s: {:.1} s wall",
+        v.name(),
+        steps.coupling,
+        steps.control,
+        r.iter().map(|c| c.wall).sum::<f64>()
+    );
+    Ok(r)
+}
+
+fn f4(x: f64) -> String {
+    format!("{x:.4}")
+}
+
+fn pct(x: f64) -> String {
+    format!("{:.3}", 100.0 * x)
+}
+
+const J16: [&str; 6] = ["J1", "J2", "J3", "J4", "J5", "J6"];
+
+/// The reference at every h of `steps` (T fixed): worst-case J1–J6 and the largest relative
+/// change (%) of each against the finest h over the cases.
+pub fn convergence(
+    systems: &[Variant],
+    steps: &[f64],
+    t: f64,
+    i: &Inputs,
+) -> Result<Table, String> {
+    let mut tab = Table {
+        header: ["system", "h_s"]
+            .iter()
+            .map(|s| s.to_string())
+            .chain(J16.iter().map(|j| format!("{j}_worst")))
+            .chain(J16.iter().map(|j| format!("{j}_change_pct")))
+            .chain(["wall_s_per_case".to_string()])
+            .collect(),
+        rows: Vec::new(),
+    };
+    for &v in systems {
+        let runs = steps
+            .iter()
+            .map(|&h| reference(v, h, t, i))
+            .collect::<Result<Vec<_>, _>>()?;
+        let crit: Vec<Vec<Criteria>> = runs.iter().map(|r| criteria(r, &i.normalisers)).collect();
+        let fine = crit.last().ok_or("no steps")?;
+        for ((h, c), r) in steps.iter().zip(&crit).zip(&runs) {
+            let mut row = vec![v.name().to_string(), h.to_string()];
+            row.extend((0..6).map(|j| f4(worst(c, j))));
+            row.extend((0..6).map(|j| pct(max_rel(c, fine, j))));
+            row.push(format!(
+                "{:.1}",
+                r.iter().map(|c| c.wall).sum::<f64>() / r.len() as f64
+            ));
+            tab.rows.push(row);
+        }
+    }
+    Ok(tab)
+}
+
+/// J1–J6 (worst case) of every system against the control step T: the reference at step
+/// `ref_h` and the Gauss–Seidel co-simulation at the coupling step `cosim_h` (None: no
+/// co-simulation). Each T must be a multiple of both steps.
+pub fn rate(
+    systems: &[Variant],
+    control_steps: &[f64],
+    ref_h: f64,
+    cosim_h: Option<f64>,
+    i: &Inputs,
+) -> Result<Table, String> {
+    let mut tab = Table {
+        header: ["system", "T_s", "source"]
+            .iter()
+            .map(|s| s.to_string())
+            .chain(J16.iter().map(|j| j.to_string()))
+            .collect(),
+        rows: Vec::new(),
+    };
+    for &v in systems {
+        for &t in control_steps {
+            let mut push = |src: String, r: &[CaseResult]| {
+                let c = criteria(r, &i.normalisers);
+                let mut row = vec![v.name().to_string(), t.to_string(), src];
+                row.extend((0..6).map(|j| f4(worst(&c, j))));
+                tab.rows.push(row);
+            };
+            let r = reference(v, ref_h, t, i)?;
+            push(format!("reference h={ref_h}"), &r);
+            if let Some(h) = cosim_h {
+                let r = cosim(v, Steps::new(h, t)?, Algorithm::GaussSeidel, i)?;
+                push(format!("Gauss-Seidel h={h}"), &r);
+            }
+        }
+    }
+    Ok(tab)
+}
+
+/// The co-simulation error against the reference (step `ref_h`, the same T) for every
+/// system, scheme and coupling step: largest relative error (%) over the cases of J1–J7 and
+/// J10, largest absolute error of J8 and J9, wall time per case and × real time.
+pub fn coupling(
+    systems: &[Variant],
+    coupling_steps: &[f64],
+    algorithms: &[Algorithm],
+    t: f64,
+    ref_h: f64,
+    i: &Inputs,
+) -> Result<Table, String> {
+    let rel_j = [0usize, 1, 2, 3, 4, 5, 6, 9];
+    let mut tab = Table {
+        header: ["system", "scheme", "h_s"]
+            .iter()
+            .map(|s| s.to_string())
+            .chain(rel_j.iter().map(|j| format!("J{}_err_pct", j + 1)))
+            .chain(["J8_err_abs".into(), "J9_err_abs".into()])
+            .chain([
+                "max_rel_err_pct".into(),
+                "wall_s_per_case".into(),
+                "x_real_time".into(),
+            ])
+            .collect(),
+        rows: Vec::new(),
+    };
+    for &v in systems {
+        let r = reference(v, ref_h, t, i)?;
+        let rc = criteria(&r, &i.normalisers);
+        let simulated: f64 = r.iter().map(|c| c.responses.damage.run_time).sum();
+        let mut push = |scheme: String, h: String, c: &[Criteria], wall: f64| {
+            let mut row = vec![v.name().to_string(), scheme, h];
+            let errs: Vec<f64> = rel_j.iter().map(|&j| max_rel(c, &rc, j)).collect();
+            row.extend(errs.iter().map(|&e| pct(e)));
+            row.push(f4(max_abs(c, &rc, 7)));
+            row.push(f4(max_abs(c, &rc, 8)));
+            row.push(pct(errs.iter().copied().fold(0.0, f64::max)));
+            row.push(format!("{:.2}", wall / c.len() as f64));
+            row.push(format!("{:.0}", simulated / wall));
+            tab.rows.push(row);
+        };
+        push(
+            "reference".into(),
+            ref_h.to_string(),
+            &rc,
+            r.iter().map(|c| c.wall).sum(),
+        );
+        for &a in algorithms {
+            for &h in coupling_steps {
+                let steps = Steps::new(h, t)?;
+                let c = cosim(v, steps, a, i)?;
+                let name = match a {
+                    Algorithm::Jacobi => "Jacobi",
+                    Algorithm::GaussSeidel => "Gauss-Seidel",
+                };
+                push(
+                    name.into(),
+                    h.to_string(),
+                    &criteria(&c, &i.normalisers),
+                    c.iter().map(|c| c.wall).sum(),
+                );
+            }
+        }
+    }
+    Ok(tab)
+}
