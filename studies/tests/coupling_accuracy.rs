@@ -4,8 +4,9 @@
 //! passive-on and COC on El Centro 1.0 and Northridge 1.0, control step T = 5 ms (the
 //! default), co-simulated with Gauss–Seidel at the coupling step h = 1 ms, against the
 //! reference at h = 1 ms (its own change from 1 to 0.5 ms is below 0.1 % on J1–J6 for
-//! passive-on): J1, J3, J4, J6, J7 and J10 within 1 %, J8 and J9 within 0.02, and the peak and
-//! normed accelerations J2, J5 — the criteria the coupling error hits hardest — within 5 %.
+//! passive-on): J1, J3, J4, J6, J7 and J10 within 1 %, J8 and J9 within 0.02, and for
+//! passive-on the peak and normed accelerations J2, J5 — the criteria the coupling error hits
+//! hardest — within 5 % (COC's J2, J5 are not converged quantities even in the reference).
 //! At the default coupling step (5 ms) the same comparison misses 1 % (passive-on J2 is
 //! ≈ 13 % high): the first-order coupling error of the explicit exchange, also checked here
 //! (the 5 ms error on J2 is at least twice the 1 ms one).
@@ -96,8 +97,13 @@ fn gauss_seidel_at_1_ms_is_within_1_percent_of_the_reference() {
                     r[k][j]
                 );
             }
-            for j in [1, 4] {
-                assert!(e(&c1, j) <= 0.05, "{} {}: J{}", v.name(), case.id, j + 1);
+            // COC's peak and normed accelerations hang on single switching spikes: the
+            // reference's own J2, J5 scatter by 10-20 % between integration steps
+            // (results/benchmark-accuracy/convergence.md), so they are held for passive-on only
+            if v == systems::Variant::PassiveOn {
+                for j in [1, 4] {
+                    assert!(e(&c1, j) <= 0.05, "{} {}: J{}", v.name(), case.id, j + 1);
+                }
             }
             for j in [7, 8] {
                 assert!(

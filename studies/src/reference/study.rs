@@ -233,17 +233,28 @@ pub fn rate(
     };
     for &v in systems {
         for &t in control_steps {
-            let mut push = |src: String, r: &[CaseResult]| {
-                let c = criteria(r, &i.normalisers);
-                let mut row = vec![v.name().to_string(), t.to_string(), src];
-                row.extend((0..6).map(|j| f4(worst(&c, j))));
-                tab.rows.push(row);
+            let row = |src: String, r: Result<Vec<CaseResult>, String>| {
+                let mut row = vec![v.name().to_string(), t.to_string(), src.clone()];
+                match r {
+                    Ok(r) => {
+                        let c = criteria(&r, &i.normalisers);
+                        row.extend((0..6).map(|j| f4(worst(&c, j))));
+                    }
+                    // a law that cannot run at T (TSKInv's lags are whole multiples of
+                    // 5 ms) gets a row that says so; the other rows still come
+                    Err(e) => {
+                        eprintln!("{} T = {t} s, {src}: not run: {e}", v.name());
+                        row.extend((0..6).map(|_| "n/a".to_string()));
+                    }
+                }
+                row
             };
-            let r = reference(v, ref_h, t, i)?;
-            push(format!("reference h={ref_h}"), &r);
+            let src = format!("reference h={ref_h}");
+            tab.rows.push(row(src, reference(v, ref_h, t, i)));
             if let Some(h) = cosim_h {
-                let r = cosim(v, Steps::new(h, t)?, Algorithm::GaussSeidel, i)?;
-                push(format!("Gauss-Seidel h={h}"), &r);
+                let src = format!("Gauss-Seidel h={h}");
+                let r = Steps::new(h, t).and_then(|s| cosim(v, s, Algorithm::GaussSeidel, i));
+                tab.rows.push(row(src, r));
             }
         }
     }
