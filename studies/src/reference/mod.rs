@@ -28,7 +28,8 @@
 
 pub mod control;
 pub mod coupled;
+pub mod diagnose;
 mod run;
 pub mod study;
 
-pub use run::{run_case, run_cases, Settings};
+pub use run::{run_case, run_cases, run_with_accelerations, Settings};

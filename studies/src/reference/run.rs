@@ -68,6 +68,16 @@ fn motion(case: &Case, records: Option<&Path>) -> Result<GroundMotion, String> {
 /// Run `case` through `variant` (not `uncontrolled` only: every system of
 /// [`systems::Variant`]).
 pub fn run_case(variant: Variant, case: &Case, s: &Settings) -> Result<CaseResult, String> {
+    run_with_accelerations(variant, case, s).map(|r| r.0)
+}
+
+/// [`run_case`] and the absolute floor accelerations a_i(t_n) of every step (floor i at
+/// index i − 1, sample interval h).
+pub fn run_with_accelerations(
+    variant: Variant,
+    case: &Case,
+    s: &Settings,
+) -> Result<(CaseResult, Vec<Vec<f64>>), String> {
     let m = s.control_multiple()?;
     let gm = motion(case, s.records.as_deref())?;
     let stop = gm.record.end_time();
@@ -259,7 +269,8 @@ pub fn run_case(variant: Variant, case: &Case, s: &Settings) -> Result<CaseResul
         .peak_accel
         .max(jump_peak.iter().fold(0.0, |m, &x| m.max(x)));
     responses.peak_base_shear = responses.peak_base_shear.max(jump_shear);
-    Ok(CaseResult {
+    let accel = signals.accel;
+    let result = CaseResult {
         case: case.clone(),
         responses,
         control: signals.control,
@@ -269,7 +280,8 @@ pub fn run_case(variant: Variant, case: &Case, s: &Settings) -> Result<CaseResul
         envelopes,
         trace,
         tracking: None,
-    })
+    };
+    Ok((result, accel))
 }
 
 /// J15–J17 as [`systems::control_counts`] counts them for the co-simulated system.

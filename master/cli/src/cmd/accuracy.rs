@@ -12,7 +12,9 @@ pub struct AccuracyArgs {
     /// convergence (the reference at every --steps h, fixed --control-step), rate (J1-J6
     /// against every --control-steps T: reference at --reference-step and Gauss-Seidel
     /// co-simulation at --coupling-step) or coupling (co-simulation at every --steps h and
-    /// --algorithms scheme against the reference at --reference-step, same --control-step).
+    /// --algorithms scheme against the reference at --reference-step, same --control-step) or
+    /// diagnose (the reference at --reference-step: J2 read every step and every
+    /// --output-steps, energy share above 20 Hz of the floor accelerations).
     pub study: String,
     /// Systems, comma-separated: passive-off, passive-on, coc, mcoc, maxmin, tskinv, active, ...
     #[arg(long, default_value = "passive-on,coc")]
@@ -50,6 +52,9 @@ pub struct AccuracyArgs {
     /// else dist/ of the executable's layout).
     #[arg(long)]
     pub fmus: Option<PathBuf>,
+    /// Output steps [s], comma-separated (diagnose: J2 read every such step).
+    #[arg(long = "output-steps", default_value = "0.005,0.01")]
+    pub output_steps: String,
     /// Cases run in parallel.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
@@ -161,9 +166,30 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
                 &note,
             )?
         }
+        "diagnose" => {
+            let mut s = cosim_studies::reference::Settings::new(
+                a.reference_step,
+                a.control_step,
+                Some(inputs.records.clone()),
+                &inputs.root,
+            );
+            s.layout = cosim_studies::benchmark::systems::DEFAULT_LAYOUT;
+            cosim_studies::reference::diagnose::diagnose(
+                &systems,
+                &inputs.cases,
+                &s,
+                &list(&a.output_steps, "output-steps")?,
+            )?
+            .write(
+                &a.out,
+                "peak-acceleration",
+                "How the peak floor acceleration is read",
+                &note,
+            )?
+        }
         other => {
             return Err(format!(
-                "unknown study {other}; known: convergence, rate, coupling"
+                "unknown study {other}; known: convergence, rate, coupling, diagnose"
             ))
         }
     };

@@ -1,0 +1,155 @@
+//! How the peak floor acceleration J2 is read, from the reference's accelerations
+//! (`cosim accuracy diagnose`):
+//!
+//! - J2 read every integration step against J2 read at a fixed output rate (every m-th
+//!   sample, for each of the m offsets: the spread is what the choice of sampling instants
+//!   alone does to the criterion);
+//! - the share of the signal energy above 20 Hz, `Σ_{f > 20 Hz} |A(f)|² / Σ_f |A(f)|²`
+//!   (one-sided periodogram of the zero-padded record, radix-2 FFT), for the roof and for
+//!   the floor where the peak occurs.
+
+use super::study::Table;
+use super::{run_with_accelerations, Settings};
+use crate::benchmark::systems::Variant;
+use crate::benchmark::Case;
+
+/// In-place radix-2 complex FFT of (re, im), length a power of two.
+fn fft(re: &mut [f64], im: &mut [f64]) {
+    let n = re.len();
+    let mut j = 0;
+    for i in 1..n {
+        let mut bit = n >> 1;
+        while j & bit != 0 {
+            j ^= bit;
+            bit >>= 1;
+        }
+        j |= bit;
+        if i < j {
+            re.swap(i, j);
+            im.swap(i, j);
+        }
+    }
+    let mut len = 2;
+    while len <= n {
+        let ang = -2.0 * std::f64::consts::PI / len as f64;
+        for start in (0..n).step_by(len) {
+            for k in 0..len / 2 {
+                let (c, s) = ((ang * k as f64).cos(), (ang * k as f64).sin());
+                let (a, b) = (start + k, start + k + len / 2);
+                let (xr, xi) = (re[b] * c - im[b] * s, re[b] * s + im[b] * c);
+                re[b] = re[a] - xr;
+                im[b] = im[a] - xi;
+                re[a] += xr;
+                im[a] += xi;
+            }
+        }
+        len <<= 1;
+    }
+}
+
+/// Share of the energy of `x` (sample interval h) above `f_cut` Hz.
+pub fn energy_above(x: &[f64], h: f64, f_cut: f64) -> f64 {
+    let n = x.len().next_power_of_two();
+    let mut re = x.to_vec();
+    re.resize(n, 0.0);
+    let mut im = vec![0.0; n];
+    fft(&mut re, &mut im);
+    let (mut hi, mut all) = (0.0, 0.0);
+    for k in 0..=n / 2 {
+        let p = re[k] * re[k] + im[k] * im[k];
+        all += p;
+        if k as f64 / (n as f64 * h) > f_cut {
+            hi += p;
+        }
+    }
+    if all > 0.0 {
+        hi / all
+    } else {
+        0.0
+    }
+}
+
+fn peak_every(a: &[Vec<f64>], m: usize, offset: usize) -> f64 {
+    a.iter()
+        .flat_map(|f| f.iter().skip(offset).step_by(m))
+        .fold(0.0f64, |p, x| p.max(x.abs()))
+}
+
+/// One row per system and case: J2 (raw, m/s²) read every step and at the output steps
+/// `rates` (min–max over the offsets), and the energy shares above 20 Hz.
+pub fn diagnose(
+    systems: &[Variant],
+    cases: &[Case],
+    s: &Settings,
+    rates: &[f64],
+) -> Result<Table, String> {
+    let mut header: Vec<String> = ["system", "case", "h_s", "peak_accel_every_step"]
+        .iter()
+        .map(|x| x.to_string())
+        .collect();
+    for r in rates {
+        header.push(format!("peak_accel_every_{r}s_min"));
+        header.push(format!("peak_accel_every_{r}s_max"));
+    }
+    header.extend([
+        "roof_energy_above_20Hz_pct".into(),
+        "peak_floor".into(),
+        "peak_floor_energy_above_20Hz_pct".into(),
+    ]);
+    let mut tab = Table {
+        header,
+        rows: Vec::new(),
+    };
+    for &v in systems {
+        for case in cases {
+            let (_, a) = run_with_accelerations(v, case, s)?;
+            let full = peak_every(&a, 1, 0);
+            let mut row = vec![
+                v.name().to_string(),
+                case.id.clone(),
+                s.h.to_string(),
+                format!("{full:.3}"),
+            ];
+            for &r in rates {
+                let m = ((r / s.h).round() as usize).max(1);
+                let p: Vec<f64> = (0..m).map(|o| peak_every(&a, m, o)).collect();
+                let (lo, hi) = p
+                    .iter()
+                    .fold((f64::INFINITY, 0.0f64), |(l, u), &x| (l.min(x), u.max(x)));
+                row.push(format!("{lo:.3}"));
+                row.push(format!("{hi:.3}"));
+            }
+            let floor = (0..a.len())
+                .max_by(|&i, &j| {
+                    peak_every(&a[i..=i], 1, 0).total_cmp(&peak_every(&a[j..=j], 1, 0))
+                })
+                .unwrap_or(19);
+            row.push(format!("{:.2}", 100.0 * energy_above(&a[19], s.h, 20.0)));
+            row.push((floor + 1).to_string());
+            row.push(format!("{:.2}", 100.0 * energy_above(&a[floor], s.h, 20.0)));
+            tab.rows.push(row);
+        }
+    }
+    Ok(tab)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 5 Hz plus a 40 Hz sine of equal amplitude: half the energy above 20 Hz.
+    #[test]
+    fn energy_share_of_two_sines() {
+        let h = 0.001;
+        let x: Vec<f64> = (0..4096)
+            .map(|k| {
+                let t = k as f64 * h;
+                (2.0 * std::f64::consts::PI * 5.0 * t).sin()
+                    + (2.0 * std::f64::consts::PI * 40.0 * t).sin()
+            })
+            .collect();
+        let e = energy_above(&x, h, 20.0);
+        assert!((e - 0.5).abs() < 0.02, "{e}");
+        assert!(energy_above(&x[..2048], h, 60.0) < 0.01);
+    }
+}
