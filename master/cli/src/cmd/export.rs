@@ -19,11 +19,12 @@ pub struct ExportArgs {
     /// instead of copying them (examples/benchmark/ssp/).
     #[arg(long)]
     pub ssd_only: bool,
-    /// Built-in systems: coupling step h [s], the SSD's base step (alias --step).
+    /// Built-in systems: coupling step h [s], the SSD's base step (not with --ssd-only, which
+    /// writes the defaults).
     #[arg(long = "coupling-step", visible_alias = "step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_COUPLING_STEP)]
     pub coupling_step: f64,
     /// Built-in systems: control step T [s] (the controller's dt_control), an integer
-    /// multiple of the coupling step.
+    /// multiple of the coupling step (not with --ssd-only).
     #[arg(long = "control-step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_CONTROL_STEP)]
     pub control_step: f64,
 }
@@ -31,6 +32,14 @@ pub struct ExportArgs {
 /// Export the system (a file, or a built-in benchmark system name).
 pub fn run(a: ExportArgs) -> Result<(), String> {
     if a.ssd_only {
+        let d = cosim_studies::benchmark::systems::Steps::default();
+        if a.coupling_step != d.coupling || a.control_step != d.control {
+            return Err(
+                "--ssd-only writes the default coupling and control steps (0.005 s); \
+                 --coupling-step / --control-step need the self-contained export (without --ssd-only)"
+                    .into(),
+            );
+        }
         return cosim_studies::benchmark::export::export_cli(&a.system, a.fmus.as_deref(), &a.out);
     }
     // a built-in benchmark system name (coc, active, passive-on, …; FMUs from dist/)
