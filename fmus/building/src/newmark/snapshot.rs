@@ -7,7 +7,9 @@
 //! trapezoidal energy terms use them), the energies and hinge work, the time, the last inputs
 //! and which factor the first iteration uses. The factors themselves are not copied: they
 //! depend on the step size and the hinge active set only, and the tangent factor is keyed
-//! by its active set, so a restored state uses them unchanged. The work counters
+//! by its active set, so a restored state uses them unchanged (if the undone step replaced the
+//! cached tangent factor, the repeated step may take another iteration path and agree with the
+//! first one to the Newton tolerance rather than bit for bit). The work counters
 //! ([`super::Stats`]) keep counting every step taken, restored or not.
 
 use super::{ElementState, Energies, Simulator};
