@@ -158,6 +158,36 @@ pub fn reduce(mut all: Vec<Individual>, n: usize) -> Vec<Individual> {
     all
 }
 
+/// The "ask" step of one generation: `pop.len()` offspring of `pop` (ranked and crowded, as
+/// [`reduce`] leaves it) by binary tournament, Laplace crossover with probability
+/// `cfg.crossover_prob` per pair and power mutation with probability `cfg.mutation_prob` per
+/// gene, integer genes truncated. The draws come from `rng` only, so a caller that derives
+/// `rng` from the seed and the generation can stop and resume anywhere between generations.
+pub fn offspring(pop: &[Individual], vars: &[Var], cfg: &Config, rng: &mut Rng) -> Vec<Vec<f64>> {
+    let n = pop.len();
+    let mut kids: Vec<Vec<f64>> = Vec::with_capacity(n + 1);
+    while kids.len() < n {
+        let p1 = tournament(pop, rng).x.clone();
+        let p2 = tournament(pop, rng).x.clone();
+        let (mut c1, mut c2) = if rng.uniform() < cfg.crossover_prob {
+            laplace_crossover(vars, &p1, &p2, &cfg.op, rng)
+        } else {
+            (p1, p2)
+        };
+        for c in [&mut c1, &mut c2] {
+            for (i, v) in vars.iter().enumerate() {
+                if rng.uniform() < cfg.mutation_prob {
+                    c[i] = power_mutation(v, c[i], &cfg.op, rng);
+                }
+            }
+        }
+        kids.push(c1);
+        kids.push(c2);
+    }
+    kids.truncate(n);
+    kids
+}
+
 /// Run NSGA-II on `problem`. `on_generation(g, population)` is called after each generation
 /// (g = 0 for the initial population).
 pub fn run<P: Problem + ?Sized>(
@@ -197,26 +227,7 @@ pub fn run<P: Problem + ?Sized>(
     pop = reduce(pop, n);
     on_generation(0, &pop);
     for g in 1..=cfg.generations {
-        let mut kids: Vec<Vec<f64>> = Vec::with_capacity(n + 1);
-        while kids.len() < n {
-            let p1 = tournament(&pop, &mut rng).x.clone();
-            let p2 = tournament(&pop, &mut rng).x.clone();
-            let (mut c1, mut c2) = if rng.uniform() < cfg.crossover_prob {
-                laplace_crossover(vars, &p1, &p2, &cfg.op, &mut rng)
-            } else {
-                (p1, p2)
-            };
-            for c in [&mut c1, &mut c2] {
-                for (i, v) in vars.iter().enumerate() {
-                    if rng.uniform() < cfg.mutation_prob {
-                        c[i] = power_mutation(v, c[i], &cfg.op, &mut rng);
-                    }
-                }
-            }
-            kids.push(c1);
-            kids.push(c2);
-        }
-        kids.truncate(n);
+        let kids = offspring(&pop, vars, cfg, &mut rng);
         let fs = evaluate_all(problem, &kids, cfg.threads);
         evaluations += kids.len();
         let mut all = pop;

@@ -29,7 +29,7 @@ pub mod rng;
 pub mod sort;
 
 pub use algorithm::{
-    evaluate_all, rank_population, reduce, run, Config, Individual, Outcome, Problem,
+    evaluate_all, offspring, rank_population, reduce, run, Config, Individual, Outcome, Problem,
 };
 pub use operators::{laplace_crossover, power_mutation, truncate, OperatorParams, Var};
 pub use rng::Rng;

@@ -86,3 +86,36 @@ fn truncation_spreads_over_three_values() {
         assert!((800..1200).contains(&c), "{counts:?}");
     }
 }
+
+/// The ask step of the placement problem's chromosome (20 integer genes in 1..=20): every
+/// offspring gene is an integer inside the bounds, and the same generator state gives the
+/// same offspring.
+#[test]
+fn offspring_of_integer_genes_stay_integers_in_bounds() {
+    use nsga2::{offspring, rank_population, Config, Individual, Rng, Var};
+    let vars = vec![Var::int(1, 20); 7];
+    let mut rng = Rng::new(3);
+    let mut pop: Vec<Individual> = (0..12)
+        .map(|k| {
+            let x: Vec<f64> = vars.iter().map(|v| v.sample(&mut rng)).collect();
+            let f = vec![x.iter().sum::<f64>(), (k as f64 - 6.0).abs()];
+            Individual {
+                x,
+                f,
+                rank: 0,
+                crowding: 0.0,
+            }
+        })
+        .collect();
+    rank_population(&mut pop);
+    let cfg = Config::default();
+    let a = offspring(&pop, &vars, &cfg, &mut Rng::new(9));
+    let b = offspring(&pop, &vars, &cfg, &mut Rng::new(9));
+    assert_eq!(a, b);
+    assert_eq!(a.len(), pop.len());
+    for x in &a {
+        for &g in x {
+            assert!(g.fract() == 0.0 && (1.0..=20.0).contains(&g), "{g}");
+        }
+    }
+}
