@@ -7,5 +7,6 @@ pub mod bench;
 pub mod benchmark;
 pub mod demo;
 pub mod evaluation;
+pub mod placement;
 pub mod plot;
 pub mod tsk;

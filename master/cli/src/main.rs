@@ -63,6 +63,9 @@ enum Command {
     Design(cmd::design::DesignArgs),
     /// TSK fuzzy models of the MR damper (evolved by NSGA-II): `cosim tsk train --case ...`.
     Tsk(cmd::tsk::TskArgs),
+    /// Optimal number and placement of actuators or MR dampers (integer-coded NSGA-II,
+    /// objectives J1-J3): resumable campaigns on local threads or a Dask cluster.
+    Place(cmd::place::PlaceArgs),
     /// Master overhead per step against bare DoStep calls.
     Bench(cmd::bench::BenchArgs),
 }
@@ -83,6 +86,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         Command::Benchmark(a) => done(cmd::benchmark::run(a)),
         Command::Design(a) => done(cmd::design::run(a)),
         Command::Tsk(a) => done(cmd::tsk::run(a)),
+        Command::Place(a) => done(cmd::place::run(a)),
         Command::Bench(a) => done(cmd::bench::run(a)),
     }
 }

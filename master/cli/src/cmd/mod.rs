@@ -6,6 +6,7 @@ pub mod demo;
 pub mod design;
 pub mod export;
 pub mod pack;
+pub mod place;
 pub mod run;
 pub mod tsk;
 pub mod validate;

@@ -1,0 +1,403 @@
+//! `cosim place`: optimal number and placement of actuators or MR dampers (integer-coded
+//! NSGA-II over the devices' storeys, objectives J1–J3), as resumable campaigns on local
+//! threads or a Dask cluster.
+
+use clap::{Args, Subcommand};
+use cosim_studies::benchmark::systems;
+use cosim_studies::placement::backend::{Backend, Cluster, DaskOptions, Driver};
+use cosim_studies::placement::chromosome::{key, parse_layout, Layout};
+use cosim_studies::placement::count::{count, Plan};
+use cosim_studies::placement::{report, Campaign, Evaluator, Kind, Settings, Sources};
+use std::path::{Path, PathBuf};
+
+#[derive(Args)]
+pub struct PlaceArgs {
+    #[command(subcommand)]
+    pub command: PlaceCommand,
+}
+
+#[derive(Subcommand)]
+pub enum PlaceCommand {
+    /// Start a campaign for a given number of devices and write its fronts, picks, plots
+    /// and the J1-J17 of the picks into --out.
+    Run(RunArgs),
+    /// Continue the campaign in --out after a stop (same evaluation options as the run);
+    /// ends with the same files, bit for bit, as an uninterrupted run.
+    Resume(ResumeArgs),
+    /// The number-of-devices loop: a campaign per count, lowered by --step while the
+    /// trade-off point meets --reference (raised when the first count does not).
+    Count(CountArgs),
+    /// Evaluate layouts (the shard a Dask worker runs): one line per layout on stdout,
+    /// `<layout> ok <J1> <J2> <J3>` (hex bits of the f64) or `<layout> failed <message>`.
+    Eval(EvalArgs),
+}
+
+/// Where the evaluation's inputs come from.
+#[derive(Args, Clone)]
+pub struct SourceArgs {
+    /// active (ideal actuators, LQG) or semi-active (MR dampers, LQG + clipped-optimal
+    /// control).
+    #[arg(long, default_value = "active")]
+    pub kind: String,
+    /// Folder of the benchmark records, or `synthetic` (default: COSIM_RECORDS, else
+    /// synthetic).
+    #[arg(long, value_name = "DIR|synthetic")]
+    pub records: Option<String>,
+    /// all, or ids such as elcentro-1.0,kobe-0.5.
+    #[arg(long, default_value = "all")]
+    pub cases: String,
+    /// Folder of the packed FMUs (default: COSIM_FMUS, else ./dist, else dist/ of the
+    /// executable's layout).
+    #[arg(long)]
+    pub fmus: Option<PathBuf>,
+    /// Uncontrolled normalisers with records (default: the benchmark's search; else the
+    /// uncontrolled system is co-simulated once).
+    #[arg(long)]
+    pub normalisers: Option<PathBuf>,
+    /// Base step h [s] (also the controller's sample period).
+    #[arg(long, default_value_t = 0.005)]
+    pub step: f64,
+}
+
+/// Where the evaluations run.
+#[derive(Args, Clone)]
+pub struct BackendArgs {
+    /// Local threads (the default backend; also the threads of the J1-J17 reruns).
+    #[arg(long, default_value_t = 2)]
+    pub jobs: usize,
+    /// Evaluate on the Dask cluster of this scheduler (e.g. tcp://10.0.0.5:8786); the
+    /// workers need this binary, the FMUs and the records at the same paths.
+    #[arg(long, conflicts_with = "dask_local")]
+    pub dask_scheduler: Option<String>,
+    /// Evaluate on a Dask LocalCluster of N single-threaded workers started for the run.
+    #[arg(long, value_name = "N")]
+    pub dask_local: Option<usize>,
+    /// Python with the `dask` and `distributed` packages (default: COSIM_PYTHON, else
+    /// python3).
+    #[arg(long)]
+    pub python: Option<String>,
+    /// The cosim the Dask workers run (default: this executable).
+    #[arg(long)]
+    pub worker_cosim: Option<PathBuf>,
+    /// Layouts per Dask task.
+    #[arg(long, default_value_t = 1)]
+    pub shard_size: usize,
+    /// Retries of a Dask task that fails.
+    #[arg(long, default_value_t = 2)]
+    pub retries: usize,
+}
+
+/// The optimiser's settings (defaults: actuators population 60, 100 generations; MR dampers
+/// 30, 50).
+#[derive(Args, Clone)]
+pub struct GaArgs {
+    /// Population size.
+    #[arg(long)]
+    pub population: Option<usize>,
+    /// Generations after the initial population.
+    #[arg(long)]
+    pub generations: Option<usize>,
+    /// Crossover probability.
+    #[arg(long, default_value_t = 0.8)]
+    pub pc: f64,
+    /// Mutation probability per gene.
+    #[arg(long, default_value_t = 0.1)]
+    pub pm: f64,
+    /// Laplace crossover location a.
+    #[arg(long, default_value_t = 0.0)]
+    pub a: f64,
+    /// Laplace crossover scale b (integer genes).
+    #[arg(long, default_value_t = 0.35)]
+    pub b: f64,
+    /// Power mutation index p (integer genes).
+    #[arg(long, default_value_t = 4.0)]
+    pub p: f64,
+    /// Seed of the campaign.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+}
+
+/// What is written at the end.
+#[derive(Args, Clone)]
+pub struct ReportArgs {
+    /// Skip the J1-J17 reruns of the picks (and their cross-check in the other system).
+    #[arg(long)]
+    pub no_criteria: bool,
+    /// Reference J1-J3 drawn in the plots: J1,J2,J3, or a layout of 20 counts evaluated
+    /// like the candidates, or `default` (the benchmark's default 25-device layout).
+    #[arg(long)]
+    pub reference: Option<String>,
+}
+
+#[derive(Args)]
+pub struct RunArgs {
+    /// Number of devices (chromosome length).
+    #[arg(long)]
+    pub devices: usize,
+    /// Campaign folder.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Start again in a folder that already holds a campaign.
+    #[arg(long)]
+    pub overwrite: bool,
+    #[command(flatten)]
+    pub src: SourceArgs,
+    #[command(flatten)]
+    pub ga: GaArgs,
+    #[command(flatten)]
+    pub backend: BackendArgs,
+    #[command(flatten)]
+    pub report: ReportArgs,
+}
+
+#[derive(Args)]
+pub struct ResumeArgs {
+    /// Campaign folder.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// A new total number of generations (default: the planned one).
+    #[arg(long)]
+    pub generations: Option<usize>,
+    #[command(flatten)]
+    pub src: SourceArgs,
+    #[command(flatten)]
+    pub backend: BackendArgs,
+    #[command(flatten)]
+    pub report: ReportArgs,
+}
+
+#[derive(Args)]
+pub struct CountArgs {
+    /// First number of devices.
+    #[arg(long, default_value_t = 20)]
+    pub start: usize,
+    /// Change of the count per step.
+    #[arg(long, default_value_t = 5)]
+    pub step: usize,
+    /// Smallest count.
+    #[arg(long, default_value_t = 1)]
+    pub min: usize,
+    /// Largest count.
+    #[arg(long, default_value_t = 40)]
+    pub max: usize,
+    /// Output folder (one campaign per count in devices-NN/).
+    #[arg(long)]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub src: SourceArgs,
+    #[command(flatten)]
+    pub ga: GaArgs,
+    #[command(flatten)]
+    pub backend: BackendArgs,
+    #[command(flatten)]
+    pub report: ReportArgs,
+}
+
+#[derive(Args)]
+pub struct EvalArgs {
+    /// Layouts separated by `;`, each 20 counts separated by commas.
+    #[arg(long)]
+    pub layouts: String,
+    #[command(flatten)]
+    pub src: SourceArgs,
+    /// Threads.
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+}
+
+fn evaluator(s: &SourceArgs) -> Result<Evaluator, String> {
+    let kind = Kind::parse(&s.kind)?;
+    Evaluator::new(
+        kind,
+        &Sources {
+            records: s.records.clone(),
+            cases: s.cases.clone(),
+            fmus: s.fmus.clone(),
+            normalisers: s.normalisers.clone(),
+            step: s.step,
+        },
+    )
+}
+
+fn backend(b: &BackendArgs, out: &Path) -> Result<Backend, String> {
+    let cluster = match (&b.dask_scheduler, b.dask_local) {
+        (Some(a), _) => Cluster::Scheduler(a.clone()),
+        (None, Some(n)) => Cluster::Local(n.max(1)),
+        (None, None) => return Ok(Backend::Threads(b.jobs.max(1))),
+    };
+    let python = b
+        .python
+        .clone()
+        .or_else(|| std::env::var("COSIM_PYTHON").ok())
+        .unwrap_or_else(|| "python3".into());
+    let worker_cosim = match &b.worker_cosim {
+        Some(p) => p.clone(),
+        None => std::env::current_exe().map_err(|e| format!("this executable: {e}"))?,
+    };
+    let d = Driver::start(
+        DaskOptions {
+            cluster,
+            python,
+            worker_cosim,
+            shard_size: b.shard_size,
+            retries: b.retries,
+        },
+        &out.join("dask"),
+    )?;
+    Ok(Backend::Dask(Box::new(d)))
+}
+
+fn settings(kind: Kind, devices: usize, g: &GaArgs) -> Settings {
+    let d = Settings::defaults(kind, devices);
+    Settings {
+        pop: g.population.unwrap_or(d.pop),
+        generations: g.generations.unwrap_or(d.generations),
+        pc: g.pc,
+        pm: g.pm,
+        a: g.a,
+        b: g.b,
+        p: g.p,
+        seed: g.seed,
+        ..d
+    }
+}
+
+fn reference(r: Option<&str>, ev: &Evaluator) -> Result<Option<[f64; 3]>, String> {
+    let Some(r) = r else { return Ok(None) };
+    let layout: Layout = if r == "default" {
+        systems::DEFAULT_LAYOUT
+    } else {
+        let v: Vec<&str> = r.split(',').collect();
+        if v.len() == 3 {
+            let n = v
+                .iter()
+                .map(|t| {
+                    t.trim()
+                        .parse::<f64>()
+                        .map_err(|e| format!("--reference {t:?}: {e}"))
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            return Ok(Some([n[0], n[1], n[2]]));
+        }
+        parse_layout(r).map_err(|e| format!("--reference: {e}"))?
+    };
+    eprintln!(
+        "place: reference layout {} ({})",
+        key(&layout),
+        ev.kind.name()
+    );
+    match ev.evaluate(&layout) {
+        cosim_studies::placement::Outcome::Ok(j) => {
+            eprintln!(
+                "place: reference J1-J3 = {:.4} {:.4} {:.4}",
+                j[0], j[1], j[2]
+            );
+            Ok(Some(j))
+        }
+        cosim_studies::placement::Outcome::Failed(e) => Err(format!("--reference layout: {e}")),
+    }
+}
+
+fn finish(
+    c: &Campaign,
+    r: &ReportArgs,
+    reference: Option<[f64; 3]>,
+    jobs: usize,
+) -> Result<(), String> {
+    let mut files = report::write_front_files(c, reference)?;
+    if !r.no_criteria {
+        files.extend(report::write_criteria(c, jobs)?);
+    }
+    let s = c.state.counters;
+    println!(
+        "{}: {} generations, {} layouts evaluated ({} failed), cache hits {}/{} ({:.1} %)",
+        c.files.dir.display(),
+        c.state.generation,
+        s.evaluated,
+        s.failed,
+        s.hits,
+        s.requested,
+        100.0 * s.hit_rate()
+    );
+    for f in files {
+        println!("wrote {}", f.display());
+    }
+    Ok(())
+}
+
+/// Run the command.
+pub fn run(a: PlaceArgs) -> Result<(), String> {
+    match a.command {
+        PlaceCommand::Run(a) => {
+            let ev = evaluator(&a.src)?;
+            let s = settings(ev.kind, a.devices, &a.ga);
+            let reference = reference(a.report.reference.as_deref(), &ev)?;
+            let mut c = Campaign::create(s, &ev, &a.out, a.overwrite)?;
+            let mut b = backend(&a.backend, &a.out)?;
+            c.run(&mut b)?;
+            drop(b);
+            finish(&c, &a.report, reference, a.backend.jobs)
+        }
+        PlaceCommand::Resume(a) => {
+            let ev = evaluator(&a.src)?;
+            let reference = reference(a.report.reference.as_deref(), &ev)?;
+            let mut c = Campaign::resume(&ev, &a.out, a.generations)?;
+            let mut b = backend(&a.backend, &a.out)?;
+            c.run(&mut b)?;
+            drop(b);
+            finish(&c, &a.report, reference, a.backend.jobs)
+        }
+        PlaceCommand::Count(a) => {
+            let ev = evaluator(&a.src)?;
+            let template = settings(ev.kind, a.start, &a.ga);
+            let reference = reference(
+                Some(a.report.reference.as_deref().unwrap_or("default")),
+                &ev,
+            )?
+            .expect("a reference was given");
+            let plan = Plan {
+                start: a.start,
+                step: a.step.max(1),
+                min: a.min.max(1),
+                max: a.max,
+                reference,
+            };
+            std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+            let mut b = backend(&a.backend, &a.out)?;
+            let jobs = a.backend.jobs;
+            let each = |c: &Campaign| finish(c, &a.report, Some(reference), jobs);
+            let (_, answer, files) = count(&plan, &template, &ev, &mut b, &a.out, &each)?;
+            match answer {
+                Some(n) => println!(
+                    "smallest count whose trade-off point meets the reference {:.4} {:.4} {:.4}: {n}",
+                    reference[0], reference[1], reference[2]
+                ),
+                None => println!("no count tried meets the reference"),
+            }
+            for f in files {
+                println!("wrote {}", f.display());
+            }
+            Ok(())
+        }
+        PlaceCommand::Eval(a) => {
+            let ev = evaluator(&a.src)?;
+            let layouts = a
+                .layouts
+                .split(';')
+                .filter(|s| !s.trim().is_empty())
+                .map(parse_layout)
+                .collect::<Result<Vec<_>, _>>()?;
+            let out = cosim_studies::placement::backend::evaluate_threads(
+                &ev,
+                &layouts,
+                a.jobs,
+                &|_, _| {},
+            );
+            print!(
+                "{}",
+                cosim_studies::placement::backend::eval_lines(&layouts, &out)
+            );
+            Ok(())
+        }
+    }
+}

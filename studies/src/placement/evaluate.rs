@@ -1,0 +1,334 @@
+//! One layout through the benchmark: the controlled 20-storey system of [`system`] run on
+//! every case of the campaign by [`crate::benchmark::run_case`] (our packed FMUs through the
+//! master, in process), and the three objectives
+//!
+//! J₁ = max over cases of  max_{i,t} |dᵢ(t)|/hᵢ  / δ^max  (peak inter-storey drift ratio),
+//! J₂ = max over cases of  max_{i,t} |ẍ_ai(t)|  / ẍ_a^max (peak floor acceleration),
+//! J₃ = max over cases of  max_t |Σᵢ mᵢ ẍ_ai(t)| / F_b^max (peak base shear),
+//!
+//! each normalised by the uncontrolled response of the same case (the normalisers file, or
+//! the uncontrolled system co-simulated on the same cases).
+//!
+//! The controller redesigns its LQG for every layout at initialisation (`n_dev[i]` = the
+//! layout, accelerometers on floors 4, 8, 12, 16 and 20 only): active control drives ideal
+//! 1000 kN actuators (`law` = active, forces clipped at nᵢ·1000 kN), semi-active control the
+//! same LQG through clipped-optimal control (COC) of 1000 kN MR dampers.
+//!
+//! A run that fails (diverging, bad layout) is an [`Outcome::Failed`] with its message: the
+//! campaign records it and gives it the objectives [`PENALTY`].
+
+use super::chromosome::{key, Layout};
+use crate::benchmark::{self as bm, sources, systems, Case, CaseResult, Options};
+use crate::evaluation::{self as ev, Normalisers};
+use cosim_master::algorithm::Algorithm;
+use cosim_master::io::locate;
+use cosim_master::system::{SystemSpec, Value};
+use std::path::PathBuf;
+
+/// The accelerometer floors of the placement study.
+pub const SENSORS: [usize; 5] = [4, 8, 12, 16, 20];
+/// The capacity of one device \[N\].
+pub const CAPACITY: f64 = 1e6;
+/// The objectives given to a failed evaluation (every normalised J of a working layout is
+/// far below it, so a failed layout is dominated by every other one).
+pub const PENALTY: f64 = 1e3;
+
+/// Which devices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// Ideal actuators driven by the LQG.
+    Active,
+    /// MR dampers driven by LQG + COC.
+    SemiActive,
+}
+
+impl Kind {
+    /// `active` or `semi-active`.
+    pub fn parse(s: &str) -> Result<Kind, String> {
+        match s {
+            "active" => Ok(Kind::Active),
+            "semi-active" => Ok(Kind::SemiActive),
+            _ => Err(format!("--kind {s:?}: expected active or semi-active")),
+        }
+    }
+
+    /// The name `parse` reads.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Active => "active",
+            Kind::SemiActive => "semi-active",
+        }
+    }
+
+    /// The other kind (for the cross-check).
+    pub fn other(self) -> Kind {
+        match self {
+            Kind::Active => Kind::SemiActive,
+            Kind::SemiActive => Kind::Active,
+        }
+    }
+
+    fn law(self) -> i32 {
+        match self {
+            Kind::Active => systems::ACTIVE,
+            Kind::SemiActive => 2, // COC
+        }
+    }
+}
+
+/// The controlled system of `layout`: the benchmark builder's, with the placement study's
+/// accelerometers and device capacity.
+pub fn system(kind: Kind, layout: &Layout, fmu_dir: &std::path::Path, h: f64) -> SystemSpec {
+    let mut s = systems::build(systems::Variant::Controlled(kind.law()), layout, fmu_dir, h);
+    let sensor_of =
+        |v: &str| -> Option<usize> { v.strip_prefix("a[")?.strip_suffix(']')?.parse().ok() };
+    s.connections.retain(|c| {
+        c.to.instance != systems::CONTROLLER
+            || sensor_of(&c.to.variable).is_none_or(|j| SENSORS.contains(&j))
+    });
+    for j in SENSORS {
+        if !s
+            .connections
+            .iter()
+            .any(|c| c.to.instance == systems::CONTROLLER && sensor_of(&c.to.variable) == Some(j))
+        {
+            s.connect(&format!("bldg.a[{j}]"), &format!("ctrl.a[{j}]"))
+                .expect("instances exist");
+        }
+    }
+    for j in 1..=20 {
+        s.param(
+            systems::CONTROLLER,
+            &format!("sensor[{j}]"),
+            Value::Boolean(SENSORS.contains(&j)),
+        );
+    }
+    s.param(systems::CONTROLLER, "f_capacity", Value::Real(CAPACITY));
+    s.name = format!("{}-{}", kind.name(), key(layout));
+    s
+}
+
+/// Where the evaluation's inputs come from (the options of `cosim place`).
+#[derive(Debug, Clone, Default)]
+pub struct Sources {
+    /// `--records DIR|synthetic` (None: `COSIM_RECORDS`, else synthetic).
+    pub records: Option<String>,
+    /// `all` or case ids.
+    pub cases: String,
+    /// `--fmus DIR`.
+    pub fmus: Option<PathBuf>,
+    /// `--normalisers FILE`.
+    pub normalisers: Option<PathBuf>,
+    /// Base step h \[s\].
+    pub step: f64,
+}
+
+/// The result of one layout.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// J1, J2, J3.
+    Ok([f64; 3]),
+    /// The error of the first failing case.
+    Failed(String),
+}
+
+impl Outcome {
+    /// The objectives the optimiser sees.
+    pub fn objectives(&self) -> [f64; 3] {
+        match self {
+            Outcome::Ok(j) => *j,
+            Outcome::Failed(_) => [PENALTY; 3],
+        }
+    }
+}
+
+/// Everything needed to evaluate layouts, resolved once.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    /// Actuators or MR dampers.
+    pub kind: Kind,
+    /// Folder of the packed FMUs.
+    pub fmu_dir: PathBuf,
+    /// Records folder (None: synthetic).
+    pub records: Option<PathBuf>,
+    /// The cases.
+    pub cases: Vec<Case>,
+    /// Normalisers file used (None: uncontrolled runs).
+    pub normaliser_file: Option<PathBuf>,
+    /// Uncontrolled normalisers per case.
+    pub normalisers: Vec<Normalisers>,
+    /// Base step \[s\].
+    pub step: f64,
+}
+
+impl Evaluator {
+    /// Resolve `src` (the benchmark's search order for FMUs, records and normalisers); with
+    /// synthetic motion or without a normalisers file the uncontrolled system is run once.
+    pub fn new(kind: Kind, src: &Sources) -> Result<Evaluator, String> {
+        let fmus = locate::fmus(src.fmus.as_deref())?;
+        locate::require(
+            &fmus,
+            &[
+                "building.fmu",
+                "ground_motion.fmu",
+                "controller.fmu",
+                "mr_damper.fmu",
+            ],
+        )?;
+        let fmu_dir = std::path::absolute(&fmus.path).map_err(|e| e.to_string())?;
+        let (records, cases) = match sources::records(src.records.as_deref())? {
+            sources::Records::Folder(d) => {
+                let cases = bm::select(bm::ten_cases(), &src.cases)?;
+                for c in &cases {
+                    if !d.path.join(&c.file).is_file() {
+                        return Err(format!("records folder {d} has no {}", c.file));
+                    }
+                }
+                let p = std::path::absolute(&d.path).map_err(|e| e.to_string())?;
+                (Some(p), cases)
+            }
+            sources::Records::Synthetic { .. } => {
+                (None, bm::select(bm::synthetic_cases(), &src.cases)?)
+            }
+        };
+        let normaliser_file = match &records {
+            Some(_) => sources::normalisers(src.normalisers.as_deref())?
+                .map(|f| std::path::absolute(f.path).map_err(|e| e.to_string()))
+                .transpose()?,
+            None => None,
+        };
+        let mut e = Evaluator {
+            kind,
+            fmu_dir,
+            records,
+            cases,
+            normaliser_file,
+            normalisers: Vec::new(),
+            step: src.step,
+        };
+        let opts = e.options();
+        let uncontrolled = match &e.normaliser_file {
+            Some(_) => None,
+            None => {
+                let spec = systems::build(
+                    systems::Variant::Uncontrolled,
+                    &systems::DEFAULT_LAYOUT,
+                    &e.fmu_dir,
+                    e.step,
+                );
+                Some(bm::run_cases(&spec, &opts)?)
+            }
+        };
+        e.normalisers = bm::normalisers(&opts, uncontrolled.as_deref())?;
+        Ok(e)
+    }
+
+    /// The same inputs for the other kind of device.
+    pub fn with_kind(&self, kind: Kind) -> Evaluator {
+        Evaluator {
+            kind,
+            ..self.clone()
+        }
+    }
+
+    fn options(&self) -> Options {
+        Options {
+            records: self.records.clone(),
+            cases: self.cases.clone(),
+            jobs: 1,
+            normalisers: self.normaliser_file.clone(),
+            algorithm: Algorithm::GaussSeidel,
+            progress: false,
+        }
+    }
+
+    /// The arguments of `cosim place eval` that reproduce this evaluator in another process.
+    pub fn eval_args(&self) -> Vec<String> {
+        let mut a = vec![
+            "--kind".to_string(),
+            self.kind.name().into(),
+            "--fmus".into(),
+            self.fmu_dir.display().to_string(),
+            "--records".into(),
+            self.records
+                .as_ref()
+                .map_or("synthetic".into(), |p| p.display().to_string()),
+            "--cases".into(),
+            self.cases
+                .iter()
+                .map(|c| c.id.clone())
+                .collect::<Vec<_>>()
+                .join(","),
+            "--step".into(),
+            format!("{}", self.step),
+        ];
+        if let Some(f) = &self.normaliser_file {
+            a.push("--normalisers".into());
+            a.push(f.display().to_string());
+        }
+        a
+    }
+
+    /// One case of `layout`: its full result (J1–J17 through [`CaseResult::criteria`]).
+    pub fn run_case(&self, layout: &Layout, case: usize) -> Result<CaseResult, String> {
+        if layout.iter().sum::<u32>() == 0 {
+            return Err("the layout has no device".into());
+        }
+        let spec = system(self.kind, layout, &self.fmu_dir, self.step);
+        bm::run_case(&spec, &self.cases[case], &self.options())
+            .map_err(|e| format!("{}: {e}", self.cases[case].id))
+    }
+
+    /// J1–J3 of one case (errors for non-finite values).
+    pub fn case_objectives(&self, layout: &Layout, case: usize) -> Result<[f64; 3], String> {
+        let r = self.run_case(layout, case)?;
+        let j = r.criteria(&self.normalisers[case]);
+        let o = [j[0], j[1], j[2]];
+        if o.iter().any(|v| !v.is_finite()) {
+            return Err(format!("{}: non-finite J1-J3 {o:?}", self.cases[case].id));
+        }
+        Ok(o)
+    }
+
+    /// The worst case over every case of `layout`, cases run one after the other.
+    pub fn evaluate(&self, layout: &Layout) -> Outcome {
+        let per_case: Result<Vec<[f64; 3]>, String> = (0..self.cases.len())
+            .map(|c| self.case_objectives(layout, c))
+            .collect();
+        combine(per_case)
+    }
+
+    /// Full J1–J17 per case and the worst case, for a reported layout.
+    pub fn criteria(&self, layout: &Layout) -> Result<Vec<CaseResult>, String> {
+        (0..self.cases.len())
+            .map(|c| self.run_case(layout, c))
+            .collect()
+    }
+}
+
+/// The worst case of per-case objectives (the maximum is exact and order-free, so the
+/// result does not depend on which thread ran which case).
+pub fn combine(per_case: Result<Vec<[f64; 3]>, String>) -> Outcome {
+    match per_case {
+        Err(e) => Outcome::Failed(e),
+        Ok(v) => {
+            let mut m = [0.0f64; 3];
+            for o in &v {
+                for (a, b) in m.iter_mut().zip(o) {
+                    *a = a.max(*b);
+                }
+            }
+            Outcome::Ok(m)
+        }
+    }
+}
+
+/// J1–J17 worst case of a layout's case results.
+pub fn worst(results: &[CaseResult], norms: &[Normalisers]) -> ev::Criteria {
+    let per: Vec<ev::Criteria> = results
+        .iter()
+        .zip(norms)
+        .map(|(r, n)| r.criteria(n))
+        .collect();
+    ev::worst_case(&per)
+}

@@ -1,0 +1,193 @@
+//! The placement figures: fronts in the (J3, J1) and (J3, J2) planes, and the devices per
+//! storey of the picks.
+
+use super::chromosome::Layout;
+use crate::plot::register_font;
+use plotters::prelude::*;
+use std::path::Path;
+
+/// The points of one front (one count of devices).
+pub struct FrontSet {
+    /// Legend text.
+    pub label: String,
+    /// Layouts and J1–J3.
+    pub points: Vec<(Layout, [f64; 3])>,
+}
+
+fn span(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
+    let lo = v.clone().fold(f64::INFINITY, f64::min);
+    let hi = v.fold(f64::NEG_INFINITY, f64::max);
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = if hi > lo { 0.08 * (hi - lo) } else { 0.01 };
+    (lo - pad, hi + pad)
+}
+
+/// J1 vs J3 (left) and J2 vs J3 (right). With one front, one colour per layout (the same in
+/// both panels); with several, one colour per front. Picks: squares; `reference`: a star.
+pub fn fronts_png(
+    path: &Path,
+    title: &str,
+    fronts: &[FrontSet],
+    picks: &[(String, Layout, [f64; 3])],
+    reference: Option<[f64; 3]>,
+) -> Result<(), String> {
+    let text = register_font();
+    let e = |x: &dyn std::fmt::Display| format!("plotting {}: {x}", path.display());
+    let root = BitMapBackend::new(path, (1400, 650)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let root = if text {
+        root.titled(title, ("sans-serif", 24)).map_err(|x| e(&x))?
+    } else {
+        root
+    };
+    let panels = root.split_evenly((1, 2));
+    let ok = |f: &[f64; 3]| f.iter().all(|v| *v < super::evaluate::PENALTY);
+    let pts = || {
+        fronts
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1))
+            .chain(reference)
+            .filter(ok)
+    };
+    let (x0, x1) = span(pts().map(|f| f[2]));
+    for (panel, k) in panels.iter().zip([0usize, 1]) {
+        let (y0, y1) = span(pts().map(|f| f[k]));
+        let mut b = ChartBuilder::on(panel);
+        b.margin(15);
+        if text {
+            b.x_label_area_size(45).y_label_area_size(60);
+        }
+        let mut chart = b.build_cartesian_2d(x0..x1, y0..y1).map_err(|x| e(&x))?;
+        let mut mesh = chart.configure_mesh();
+        if text {
+            mesh.x_desc("J3 (peak base shear)")
+                .y_desc(if k == 0 {
+                    "J1 (peak drift ratio)"
+                } else {
+                    "J2 (peak floor acceleration)"
+                })
+                .label_style(("sans-serif", 15))
+                .axis_desc_style(("sans-serif", 17));
+        } else {
+            mesh.x_labels(0).y_labels(0);
+        }
+        mesh.draw().map_err(|x| e(&x))?;
+        for (si, s) in fronts.iter().enumerate() {
+            for (pi, (_, f)) in s.points.iter().enumerate().filter(|(_, p)| ok(&p.1)) {
+                let c = if fronts.len() == 1 {
+                    Palette99::pick(pi).to_rgba()
+                } else {
+                    Palette99::pick(si).to_rgba()
+                };
+                chart
+                    .draw_series(std::iter::once(Circle::new((f[2], f[k]), 5, c.filled())))
+                    .map_err(|x| e(&x))?;
+            }
+            if fronts.len() > 1 && text {
+                let c = Palette99::pick(si).to_rgba();
+                chart
+                    .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())
+                    .map_err(|x| e(&x))?
+                    .label(s.label.clone())
+                    .legend(move |(x, y)| Circle::new((x + 8, y), 5, c.filled()));
+            }
+        }
+        for (_, _, f) in picks.iter().filter(|p| ok(&p.2)) {
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((f[2], f[k]))
+                        + Rectangle::new([(-8, -8), (8, 8)], GREEN.stroke_width(3)),
+                ))
+                .map_err(|x| e(&x))?;
+        }
+        if let Some(r) = reference {
+            let drawn = chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((r[2], r[k]))
+                        + Cross::new((0, 0), 9, BLACK.stroke_width(3))
+                        + TriangleMarker::new((0, 0), 7, BLACK.stroke_width(2)),
+                ))
+                .map_err(|x| e(&x))?;
+            if text {
+                drawn
+                    .label("reference")
+                    .legend(|(x, y)| Cross::new((x + 8, y), 7, BLACK.stroke_width(3)));
+            }
+        }
+        if text && (reference.is_some() || fronts.len() > 1) {
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .label_font(("sans-serif", 15))
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()
+                .map_err(|x| e(&x))?;
+        }
+    }
+    root.present().map_err(|x| e(&x))
+}
+
+/// Devices per storey of each pick: one panel per pick, storeys 1…20 upwards.
+pub fn layouts_png(
+    path: &Path,
+    title: &str,
+    picks: &[(String, Layout, [f64; 3])],
+) -> Result<(), String> {
+    let text = register_font();
+    let e = |x: &dyn std::fmt::Display| format!("plotting {}: {x}", path.display());
+    let root =
+        BitMapBackend::new(path, (300 * picks.len().max(1) as u32 + 100, 700)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let root = if text {
+        root.titled(title, ("sans-serif", 22)).map_err(|x| e(&x))?
+    } else {
+        root
+    };
+    let max = picks
+        .iter()
+        .flat_map(|p| p.1.iter().copied())
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    for (panel, (name, l, f)) in root.split_evenly((1, picks.len().max(1))).iter().zip(picks) {
+        let mut b = ChartBuilder::on(panel);
+        b.margin(12);
+        if text {
+            b.caption(
+                format!("{name}: J = {:.3}, {:.3}, {:.3}", f[0], f[1], f[2]),
+                ("sans-serif", 14),
+            )
+            .x_label_area_size(40)
+            .y_label_area_size(40);
+        }
+        let mut chart = b
+            .build_cartesian_2d(0f64..(max as f64 + 0.5), 0.5f64..20.5)
+            .map_err(|x| e(&x))?;
+        let mut mesh = chart.configure_mesh();
+        if text {
+            mesh.x_desc("devices")
+                .y_desc("storey")
+                .y_labels(20)
+                .x_labels(max as usize + 1)
+                .x_label_formatter(&|v| format!("{v:.0}"))
+                .y_label_formatter(&|v| format!("{v:.0}"))
+                .label_style(("sans-serif", 13));
+        } else {
+            mesh.x_labels(0).y_labels(0);
+        }
+        mesh.draw().map_err(|x| e(&x))?;
+        chart
+            .draw_series(l.iter().enumerate().filter(|(_, &n)| n > 0).map(|(k, &n)| {
+                let y = k as f64 + 1.0;
+                Rectangle::new(
+                    [(0.0, y - 0.35), (n as f64, y + 0.35)],
+                    BLUE.mix(0.7).filled(),
+                )
+            }))
+            .map_err(|x| e(&x))?;
+    }
+    root.present().map_err(|x| e(&x))
+}
