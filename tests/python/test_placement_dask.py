@@ -1,0 +1,168 @@
+"""`cosim place`: a small placement campaign (4 actuators, population 6, 3 generations, two
+record cases cut to their first 3 s) run
+
+  * on one local thread (the reference),
+  * on two local threads,
+  * on a Dask LocalCluster of two workers (`--dask-local 2`: the workers run `cosim place
+    eval` shards),
+  * killed with SIGKILL after its first generation and resumed,
+
+must end with the same state file (population, objectives as f64 bits, memo) and the same
+fronts, byte for byte. Also: the final front is non-dominated and its objectives are the
+memo's, an eval shard reproduces the campaign's numbers, and a failing layout is reported
+with its error instead of being dropped.
+"""
+
+import os
+import signal
+import struct
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+import helpers
+
+CASES = "elcentro-1.0,kobe-1.0"
+SECONDS = 3.0
+RECORD_FILES = [
+    "elcentro_1940_ns.txt",
+    "hachinohe_1968_ns.txt",
+    "northridge_1994_sylmar_360.txt",
+    "kobe_1995_jma_ns.txt",
+]
+CAMPAIGN = ["--devices", "4", "--population", "6", "--generations", "3", "--seed", "5", "--no-criteria"]
+
+
+@pytest.fixture(scope="module")
+def records(tmp_path_factory) -> Path:
+    """The benchmark records cut to their first SECONDS (same file names)."""
+    d = tmp_path_factory.mktemp("records")
+    for name in RECORD_FILES:
+        src = helpers.SHARED_GROUND_MOTIONS / name
+        if not src.is_file():
+            pytest.fail(f"the ground-motion record {src} is missing (it belongs to ../shared/data)", pytrace=False)
+        keep = [
+            l
+            for l in src.read_text().splitlines()
+            if l.startswith("#") or (l.strip() and float(l.split()[0]) <= SECONDS)
+        ]
+        (d / name).write_text("\n".join(keep) + "\n")
+    return d
+
+
+def common(records, dist_dir):
+    return ["--records", str(records), "--cases", CASES, "--fmus", str(dist_dir)]
+
+
+def place(cosim, args, timeout=300):
+    p = subprocess.run(
+        [str(cosim), "place", *args], cwd=helpers.REPO_ROOT, capture_output=True, text=True, timeout=timeout
+    )
+    assert p.returncode == 0, f"cosim place {' '.join(args)}\n{p.stdout}\n{p.stderr}"
+    return p
+
+
+@pytest.fixture(scope="module")
+def reference(cosim, dist_dir, records, tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("threads1")
+    place(cosim, ["run", "--out", str(out), "--overwrite", "--jobs", "1", *CAMPAIGN, *common(records, dist_dir)])
+    return out
+
+
+def files(d: Path) -> dict:
+    return {n: (d / n).read_bytes() for n in ["state.txt", "fronts.csv", "front.csv", "picks.csv"]}
+
+
+def parse_state(d: Path):
+    members, memo, gen = [], {}, None
+    for line in (d / "state.txt").read_text().splitlines():
+        tag, _, rest = line.partition(" ")
+        if tag == "generation":
+            gen = int(rest)
+        elif tag == "member":
+            genes, a, b, c, _rank, _cd = rest.split()
+            members.append((genes, tuple(bytes.fromhex(h) for h in (a, b, c))))
+        elif tag == "memo":
+            layout, outcome = rest.split(" ", 1)
+            memo[layout] = outcome
+    return gen, members, memo
+
+
+def test_two_threads_and_dask_give_the_same_campaign(cosim, dist_dir, records, reference, tmp_path):
+    two = tmp_path / "threads2"
+    place(cosim, ["run", "--out", str(two), "--jobs", "2", *CAMPAIGN, *common(records, dist_dir)])
+    dask = tmp_path / "dask2"
+    p = place(
+        cosim,
+        [
+            "run", "--out", str(dask), "--dask-local", "2", "--python", os.environ.get("COSIM_PYTHON", sys.executable),
+            *CAMPAIGN, *common(records, dist_dir),
+        ],
+    )
+    assert "dask: shard" in p.stderr, p.stderr
+    ref = files(reference)
+    assert files(two) == ref
+    assert files(dask) == ref
+
+
+def test_front_is_non_dominated_and_matches_the_memo(reference):
+    gen, _, memo = parse_state(reference)
+    assert gen == 3
+    rows = (reference / "front.csv").read_text().splitlines()[1:]
+    assert rows
+    pts = []
+    for r in rows:
+        v = r.split(",")
+        j = [float(x) for x in v[:3]]
+        layout = ",".join(v[4:])
+        assert sum(int(x) for x in v[4:]) == 4
+        ok, *hexes = memo[layout].split()
+        assert ok == "ok"
+        assert [struct.unpack(">d", bytes.fromhex(x))[0] for x in hexes] == j
+        pts.append(j)
+    for a in pts:
+        for b in pts:
+            assert not (all(x <= y for x, y in zip(a, b)) and any(x < y for x, y in zip(a, b))), (a, b)
+    # every generation's front is in fronts.csv, generation 0 to 3
+    gens = {int(l.split(",")[0]) for l in (reference / "fronts.csv").read_text().splitlines()[1:]}
+    assert gens == {0, 1, 2, 3}
+    counters = [l for l in (reference / "state.txt").read_text().splitlines() if l.startswith("counters ")][0]
+    requested, hits, evaluated, failed = map(int, counters.split()[1:])
+    assert requested == 6 * 4 and hits + evaluated == requested and evaluated == len(memo)
+
+
+def test_resume_after_kill_is_bit_identical(cosim, dist_dir, records, reference, tmp_path):
+    out = tmp_path / "killed"
+    args = ["run", "--out", str(out), "--jobs", "1", *CAMPAIGN, *common(records, dist_dir)]
+    p = subprocess.Popen([str(cosim), "place", *args], cwd=helpers.REPO_ROOT,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    state = out / "state.txt"
+    t0 = time.time()
+    killed_at = None
+    while time.time() - t0 < 120 and p.poll() is None:
+        if state.is_file():
+            gen = parse_state(out)[0]
+            if gen is not None and gen >= 1:
+                p.send_signal(signal.SIGKILL)
+                killed_at = gen
+                break
+        time.sleep(0.02)
+    p.wait()
+    assert killed_at is not None and killed_at < 3, "the run ended before it could be killed"
+    assert parse_state(out)[0] < 3
+    # resumed on two threads: the worker count does not change the result either
+    place(cosim, ["resume", "--out", str(out), "--jobs", "2", "--no-criteria", *common(records, dist_dir)])
+    assert files(out) == files(reference)
+
+
+def test_eval_shard_reproduces_the_memo_and_reports_failures(cosim, dist_dir, records, reference):
+    _, _, memo = parse_state(reference)
+    layout = next(iter(memo))
+    empty = ",".join(["0"] * 20)
+    p = place(cosim, ["eval", "--layouts", f"{layout};{empty}", *common(records, dist_dir)])
+    lines = p.stdout.splitlines()
+    assert lines[0] == f"{layout} {memo[layout]}"
+    assert lines[1].startswith(f"{empty} failed ") and "no device" in lines[1]
