@@ -110,8 +110,8 @@ pub fn evaluate_threads(
     let next = AtomicUsize::new(0);
     let left: Vec<AtomicUsize> = layouts.iter().map(|_| AtomicUsize::new(nc)).collect();
     let done = AtomicUsize::new(0);
-    let slots: Mutex<Vec<Option<Result<[f64; 3], String>>>> =
-        Mutex::new((0..total).map(|_| None).collect());
+    type Slot = Option<Result<[f64; 3], String>>;
+    let slots: Mutex<Vec<Slot>> = Mutex::new((0..total).map(|_| None).collect());
     std::thread::scope(|s| {
         for _ in 0..jobs.clamp(1, total.max(1)) {
             s.spawn(|| loop {

@@ -37,6 +37,9 @@ pub struct Step {
     pub meets: bool,
 }
 
+/// The loop's result: every count tried, the answer, the files written.
+pub type Outcome = (Vec<Step>, Option<usize>, Vec<PathBuf>);
+
 /// Run the loop; `each(campaign)` writes a campaign's outputs once it is finished.
 pub fn count(
     plan: &Plan,
@@ -45,7 +48,7 @@ pub fn count(
     backend: &mut Backend,
     out: &Path,
     each: &dyn Fn(&Campaign) -> Result<(), String>,
-) -> Result<(Vec<Step>, Option<usize>, Vec<PathBuf>), String> {
+) -> Result<Outcome, String> {
     let mut steps: Vec<Step> = Vec::new();
     let mut fronts = Vec::new();
     let mut n = plan.start;

@@ -55,7 +55,7 @@ def main():
             threads_per_worker=1,
             processes=True,
             dashboard_address=None,
-            silence_logs=40,
+            silence_logs=30,
         )
         client = Client(cluster)
     else:
