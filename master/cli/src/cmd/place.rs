@@ -24,7 +24,7 @@ pub enum PlaceCommand {
     /// Continue the campaign in --out after a stop (same evaluation options as the run);
     /// ends with the same files, bit for bit, as an uninterrupted run.
     Resume(ResumeArgs),
-    /// The number-of-devices loop: a campaign per count, lowered by --step while the
+    /// The number-of-devices loop: a campaign per count, lowered by --by while the
     /// trade-off point meets --reference (raised when the first count does not).
     Count(CountArgs),
     /// Evaluate layouts (the shard a Dask worker runs): one line per layout on stdout,
@@ -171,9 +171,9 @@ pub struct CountArgs {
     /// First number of devices.
     #[arg(long, default_value_t = 20)]
     pub start: usize,
-    /// Change of the count per step.
+    /// Change of the count per campaign.
     #[arg(long, default_value_t = 5)]
-    pub step: usize,
+    pub by: usize,
     /// Smallest count.
     #[arg(long, default_value_t = 1)]
     pub min: usize,
@@ -357,7 +357,7 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
             .expect("a reference was given");
             let plan = Plan {
                 start: a.start,
-                step: a.step.max(1),
+                step: a.by.max(1),
                 min: a.min.max(1),
                 max: a.max,
                 reference,
