@@ -262,7 +262,7 @@ fn settings(kind: Kind, devices: usize, g: &GaArgs) -> Settings {
     }
 }
 
-fn reference(r: Option<&str>, ev: &Evaluator) -> Result<Option<[f64; 3]>, String> {
+fn reference(r: Option<&str>, ev: &Evaluator, jobs: usize) -> Result<Option<[f64; 3]>, String> {
     let Some(r) = r else { return Ok(None) };
     let layout: Layout = if r == "default" {
         systems::DEFAULT_LAYOUT
@@ -286,13 +286,14 @@ fn reference(r: Option<&str>, ev: &Evaluator) -> Result<Option<[f64; 3]>, String
         key(&layout),
         ev.kind.name()
     );
-    match ev.evaluate(&layout) {
+    let out = cosim_studies::placement::backend::evaluate_threads(ev, &[layout], jobs, &|_, _| {});
+    match &out[0] {
         cosim_studies::placement::Outcome::Ok(j) => {
             eprintln!(
                 "place: reference J1-J3 = {:.4} {:.4} {:.4}",
                 j[0], j[1], j[2]
             );
-            Ok(Some(j))
+            Ok(Some(*j))
         }
         cosim_studies::placement::Outcome::Failed(e) => Err(format!("--reference layout: {e}")),
     }
@@ -331,7 +332,7 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
         PlaceCommand::Run(a) => {
             let ev = evaluator(&a.src)?;
             let s = settings(ev.kind, a.devices, &a.ga);
-            let reference = reference(a.report.reference.as_deref(), &ev)?;
+            let reference = reference(a.report.reference.as_deref(), &ev, a.backend.jobs)?;
             let mut c = Campaign::create(s, &ev, &a.out, a.overwrite)?;
             let mut b = backend(&a.backend, &a.out)?;
             c.run(&mut b)?;
@@ -340,7 +341,7 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
         }
         PlaceCommand::Resume(a) => {
             let ev = evaluator(&a.src)?;
-            let reference = reference(a.report.reference.as_deref(), &ev)?;
+            let reference = reference(a.report.reference.as_deref(), &ev, a.backend.jobs)?;
             let mut c = Campaign::resume(&ev, &a.out, a.generations)?;
             let mut b = backend(&a.backend, &a.out)?;
             c.run(&mut b)?;
@@ -353,6 +354,7 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
             let reference = reference(
                 Some(a.report.reference.as_deref().unwrap_or("default")),
                 &ev,
+                a.backend.jobs,
             )?
             .expect("a reference was given");
             let plan = Plan {
