@@ -229,6 +229,10 @@ impl<'a> Campaign<'a> {
         std::fs::create_dir_all(dir.join("fronts"))
             .map_err(|e| format!("{}: {e}", dir.display()))?;
         if overwrite {
+            if files.state().exists() {
+                std::fs::remove_file(files.state())
+                    .map_err(|e| format!("{}: {e}", files.state().display()))?;
+            }
             for e in std::fs::read_dir(dir.join("fronts"))
                 .map_err(|e| e.to_string())?
                 .flatten()
