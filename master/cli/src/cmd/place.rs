@@ -387,7 +387,10 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
                 .layouts
                 .split(';')
                 .filter(|s| !s.trim().is_empty())
-                .map(parse_layout)
+                .enumerate()
+                .map(|(k, l)| {
+                    parse_layout(l).map_err(|e| format!("--layouts, layout {}: {e}", k + 1))
+                })
                 .collect::<Result<Vec<_>, _>>()?;
             let out = cosim_studies::placement::backend::evaluate_threads(
                 &ev,
