@@ -106,6 +106,19 @@ pub fn integrate_mut<S: System>(
     h_sub: &mut f64,
     tol: &Tolerance,
 ) -> Result<StepStats, DamperError> {
+    advance(&mut Held(sys), s, h, h_sub, tol)
+}
+
+/// One DP5(4) integration of `sys` over [0, h] from `s` (unchanged on error), the sub-step
+/// guess in and out through `h_sub`: the common part of [`integrate_mut`] and
+/// [`integrate_varying_mut`].
+fn advance<Y: ode::System>(
+    sys: &mut Y,
+    s: &mut State,
+    h: f64,
+    h_sub: &mut f64,
+    tol: &Tolerance,
+) -> Result<StepStats, DamperError> {
     let mut x = *s;
     let mut dp = ode::Dp54::with_storage([0.0; N]);
     dp.h_next = *h_sub;
@@ -114,7 +127,7 @@ pub fn integrate_mut<S: System>(
         rtol: tol.rtol,
         reference: &tol.reference,
     };
-    dp.integrate(&mut Held(sys), &mut x, 0.0, h, scale, &SETTINGS, &mut stats)
+    dp.integrate(sys, &mut x, 0.0, h, scale, &SETTINGS, &mut stats)
         .map_err(|e| DamperError::IntegrationFailed {
             h,
             substeps: e.attempts() as usize,
@@ -161,27 +174,7 @@ pub fn integrate_varying_mut<S: System, M: Fn(f64) -> S>(
     h_sub: &mut f64,
     tol: &Tolerance,
 ) -> Result<StepStats, DamperError> {
-    let mut x = *s;
-    let mut dp = ode::Dp54::with_storage([0.0; N]);
-    dp.h_next = *h_sub;
-    let mut stats = ode::Stats::default();
-    let scale = ode::Scale::Reference {
-        rtol: tol.rtol,
-        reference: &tol.reference,
-    };
-    let mut sys = Varying { make, t: 0.0 };
-    dp.integrate(&mut sys, &mut x, 0.0, h, scale, &SETTINGS, &mut stats)
-        .map_err(|e| DamperError::IntegrationFailed {
-            h,
-            substeps: e.attempts() as usize,
-        })?;
-    *s = x;
-    *h_sub = dp.h_next;
-    Ok(StepStats {
-        accepted: stats.accepted as usize,
-        rejected: stats.rejected as usize,
-        evaluations: stats.evaluations as usize,
-    })
+    advance(&mut Varying { make, t: 0.0 }, s, h, h_sub, tol)
 }
 
 #[cfg(test)]
