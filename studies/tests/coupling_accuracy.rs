@@ -19,10 +19,10 @@ use cosim_master::archive::TempDir;
 use cosim_master::pack::{pack_one, PackOptions};
 #[path = "../../master/cli/src/fmus.rs"]
 mod fmus;
-use fmus::FMUS as REGISTRY;
 use cosim_studies::benchmark::{self as bm, systems, CaseResult, Options};
 use cosim_studies::evaluation::{Criteria, NormaliserTable};
 use cosim_studies::reference::{self, Settings};
+use fmus::FMUS as REGISTRY;
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {

@@ -164,14 +164,9 @@ pub fn load_system(
 
 /// The end time of a two-column `time accel` record (its last sample).
 pub fn record_end(path: &Path) -> Result<f64, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    text.lines()
-        .rev()
-        .map(str::trim)
-        .find(|l| !l.is_empty() && !l.starts_with('#'))
-        .and_then(|l| l.split_whitespace().next()?.parse::<f64>().ok())
-        .ok_or_else(|| format!("{}: no final `time accel` line", path.display()))
+    ground_motion::Record::read(path, ground_motion::Units::Auto)
+        .map(|r| r.end_time())
+        .map_err(|e| e.to_string())
 }
 
 fn synthetic_duration(spec: &SystemSpec) -> Result<f64, String> {
