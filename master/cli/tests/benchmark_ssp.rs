@@ -94,7 +94,8 @@ fn cosim_run_of_the_examples_equals_the_builtin_systems() {
             "{name}: {}",
             String::from_utf8_lossy(&out.stderr)
         );
-        // the built-in system, same defaults as `cosim run` (Jacobi, initial propagation)
+        // the built-in system, same defaults as `cosim run` (the exchange the system names,
+        // Gauss–Seidel; initial propagation)
         let spec = builtin_spec(name, &dist()).unwrap();
         let mut cfg = RunConfig::from_spec(&spec).unwrap();
         cfg.stop = 2.0;

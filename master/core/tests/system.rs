@@ -254,6 +254,7 @@ fn write_read_round_trip_and_self_contained_ssp() {
         c.exposed.sort();
     }
     assert_eq!(a, b);
+    assert_eq!(back.spec.experiment.algorithm, Some(Algorithm::GaussSeidel));
     assert!(back.root.join("resources/building.fmu").is_file());
     let folder = ssp::write_ssp(&spec, &dir.path().join("folder")).unwrap();
     let f = ssp::read(&folder).unwrap();

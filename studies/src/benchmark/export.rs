@@ -4,7 +4,9 @@
 //! - `DIR/SystemStructure.ssd`: components with `source` relative to `DIR` (e.g.
 //!   `../../../../dist/building.fmu` for `examples/benchmark/ssp/<name>`), connectors,
 //!   connections, the default experiment (h = 0.005 s, stop = the ground motion FMU's
-//!   `duration`, its seeded synthetic default record); each component with start values
+//!   `duration`, its seeded synthetic default record, the Gauss–Seidel exchange named by the
+//!   annotation `<cosim:Exchange algorithm="gauss-seidel"/>`, as `cosim benchmark` runs
+//!   it: Jacobi at this step is unstable); each component with start values
 //!   has `<ssd:ParameterBinding source="resources/<instance>.ssv"/>`;
 //! - `DIR/resources/<instance>.ssv`: that component's start values (dampers' `n_devices`
 //!   and `voltage`, the controller's `law`, …), written nowhere else.
@@ -21,7 +23,8 @@ use std::path::{Component, Path, PathBuf};
 pub const STEP: f64 = 0.005;
 
 /// The built-in system `name` with its default experiment: FMUs from `fmu_dir`, the default
-/// layout, h = [`STEP`], stop = the ground motion's `duration` start value; every floor's
+/// layout, h = [`STEP`], stop = the ground motion's `duration` start value, Gauss–Seidel
+/// exchange; every floor's
 /// `bldg.a[i]` and `bldg.d[i]` is exposed as a connector (what fmpy's `simulate_ssp` records).
 pub fn builtin_spec(name: &str, fmu_dir: &Path) -> Result<SystemSpec, String> {
     builtin_spec_steps(name, fmu_dir, systems::Steps::same(STEP))
@@ -65,6 +68,7 @@ pub fn builtin_spec_steps(
     spec.experiment.start = 0.0;
     spec.experiment.stop = Some(duration);
     spec.experiment.step = Some(steps.coupling);
+    spec.experiment.algorithm = Some(cosim_master::algorithm::Algorithm::GaussSeidel);
     Ok(spec)
 }
 

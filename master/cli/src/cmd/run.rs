@@ -22,9 +22,10 @@ pub struct RunArgs {
     /// Communication step h [s] (required for an FMU; systems: OSP baseStepSize).
     #[arg(long)]
     pub step: Option<f64>,
-    /// Systems: jacobi or gauss-seidel.
-    #[arg(long, default_value = "jacobi")]
-    pub algorithm: cosim_master::algorithm::Algorithm,
+    /// Systems: jacobi or gauss-seidel (default: the one the SSD's annotation names, else
+    /// jacobi).
+    #[arg(long)]
+    pub algorithm: Option<cosim_master::algorithm::Algorithm>,
     /// Systems: first-step exchange, propagate (libcosim) or zero (fmpy simulate_ssp).
     #[arg(long, default_value = "propagate")]
     pub initial: String,

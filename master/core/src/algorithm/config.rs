@@ -15,6 +15,16 @@ pub enum Algorithm {
     GaussSeidel,
 }
 
+impl Algorithm {
+    /// The name `--algorithm` and the SSD annotation use: `jacobi` or `gauss-seidel`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Algorithm::Jacobi => "jacobi",
+            Algorithm::GaussSeidel => "gauss-seidel",
+        }
+    }
+}
+
 impl std::str::FromStr for Algorithm {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {
@@ -60,7 +70,8 @@ pub struct RunConfig {
 }
 
 impl RunConfig {
-    /// Start, stop and step from the system's default experiment (errors if missing).
+    /// Start, stop and step from the system's default experiment (errors if missing); the
+    /// exchange it names (SSD annotation), else Jacobi.
     pub fn from_spec(spec: &SystemSpec) -> Result<RunConfig> {
         let e = &spec.experiment;
         Ok(RunConfig {
@@ -71,7 +82,7 @@ impl RunConfig {
             step: e
                 .step
                 .ok_or_else(|| Error::config("no step (OSP baseStepSize or --step)"))?,
-            algorithm: Algorithm::Jacobi,
+            algorithm: e.algorithm.unwrap_or_default(),
             initial: InitialExchange::Propagate,
             params: Vec::new(),
             verbose: false,

@@ -12,7 +12,11 @@
 //! - `ssd:DefaultExperiment startTime stopTime` and the OSP annotation
 //!   `osp:FixedStepAlgorithm baseStepSize`;
 //! - a component's step multiple from the annotation
-//!   `<ssc:Annotation type="com.github.cosim"><cosim:StepMultiple value="2"/>`.
+//!   `<ssc:Annotation type="com.github.cosim"><cosim:StepMultiple value="2"/>`;
+//! - the exchange the system is meant for from the annotation of `DefaultExperiment`
+//!   `<ssc:Annotation type="com.github.cosim"><cosim:Exchange algorithm="gauss-seidel"/>`
+//!   (`jacobi` or `gauss-seidel`, into `spec.experiment.algorithm`; written back by
+//!   [`write_ssd`], ignored by other tools).
 //!
 //! Anything else that changes the meaning (nested systems, system connectors in
 //! connections, parameter mappings, other transformations) is an error. Every error names

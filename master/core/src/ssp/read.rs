@@ -1,6 +1,7 @@
 //! Reading SSD and SSV files (see the [module docs](super)).
 
 use super::{ns, SspError};
+use crate::algorithm::Algorithm;
 use crate::archive::{unpack, TempDir};
 use crate::model_description::xml::{self, Element};
 use crate::system::{Connection, SystemSpec, Value, VarRef};
@@ -234,6 +235,21 @@ pub fn parse_ssd_mapped(
                 .and_then(|x| x.child("FixedStepAlgorithm"))
             {
                 spec.experiment.step = cx.num(f, "baseStepSize")?;
+            }
+        }
+        for a in annotations(d, ns::COSIM_TYPE) {
+            if let Some(x) = a.child("Exchange") {
+                let v = cx.req(x, "algorithm")?;
+                spec.experiment.algorithm = Some(match v.trim() {
+                    "jacobi" => Algorithm::Jacobi,
+                    "gauss-seidel" => Algorithm::GaussSeidel,
+                    _ => {
+                        return Err(cx.err(
+                            x,
+                            format!("algorithm=\"{v}\" is not jacobi or gauss-seidel"),
+                        ))
+                    }
+                });
             }
         }
     }

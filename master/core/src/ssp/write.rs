@@ -161,13 +161,25 @@ pub fn write_ssd(spec: &SystemSpec, sources: &[String]) -> Result<String> {
         "  <ssd:DefaultExperiment startTime=\"{}\"{stop}",
         crate::io::format_repr(e.start)
     );
-    match e.step {
-        Some(h) => {
-            let _ = writeln!(s, ">\n    <ssd:Annotations><ssc:Annotation type=\"com.opensimulationplatform\"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{}\"/></osp:Algorithm></ssc:Annotation></ssd:Annotations>\n  </ssd:DefaultExperiment>", crate::io::format_repr(h));
-        }
-        None => {
-            let _ = writeln!(s, "/>");
-        }
+    let mut notes = String::new();
+    if let Some(h) = e.step {
+        let _ = write!(notes, "<ssc:Annotation type=\"com.opensimulationplatform\"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{}\"/></osp:Algorithm></ssc:Annotation>", crate::io::format_repr(h));
+    }
+    if let Some(a) = e.algorithm {
+        let _ = write!(
+            notes,
+            "<ssc:Annotation type=\"{}\"><cosim:Exchange algorithm=\"{}\"/></ssc:Annotation>",
+            ns::COSIM_TYPE,
+            a.name()
+        );
+    }
+    if notes.is_empty() {
+        let _ = writeln!(s, "/>");
+    } else {
+        let _ = writeln!(
+            s,
+            ">\n    <ssd:Annotations>{notes}</ssd:Annotations>\n  </ssd:DefaultExperiment>"
+        );
     }
     let _ = writeln!(s, "</ssd:SystemStructureDescription>");
     Ok(s)

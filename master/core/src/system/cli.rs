@@ -4,6 +4,10 @@
 //! Defaults come from the SSD: start/stop from `DefaultExperiment`, the step from the OSP
 //! `FixedStepAlgorithm baseStepSize`; the command line overrides them. Recorded by default:
 //! every output of every instance, named `instance.variable`.
+//!
+//! The exchange ([`exchange`]): `--algorithm` if given, else the one the SSD names in its
+//! annotation `<cosim:Exchange algorithm="…"/>`, else Jacobi (what fmpy and libcosim do);
+//! [`run`] prints which one and why on stderr.
 
 use crate::algorithm::{Algorithm, Execution, InitialExchange, RunConfig, RunStats};
 use crate::error::{Error, Result};
@@ -22,8 +26,8 @@ pub struct RunArgs {
     pub stop_time: Option<f64>,
     /// Base step \[s\].
     pub step: Option<f64>,
-    /// Exchange algorithm.
-    pub algorithm: Algorithm,
+    /// Exchange algorithm (`None`: the SSD's annotation, else Jacobi).
+    pub algorithm: Option<Algorithm>,
     /// First-step exchange.
     pub initial: InitialExchange,
     /// CSV file (default stdout).
@@ -58,7 +62,13 @@ pub fn run(a: &RunArgs) -> Result<RunStats> {
     if let Some(h) = a.step {
         spec.experiment.step = Some(h);
     }
-    let mut cfg = RunConfig::from_spec(&spec)?.algorithm(a.algorithm);
+    let (algorithm, why) = exchange(a.algorithm, &spec);
+    eprintln!(
+        "{}: {} exchange ({why})",
+        a.system.display(),
+        algorithm.name()
+    );
+    let mut cfg = RunConfig::from_spec(&spec)?.algorithm(algorithm);
     cfg.initial = a.initial;
     cfg.verbose = a.verbose;
     cfg.progress = a.progress;
@@ -82,6 +92,22 @@ pub fn run(a: &RunArgs) -> Result<RunStats> {
     };
     let mut csv = CsvObserver::new(sink, a.decimate);
     ex.run(&record, &mut [&mut csv])
+}
+
+/// The exchange of a run and why: `flag` (`--algorithm`) wins, then the SSD's annotation,
+/// then Jacobi.
+pub fn exchange(
+    flag: Option<Algorithm>,
+    spec: &crate::system::SystemSpec,
+) -> (Algorithm, &'static str) {
+    match (flag, spec.experiment.algorithm) {
+        (Some(a), _) => (a, "--algorithm"),
+        (None, Some(a)) => (a, "named by the SSD's annotation"),
+        (None, None) => (
+            Algorithm::Jacobi,
+            "default: the SSD names none; --algorithm gauss-seidel to change",
+        ),
+    }
 }
 
 fn default_record(spec: &crate::system::SystemSpec) -> Result<Vec<String>> {

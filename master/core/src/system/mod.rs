@@ -127,6 +127,9 @@ pub struct Experiment {
     pub stop: Option<f64>,
     /// Base communication step h \[s\].
     pub step: Option<f64>,
+    /// The exchange the system is meant for (our SSD annotation
+    /// `<cosim:Exchange algorithm="…"/>`); `None`: not stated (`cosim run` then uses Jacobi).
+    pub algorithm: Option<crate::algorithm::Algorithm>,
 }
 
 /// A system: components, connections, default experiment.
