@@ -36,7 +36,7 @@ def cosim_best(ssp, out, cols, repeat, extra=()):
     """Best of `repeat` by process wall: (wall, run, overhead %)."""
     runs = []
     for _ in range(repeat):
-        _, wall, err = ssp_tools.cosim_ssp(ssp, out, cols, extra=list(extra))
+        _, wall, err = ssp_tools.cosim_ssp(ssp, out, cols, extra=["--algorithm", "jacobi", *extra])
         m = LINE.search(err)
         runs.append((wall, float(m.group(2)), float(m.group(3))))
     return min(runs)

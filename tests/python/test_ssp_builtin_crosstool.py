@@ -55,7 +55,8 @@ def exported(request, tmp_path_factory, dist_dir, cosim) -> tuple[str, Path]:
 def test_fmpy_equals_cosim_initial_zero(exported, work_dir, record_metric):
     name, ssp = exported
     cols = outputs(ssp)
-    ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", cols, "zero", ["--stop-time", repr(STOP)])
+    ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", cols, "zero",
+                                     ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     assert len(ours) == N + 1
     theirs, _ = ssp_tools.fmpy_ssp(ssp, STOP, H)
     assert len(theirs) >= N
@@ -68,7 +69,8 @@ def test_fmpy_equals_cosim_initial_zero(exported, work_dir, record_metric):
 def test_libcosim_equals_cosim_initial_propagate(exported, work_dir, record_metric):
     name, ssp = exported
     cols = [c for c in outputs(ssp) if not c.startswith("gm.")]
-    ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", cols, "propagate", ["--stop-time", repr(STOP)])
+    ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", cols, "propagate",
+                                     ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     theirs = ssp_tools.libcosim_ssp_all(ssp, STOP, H, cols)
     worst = max(helpers.rel_peak_diff(ours[c][1:], theirs[c]) for c in cols)
     record_metric(f"{name}: libcosim vs cosim, max |diff|/peak over {len(cols)} outputs", worst)

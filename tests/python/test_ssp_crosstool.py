@@ -36,7 +36,8 @@ def passive_ssp(tmp_path_factory, dist_dir, cosim) -> Path:
 
 def test_libcosim_equals_ours(passive_ssp, work_dir, record_metric):
     cols = ssp_tools.floor_columns()
-    ours, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "ours.csv", cols, "propagate", ["--stop-time", repr(STOP)])
+    ours, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "ours.csv", cols, "propagate",
+                                  ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     assert len(ours) == N + 1
     theirs, _ = ssp_tools.libcosim_ssp(passive_ssp, STOP, H, "bldg", [c.split(".", 1)[1] for c in cols])
     worst = max(helpers.rel_peak_diff(ours[c][1:], theirs[:, j]) for j, c in enumerate(cols))
@@ -46,7 +47,8 @@ def test_libcosim_equals_ours(passive_ssp, work_dir, record_metric):
 
 def test_fmpy_equals_ours(passive_ssp, work_dir, record_metric):
     cols = ssp_tools.floor_columns()
-    ours, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "ours.csv", cols, "zero", ["--stop-time", repr(STOP)])
+    ours, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "ours.csv", cols, "zero",
+                                  ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     theirs, _ = ssp_tools.fmpy_ssp(passive_ssp, STOP, H)
     n = min(len(theirs), N)
     np.testing.assert_allclose(theirs["time"][:n], ours["time"][:n], rtol=0, atol=1e-9)
@@ -55,7 +57,7 @@ def test_fmpy_equals_ours(passive_ssp, work_dir, record_metric):
     assert worst <= TOL, f"fmpy differs by {worst:.3e} of the peak"
     # and the first-step choice is what separates the two tools
     prop, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "prop.csv", ["bldg.f[1]", "damper_01.force"], "propagate",
-                                     ["--stop-time", "0.01"])
+                                     ["--stop-time", "0.01", "--algorithm", "jacobi"])
     assert prop["bldg.f[1]"][1] == prop["damper_01.force"][0] != 0.0
 
 
@@ -88,7 +90,7 @@ def test_pythonfmu_component_in_a_system(tmp_path, dist_dir, cosim, libpython):
  <ssd:DefaultExperiment startTime="0" stopTime="{stop}"/>
 </ssd:SystemStructureDescription>''')
     rows, _, _ = ssp_tools.cosim_ssp(sys_dir, tmp_path / "lag.csv", ["gm.ag", "lag.u", "lag.y"], "propagate",
-                                     ["--step", repr(h)], env=helpers.pythonfmu_env(libpython))
+                                     ["--step", repr(h), "--algorithm", "jacobi"], env=helpers.pythonfmu_env(libpython))
     n = round(stop / h)
     assert len(rows) == n + 1
     ag, u, y = rows["gm.ag"], rows["lag.u"], rows["lag.y"]

@@ -33,8 +33,8 @@ def _copy_minimal_system(tmp: Path, dist: Path) -> Path:
 
 def _all_three(folder: Path, work: Path) -> dict[str, np.ndarray]:
     ssp = ssp_tools.export(folder, work / f"{folder.name}.ssp")
-    zero, _, _ = ssp_tools.cosim_ssp(ssp, work / "zero.csv", ["sb.x[1]"], "zero", ["--stop-time", repr(STOP)])
-    prop, _, _ = ssp_tools.cosim_ssp(ssp, work / "prop.csv", ["sb.x[1]"], "propagate", ["--stop-time", repr(STOP)])
+    zero, _, _ = ssp_tools.cosim_ssp(ssp, work / "zero.csv", ["sb.x[1]"], "zero", ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
+    prop, _, _ = ssp_tools.cosim_ssp(ssp, work / "prop.csv", ["sb.x[1]"], "propagate", ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     fmpy, _ = ssp_tools.fmpy_ssp(ssp, STOP, H)
     lc = ssp_tools.libcosim_ssp_all(ssp, STOP, H, ["sb.x[1]"])
     assert helpers.rel_peak_diff(zero["sb.x[1]"][1:], fmpy["sb.x[1]"][:N]) <= 1e-9
@@ -46,7 +46,7 @@ def test_minimal_system_of_the_docs(tmp_path, dist_dir, cosim, record_metric):
     folder = _copy_minimal_system(tmp_path, dist_dir)
     p = helpers.run_cosim(["validate", folder])
     assert "no problems found" in p.stdout, p.stdout
-    rows, _, _ = ssp_tools.cosim_ssp(folder, tmp_path / "run.csv", ["sb.x[1]"], extra=["--stop-time", repr(STOP)])
+    rows, _, _ = ssp_tools.cosim_ssp(folder, tmp_path / "run.csv", ["sb.x[1]"], extra=["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     assert len(rows) == N + 1 and np.max(np.abs(rows["sb.x[1]"])) > 0
     seed7 = _all_three(folder, tmp_path)
     record_metric("peak |x1| [m], seed 7", float(np.max(np.abs(seed7["zero"]))))
