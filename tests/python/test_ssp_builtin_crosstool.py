@@ -49,7 +49,14 @@ def outputs(ssp: Path) -> list[str]:
 @pytest.fixture(scope="module", params=BUILTIN)
 def exported(request, tmp_path_factory, dist_dir, cosim) -> tuple[str, Path]:
     out = tmp_path_factory.mktemp(request.param) / f"{request.param}.ssp"
-    return request.param, ssp_tools.export(request.param, out)
+    ssp = ssp_tools.export(request.param, out)
+    # the SSD names the Gauss-Seidel exchange (what `cosim run` uses without --algorithm);
+    # fmpy and libcosim below read it with this annotation
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    exchange = [e.get("algorithm") for e in root.iter("{https://github.com/cosim/annotations}Exchange")]
+    assert exchange == ["gauss-seidel"], exchange
+    return request.param, ssp
 
 
 def test_fmpy_equals_cosim_initial_zero(exported, work_dir, record_metric):

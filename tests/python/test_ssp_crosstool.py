@@ -1,6 +1,6 @@
 """The passive-on system (synthetic seeded ground motion, the 20-storey building, MR dampers at
 10 V in storeys 1-4, examples/ssp/passive_on) exported by `cosim export` as a self-contained
-.ssp, run in our master (Jacobi), in fmpy's simulate_ssp (parameter_set=) and in libcosimpy
+.ssp, run in our master (`--algorithm jacobi`: the SSD names Gauss-Seidel), in fmpy's simulate_ssp (parameter_set=) and in libcosimpy
 (from_ssp_file with a step size): floor accelerations and drifts agree within 1e-6 of the peak
 when the first-step semantics match (libcosim: initial outputs propagated = our default; fmpy:
 connected inputs 0 in the first step = `--initial zero`). See ssp_tools.py.
@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -31,7 +32,11 @@ def passive_ssp(tmp_path_factory, dist_dir, cosim) -> Path:
     for f in ("ground_motion", "building", "mr_damper"):
         assert (dist_dir / f"{f}.fmu").is_file(), f"dist/{f}.fmu is missing"
     out = tmp_path_factory.mktemp("ssp") / "passive_on.ssp"
-    return ssp_tools.export(helpers.REPO_ROOT / "examples" / "ssp" / "passive_on", out)
+    ssp = ssp_tools.export(helpers.REPO_ROOT / "examples" / "ssp" / "passive_on", out)
+    # the export keeps the example's Gauss-Seidel annotation; fmpy and libcosim read it as is
+    with zipfile.ZipFile(ssp) as z:
+        assert b'<cosim:Exchange algorithm="gauss-seidel"/>' in z.read("SystemStructure.ssd")
+    return ssp
 
 
 def test_libcosim_equals_ours(passive_ssp, work_dir, record_metric):
