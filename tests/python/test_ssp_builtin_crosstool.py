@@ -49,13 +49,21 @@ def outputs(ssp: Path) -> list[str]:
 @pytest.fixture(scope="module", params=BUILTIN)
 def exported(request, tmp_path_factory, dist_dir, cosim) -> tuple[str, Path]:
     out = tmp_path_factory.mktemp(request.param) / f"{request.param}.ssp"
-    return request.param, ssp_tools.export(request.param, out)
+    ssp = ssp_tools.export(request.param, out)
+    # the SSD names the Gauss-Seidel exchange (what `cosim run` uses without --algorithm);
+    # fmpy and libcosim below read it with this annotation
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    exchange = [e.get("algorithm") for e in root.iter("{https://github.com/cosim/annotations}Exchange")]
+    assert exchange == ["gauss-seidel"], exchange
+    return request.param, ssp
 
 
 def test_fmpy_equals_cosim_initial_zero(exported, work_dir, record_metric):
     name, ssp = exported
     cols = outputs(ssp)
-    ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", cols, "zero", ["--stop-time", repr(STOP)])
+    ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", cols, "zero",
+                                     ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     assert len(ours) == N + 1
     theirs, _ = ssp_tools.fmpy_ssp(ssp, STOP, H)
     assert len(theirs) >= N
@@ -68,7 +76,8 @@ def test_fmpy_equals_cosim_initial_zero(exported, work_dir, record_metric):
 def test_libcosim_equals_cosim_initial_propagate(exported, work_dir, record_metric):
     name, ssp = exported
     cols = [c for c in outputs(ssp) if not c.startswith("gm.")]
-    ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", cols, "propagate", ["--stop-time", repr(STOP)])
+    ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", cols, "propagate",
+                                     ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     theirs = ssp_tools.libcosim_ssp_all(ssp, STOP, H, cols)
     worst = max(helpers.rel_peak_diff(ours[c][1:], theirs[c]) for c in cols)
     record_metric(f"{name}: libcosim vs cosim, max |diff|/peak over {len(cols)} outputs", worst)

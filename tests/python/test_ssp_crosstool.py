@@ -1,6 +1,6 @@
 """The passive-on system (synthetic seeded ground motion, the 20-storey building, MR dampers at
 10 V in storeys 1-4, examples/ssp/passive_on) exported by `cosim export` as a self-contained
-.ssp, run in our master (Jacobi), in fmpy's simulate_ssp (parameter_set=) and in libcosimpy
+.ssp, run in our master (`--algorithm jacobi`: the SSD names Gauss-Seidel), in fmpy's simulate_ssp (parameter_set=) and in libcosimpy
 (from_ssp_file with a step size): floor accelerations and drifts agree within 1e-6 of the peak
 when the first-step semantics match (libcosim: initial outputs propagated = our default; fmpy:
 connected inputs 0 in the first step = `--initial zero`). See ssp_tools.py.
@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -31,12 +32,17 @@ def passive_ssp(tmp_path_factory, dist_dir, cosim) -> Path:
     for f in ("ground_motion", "building", "mr_damper"):
         assert (dist_dir / f"{f}.fmu").is_file(), f"dist/{f}.fmu is missing"
     out = tmp_path_factory.mktemp("ssp") / "passive_on.ssp"
-    return ssp_tools.export(helpers.REPO_ROOT / "examples" / "ssp" / "passive_on", out)
+    ssp = ssp_tools.export(helpers.REPO_ROOT / "examples" / "ssp" / "passive_on", out)
+    # the export keeps the example's Gauss-Seidel annotation; fmpy and libcosim read it as is
+    with zipfile.ZipFile(ssp) as z:
+        assert b'<cosim:Exchange algorithm="gauss-seidel"/>' in z.read("SystemStructure.ssd")
+    return ssp
 
 
 def test_libcosim_equals_ours(passive_ssp, work_dir, record_metric):
     cols = ssp_tools.floor_columns()
-    ours, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "ours.csv", cols, "propagate", ["--stop-time", repr(STOP)])
+    ours, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "ours.csv", cols, "propagate",
+                                  ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     assert len(ours) == N + 1
     theirs, _ = ssp_tools.libcosim_ssp(passive_ssp, STOP, H, "bldg", [c.split(".", 1)[1] for c in cols])
     worst = max(helpers.rel_peak_diff(ours[c][1:], theirs[:, j]) for j, c in enumerate(cols))
@@ -46,7 +52,8 @@ def test_libcosim_equals_ours(passive_ssp, work_dir, record_metric):
 
 def test_fmpy_equals_ours(passive_ssp, work_dir, record_metric):
     cols = ssp_tools.floor_columns()
-    ours, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "ours.csv", cols, "zero", ["--stop-time", repr(STOP)])
+    ours, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "ours.csv", cols, "zero",
+                                  ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     theirs, _ = ssp_tools.fmpy_ssp(passive_ssp, STOP, H)
     n = min(len(theirs), N)
     np.testing.assert_allclose(theirs["time"][:n], ours["time"][:n], rtol=0, atol=1e-9)
@@ -55,7 +62,7 @@ def test_fmpy_equals_ours(passive_ssp, work_dir, record_metric):
     assert worst <= TOL, f"fmpy differs by {worst:.3e} of the peak"
     # and the first-step choice is what separates the two tools
     prop, _, _ = ssp_tools.cosim_ssp(passive_ssp, work_dir / "prop.csv", ["bldg.f[1]", "damper_01.force"], "propagate",
-                                     ["--stop-time", "0.01"])
+                                     ["--stop-time", "0.01", "--algorithm", "jacobi"])
     assert prop["bldg.f[1]"][1] == prop["damper_01.force"][0] != 0.0
 
 
@@ -88,7 +95,7 @@ def test_pythonfmu_component_in_a_system(tmp_path, dist_dir, cosim, libpython):
  <ssd:DefaultExperiment startTime="0" stopTime="{stop}"/>
 </ssd:SystemStructureDescription>''')
     rows, _, _ = ssp_tools.cosim_ssp(sys_dir, tmp_path / "lag.csv", ["gm.ag", "lag.u", "lag.y"], "propagate",
-                                     ["--step", repr(h)], env=helpers.pythonfmu_env(libpython))
+                                     ["--step", repr(h), "--algorithm", "jacobi"], env=helpers.pythonfmu_env(libpython))
     n = round(stop / h)
     assert len(rows) == n + 1
     ag, u, y = rows["gm.ag"], rows["lag.u"], rows["lag.y"]
