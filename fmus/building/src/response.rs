@@ -68,8 +68,9 @@ pub struct Tracker {
     sum_drift2: [f64; N_FLOORS],
     sum_accel2: [f64; N_FLOORS],
     sum_shear2: f64,
-    hinge_peak: Vec<[f64; 2]>,
     hinge_sum2: Vec<[f64; 2]>,
+    /// max over the steps and member ends of μ.
+    peak_mu: f64,
 }
 
 impl Tracker {
@@ -86,8 +87,8 @@ impl Tracker {
             sum_drift2: [0.0; N_FLOORS],
             sum_accel2: [0.0; N_FLOORS],
             sum_shear2: 0.0,
-            hinge_peak: vec![[0.0; 2]; n_elements],
             hinge_sum2: vec![[0.0; 2]; n_elements],
+            peak_mu: 0.0,
         }
     }
 
@@ -110,8 +111,8 @@ impl Tracker {
         for (k, (e, s)) in sim.frame.elements.iter().zip(&sim.elements).enumerate() {
             for a in 0..2 {
                 let mu = e.hinge.ductility(s.hinge.moment[a], s.hinge.theta_p[a]);
-                self.hinge_peak[k][a] = self.hinge_peak[k][a].max(mu);
                 self.hinge_sum2[k][a] += mu * mu * dt;
+                self.peak_mu = self.peak_mu.max(mu);
             }
         }
     }
@@ -124,20 +125,21 @@ impl Tracker {
         }
     }
 
+    /// The largest norm of a family of sums: `max_j sqrt(s_j / t) = sqrt(max_j s_j / t)`
+    /// to the last bit (s_j ≥ 0, t > 0: a correctly rounded division by t and square root
+    /// never reverse an order), so one division and one root instead of one per member.
+    fn max_rms(sums: impl Iterator<Item = f64>, t: f64) -> f64 {
+        Self::rms(sums.fold(0.0, f64::max), t)
+    }
+
     /// max_i ‖d_i‖/h_i.
     pub fn rms_drift_ratio(&self) -> f64 {
-        self.sum_drift2
-            .iter()
-            .map(|&s| Self::rms(s, self.duration))
-            .fold(0.0, f64::max)
+        Self::max_rms(self.sum_drift2.iter().copied(), self.duration)
     }
 
     /// max_i ‖a_i‖.
     pub fn rms_accel(&self) -> f64 {
-        self.sum_accel2
-            .iter()
-            .map(|&s| Self::rms(s, self.duration))
-            .fold(0.0, f64::max)
+        Self::max_rms(self.sum_accel2.iter().copied(), self.duration)
     }
 
     /// ‖V_b‖.
@@ -147,16 +149,12 @@ impl Tracker {
 
     /// max_{t,j} μ_j.
     pub fn peak_ductility(&self) -> f64 {
-        self.hinge_peak.iter().flatten().fold(0.0, |m, &x| m.max(x))
+        self.peak_mu
     }
 
     /// max_j ‖μ_j‖.
     pub fn rms_ductility(&self) -> f64 {
-        self.hinge_sum2
-            .iter()
-            .flatten()
-            .map(|&s| Self::rms(s, self.duration))
-            .fold(0.0, f64::max)
+        Self::max_rms(self.hinge_sum2.iter().flatten().copied(), self.duration)
     }
 }
 
