@@ -68,9 +68,8 @@ pub struct Tracker {
     sum_drift2: [f64; N_FLOORS],
     sum_accel2: [f64; N_FLOORS],
     sum_shear2: f64,
+    hinge_peak: Vec<[f64; 2]>,
     hinge_sum2: Vec<[f64; 2]>,
-    /// max over the steps and member ends of μ.
-    peak_mu: f64,
 }
 
 impl Tracker {
@@ -87,8 +86,8 @@ impl Tracker {
             sum_drift2: [0.0; N_FLOORS],
             sum_accel2: [0.0; N_FLOORS],
             sum_shear2: 0.0,
+            hinge_peak: vec![[0.0; 2]; n_elements],
             hinge_sum2: vec![[0.0; 2]; n_elements],
-            peak_mu: 0.0,
         }
     }
 
@@ -111,8 +110,8 @@ impl Tracker {
         for (k, (e, s)) in sim.frame.elements.iter().zip(&sim.elements).enumerate() {
             for a in 0..2 {
                 let mu = e.hinge.ductility(s.hinge.moment[a], s.hinge.theta_p[a]);
+                self.hinge_peak[k][a] = self.hinge_peak[k][a].max(mu);
                 self.hinge_sum2[k][a] += mu * mu * dt;
-                self.peak_mu = self.peak_mu.max(mu);
             }
         }
     }
@@ -125,21 +124,38 @@ impl Tracker {
         }
     }
 
+    /// The largest of `xs` (and 0), over four lanes so that it vectorises. A maximum is
+    /// exact in any order, and `x > m` skips a NaN as `f64::max` does: the same bits as
+    /// `fold(0.0, f64::max)`.
+    fn max_of(xs: &[f64]) -> f64 {
+        let mut m4 = [0.0f64; 4];
+        let chunks = xs.chunks_exact(4);
+        let rest = chunks.remainder();
+        for c in chunks {
+            for l in 0..4 {
+                m4[l] = if c[l] > m4[l] { c[l] } else { m4[l] };
+            }
+        }
+        rest.iter()
+            .chain(&m4)
+            .fold(0.0, |m, &x| if x > m { x } else { m })
+    }
+
     /// The largest norm of a family of sums: `max_j sqrt(s_j / t) = sqrt(max_j s_j / t)`
     /// to the last bit (s_j ≥ 0, t > 0: a correctly rounded division by t and square root
     /// never reverse an order), so one division and one root instead of one per member.
-    fn max_rms(sums: impl Iterator<Item = f64>, t: f64) -> f64 {
-        Self::rms(sums.fold(0.0, f64::max), t)
+    fn max_rms(sums: &[f64], t: f64) -> f64 {
+        Self::rms(Self::max_of(sums), t)
     }
 
     /// max_i ‖d_i‖/h_i.
     pub fn rms_drift_ratio(&self) -> f64 {
-        Self::max_rms(self.sum_drift2.iter().copied(), self.duration)
+        Self::max_rms(&self.sum_drift2, self.duration)
     }
 
     /// max_i ‖a_i‖.
     pub fn rms_accel(&self) -> f64 {
-        Self::max_rms(self.sum_accel2.iter().copied(), self.duration)
+        Self::max_rms(&self.sum_accel2, self.duration)
     }
 
     /// ‖V_b‖.
@@ -149,12 +165,12 @@ impl Tracker {
 
     /// max_{t,j} μ_j.
     pub fn peak_ductility(&self) -> f64 {
-        self.peak_mu
+        Self::max_of(self.hinge_peak.as_flattened())
     }
 
     /// max_j ‖μ_j‖.
     pub fn rms_ductility(&self) -> f64 {
-        Self::max_rms(self.hinge_sum2.iter().flatten().copied(), self.duration)
+        Self::max_rms(self.hinge_sum2.as_flattened(), self.duration)
     }
 }
 
