@@ -199,3 +199,42 @@ pub fn plastic_connections(sim: &Simulator) -> usize {
         .map(|s| s.hinge.theta_p.iter().filter(|&&t| t != 0.0).count())
         .sum()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Tracker;
+
+    /// The lane maxima give the bits of the per-member definitions (`fold(0.0, f64::max)`
+    /// of the values, of `sqrt(s/t)`), for every remainder length and with NaN and zeros.
+    #[test]
+    fn lane_maxima_match_the_definitions() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        for len in 0..40 {
+            for trial in 0..50 {
+                let v: Vec<f64> = (0..len)
+                    .map(|k| {
+                        x ^= x << 13;
+                        x ^= x >> 7;
+                        x ^= x << 17;
+                        match (x % 11, trial % 3) {
+                            (0, 0) => f64::NAN,
+                            (1, _) => 0.0,
+                            _ => (x >> 11) as f64 * 2f64.powi(-53) * 10f64.powi((k % 7) as i32 - 3),
+                        }
+                    })
+                    .collect();
+                let want = v.iter().fold(0.0, |m: f64, &y| m.max(y));
+                assert_eq!(Tracker::max_of(&v).to_bits(), want.to_bits(), "{v:?}");
+                let finite: Vec<f64> = v.iter().copied().filter(|y| !y.is_nan()).collect();
+                for t in [0.005, 1.0, 53.74, 0.0] {
+                    let want = finite
+                        .iter()
+                        .map(|&s| Tracker::rms(s, t))
+                        .fold(0.0, f64::max);
+                    let got = Tracker::max_rms(&finite, t);
+                    assert_eq!(got.to_bits(), want.to_bits(), "t = {t}, {finite:?}");
+                }
+            }
+        }
+    }
+}
