@@ -219,7 +219,7 @@ mod tests {
                         match (x % 11, trial % 3) {
                             (0, 0) => f64::NAN,
                             (1, _) => 0.0,
-                            _ => (x >> 11) as f64 * 2f64.powi(-53) * 10f64.powi((k % 7) as i32 - 3),
+                            _ => (x >> 11) as f64 * 2f64.powi(-53) * 10f64.powi(k % 7 - 3),
                         }
                     })
                     .collect();
