@@ -124,20 +124,38 @@ impl Tracker {
         }
     }
 
+    /// The largest of `xs` (and 0), over four lanes so that it vectorises. A maximum is
+    /// exact in any order, and `x > m` skips a NaN as `f64::max` does: the same bits as
+    /// `fold(0.0, f64::max)`.
+    fn max_of(xs: &[f64]) -> f64 {
+        let mut m4 = [0.0f64; 4];
+        let chunks = xs.chunks_exact(4);
+        let rest = chunks.remainder();
+        for c in chunks {
+            for l in 0..4 {
+                m4[l] = if c[l] > m4[l] { c[l] } else { m4[l] };
+            }
+        }
+        rest.iter()
+            .chain(&m4)
+            .fold(0.0, |m, &x| if x > m { x } else { m })
+    }
+
+    /// The largest norm of a family of sums: `max_j sqrt(s_j / t) = sqrt(max_j s_j / t)`
+    /// to the last bit (s_j ≥ 0, t > 0: a correctly rounded division by t and square root
+    /// never reverse an order), so one division and one root instead of one per member.
+    fn max_rms(sums: &[f64], t: f64) -> f64 {
+        Self::rms(Self::max_of(sums), t)
+    }
+
     /// max_i ‖d_i‖/h_i.
     pub fn rms_drift_ratio(&self) -> f64 {
-        self.sum_drift2
-            .iter()
-            .map(|&s| Self::rms(s, self.duration))
-            .fold(0.0, f64::max)
+        Self::max_rms(&self.sum_drift2, self.duration)
     }
 
     /// max_i ‖a_i‖.
     pub fn rms_accel(&self) -> f64 {
-        self.sum_accel2
-            .iter()
-            .map(|&s| Self::rms(s, self.duration))
-            .fold(0.0, f64::max)
+        Self::max_rms(&self.sum_accel2, self.duration)
     }
 
     /// ‖V_b‖.
@@ -147,16 +165,12 @@ impl Tracker {
 
     /// max_{t,j} μ_j.
     pub fn peak_ductility(&self) -> f64 {
-        self.hinge_peak.iter().flatten().fold(0.0, |m, &x| m.max(x))
+        Self::max_of(self.hinge_peak.as_flattened())
     }
 
     /// max_j ‖μ_j‖.
     pub fn rms_ductility(&self) -> f64 {
-        self.hinge_sum2
-            .iter()
-            .flatten()
-            .map(|&s| Self::rms(s, self.duration))
-            .fold(0.0, f64::max)
+        Self::max_rms(self.hinge_sum2.as_flattened(), self.duration)
     }
 }
 
@@ -184,4 +198,43 @@ pub fn plastic_connections(sim: &Simulator) -> usize {
         .iter()
         .map(|s| s.hinge.theta_p.iter().filter(|&&t| t != 0.0).count())
         .sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Tracker;
+
+    /// The lane maxima give the bits of the per-member definitions (`fold(0.0, f64::max)`
+    /// of the values, of `sqrt(s/t)`), for every remainder length and with NaN and zeros.
+    #[test]
+    fn lane_maxima_match_the_definitions() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        for len in 0..40 {
+            for trial in 0..50 {
+                let v: Vec<f64> = (0..len)
+                    .map(|k| {
+                        x ^= x << 13;
+                        x ^= x >> 7;
+                        x ^= x << 17;
+                        match (x % 11, trial % 3) {
+                            (0, 0) => f64::NAN,
+                            (1, _) => 0.0,
+                            _ => (x >> 11) as f64 * 2f64.powi(-53) * 10f64.powi(k % 7 - 3),
+                        }
+                    })
+                    .collect();
+                let want = v.iter().fold(0.0, |m: f64, &y| m.max(y));
+                assert_eq!(Tracker::max_of(&v).to_bits(), want.to_bits(), "{v:?}");
+                let finite: Vec<f64> = v.iter().copied().filter(|y| !y.is_nan()).collect();
+                for t in [0.005, 1.0, 53.74, 0.0] {
+                    let want = finite
+                        .iter()
+                        .map(|&s| Tracker::rms(s, t))
+                        .fold(0.0, f64::max);
+                    let got = Tracker::max_rms(&finite, t);
+                    assert_eq!(got.to_bits(), want.to_bits(), "t = {t}, {finite:?}");
+                }
+            }
+        }
+    }
 }
