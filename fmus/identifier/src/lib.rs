@@ -31,6 +31,7 @@ pub mod rls;
 pub mod studies;
 pub mod study;
 pub mod ukf;
+mod unknown_input;
 
 pub use ekf::Ekf;
 pub use mff::Mff;

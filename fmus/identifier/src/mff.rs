@@ -43,6 +43,7 @@
 
 use crate::excite::Excitation;
 use crate::linalg::{inv_spd, symmetrise};
+use crate::unknown_input;
 use nalgebra::{DMatrix, DVector};
 
 #[derive(Debug, Clone)]
@@ -152,18 +153,18 @@ impl Mff {
         let e_used = match &self.eta {
             None => e.clone(),
             Some(eta) => {
-                let a = DMatrix::identity(m, m) - phi * &lstar;
-                let st = eta.transpose() * &a * eta;
-                let sk = st
-                    .try_inverse()
-                    .ok_or("AMFF-RLS-UI: ηᵀ(I − ΦL*)η is singular")?;
-                self.f_hat = &sk * eta.transpose() * &a * &e;
-                let le = &lstar * eta;
-                let g = &le * &sk * le.transpose();
+                let ui = unknown_input::step(
+                    eta,
+                    phi,
+                    &lstar,
+                    &e,
+                    "AMFF-RLS-UI: ηᵀ(I − ΦL*)η is singular",
+                )?;
+                self.f_hat = ui.f_hat;
                 for i in 0..n {
-                    add[i] = g[(i, i)].max(0.0);
+                    add[i] = ui.cov_term[(i, i)].max(0.0);
                 }
-                &e - eta * &self.f_hat
+                ui.e_used
             }
         };
         self.theta += &lstar * &e_used;
@@ -216,14 +217,11 @@ impl Mff {
         let e_used = match &self.eta {
             None => e,
             Some(eta) => {
-                let a = DMatrix::identity(m, m) - phi * &l;
-                let sk = (eta.transpose() * &a * eta)
-                    .try_inverse()
-                    .ok_or("AMFF-RLS-UI: ηᵀ(I − ΦL)η is singular")?;
-                self.f_hat = &sk * eta.transpose() * &a * &e;
-                let le = &l * eta;
-                extra = &le * &sk * le.transpose();
-                &e - eta * &self.f_hat
+                let ui =
+                    unknown_input::step(eta, phi, &l, &e, "AMFF-RLS-UI: ηᵀ(I − ΦL)η is singular")?;
+                self.f_hat = ui.f_hat;
+                extra = ui.cov_term;
+                ui.e_used
             }
         };
         self.theta += &l * &e_used;

@@ -12,6 +12,7 @@
 
 use crate::excite::Excitation;
 use crate::linalg::{inv_spd, symmetrise};
+use crate::unknown_input;
 use nalgebra::{DMatrix, DVector};
 
 #[derive(Debug, Clone)]
@@ -76,14 +77,10 @@ impl Rls {
         let e_used = match &self.eta {
             None => e,
             Some(eta) => {
-                let a = DMatrix::identity(m, m) - phi * &l;
-                let sk = (eta.transpose() * &a * eta)
-                    .try_inverse()
-                    .ok_or("RLS-UI: ηᵀ(I − ΦL)η is singular")?;
-                self.f_hat = &sk * eta.transpose() * &a * &e;
-                let le = &l * eta;
-                extra = &le * &sk * le.transpose();
-                &e - eta * &self.f_hat
+                let ui = unknown_input::step(eta, phi, &l, &e, "RLS-UI: ηᵀ(I − ΦL)η is singular")?;
+                self.f_hat = ui.f_hat;
+                extra = ui.cov_term;
+                ui.e_used
             }
         };
         self.theta += &l * &e_used;
