@@ -30,7 +30,7 @@
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
-    canGetAndSetFMUstate="false"
+    canGetAndSetFMUstate="true"
     canSerializeFMUstate="false"
     providesDirectionalDerivative="false"/>
 

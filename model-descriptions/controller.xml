@@ -31,7 +31,7 @@
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
-    canGetAndSetFMUstate="false"
+    canGetAndSetFMUstate="true"
     canSerializeFMUstate="false"
     providesDirectionalDerivative="false"/>
 

@@ -166,6 +166,8 @@ impl Fmi2Model for BuildingFmu {
     const MODEL_IDENTIFIER: &'static str = "building";
     const GUID: &'static str = "{5b0e7d8a-20f1-4c3e-9a6b-0d4e2c1f7a93}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
+    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut reals = [f64::NAN; N_REAL_PARAMS];

@@ -195,6 +195,8 @@ impl Fmi2Model for ControllerFmu {
     const MODEL_IDENTIFIER: &'static str = "controller";
     const GUID: &'static str = "{c7a3e1d4-6b2f-4f8e-9d15-3a0b7c2e5f61}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
+    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
 
     fn instantiate(ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut m = Self {

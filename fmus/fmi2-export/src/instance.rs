@@ -3,7 +3,8 @@
 //! An `fmi2Component` is a `Box<Instance<M>>` turned into a raw pointer. The instance owns
 //! copies of every string the importer passed (instance name, resource folder), the model,
 //! the state of the state machine, the clock and the strings handed out by
-//! `fmi2GetString`.
+//! `fmi2GetString`. What of it defines the instance's future (model, state, experiment,
+//! clock) is what an FMU state saves ([`crate::fmu_state`]).
 //!
 //! Pointer checks: a null component returns fmi2Error (there is no logger to tell). The
 //! first field is a magic number, checked on every entry and overwritten by
@@ -33,6 +34,9 @@ use crate::values::VarIndex;
 
 const MAGIC_LIVE: u64 = 0x464d_4932_5253_4c56; // "FMI2RSLV"
 const MAGIC_FREED: u64 = 0x464d_4932_4652_4545; // "FMI2FREE"
+
+/// Source of [`Instance::id`]: never reused within a process (an address could be).
+static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 /// Success statuses of an internal call.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -76,6 +80,9 @@ pub fn rejected<T>(message: impl Into<String>) -> Result<T, Fail> {
 #[repr(C)]
 pub struct Instance<M: Fmi2Model> {
     magic: u64,
+    /// Unique in the process; an FMU state records the id of the instance that made it
+    /// (see [`crate::fmu_state`]).
+    pub id: u64,
     pub state: State,
     /// `None` only after a failed `fmi2Reset`.
     pub model: Option<M>,
@@ -94,6 +101,7 @@ impl<M: Fmi2Model> Instance<M> {
     pub fn new(model: M, context: InstantiateContext, log: Logger, vars: VarIndex) -> Self {
         Self {
             magic: MAGIC_LIVE,
+            id: NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             state: State::Instantiated,
             model: Some(model),
             context,

@@ -13,6 +13,8 @@
 //! - [`state`]: the state machine as one table of allowed states per function;
 //! - [`values`]: value-reference lookup, set rules, value checks;
 //! - [`clock`]: step counting and the communication-point check;
+//! - [`fmu_state`]: FMU states (get, set, free) and what a model does to support them;
+//! - [`state_codec`]: serialised FMU states;
 //! - [`uri`]: resource-location parsing;
 //! - [`logging`]: the logger callback, categories;
 //! - [`guard`]: `catch_unwind` and the panic hook;
@@ -23,12 +25,15 @@ pub mod clock;
 pub mod conformance;
 pub mod export;
 pub mod ffi;
+pub mod fmu_state;
 pub mod guard;
 pub mod instance;
 pub mod logging;
 pub mod model;
 pub mod state;
+pub mod state_codec;
 pub mod uri;
 pub mod values;
 
+pub use fmu_state::FmuStateOps;
 pub use model::*;

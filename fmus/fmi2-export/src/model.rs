@@ -356,6 +356,11 @@ pub trait Fmi2Model: Sized + 'static {
         Ok(())
     }
 
+    /// FMU-state support (`canGetAndSetFMUstate`, `canSerializeFMUstate`): `None` (the
+    /// default) refuses the FMU-state functions; `Some(FmuStateOps::CLONE)` copies the
+    /// model by `Clone` (see [`crate::fmu_state`]).
+    const FMU_STATE: Option<crate::fmu_state::FmuStateOps<Self>> = None;
+
     fn get_real(&self, vr: ValueRef) -> ModelResult<f64>;
     fn set_real(&mut self, vr: ValueRef, value: f64) -> ModelResult<()>;
 

@@ -185,7 +185,9 @@ fn a_model_error_leads_to_the_error_state_and_reset_recovers() {
         if op == Op::Reset {
             continue;
         }
-        let want = if op.allowed_in(Phase::Error) && !op.never_succeeds() {
+        let want = if op.allowed_in(Phase::Error)
+            && !op.never_succeeds(fmi2_export::fmu_state::can_get_and_set::<Lag>())
+        {
             fmi2OK
         } else {
             fmi2Error

@@ -31,6 +31,7 @@ struct Params {
     c0: [f64; N_MAX],
 }
 
+#[derive(Clone)]
 pub struct IdentifierFmu {
     par: Params,
     ag: f64,
@@ -199,6 +200,8 @@ impl Fmi2Model for IdentifierFmu {
     const MODEL_IDENTIFIER: &'static str = "identifier";
     const GUID: &'static str = "{5c1d7e2a-9b43-4f60-8a2e-3d6b1f9c0e47}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
+    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut s = Self {

@@ -157,6 +157,7 @@ pub struct Estimates {
 }
 
 #[allow(clippy::large_enum_variant)]
+#[derive(Clone)]
 enum Engine {
     E(Ekf),
     U(Ukf),
@@ -164,6 +165,7 @@ enum Engine {
     Sdof(CorrectorSdof, Driver),
 }
 
+#[derive(Clone)]
 pub struct Online {
     s: Settings,
     eng: Option<Engine>,

@@ -111,6 +111,8 @@ impl Fmi2Model for MrDamperFmu {
     const MODEL_IDENTIFIER: &'static str = "mr_damper";
     const GUID: &'static str = "{1389c5ca-ba7e-43d9-be64-cdbccd16bd1b}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
+    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         // Every variable starts at its start value in the table (the XML's start values).

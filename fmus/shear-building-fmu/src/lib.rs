@@ -227,6 +227,8 @@ impl Fmi2Model for ShearBuildingFmu {
     const MODEL_IDENTIFIER: &'static str = "shear_building";
     const GUID: &'static str = "{b7e0c3a1-5d2f-4c86-9e1a-7f3b2d6c4e58}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
+    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut m = Self {

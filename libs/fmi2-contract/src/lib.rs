@@ -5,7 +5,8 @@
 //! What is checked:
 //! - the root element, `fmiVersion="2.0"`, the GUID, `modelName` (the model identifier) and
 //!   `variableNamingConvention`;
-//! - `<CoSimulation>`: `modelIdentifier` and the capability flags the export layer implements;
+//! - `<CoSimulation>`: `modelIdentifier` and the capability flags the export layer implements
+//!   (the FMU-state flags as the model's `FMU_STATE` declares them);
 //! - `<DefaultExperiment>` is present and sane (optionally: exact values);
 //! - every log category of the export layer is declared;
 //! - every `<ScalarVariable>`, in order: name, value reference (unique per type), causality,
@@ -56,6 +57,9 @@ pub struct Code<'a> {
     pub feedthrough: Vec<(ValueRef, Vec<ValueRef>)>,
     /// `(startTime, stopTime, stepSize)` the XML must declare, if pinned.
     pub default_experiment: Option<(f64, f64, f64)>,
+    /// `canGetAndSetFMUstate` and `canSerializeFMUstate`: what the model's
+    /// [`Fmi2Model::FMU_STATE`] supports.
+    pub fmu_state: (bool, bool),
 }
 
 impl<'a> Code<'a> {
@@ -80,6 +84,10 @@ impl<'a> Code<'a> {
                 .map(|v| (v.value_reference, Vec::new()))
                 .collect(),
             default_experiment: None,
+            fmu_state: (
+                fmi2_export::fmu_state::can_get_and_set::<M>(),
+                fmi2_export::fmu_state::can_serialize::<M>(),
+            ),
         }
     }
     /// Another variable table (for mutations of the code side).
@@ -168,11 +176,12 @@ pub fn check(xml: &str, code: &Code) -> Vec<String> {
         cs_attr("modelIdentifier"),
         code.model_identifier,
     );
+    let flag = |b: bool| if b { "true" } else { "false" };
     for (k, v) in [
         ("needsExecutionTool", "false"),
         ("canHandleVariableCommunicationStepSize", "true"),
-        ("canGetAndSetFMUstate", "false"),
-        ("canSerializeFMUstate", "false"),
+        ("canGetAndSetFMUstate", flag(code.fmu_state.0)),
+        ("canSerializeFMUstate", flag(code.fmu_state.1)),
         ("canNotUseMemoryManagementFunctions", "true"),
     ] {
         expect(k, cs_attr(k), v);

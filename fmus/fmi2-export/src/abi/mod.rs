@@ -15,11 +15,13 @@
 
 mod access;
 mod cosim;
+mod fmu_state;
 mod lifecycle;
 mod unsupported;
 
 pub use access::*;
 pub use cosim::*;
+pub use fmu_state::*;
 pub use lifecycle::*;
 pub use unsupported::*;
 

@@ -1,6 +1,7 @@
 //! Functions behind capability flags this layer declares `false`
-//! (`canGetAndSetFMUstate`, `canSerializeFMUstate`, `providesDirectionalDerivative`,
-//! `canInterpolateInputs`, `maxOutputDerivativeOrder = 0`). They exist, because importers
+//! (`canSerializeFMUstate`, `providesDirectionalDerivative`,
+//! `canInterpolateInputs`, `maxOutputDerivativeOrder = 0`); FMU-state get/set/free are in
+//! [`crate::fmu_state`]. They exist, because importers
 //! resolve all 34 symbols, and return fmi2Error with a log line ("not supported"), state
 //! unchanged. The state table is still checked first, so the log line says which of the
 //! two reasons applies.
@@ -16,30 +17,6 @@ unsafe fn refuse<M: Fmi2Model>(c: fmi2Component, func: Func, flag: &str) -> fmi2
             rejected(format!("not supported ({flag} is false)"))
         })
     }
-}
-
-/// `fmi2GetFMUstate`.
-///
-/// # Safety
-/// See [`crate::abi`].
-pub unsafe fn get_fmu_state<M: Fmi2Model>(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe { refuse::<M>(c, Func::GetFMUstate, "canGetAndSetFMUstate") }
-}
-
-/// `fmi2SetFMUstate`.
-///
-/// # Safety
-/// See [`crate::abi`].
-pub unsafe fn set_fmu_state<M: Fmi2Model>(c: fmi2Component, _s: fmi2FMUstate) -> fmi2Status {
-    unsafe { refuse::<M>(c, Func::SetFMUstate, "canGetAndSetFMUstate") }
-}
-
-/// `fmi2FreeFMUstate`.
-///
-/// # Safety
-/// See [`crate::abi`].
-pub unsafe fn free_fmu_state<M: Fmi2Model>(c: fmi2Component, _s: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe { refuse::<M>(c, Func::FreeFMUstate, "canGetAndSetFMUstate") }
 }
 
 /// `fmi2SerializedFMUstateSize`.

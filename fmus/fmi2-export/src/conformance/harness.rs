@@ -299,7 +299,14 @@ impl<'f, M: Fmi2Model> Harness<'f, M> {
                         None => self.set(c, ty, &[], &[]),
                     }
                 }
-                Op::GetFMUstate => (f.get_fmu_state)(c, &mut null_mut()),
+                Op::GetFMUstate => {
+                    let mut s = null_mut();
+                    let status = (f.get_fmu_state)(c, &mut s);
+                    if !s.is_null() {
+                        (f.free_fmu_state)(c, &mut s);
+                    }
+                    status
+                }
                 Op::SetFMUstate => (f.set_fmu_state)(c, null_mut()),
                 Op::FreeFMUstate => (f.free_fmu_state)(c, &mut null_mut()),
                 Op::SerializedFMUstateSize => (f.serialized_fmu_state_size)(c, null_mut(), &mut 0),

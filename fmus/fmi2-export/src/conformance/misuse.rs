@@ -10,6 +10,7 @@ use super::harness::{start_value, Harness, Value};
 use super::oracle::{may_set, Op, Phase};
 use super::Report;
 use crate::ffi::*;
+use crate::fmu_state::can_get_and_set;
 use crate::model::{Fmi2Model, ScalarType, ValueRef};
 
 const TYPES: [ScalarType; 4] = [
@@ -112,6 +113,7 @@ pub fn misuse_suite<M: Fmi2Model>(funcs: &Fmi2Functions) -> Report {
     super::misuse_instantiate::instantiate_args(&mut ck);
     super::misuse_instantiate::null_component(&mut ck);
     wrong_states(&mut ck);
+    super::misuse_state::fmu_states(&mut ck);
     for phase in [
         Phase::Instantiated,
         Phase::Initialization,
@@ -164,7 +166,7 @@ fn wrong_states<M: Fmi2Model>(ck: &mut Checker<M>) {
     for phase in phases {
         let c = ck.instance_in(phase, 0.0, None);
         for op in Op::ALL {
-            if !op.allowed_in(phase) || op.never_succeeds() {
+            if !op.allowed_in(phase) || op.never_succeeds(can_get_and_set::<M>()) {
                 ck.error(&format!("{op:?} in {phase:?}"), || ck.h.invoke(c, op, 0.0));
             }
         }

@@ -32,6 +32,7 @@ pub mod capture;
 pub mod harness;
 mod misuse;
 mod misuse_instantiate;
+mod misuse_state;
 mod misuse_time;
 mod misuse_values;
 pub mod oracle;

@@ -8,7 +8,8 @@
 //! - a call not allowed in the current phase returns fmi2Error and changes nothing;
 //! - a call with a bad argument returns fmi2Error and changes nothing;
 //! - Get is allowed in Instantiated (extension); FreeInstance is allowed everywhere;
-//! - unsupported functions (FMU state, derivatives, CancelStep) always return fmi2Error;
+//! - unsupported functions (derivatives, CancelStep; FMU state where the model declares no
+//!   support) always return fmi2Error;
 //! - a model never fails on values the suites consider valid (start values of parameters,
 //!   inputs near their start values inside their bounds).
 
@@ -136,8 +137,15 @@ impl Op {
         }
     }
 
-    /// Functions that return fmi2Error even where they are allowed.
-    pub fn never_succeeds(self) -> bool {
+    /// Functions that return fmi2Error even where they are allowed, with the arguments of
+    /// [`super::harness::Harness::invoke`], for a model that supports FMU states
+    /// (`get_set`, `canGetAndSetFMUstate`) or not. With support, `GetFMUstate` (into a new
+    /// state) and `FreeFMUstate` (of a NULL state) succeed; the others are handed a NULL
+    /// state or garbage bytes.
+    pub fn never_succeeds(self, get_set: bool) -> bool {
+        if get_set && matches!(self, Op::GetFMUstate | Op::FreeFMUstate) {
+            return false;
+        }
         matches!(
             self,
             Op::GetFMUstate

@@ -61,7 +61,12 @@ pub fn random_sequences<M: Fmi2Model>(funcs: &Fmi2Functions, n: usize, seed: u64
         for _ in 0..len {
             let plan = plan_call(&h, &mut rng, &oracle);
             let allowed = plan.op.allowed_in(oracle.phase);
-            let want = if !allowed || plan.bad.is_some() || plan.op.never_succeeds() {
+            let want = if !allowed
+                || plan.bad.is_some()
+                || plan
+                    .op
+                    .never_succeeds(crate::fmu_state::can_get_and_set::<M>())
+            {
                 fmi2Error
             } else {
                 plan.success

@@ -61,6 +61,7 @@ pub fn plant(id: i32, dt: f64, record: Option<&std::path::Path>) -> Result<Sampl
 }
 
 #[allow(clippy::large_enum_variant)]
+#[derive(Clone)]
 pub(crate) enum Solver {
     M(Mff),
     S(Rls),
@@ -95,6 +96,7 @@ impl Solver {
 }
 
 /// Drive a solver with `(Φ, y)` per sample; ξ from the first second.
+#[derive(Clone)]
 pub(crate) struct Driver {
     pub(crate) s: Solver,
     warm: usize,
