@@ -141,6 +141,8 @@ pub struct Simulator {
     initial_factor: BandCholesky,
     tangent_factor: Option<(Vec<u8>, BandCholesky)>,
     use_tangent: bool,
+    /// Newmark (γ, β) other than average acceleration, see [`Simulator::set_newmark_mut`].
+    scheme: Option<(f64, f64)>,
     /// Time \[s\] and the state at it.
     pub time: f64,
     pub u: Vec<f64>,
@@ -223,6 +225,7 @@ impl Simulator {
             initial_factor,
             tangent_factor: None,
             use_tangent: false,
+            scheme: None,
             time: 0.0,
             u: vec![0.0; n],
             v: vec![0.0; n],
@@ -262,10 +265,41 @@ impl Simulator {
         if dt == self.settings.dt {
             return Ok(());
         }
+        self.refactor_mut(dt, self.scheme)
+    }
+
+    /// Integrate with the Newmark parameters (γ, β) instead of average acceleration
+    /// (γ = 1/2, β = 1/4): `v_{n+1} = v_n + h((1−γ) a_n + γ a_{n+1})`,
+    /// `u_{n+1} = u_n + h v_n + h²((1/2 − β) a_n + β a_{n+1})`, i.e. in the increment
+    ///
+    /// ```text
+    /// a_{n+1} = Δu/(βh²) − v_n/(βh) − (1/(2β) − 1) a_n,
+    /// v_{n+1} = γΔu/(βh) − (γ/β − 1) v_n − h(γ/(2β) − 1) a_n,
+    /// K̂ = K_t + M/(βh²) + γC/(βh) + K_G.
+    /// ```
+    ///
+    /// γ > 1/2 with β = (γ + 1/2)²/4 damps high frequencies numerically (first order in h);
+    /// (1/2, 1/4) restores the default path (bit for bit). An experiment: the energy terms
+    /// keep the trapezoidal rule, exact for average acceleration only. Refuses γ < 1/2,
+    /// β < γ/4 (not unconditionally stable) or non-finite values.
+    pub fn set_newmark_mut(&mut self, gamma: f64, beta: f64) -> Result<(), StepError> {
+        if !(gamma.is_finite() && beta.is_finite()) || gamma < 0.5 || beta < gamma / 4.0 {
+            return Err(StepError::NonFinite);
+        }
+        let scheme = (gamma != 0.5 || beta != 0.25).then_some((gamma, beta));
+        self.refactor_mut(self.settings.dt, scheme)
+    }
+
+    /// The constant part of K̂ and the initial factor for step `dt` and `scheme`.
+    fn refactor_mut(&mut self, dt: f64, scheme: Option<(f64, f64)>) -> Result<(), StepError> {
+        let (cm, cc) = match scheme {
+            None => (4.0 / (dt * dt), 2.0 / dt),
+            Some((g, b)) => (1.0 / (b * dt * dt), g / (b * dt)),
+        };
         let m = self.frame.mass_band();
         let mut base = self.frame.k_geometric.clone();
-        base.axpy_mut(4.0 / (dt * dt), &m);
-        base.axpy_mut(2.0 / dt, &self.c);
+        base.axpy_mut(cm, &m);
+        base.axpy_mut(cc, &self.c);
         let mut k0 = base.clone();
         k0.axpy_mut(1.0, &self.frame.k_elastic);
         self.initial_factor = BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?;
@@ -273,6 +307,7 @@ impl Simulator {
         self.tangent_factor = None;
         self.use_tangent = false;
         self.settings.dt = dt;
+        self.scheme = scheme;
         Ok(())
     }
 
@@ -386,6 +421,7 @@ impl Simulator {
         let n = self.frame.n_dofs();
         let h = self.settings.dt;
         let (c1, c2) = (2.0 / h, 4.0 / (h * h));
+        let scheme = self.scheme;
         let mut p_ground = std::mem::take(&mut self.p_ground_next);
         let mut p_dev = std::mem::take(&mut self.p_dev_next);
         let (p_ground_old, p_dev_old) = (
@@ -418,11 +454,19 @@ impl Simulator {
                         .zip(self.a[..n].iter().zip(&self.u[..n])),
                 )
             {
-                *sv = c1 * du - v;
-                *sa = c2 * (du - h * v) - a;
+                if let Some((g, b)) = scheme {
+                    *sa = du / (b * h * h) - v / (b * h) - (0.5 / b - 1.0) * a;
+                    *sv = g * du / (b * h) - (g / b - 1.0) * v - h * (0.5 * g / b - 1.0) * a;
+                } else {
+                    *sv = c1 * du - v;
+                    *sa = c2 * (du - h * v) - a;
+                }
                 *su1 = u + du;
             }
-            if trial_is_committed {
+            if trial_is_committed && scheme.is_some() {
+                // the committed internal forces, but the velocity of Δu = 0 is not −v_n
+                self.c_rows.mul_vec(&self.s_v, &mut self.s_cv);
+            } else if trial_is_committed {
                 // the first iterate is the committed state: its internal forces are f_int
                 // and its velocity is -v_n, so C v = -(C v_n) exactly (negation is exact)
                 for (cv, c0) in self.s_cv.iter_mut().zip(&self.cv) {
