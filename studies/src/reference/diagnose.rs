@@ -133,6 +133,42 @@ pub fn diagnose(
     Ok(tab)
 }
 
+/// The frame's undamped modes (the reference's frame, default parameters): one row per mode
+/// of the massive DOFs (the rotational DOFs carry no mass and are condensed statically), with
+/// its kind, lateral share of the kinetic energy and the Rayleigh damping ratio
+/// ζ(ω) = α/(2ω) + βω/2 of the frame's C = αM + βK₀.
+pub fn frame_modes() -> Table {
+    let frame = building::Frame::benchmark(building::Params::default());
+    let modes = building::modal::modes(&frame);
+    let (i, j) = frame.params.damping_modes;
+    let (alpha, beta) = building::modal::rayleigh(
+        frame.params.damping_ratio,
+        modes[i - 1].omega,
+        modes[j - 1].omega,
+    );
+    let mut tab = Table {
+        header: ["mode", "f_Hz", "kind", "lateral_share", "rayleigh_zeta"]
+            .iter()
+            .map(|x| x.to_string())
+            .collect(),
+        rows: Vec::new(),
+    };
+    for (k, m) in modes.iter().enumerate() {
+        let w = m.omega;
+        tab.rows.push(vec![
+            (k + 1).to_string(),
+            format!("{:.3}", m.frequency_hz()),
+            match m.kind {
+                building::modal::ModeKind::Lateral => "lateral".into(),
+                building::modal::ModeKind::Vertical => "vertical".into(),
+            },
+            format!("{:.3}", m.lateral_share),
+            format!("{:.4}", alpha / (2.0 * w) + beta * w / 2.0),
+        ]);
+    }
+    tab
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -31,5 +31,6 @@ pub mod coupled;
 pub mod diagnose;
 mod run;
 pub mod study;
+pub mod switching;
 
-pub use run::{run_case, run_cases, run_with_accelerations, Settings};
+pub use run::{run_case, run_cases, run_observed, run_with_accelerations, Settings};

@@ -28,6 +28,9 @@ pub struct Settings {
     pub tsk_inverse: PathBuf,
     /// Devices per storey.
     pub layout: Layout,
+    /// Newmark (γ, β) of the frame instead of average acceleration (an experiment with
+    /// numerical damping, [`building::Simulator::set_newmark_mut`]); None: (1/2, 1/4).
+    pub newmark: Option<(f64, f64)>,
 }
 
 impl Settings {
@@ -41,6 +44,7 @@ impl Settings {
             records,
             tsk_inverse: root.join("fmus/controller-fmu/resources/tskinv-inverse.json"),
             layout: systems::DEFAULT_LAYOUT,
+            newmark: None,
         }
     }
 
@@ -78,6 +82,18 @@ pub fn run_with_accelerations(
     case: &Case,
     s: &Settings,
 ) -> Result<(CaseResult, Vec<Vec<f64>>), String> {
+    run_observed(variant, case, s, &mut |_, _| {})
+}
+
+/// [`run_with_accelerations`], calling `observe` with the plant and the controller (None
+/// for passive and uncontrolled systems) at t = 0 and after every step (the samples of the
+/// evaluation): the diagnosis reads device forces, commands and coil voltages there.
+pub fn run_observed(
+    variant: Variant,
+    case: &Case,
+    s: &Settings,
+    observe: &mut dyn FnMut(&Plant, Option<&controller::Controller>),
+) -> Result<(CaseResult, Vec<Vec<f64>>), String> {
     let m = s.control_multiple()?;
     let gm = motion(case, s.records.as_deref())?;
     let stop = gm.record.end_time();
@@ -87,7 +103,12 @@ pub fn run_with_accelerations(
         ..building::Settings::default()
     };
     let n_el = frame.elements.len();
-    let sim = Simulator::new(frame, settings).map_err(|e| format!("frame: {e}"))?;
+    let mut sim = Simulator::new(frame, settings).map_err(|e| format!("frame: {e}"))?;
+    if let Some((g, b)) = s.newmark {
+        sim.set_newmark_mut(g, b).map_err(|_| {
+            format!("Newmark gamma = {g}, beta = {b}: need gamma >= 1/2, beta >= gamma/4")
+        })?;
+    }
     let law = match variant {
         Variant::Controlled(c) => Some(c),
         _ => None,
@@ -190,6 +211,7 @@ pub fn run_with_accelerations(
         }
         if n == 0 {
             record(&plant, trace_now(&ctrl), &mut f_des, &mut volt);
+            observe(&plant, ctrl.as_ref());
         }
         let h = match (n + 1 == n_steps, last) {
             (true, Some(r)) => r,
@@ -206,6 +228,7 @@ pub fn run_with_accelerations(
         plant.step_mut(gm.at(t1), active.then_some(&applied))?;
         tracker.update(&plant.sim, &plant.response, h);
         record(&plant, trace_now(&ctrl), &mut f_des, &mut volt);
+        observe(&plant, ctrl.as_ref());
     }
     let wall = t0.elapsed().as_secs_f64();
     let sim = &plant.sim;

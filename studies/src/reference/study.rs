@@ -39,6 +39,8 @@ pub struct Inputs {
     pub fmus: Option<PathBuf>,
     /// Repository root (TSKInv's model).
     pub root: PathBuf,
+    /// Newmark (γ, β) of the reference's frame (None: average acceleration).
+    pub newmark: Option<(f64, f64)>,
 }
 
 /// A table of text cells.
@@ -123,6 +125,7 @@ fn max_abs(a: &[Criteria], b: &[Criteria], j: usize) -> f64 {
 
 fn reference(v: Variant, h: f64, t: f64, i: &Inputs) -> Result<Vec<CaseResult>, String> {
     let mut s = Settings::new(h, t, Some(i.records.clone()), &i.root);
+    s.newmark = i.newmark;
     s.layout = systems::DEFAULT_LAYOUT;
     let r = run_cases(v, &i.cases, &s, i.jobs)?;
     eprintln!(

@@ -14,7 +14,11 @@ pub struct AccuracyArgs {
     /// co-simulation at --coupling-step) or coupling (co-simulation at every --steps h and
     /// --algorithms scheme against the reference at --reference-step, same --control-step) or
     /// diagnose (the reference at --reference-step: J2 read every step and every
-    /// --output-steps, energy share above 20 Hz of the floor accelerations).
+    /// --output-steps, energy share above 20 Hz of the floor accelerations) or switching
+    /// (the reference at --reference-step: the peak floor acceleration split into its
+    /// device-force and frame terms, force jumps per control step, force delivered against
+    /// the demand, time series and plots around the peak) or modes (the frame's modes and
+    /// their Rayleigh damping ratios).
     pub study: String,
     /// Systems, comma-separated: passive-off, passive-on, coc, mcoc, maxmin, tskinv, active, ...
     #[arg(long, default_value = "passive-on,coc")]
@@ -55,6 +59,14 @@ pub struct AccuracyArgs {
     /// Output steps [s], comma-separated (diagnose: J2 read every such step).
     #[arg(long = "output-steps", default_value = "0.005,0.01")]
     pub output_steps: String,
+    /// Newmark gamma of the reference's frame (beta = (gamma + 1/2)^2/4): above 1/2 the
+    /// integrator damps high frequencies numerically (an experiment; default 0.5, average
+    /// acceleration).
+    #[arg(long = "newmark-gamma", default_value_t = 0.5)]
+    pub newmark_gamma: f64,
+    /// Half width [s] of the time series written around the peak (switching).
+    #[arg(long, default_value_t = 0.15)]
+    pub window: f64,
     /// Cases run in parallel.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
@@ -116,6 +128,8 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
         jobs: a.jobs.max(1),
         fmus,
         root: bm::repo_root(),
+        newmark: (a.newmark_gamma != 0.5)
+            .then(|| (a.newmark_gamma, (a.newmark_gamma + 0.5).powi(2) / 4.0)),
     };
     let cmd = std::env::args().skip(1).collect::<Vec<_>>().join(" ");
     let note = format!(
@@ -174,6 +188,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
                 &inputs.root,
             );
             s.layout = cosim_studies::benchmark::systems::DEFAULT_LAYOUT;
+            s.newmark = inputs.newmark;
             cosim_studies::reference::diagnose::diagnose(
                 &systems,
                 &inputs.cases,
@@ -187,9 +202,40 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
                 &note,
             )?
         }
+        "switching" => {
+            let mut s = cosim_studies::reference::Settings::new(
+                a.reference_step,
+                a.control_step,
+                Some(inputs.records.clone()),
+                &inputs.root,
+            );
+            s.newmark = inputs.newmark;
+            let (table, mut files) = cosim_studies::reference::switching::switching(
+                &systems,
+                &inputs.cases,
+                &s,
+                a.window,
+                &a.out,
+            )?;
+            let mut t = table.write(
+                &a.out,
+                "switching",
+                "Where the semi-active peak floor accelerations come from",
+                &note,
+            )?;
+            t.append(&mut files);
+            t
+        }
+        "modes" => cosim_studies::reference::diagnose::frame_modes().write(
+            &a.out,
+            "frame-modes",
+            "The frame's modes and their Rayleigh damping ratios",
+            &format!("Made by `cosim {cmd}`."),
+        )?,
         other => {
             return Err(format!(
-                "unknown study {other}; known: convergence, rate, coupling, diagnose"
+                "unknown study {other}; known: convergence, rate, coupling, diagnose, \
+                 switching, modes"
             ))
         }
     };
