@@ -17,8 +17,10 @@
 //!   terms on that floor;
 //! - **the force jumps.** The largest change of a device's force within one control step
 //!   and within one integration step (rate), the voltage switches per second, and the
-//!   force delivered against the primary controller's demand: |F|/|f_des| over the samples
-//!   with the command at v_max (and at 0 V), |f_des| above 10 kN per device;
+//!   force delivered against the primary controller's demand: |F(t_k + T)|/|f_des(t_k)|, the
+//!   force at the end of a control step over the demand its command answered, for the
+//!   commands v(t_k) = v_max (and 0 V), |f_des| above 10 kN per device; all of it also per
+//!   storey (`storeys-SYSTEM-CASE.csv`, with the share of control steps at v_max);
 //! - **a time series around the peak** (`spike-SYSTEM-CASE.csv` and two PNGs): the peak
 //!   floor's a, a_dev, a_frame and the forces, demands, commands and coil voltages u (the
 //!   damper's first-order filter u̇ = −η(u − v)) of the two storeys that load that floor.
@@ -153,31 +155,61 @@ pub fn switching(
             let (mut df_ctrl, mut df_dt, mut switches) = (0.0f64, 0.0f64, 0usize);
             let (mut at_max, mut at_zero) = (Vec::new(), Vec::new());
             let storeys: Vec<usize> = (0..N_FLOORS).filter(|&i| n_dev[i] > 0).collect();
+            let duration = c.t.last().copied().unwrap_or(1.0).max(s.h);
+            let mut per_storey = String::from(
+                "storey,n_devices,switches_per_s,max_dF_per_control_step_kN,share_at_vmax,\
+                 F_over_fdes_at_vmax_median,F_over_fdes_at_0V_median\n",
+            );
             for &i in &storeys {
                 let n = f64::from(n_dev[i]);
+                let (mut sw_i, mut df_i) = (0usize, 0.0f64);
                 for k in 1..c.f.len() {
                     df_dt = df_dt.max((c.f[k][i] - c.f[k - 1][i]).abs() / n / s.h);
                     if c.v_cmd[k][i] != c.v_cmd[k - 1][i] {
-                        switches += 1;
+                        sw_i += 1;
                     }
                 }
                 for k in m_ctrl..c.f.len() {
-                    df_ctrl = df_ctrl.max((c.f[k][i] - c.f[k - m_ctrl][i]).abs() / n);
+                    df_i = df_i.max((c.f[k][i] - c.f[k - m_ctrl][i]).abs() / n);
                 }
-                for k in (0..c.f.len()).step_by(m_ctrl) {
+                // record k = m·j holds the force at the end of the hold that began at the
+                // sample t_{j−1} and that sample's command and demand
+                let (mut hi, mut lo, mut on, mut all) = (Vec::new(), Vec::new(), 0usize, 0usize);
+                for k in (m_ctrl..c.f.len()).step_by(m_ctrl) {
+                    all += 1;
+                    if c.v_cmd[k][i] >= v_max {
+                        on += 1;
+                    }
                     let fd = c.f_des[k][i].abs();
                     if fd / n < 10e3 {
                         continue;
                     }
                     let r = c.f[k][i].abs() / fd;
                     if c.v_cmd[k][i] >= v_max {
-                        at_max.push(r);
+                        hi.push(r);
                     } else if c.v_cmd[k][i] <= 0.0 {
-                        at_zero.push(r);
+                        lo.push(r);
                     }
                 }
+                let _ = writeln!(
+                    per_storey,
+                    "{},{},{:.2},{:.1},{:.3},{},{}",
+                    i + 1,
+                    n_dev[i],
+                    sw_i as f64 / duration,
+                    df_i / 1e3,
+                    on as f64 / all.max(1) as f64,
+                    fmt(quantile(hi.clone(), 0.5), 2),
+                    fmt(quantile(lo.clone(), 0.5), 2)
+                );
+                switches += sw_i;
+                df_ctrl = df_ctrl.max(df_i);
+                at_max.extend(hi);
+                at_zero.extend(lo);
             }
-            let duration = c.t.last().copied().unwrap_or(1.0).max(s.h);
+            let p_st = out.join(format!("storeys-{}-{}.csv", v.name(), case.id));
+            std::fs::write(&p_st, per_storey).map_err(|e| format!("{}: {e}", p_st.display()))?;
+            files.push(p_st);
             // the demand against the delivered force: semi-active systems only
             let controlled = has_dampers && c.f_des.iter().any(|f| f.iter().any(|x| *x != 0.0));
             tab.rows.push(vec![
