@@ -401,25 +401,24 @@ impl Simulator {
         let mut it = 0;
         loop {
             let t0 = Instant::now();
-            for (((sv, sa), su1), ((du, v), (a, u))) in self.s_v[..n]
-                .iter_mut()
-                .zip(&mut self.s_a[..n])
-                .zip(&mut self.s_u1[..n])
-                .zip(
-                    self.s_du[..n]
-                        .iter()
-                        .zip(&self.v[..n])
-                        .zip(self.a[..n].iter().zip(&self.u[..n])),
-                )
-            {
-                if let Some((g, b)) = scheme {
-                    *sa = du / (b * h * h) - v / (b * h) - (0.5 / b - 1.0) * a;
-                    *sv = g * du / (b * h) - (g / b - 1.0) * v - h * (0.5 * g / b - 1.0) * a;
-                } else {
+            if let Some((g, b)) = scheme {
+                self.kinematics_mut(n, g, b);
+            } else {
+                for (((sv, sa), su1), ((du, v), (a, u))) in self.s_v[..n]
+                    .iter_mut()
+                    .zip(&mut self.s_a[..n])
+                    .zip(&mut self.s_u1[..n])
+                    .zip(
+                        self.s_du[..n]
+                            .iter()
+                            .zip(&self.v[..n])
+                            .zip(self.a[..n].iter().zip(&self.u[..n])),
+                    )
+                {
                     *sv = c1 * du - v;
                     *sa = c2 * (du - h * v) - a;
+                    *su1 = u + du;
                 }
-                *su1 = u + du;
             }
             if trial_is_committed && scheme.is_some() {
                 // the committed internal forces, but the velocity of Δu = 0 is not −v_n

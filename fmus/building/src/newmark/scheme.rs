@@ -51,4 +51,16 @@ impl Simulator {
         self.scheme = scheme;
         Ok(())
     }
+
+    /// The trial velocity, acceleration and displacement of the increment Δu (`s_du`) for
+    /// (γ, β) = (`g`, `b`) (the formulas of [`Simulator::set_newmark_mut`]).
+    pub(super) fn kinematics_mut(&mut self, n: usize, g: f64, b: f64) {
+        let h = self.settings.dt;
+        for k in 0..n {
+            let (du, v, a) = (self.s_du[k], self.v[k], self.a[k]);
+            self.s_a[k] = du / (b * h * h) - v / (b * h) - (0.5 / b - 1.0) * a;
+            self.s_v[k] = g * du / (b * h) - (g / b - 1.0) * v - h * (0.5 * g / b - 1.0) * a;
+            self.s_u1[k] = self.u[k] + du;
+        }
+    }
 }
