@@ -71,7 +71,9 @@ enum Command {
     Bench(cmd::bench::BenchArgs),
     /// The monolithic reference of the 20-storey benchmark (frame, dampers and controller in
     /// one solve, no FMI) and the accuracy studies: `convergence` (in its step h), `rate`
-    /// (J1-J6 against the control step), `coupling` (co-simulation error per scheme and step).
+    /// (J1-J6 against the control step), `coupling` (co-simulation error per scheme and step),
+    /// `diagnose` (how the peak floor acceleration is read), `switching` (where the
+    /// semi-active peak accelerations come from), `modes` (the frame's modes and damping).
     Accuracy(cmd::accuracy::AccuracyArgs),
 }
 
