@@ -30,6 +30,7 @@ use crate::modal;
 use std::time::{Duration, Instant};
 
 mod jump;
+mod scheme;
 mod snapshot;
 pub use snapshot::Snapshot;
 
@@ -141,6 +142,8 @@ pub struct Simulator {
     initial_factor: BandCholesky,
     tangent_factor: Option<(Vec<u8>, BandCholesky)>,
     use_tangent: bool,
+    /// Newmark (γ, β) other than average acceleration, see [`Simulator::set_newmark_mut`].
+    scheme: Option<(f64, f64)>,
     /// Time \[s\] and the state at it.
     pub time: f64,
     pub u: Vec<f64>,
@@ -223,6 +226,7 @@ impl Simulator {
             initial_factor,
             tangent_factor: None,
             use_tangent: false,
+            scheme: None,
             time: 0.0,
             u: vec![0.0; n],
             v: vec![0.0; n],
@@ -262,18 +266,7 @@ impl Simulator {
         if dt == self.settings.dt {
             return Ok(());
         }
-        let m = self.frame.mass_band();
-        let mut base = self.frame.k_geometric.clone();
-        base.axpy_mut(4.0 / (dt * dt), &m);
-        base.axpy_mut(2.0 / dt, &self.c);
-        let mut k0 = base.clone();
-        k0.axpy_mut(1.0, &self.frame.k_elastic);
-        self.initial_factor = BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?;
-        self.base = base;
-        self.tangent_factor = None;
-        self.use_tangent = false;
-        self.settings.dt = dt;
-        Ok(())
+        self.refactor_mut(dt, self.scheme)
     }
 
     /// Set the loads at t = 0 (the structure at rest): the accelerations follow from
@@ -386,6 +379,7 @@ impl Simulator {
         let n = self.frame.n_dofs();
         let h = self.settings.dt;
         let (c1, c2) = (2.0 / h, 4.0 / (h * h));
+        let scheme = self.scheme;
         let mut p_ground = std::mem::take(&mut self.p_ground_next);
         let mut p_dev = std::mem::take(&mut self.p_dev_next);
         let (p_ground_old, p_dev_old) = (
@@ -407,22 +401,29 @@ impl Simulator {
         let mut it = 0;
         loop {
             let t0 = Instant::now();
-            for (((sv, sa), su1), ((du, v), (a, u))) in self.s_v[..n]
-                .iter_mut()
-                .zip(&mut self.s_a[..n])
-                .zip(&mut self.s_u1[..n])
-                .zip(
-                    self.s_du[..n]
-                        .iter()
-                        .zip(&self.v[..n])
-                        .zip(self.a[..n].iter().zip(&self.u[..n])),
-                )
-            {
-                *sv = c1 * du - v;
-                *sa = c2 * (du - h * v) - a;
-                *su1 = u + du;
+            if let Some((g, b)) = scheme {
+                self.kinematics_mut(n, g, b);
+            } else {
+                for (((sv, sa), su1), ((du, v), (a, u))) in self.s_v[..n]
+                    .iter_mut()
+                    .zip(&mut self.s_a[..n])
+                    .zip(&mut self.s_u1[..n])
+                    .zip(
+                        self.s_du[..n]
+                            .iter()
+                            .zip(&self.v[..n])
+                            .zip(self.a[..n].iter().zip(&self.u[..n])),
+                    )
+                {
+                    *sv = c1 * du - v;
+                    *sa = c2 * (du - h * v) - a;
+                    *su1 = u + du;
+                }
             }
-            if trial_is_committed {
+            if trial_is_committed && scheme.is_some() {
+                // the committed internal forces, but the velocity of Δu = 0 is not −v_n
+                self.c_rows.mul_vec(&self.s_v, &mut self.s_cv);
+            } else if trial_is_committed {
                 // the first iterate is the committed state: its internal forces are f_int
                 // and its velocity is -v_n, so C v = -(C v_n) exactly (negation is exact)
                 for (cv, c0) in self.s_cv.iter_mut().zip(&self.cv) {
