@@ -23,7 +23,7 @@ use variables as vr;
 const N_REAL_PARAMS: usize = (vr::GRAVITY - vr::DAMPING_RATIO + 1) as usize;
 
 /// The running model after initialization.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 struct Running {
     sim: Simulator,
     tracker: Tracker,
@@ -31,7 +31,7 @@ struct Running {
 }
 
 /// The FMU's model.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct BuildingFmu {
     reals: [f64; N_REAL_PARAMS],
     damping_modes: (i32, i32),
@@ -166,8 +166,9 @@ impl Fmi2Model for BuildingFmu {
     const MODEL_IDENTIFIER: &'static str = "building";
     const GUID: &'static str = "{5b0e7d8a-20f1-4c3e-9a6b-0d4e2c1f7a93}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
-    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
-    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
+    /// Get/set by `Clone`, serialisation by serde: the model holds its whole dynamic state
+    /// by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::SERDE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut reals = [f64::NAN; N_REAL_PARAMS];

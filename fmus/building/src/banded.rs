@@ -14,7 +14,7 @@
 use nalgebra::DMatrix;
 
 /// A symmetric matrix stored by its lower band of half-bandwidth `b`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BandMatrix {
     n: usize,
     b: usize,
@@ -143,7 +143,7 @@ impl BandMatrix {
 /// (`s + ±0 = s` for `s ≠ 0`, and `+0 + ±0 = +0`). Only a non-finite `x_j` next to a
 /// zero entry would differ (NaN there); such an `x` makes every caller fail anyway.
 /// Cost: one multiply-add per nonzero (here 2361 of the band's 14,841 entries for C).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SparseRows {
     n: usize,
     start: Vec<usize>,
@@ -175,7 +175,7 @@ impl SparseRows {
 }
 
 /// The Cholesky factor of a [`BandMatrix`].
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct BandCholesky {
     l: BandMatrix,
     /// Per row i, the first column k ≥ i − b with `L[i][k] ≠ 0` (the row's profile; the

@@ -20,7 +20,7 @@ use crate::hinge::{HingeProps, HingeTrial};
 use crate::sections::Section;
 
 /// Member type and position.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Member {
     /// Column of storey `storey` (0 = B-2→B-1, 1 = B-1→ground, 1 + i = storey i) on `line`.
     Column { storey: usize, line: usize },
@@ -42,7 +42,7 @@ pub struct Material {
 }
 
 /// An element with its global DOFs and its constant properties.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Element {
     pub member: Member,
     pub section: Section,

@@ -21,7 +21,7 @@ use crate::geometry::{self as geo, DofMap, N_FLOORS, N_LEVELS, N_LINES};
 use nalgebra::{DMatrix, DVector};
 
 /// Model parameters (SI). `Default` is the documented benchmark set.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Params {
     /// Young's modulus \[Pa\]; default 199 GPa (see the frequency table in the docs).
     pub e: f64,
@@ -110,7 +110,7 @@ pub struct LinearModel {
 }
 
 /// The assembled frame.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Frame {
     pub params: Params,
     pub dofs: DofMap,

@@ -104,7 +104,7 @@ pub fn beam(level: usize) -> Section {
 }
 
 /// Global DOF indices of one node; `None` = restrained.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct NodeDofs {
     pub u: Option<usize>,
     pub v: Option<usize>,
@@ -112,7 +112,7 @@ pub struct NodeDofs {
 }
 
 /// The DOF map: node (level, line) → global DOFs.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct DofMap {
     nodes: Vec<NodeDofs>,
     /// Horizontal DOF of each level (None at B-2 and ground).

@@ -24,7 +24,7 @@
 //! into the change of elastic energy and W).
 
 /// Constant hinge properties of an element (both ends alike).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct HingeProps {
     /// Elastic bending stiffness entries 4EI/L and 2EI/L.
     pub k_ii: f64,
@@ -40,7 +40,7 @@ pub struct HingeProps {
 }
 
 /// State of the two hinges after a (trial or committed) step.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct HingeTrial {
     pub moment: [f64; 2],
     pub theta_p: [f64; 2],

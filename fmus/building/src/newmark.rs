@@ -34,7 +34,7 @@ mod snapshot;
 pub use snapshot::Snapshot;
 
 /// Integration settings.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Settings {
     /// Time step h \[s\].
     pub dt: f64,
@@ -84,7 +84,7 @@ impl std::fmt::Display for StepError {
 impl std::error::Error for StepError {}
 
 /// Energy terms since the start \[J\].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Energies {
     pub input_ground: f64,
     pub input_devices: f64,
@@ -104,7 +104,7 @@ impl Energies {
 }
 
 /// Counters and wall time spent per phase.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct Stats {
     pub steps: u64,
     pub iterations: u64,
@@ -118,7 +118,7 @@ pub struct Stats {
 }
 
 /// Committed state of one element.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct ElementState {
     pub deformation: [f64; 3],
     pub axial: f64,
@@ -126,7 +126,7 @@ pub struct ElementState {
 }
 
 /// The time-stepping simulator of a [`Frame`].
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Simulator {
     pub frame: Frame,
     pub settings: Settings,

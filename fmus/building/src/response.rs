@@ -16,7 +16,7 @@ use crate::geometry::{storey_height, GROUND, N_FLOORS};
 use crate::newmark::Simulator;
 
 /// Outputs at the current time.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct FloorResponse {
     pub a: [f64; N_FLOORS],
     pub x: [f64; N_FLOORS],
@@ -54,7 +54,7 @@ pub fn storey_i_height(i: usize) -> f64 {
 }
 
 /// Running peaks and norms.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Tracker {
     pub duration: f64,
     pub peak_drift_ratio: f64,

@@ -18,10 +18,11 @@
 pub const INCH: f64 = 0.0254;
 
 /// Geometric and plastic properties of a section (SI).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Section {
     /// Name as in the reference sheet, e.g. `W24x335` or `box 2.00`.
-    pub name: &'static str,
+    #[serde(with = "static_name")]
+    pub name: StaticName,
     /// Depth in the plane of bending \[m\] (used for the plastic hinge length).
     pub depth: f64,
     /// Area \[m²\].
@@ -30,6 +31,29 @@ pub struct Section {
     pub inertia: f64,
     /// Plastic section modulus \[m³\].
     pub plastic_modulus: f64,
+}
+
+/// A section name (an alias, so that serde does not borrow it from the input).
+pub type StaticName = &'static str;
+
+/// Serde for [`Section::name`]: written as the string, read back as the `&'static str` of
+/// the section of the frame's schedule with that name (another name is an error).
+mod static_name {
+    use serde::{de::Error, Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(name: &&'static str, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(name)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<&'static str, D::Error> {
+        use crate::geometry::{beam, exterior_column, interior_column};
+        let name = String::deserialize(d)?;
+        (0..=22)
+            .flat_map(|s| [interior_column(s), exterior_column(s), beam(s)])
+            .map(|sec| sec.name)
+            .find(|n| *n == name)
+            .ok_or_else(|| D::Error::custom(format!("unknown section {name:?}")))
+    }
 }
 
 impl Section {

@@ -37,7 +37,7 @@ const N_REAL: usize = (vr::LAST_REAL_PARAM - vr::V_MAX + 1) as usize;
 const N_INT: usize = (vr::INPUT_TIMING + 1) as usize;
 
 /// The FMU's model.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ControllerFmu {
     reals: [f64; N_REAL],
     ints: [i32; N_INT],
@@ -195,8 +195,9 @@ impl Fmi2Model for ControllerFmu {
     const MODEL_IDENTIFIER: &'static str = "controller";
     const GUID: &'static str = "{c7a3e1d4-6b2f-4f8e-9d15-3a0b7c2e5f61}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
-    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
-    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
+    /// Get/set by `Clone`, serialisation by serde: the model holds its whole dynamic state
+    /// by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::SERDE);
 
     fn instantiate(ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut m = Self {

@@ -84,7 +84,7 @@ pub struct DesignFile {
 }
 
 /// What the runtime needs (module docs).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Gains {
     pub n_dev: [u32; N],
     pub sensors: [bool; N],

@@ -25,7 +25,7 @@
 //! takes that velocity `w`).
 
 /// Law codes of the `law` parameter.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Law {
     PassiveOff = 0,
     PassiveOn = 1,

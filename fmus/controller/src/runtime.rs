@@ -38,7 +38,7 @@ use std::sync::Arc;
 pub type DamperParams = mr_damper::Params;
 
 /// Controller settings (see the FMU variable table for units and defaults).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Config {
     pub law: Law,
     pub v_max: f64,
@@ -77,7 +77,7 @@ impl Default for Config {
 }
 
 /// Inputs at a sample (storey/floor i at index i − 1).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
     pub a: [f64; N],
     pub ag: f64,
@@ -87,7 +87,7 @@ pub struct Inputs {
 }
 
 /// Outputs held between samples.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Outputs {
     pub voltage: [f64; N],
     pub f_des: [f64; N],
@@ -97,7 +97,7 @@ pub struct Outputs {
 }
 
 /// Preallocated buffers of [`Controller::sample_mut`] (no allocation per sample).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 struct Work {
     px: DVector<f64>,
     gy: DVector<f64>,
@@ -122,7 +122,7 @@ impl Work {
 }
 
 /// The running controller.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Controller {
     cfg: Config,
     gains: Arc<Gains>,

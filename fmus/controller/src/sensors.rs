@@ -12,7 +12,7 @@ use rng::{NormalPairs, SplitMix64};
 /// The noise generator: the workspace's SplitMix64 with its state starting at
 /// `seed ^ GAMMA` (so that seed 0 does not start at state 0), and Box–Muller normals that use
 /// both values of each pair ([`rng::NormalPairs`]: `uniform`, `normal`, `next_u64`).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Rng(NormalPairs<SplitMix64>);
 
 impl Rng {
@@ -37,7 +37,7 @@ impl std::ops::DerefMut for Rng {
 }
 
 /// Sensor settings.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SensorSpec {
     /// Noise RMS \[V\].
     pub noise_rms: f64,

@@ -32,7 +32,7 @@ use std::path::Path;
 use tsk_fuzzy::model::{Evaluator, TskModel};
 
 /// Signals a feature can read.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Signal {
     Accel,
     Velocity,
@@ -43,7 +43,7 @@ pub enum Signal {
 }
 
 /// One model input: signal, lag in control periods, scale from SI to the model's unit.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Feature {
     pub signal: Signal,
     pub lag: usize,
@@ -51,7 +51,7 @@ pub struct Feature {
 }
 
 /// A loaded TSK model with its feature map.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct TskMap {
     pub name: String,
     pub features: Vec<Feature>,
@@ -165,7 +165,7 @@ impl TskMap {
 }
 
 /// The TSKInv models (shared by the storeys).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct TskInv {
     pub inverse: TskMap,
     pub forward: Option<TskMap>,
@@ -181,7 +181,7 @@ fn hist_len(t: &TskInv) -> usize {
 
 /// Per-storey state of TSKInv: ring buffers of the per-device signals (index 0 = latest
 /// sample).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct TskState {
     len: usize,
     head: usize,

@@ -98,6 +98,38 @@ impl Clock {
         self.steps += 1;
     }
 
+    /// Write every field (bit for bit) for a serialised FMU state
+    /// ([`crate::state_codec`]).
+    pub fn encode(&self, w: &mut crate::state_codec::Writer<'_>) {
+        w.f64(self.start);
+        w.opt_f64(self.stop);
+        w.u64(self.steps);
+        w.opt_f64(self.constant_h);
+        w.f64(self.sum);
+        w.f64(self.compensation);
+    }
+
+    /// Read what [`Clock::encode`] wrote; the times must be finite.
+    pub fn decode(r: &mut crate::state_codec::Reader<'_>) -> Result<Self, String> {
+        let c = Self {
+            start: r.f64("clock start")?,
+            stop: r.opt_f64("clock stop")?,
+            steps: r.u64("clock steps")?,
+            constant_h: r.opt_f64("clock step size")?,
+            sum: r.f64("clock sum")?,
+            compensation: r.f64("clock compensation")?,
+        };
+        let finite = [c.start, c.sum, c.compensation]
+            .into_iter()
+            .chain(c.stop)
+            .chain(c.constant_h)
+            .all(f64::is_finite);
+        if !finite {
+            return Err(format!("the clock holds a non-finite time: {c:?}"));
+        }
+        Ok(c)
+    }
+
     fn add(&mut self, h: f64) {
         let t = self.sum + h;
         if self.sum.abs() >= h.abs() {

@@ -8,7 +8,9 @@
 //!
 //! ```ignore
 //! impl Fmi2Model for MyModel {
-//!     // Clone: canGetAndSetFMUstate = true
+//!     // Clone and serde: canGetAndSetFMUstate = canSerializeFMUstate = true
+//!     const FMU_STATE: Option<FmuStateOps<Self>> = Some(FmuStateOps::SERDE);
+//!     // Clone only: canGetAndSetFMUstate = true, canSerializeFMUstate = false
 //!     const FMU_STATE: Option<FmuStateOps<Self>> = Some(FmuStateOps::CLONE);
 //!     // ...
 //! }
@@ -58,6 +60,7 @@ use crate::ffi::fmi2FMUstate;
 use crate::instance::{rejected, Fail, Instance};
 use crate::model::{Experiment, Fmi2Model};
 use crate::state::State;
+use crate::state_codec::ModelCodec;
 
 const MAGIC_LIVE: u64 = 0x464d_4932_5354_4154; // "FMI2STAT"
 const MAGIC_FREED: u64 = 0x464d_4932_5346_5245; // "FMI2SFRE"
@@ -70,7 +73,7 @@ pub struct FmuStateOps<M> {
     /// (`Clone::clone_from`).
     pub restore: fn(&mut M, &M),
     /// Serialisation (`canSerializeFMUstate`); `None` refuses the three functions.
-    pub codec: Option<crate::state_codec::ModelCodec<M>>,
+    pub codec: Option<ModelCodec<M>>,
 }
 
 impl<M: Clone> FmuStateOps<M> {
@@ -79,6 +82,15 @@ impl<M: Clone> FmuStateOps<M> {
         snapshot: M::clone,
         restore: M::clone_from,
         codec: None,
+    };
+}
+
+impl<M: Clone + serde::Serialize + serde::de::DeserializeOwned> FmuStateOps<M> {
+    /// Get/set by `Clone`, serialisation by serde ([`ModelCodec::SERDE`]).
+    pub const SERDE: Self = Self {
+        snapshot: M::clone,
+        restore: M::clone_from,
+        codec: Some(ModelCodec::SERDE),
     };
 }
 
@@ -126,6 +138,9 @@ pub struct Saved<M> {
     pub experiment: Option<Experiment>,
     pub clock: Clock,
     pub model: M,
+    /// The serialised bytes, once `fmi2SerializedFMUstateSize` or `fmi2SerializeFMUstate`
+    /// computed them; cleared whenever the state is overwritten.
+    pub bytes: Option<Vec<u8>>,
 }
 
 impl<M: Fmi2Model> Saved<M> {
@@ -147,6 +162,7 @@ impl<M: Fmi2Model> Saved<M> {
             experiment,
             clock,
             model,
+            bytes: None,
         }
     }
 

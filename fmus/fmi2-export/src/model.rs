@@ -357,8 +357,10 @@ pub trait Fmi2Model: Sized + 'static {
     }
 
     /// FMU-state support (`canGetAndSetFMUstate`, `canSerializeFMUstate`): `None` (the
-    /// default) refuses the FMU-state functions; `Some(FmuStateOps::CLONE)` copies the
-    /// model by `Clone` (see [`crate::fmu_state`]).
+    /// default) refuses the six FMU-state functions; `Some(FmuStateOps::CLONE)` copies the
+    /// model by `Clone`; `Some(FmuStateOps::SERDE)` also serialises it by serde (see
+    /// [`crate::fmu_state`] and [`crate::state_codec`]). The contract tests check the two
+    /// flags of the model description against this constant.
     const FMU_STATE: Option<crate::fmu_state::FmuStateOps<Self>> = None;
 
     fn get_real(&self, vr: ValueRef) -> ModelResult<f64>;

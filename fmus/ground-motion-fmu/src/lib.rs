@@ -16,7 +16,7 @@ use ground_motion::{GroundMotion, Synthetic, Units};
 use variables as vr;
 
 /// Parameters as set by the importer, the current time and the loaded motion.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct GroundMotionFmu {
     reals: [f64; 9],
     seed: i32,
@@ -87,8 +87,9 @@ impl Fmi2Model for GroundMotionFmu {
     const MODEL_IDENTIFIER: &'static str = "ground_motion";
     const GUID: &'static str = "{6f1d2a4e-3b7c-4e0a-9a52-0c4d8e7b91f3}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
-    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
-    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
+    /// Get/set by `Clone`, serialisation by serde: the model holds its whole dynamic state
+    /// by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::SERDE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut reals = [0.0; 9];

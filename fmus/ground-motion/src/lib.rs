@@ -25,7 +25,7 @@ pub use record::{Record, RecordError, Units, G};
 pub use synthetic::{Rng, Synthetic};
 
 /// A ground motion: a record (from a file or generated) times a scale factor.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GroundMotion {
     pub record: Record,
     pub scale: f64,

@@ -71,7 +71,7 @@ impl fmt::Display for RecordError {
 impl std::error::Error for RecordError {}
 
 /// A record in m/s² at increasing times.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Record {
     pub times: Vec<f64>,
     pub values: Vec<f64>,

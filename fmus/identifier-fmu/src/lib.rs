@@ -22,7 +22,7 @@ use fmi2_export::{
 use identifier::online::{Algorithm, InputTiming, Online, Settings, Structure};
 use variables::{self as vr, N_MAX};
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 struct Params {
     ints: [i32; 9],
     reals: [f64; 9],
@@ -31,7 +31,7 @@ struct Params {
     c0: [f64; N_MAX],
 }
 
-#[derive(Clone)]
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub struct IdentifierFmu {
     par: Params,
     ag: f64,
@@ -200,8 +200,9 @@ impl Fmi2Model for IdentifierFmu {
     const MODEL_IDENTIFIER: &'static str = "identifier";
     const GUID: &'static str = "{5c1d7e2a-9b43-4f60-8a2e-3d6b1f9c0e47}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
-    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
-    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
+    /// Get/set by `Clone`, serialisation by serde: the model holds its whole dynamic state
+    /// by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::SERDE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut s = Self {

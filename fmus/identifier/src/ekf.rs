@@ -24,7 +24,7 @@ use crate::model::{jac_map, jac_obs, observe, rk4, Model};
 use nalgebra::{DMatrix, DVector};
 
 /// EKF (`max_iter = 1`) or IEKF (`max_iter > 1`).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Ekf {
     pub x: DVector<f64>,
     pub p: DMatrix<f64>,

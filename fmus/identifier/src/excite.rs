@@ -58,7 +58,7 @@ pub const C_MIN: f64 = 0.1;
 pub const Q: f64 = 1.0;
 
 /// Per-direction excitation gate `g_i` (module docs).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Excitation {
     w: f64,
     w_short: f64,

@@ -25,7 +25,7 @@ use nalgebra::DMatrix;
 /// Relative variance rate of a parameter on full evidence \[1/s\].
 pub const RATE: f64 = 0.02;
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ParamNoise {
     x: Excitation,
     dt: f64,

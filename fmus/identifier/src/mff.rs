@@ -46,7 +46,7 @@ use crate::linalg::{inv_spd, symmetrise};
 use crate::unknown_input;
 use nalgebra::{DMatrix, DVector};
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Mff {
     pub theta: DVector<f64>,
     /// Scalar covariances P_i.

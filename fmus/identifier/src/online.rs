@@ -52,7 +52,7 @@ use crate::{Ekf, Model, Ukf};
 use ground_motion::Rng;
 use nalgebra::{DMatrix, DVector};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Algorithm {
     Ekf = 1,
     Iekf = 2,
@@ -76,7 +76,7 @@ impl Algorithm {
 }
 
 /// When the responses set before a step were sampled (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 pub enum InputTiming {
     /// `a_meas` at the step's start t_k (Jacobi exchange; FMI 2.0's communication point).
     #[default]
@@ -97,7 +97,7 @@ impl InputTiming {
 }
 
 /// Storey law assumed by the identifier.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Structure {
     Linear,
     /// SDOF Bouc–Wen (5-21), Kalman filters.
@@ -106,7 +106,7 @@ pub enum Structure {
     BoucWenForce,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Settings {
     pub algorithm: Algorithm,
     /// When the received measured responses were sampled (module docs).
@@ -138,7 +138,7 @@ pub struct Settings {
     pub excitation_aware: bool,
 }
 
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Estimates {
     pub k: Vec<f64>,
     pub c: Vec<f64>,
@@ -157,7 +157,7 @@ pub struct Estimates {
 }
 
 #[allow(clippy::large_enum_variant)]
-#[derive(Clone)]
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
 enum Engine {
     E(Ekf),
     U(Ukf),
@@ -165,7 +165,7 @@ enum Engine {
     Sdof(CorrectorSdof, Driver),
 }
 
-#[derive(Clone)]
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub struct Online {
     s: Settings,
     eng: Option<Engine>,

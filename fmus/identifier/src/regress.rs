@@ -32,7 +32,7 @@
 use nalgebra::{DMatrix, DVector};
 
 /// Leaky trapezoidal integrator `L`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct Leaky {
     rho: f64,
     dt: f64,
@@ -57,7 +57,7 @@ impl Leaky {
 }
 
 /// First-order high-pass `HP(z) = (1 − z⁻¹)/(1 − ρz⁻¹)`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct HighPass {
     rho: f64,
     prev_in: f64,
@@ -80,7 +80,7 @@ impl HighPass {
 }
 
 /// Regressor of an N-storey linear shear building (displacement form).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ShearRegressor {
     m: Vec<f64>,
     vel: Vec<Leaky>,
@@ -144,7 +144,7 @@ impl ShearRegressor {
 }
 
 /// Regressor of the SDOF Bouc–Wen force form (corrector form, (5-56) – (5-59)).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct CorrectorSdof {
     m: f64,
     n: f64,

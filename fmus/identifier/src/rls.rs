@@ -15,7 +15,7 @@ use crate::linalg::{inv_spd, symmetrise};
 use crate::unknown_input;
 use nalgebra::{DMatrix, DVector};
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Rls {
     pub theta: DVector<f64>,
     pub p: DMatrix<f64>,

@@ -41,7 +41,7 @@ use crate::model::{observe, rk4, Model};
 use nalgebra::{DMatrix, DVector};
 
 /// Unscented-transform scaling.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct Scaling {
     pub alpha: f64,
     pub beta: f64,
@@ -69,14 +69,14 @@ impl Scaling {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum SigmaMode {
     Redraw,
     Augmented,
 }
 
 /// UKF (`max_iter = 1`) or IUKF (`max_iter > 1`).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Ukf {
     pub x: DVector<f64>,
     pub p: DMatrix<f64>,

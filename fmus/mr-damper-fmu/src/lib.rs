@@ -26,7 +26,7 @@ const N_REAL_PARAMS: usize = (vr::TOLERANCE - vr::V_MAX + 1) as usize;
 
 /// The FMU's model: parameters as set by the importer, inputs, and the damper built at the
 /// end of initialization.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct MrDamperFmu {
     /// Real parameters by value reference − 100 (`v_max` … `tolerance`).
     reals: [f64; N_REAL_PARAMS],
@@ -111,8 +111,9 @@ impl Fmi2Model for MrDamperFmu {
     const MODEL_IDENTIFIER: &'static str = "mr_damper";
     const GUID: &'static str = "{1389c5ca-ba7e-43d9-be64-cdbccd16bd1b}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
-    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
-    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
+    /// Get/set by `Clone`, serialisation by serde: the model holds its whole dynamic state
+    /// by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::SERDE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         // Every variable starts at its start value in the table (the XML's start values).

@@ -36,7 +36,7 @@ use crate::params::{ModelKind, Params};
 pub const DEFAULT_RTOL: f64 = 1e-9;
 
 /// Inputs at a communication point.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
     /// Stroke x \[m\].
     pub x: f64,
@@ -72,7 +72,7 @@ impl Ramp {
 }
 
 /// Outputs at a communication point (see the module docs).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Outputs {
     pub force: f64,
     pub force_per_device: f64,
@@ -84,7 +84,7 @@ pub struct Outputs {
 }
 
 /// A group of identical dampers and its state.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MrDamper {
     kind: ModelKind,
     params: Params,

@@ -60,7 +60,7 @@ pub struct StepStats {
 
 /// Error-control settings: relative tolerance and per-component reference magnitudes
 /// (`f64::INFINITY` leaves a component uncontrolled).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Tolerance {
     pub rtol: f64,
     pub reference: State,

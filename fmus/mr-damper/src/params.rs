@@ -29,7 +29,7 @@
 use crate::error::DamperError;
 
 /// Which force model a damper uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ModelKind {
     /// Modified Bouc–Wen (Spencer et al. 1997, thesis eq. 2-4). FMU `model = 1`.
     ModifiedBoucWen,
@@ -61,7 +61,7 @@ impl ModelKind {
 }
 
 /// Constants of one device (SI units, see the module docs).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Params {
     /// Saturation voltage: the command is clamped to [0, v_max] \[V\].
     pub v_max: f64,

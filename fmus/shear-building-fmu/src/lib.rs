@@ -32,7 +32,7 @@ const GROUPS: [ValueRef; 8] = [
     vr::BW_N,
 ];
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ShearBuildingFmu {
     storey: [[f64; N_MAX]; 8],
     dmg_real: [[f64; N_DAMAGE]; 3],
@@ -227,8 +227,9 @@ impl Fmi2Model for ShearBuildingFmu {
     const MODEL_IDENTIFIER: &'static str = "shear_building";
     const GUID: &'static str = "{b7e0c3a1-5d2f-4c86-9e1a-7f3b2d6c4e58}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
-    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
-    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
+    /// Get/set by `Clone`, serialisation by serde: the model holds its whole dynamic state
+    /// by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::SERDE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut m = Self {

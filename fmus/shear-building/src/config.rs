@@ -25,7 +25,7 @@ use std::fmt;
 pub const MAX_STOREYS: usize = 20;
 
 /// Restoring-force law of a storey.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Law {
     Linear,
     BoucWen,
@@ -52,7 +52,7 @@ impl Law {
 }
 
 /// One storey: the mass of the floor above it and the storey's properties (SI).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Storey {
     /// Mass of floor i \[kg\].
     pub m: f64,
@@ -88,7 +88,7 @@ impl Storey {
 }
 
 /// Which storey parameter a damage event changes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Target {
     Stiffness,
     Damping,
@@ -96,7 +96,7 @@ pub enum Target {
 
 /// A step (`t1 == t0`) or a linear ramp (`t1 > t0`) of `k` or `c` of storey `storey`
 /// (1-based, as the floors) to `value`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DamageEvent {
     pub storey: usize,
     pub target: Target,
@@ -107,7 +107,7 @@ pub struct DamageEvent {
 
 /// A harmonic load `amp · sin(ω t)` \[N\] on one floor, evaluated at the integrator's stage
 /// times (not held), added to the input `p`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Harmonic {
     pub floor: usize,
     pub amp: f64,
@@ -115,7 +115,7 @@ pub struct Harmonic {
 }
 
 /// A complete, validated configuration.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Config {
     pub storeys: Vec<Storey>,
     pub damage: Vec<DamageEvent>,

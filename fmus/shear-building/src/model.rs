@@ -42,7 +42,7 @@ pub const SETTINGS: ode::Settings = ode::Settings {
 };
 
 /// Inputs held over a communication step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Inputs {
     /// Ground acceleration [m/s²].
     pub ag: f64,
@@ -63,7 +63,7 @@ impl Default for Inputs {
 }
 
 /// Outputs at a communication point; entries beyond `n` are 0.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Outputs {
     pub a: [f64; MAX_STOREYS],
     pub x: [f64; MAX_STOREYS],
@@ -128,7 +128,7 @@ fn powers(z: f64, n: f64) -> (f64, f64) {
 }
 
 /// An N-storey shear building and its state.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ShearBuilding {
     cfg: Config,
     k_events: Vec<Vec<DamageEvent>>,

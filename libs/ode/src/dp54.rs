@@ -9,7 +9,7 @@ use std::fmt;
 const ERR_MAX_GROWTH: f64 = 1.8e-4;
 
 /// Counters of sub-steps and right-hand-side evaluations.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Stats {
     /// Accepted sub-steps.
     pub accepted: u64,
@@ -71,7 +71,7 @@ impl<F: FnMut(f64, &[f64], &mut [f64])> System for F {
 
 /// Workspace and step-size memory of the integrator; `S` is the storage of one state
 /// (`Vec<f64>`, or an array for a small fixed size kept on the stack).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Dp54<S = Vec<f64>> {
     k: [S; 7],
     stage: S,

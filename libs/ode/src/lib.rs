@@ -58,7 +58,7 @@ pub enum Scale<'a> {
 }
 
 /// When a sub-step is the last one of the interval.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum EndRule {
     /// When the step reaches the end: `δ ≥ t1 − t`.
     Reach,
@@ -68,7 +68,7 @@ pub enum EndRule {
 
 /// The next proposal after an accepted sub-step that was cut short (to the end of the
 /// interval, or by the stiffness cap), with `fac` the controller's factor.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum CutStep {
     /// `max(proposal, δ · fac)`: the proposal survives the cut.
     KeepProposal,
@@ -77,7 +77,7 @@ pub enum CutStep {
 }
 
 /// What a sub-step whose result is not finite does.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum NonFinite {
     /// A sub-step whose new state is not finite is rejected and shrunk by the smallest factor.
     Reject,
@@ -88,7 +88,7 @@ pub enum NonFinite {
 /// Step-control settings (see the crate docs). The factor after an accepted sub-step is
 /// `clamp(0.9 · err^(−1/5), 0.2, 5)`, after a rejected one `clamp(0.9 · err^(−1/5),
 /// min_shrink, 0.9)`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Settings {
     /// Smallest step-size factor after a rejected sub-step.
     pub min_shrink: f64,

@@ -37,7 +37,7 @@ const TWO_POW_53: f64 = (1u64 << 53) as f64;
 
 /// SplitMix64: the state is the seed; each output adds [`SplitMix64::GAMMA`] to the state
 /// and mixes it.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct SplitMix64 {
     state: u64,
 }
@@ -69,7 +69,7 @@ impl FromSeed for SplitMix64 {
 }
 
 /// xoshiro256**: state from four SplitMix64 outputs of the seed.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Xoshiro256StarStar {
     s: [u64; 4],
 }
@@ -107,7 +107,7 @@ impl FromSeed for Xoshiro256StarStar {
 
 /// Standard normals by Box–Muller from two [`Bits64::unit_open0`] draws `u1`, `u2`:
 /// `r = √(−2 ln u1)`, `θ = 2π u2`; returns `r cos θ` and keeps `r sin θ` for the next call.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NormalPairs<R> {
     bits: R,
     spare: Option<f64>,

@@ -73,7 +73,7 @@ pub struct TskModel {
 }
 
 /// A model prepared for fast evaluation (flat arrays, precomputed 1/(2σ²)).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Evaluator {
     d: usize,
     lo: Vec<f64>,

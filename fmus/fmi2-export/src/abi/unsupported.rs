@@ -1,7 +1,6 @@
 //! Functions behind capability flags this layer declares `false`
-//! (`canSerializeFMUstate`, `providesDirectionalDerivative`,
-//! `canInterpolateInputs`, `maxOutputDerivativeOrder = 0`); FMU-state get/set/free are in
-//! [`crate::fmu_state`]. They exist, because importers
+//! (`providesDirectionalDerivative`, `canInterpolateInputs`, `maxOutputDerivativeOrder = 0`);
+//! the six FMU-state functions are in [`crate::fmu_state`] and [`crate::state_codec`]. They exist, because importers
 //! resolve all 34 symbols, and return fmi2Error with a log line ("not supported"), state
 //! unchanged. The state table is still checked first, so the log line says which of the
 //! two reasons applies.
@@ -17,44 +16,6 @@ unsafe fn refuse<M: Fmi2Model>(c: fmi2Component, func: Func, flag: &str) -> fmi2
             rejected(format!("not supported ({flag} is false)"))
         })
     }
-}
-
-/// `fmi2SerializedFMUstateSize`.
-///
-/// # Safety
-/// See [`crate::abi`].
-pub unsafe fn serialized_fmu_state_size<M: Fmi2Model>(
-    c: fmi2Component,
-    _s: fmi2FMUstate,
-    _size: *mut usize,
-) -> fmi2Status {
-    unsafe { refuse::<M>(c, Func::SerializedFMUstateSize, "canSerializeFMUstate") }
-}
-
-/// `fmi2SerializeFMUstate`.
-///
-/// # Safety
-/// See [`crate::abi`].
-pub unsafe fn serialize_fmu_state<M: Fmi2Model>(
-    c: fmi2Component,
-    _s: fmi2FMUstate,
-    _bytes: *mut fmi2Byte,
-    _size: usize,
-) -> fmi2Status {
-    unsafe { refuse::<M>(c, Func::SerializeFMUstate, "canSerializeFMUstate") }
-}
-
-/// `fmi2DeSerializeFMUstate`.
-///
-/// # Safety
-/// See [`crate::abi`].
-pub unsafe fn de_serialize_fmu_state<M: Fmi2Model>(
-    c: fmi2Component,
-    _bytes: *const fmi2Byte,
-    _size: usize,
-    _s: *mut fmi2FMUstate,
-) -> fmi2Status {
-    unsafe { refuse::<M>(c, Func::DeSerializeFMUstate, "canSerializeFMUstate") }
 }
 
 /// `fmi2GetDirectionalDerivative`.

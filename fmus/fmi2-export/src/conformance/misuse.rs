@@ -114,6 +114,7 @@ pub fn misuse_suite<M: Fmi2Model>(funcs: &Fmi2Functions) -> Report {
     super::misuse_instantiate::null_component(&mut ck);
     wrong_states(&mut ck);
     super::misuse_state::fmu_states(&mut ck);
+    super::misuse_serial::serialized_states(&mut ck);
     for phase in [
         Phase::Instantiated,
         Phase::Initialization,

@@ -15,6 +15,12 @@
 //! }
 //! ```
 //!
+//! For a model that declares FMU-state support ([`crate::Fmi2Model::FMU_STATE`]) the misuse
+//! suite also checks rollback bit for bit (same instance; serialised and deserialised, also
+//! into a fresh instance) and every misuse of the six FMU-state functions, and the random
+//! sequences mix FMU-state calls in (a set state restores the oracle of the moment it was
+//! taken).
+//!
 //! Both suites panic with a descriptive message on the first mismatch and return a
 //! [`Report`] otherwise. Expected statuses come from [`oracle`], a model of the standard
 //! written independently of the implementation. What the suites assume of a model: it
@@ -32,12 +38,14 @@ pub mod capture;
 pub mod harness;
 mod misuse;
 mod misuse_instantiate;
+mod misuse_serial;
 mod misuse_state;
 mod misuse_time;
 mod misuse_values;
 pub mod oracle;
 mod random;
 mod random_calls;
+mod random_state;
 pub mod rng;
 
 pub use misuse::misuse_suite;
@@ -56,6 +64,8 @@ pub struct Report {
     pub calls: usize,
     /// Count of returned statuses by value (OK, Warning, Discard, Error, Fatal, Pending).
     pub statuses: [usize; 6],
+    /// FMU-state calls (get, set, free, serialise round trips, bad calls) among `calls`.
+    pub state_calls: usize,
     /// Checks that did not apply to this model.
     pub skipped: Vec<String>,
 }
@@ -70,6 +80,9 @@ impl fmt::Display for Report {
                 ", {} sequences, {} calls (OK {ok}, Warning {warn}, Discard {discard}, Error {error}, Fatal {fatal})",
                 self.sequences, self.calls
             )?;
+            if self.state_calls > 0 {
+                write!(f, ", {} of them FMU-state calls", self.state_calls)?;
+            }
         }
         if !self.skipped.is_empty() {
             write!(f, "; skipped: {}", self.skipped.join("; "))?;

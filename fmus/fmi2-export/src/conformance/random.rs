@@ -41,6 +41,11 @@ pub(super) struct Planned<M: Fmi2Model> {
     pub h: f64,
     /// (start, stop), for SetupExperiment.
     pub setup: Option<(f64, Option<f64>)>,
+    /// The oracle to continue from after a successful call (an FMU state set), instead of
+    /// [`Oracle::on_success`].
+    pub restore: Option<Oracle>,
+    /// Made by [`Harness::invoke`]: [`Op::never_succeeds`] applies.
+    pub invoked: bool,
     pub run: Run<M>,
 }
 
@@ -57,16 +62,16 @@ pub fn random_sequences<M: Fmi2Model>(funcs: &Fmi2Functions, n: usize, seed: u64
         }
         let c = h.instantiate();
         let mut oracle = Oracle::new();
+        let pool = super::random_state::Pool::default();
         let len = 1 + rng.below(60);
         for _ in 0..len {
-            let plan = plan_call(&h, &mut rng, &oracle);
+            let plan = plan_call(&h, &mut rng, &oracle, &pool);
             let allowed = plan.op.allowed_in(oracle.phase);
-            let want = if !allowed
-                || plan.bad.is_some()
-                || plan
+            let never = plan.invoked
+                && plan
                     .op
-                    .never_succeeds(crate::fmu_state::can_get_and_set::<M>())
-            {
+                    .never_succeeds(crate::fmu_state::can_get_and_set::<M>());
+            let want = if !allowed || plan.bad.is_some() || never {
                 fmi2Error
             } else {
                 plan.success
@@ -78,6 +83,7 @@ pub fn random_sequences<M: Fmi2Model>(funcs: &Fmi2Functions, n: usize, seed: u64
             let from = h.sink.len();
             let got = (plan.run)(&h, c);
             report.calls += 1;
+            report.state_calls += usize::from(!plan.invoked && is_state_op(plan.op));
             report.statuses[got.clamp(0, 5) as usize] += 1;
             if got != want {
                 let tail: Vec<&String> = history.iter().rev().take(12).collect();
@@ -101,13 +107,17 @@ pub fn random_sequences<M: Fmi2Model>(funcs: &Fmi2Functions, n: usize, seed: u64
                 if let Some(exp) = plan.setup {
                     oracle.pending = Some(exp);
                 }
-                oracle.on_success(plan.op, plan.h);
+                match plan.restore {
+                    Some(o) => oracle = o,
+                    None => oracle.on_success(plan.op, plan.h),
+                }
             }
             if plan.op == Op::GetRealStatus && got == fmi2OK {
                 check_time(&h, c, &oracle, seed, seq);
             }
             report.checks += 1;
         }
+        pool.free_all(&h, c);
         h.free(c);
         report.sequences += 1;
     }
@@ -172,7 +182,12 @@ fn bad_instantiate<M: Fmi2Model>(
     assert!(c.is_null(), "conformance (random, seed {seed}, sequence {seq}): fmi2Instantiate with {what} returned an instance");
 }
 
-fn plan_call<M: Fmi2Model>(h: &Harness<M>, rng: &mut Rng, o: &Oracle) -> Planned<M> {
+fn plan_call<M: Fmi2Model>(
+    h: &Harness<M>,
+    rng: &mut Rng,
+    o: &Oracle,
+    pool: &super::random_state::Pool,
+) -> Planned<M> {
     // Bias towards the calls that move a simulation forward.
     let op = match rng.below(10) {
         0 | 1 => Op::DoStep,
@@ -184,6 +199,7 @@ fn plan_call<M: Fmi2Model>(h: &Harness<M>, rng: &mut Rng, o: &Oracle) -> Planned
         3 => *rng.pick(&[Op::SetReal, Op::SetInteger, Op::SetBoolean, Op::SetString]),
         4 => *rng.pick(&[Op::GetReal, Op::GetInteger, Op::GetBoolean, Op::GetString]),
         5 if rng.chance(0.3) => *rng.pick(&[Op::Terminate, Op::Reset]),
+        6 if rng.chance(0.3) => *rng.pick(&[Op::GetFMUstate, Op::SetFMUstate]),
         _ => *rng.pick(&Op::ALL),
     };
     match op {
@@ -197,6 +213,16 @@ fn plan_call<M: Fmi2Model>(h: &Harness<M>, rng: &mut Rng, o: &Oracle) -> Planned
         | Op::GetBooleanStatus
         | Op::GetStringStatus => super::random_calls::plan_status(rng, op),
         Op::SetDebugLogging => super::random_calls::plan_logging(rng),
+        Op::GetFMUstate
+        | Op::SetFMUstate
+        | Op::FreeFMUstate
+        | Op::SerializedFMUstateSize
+        | Op::SerializeFMUstate
+        | Op::DeSerializeFMUstate
+            if crate::fmu_state::can_get_and_set::<M>() =>
+        {
+            super::random_state::plan(rng, o, pool)
+        }
         _ => {
             let time = o.time;
             let run: Run<M> = Box::new(move |h, c| h.invoke(c, op, time));
@@ -207,6 +233,8 @@ fn plan_call<M: Fmi2Model>(h: &Harness<M>, rng: &mut Rng, o: &Oracle) -> Planned
                 success: fmi2OK,
                 h: 0.0,
                 setup: None,
+                restore: None,
+                invoked: true,
                 run,
             }
         }
@@ -275,6 +303,8 @@ fn plan_set<M: Fmi2Model>(h: &Harness<M>, rng: &mut Rng, o: &Oracle, op: Op) -> 
         success: fmi2OK,
         h: 0.0,
         setup: None,
+        restore: None,
+        invoked: false,
         run,
     }
 }
@@ -316,6 +346,20 @@ fn plan_get<M: Fmi2Model>(h: &Harness<M>, rng: &mut Rng, op: Op) -> Planned<M> {
         success: fmi2OK,
         h: 0.0,
         setup: None,
+        restore: None,
+        invoked: false,
         run: Box::new(move |h, c| h.get(c, ty, &vrs)),
     }
+}
+
+fn is_state_op(op: Op) -> bool {
+    matches!(
+        op,
+        Op::GetFMUstate
+            | Op::SetFMUstate
+            | Op::FreeFMUstate
+            | Op::SerializedFMUstateSize
+            | Op::SerializeFMUstate
+            | Op::DeSerializeFMUstate
+    )
 }

@@ -54,6 +54,8 @@ pub(super) fn plan_status<M: Fmi2Model>(rng: &mut Rng, op: Op) -> Planned<M> {
         success: if answered { fmi2OK } else { fmi2Discard },
         h: 0.0,
         setup: None,
+        restore: None,
+        invoked: false,
         run,
     }
 }
@@ -123,6 +125,8 @@ pub(super) fn plan_logging<M: Fmi2Model>(rng: &mut Rng) -> Planned<M> {
         success: fmi2OK,
         h: 0.0,
         setup: None,
+        restore: None,
+        invoked: false,
         run,
     }
 }
@@ -220,6 +224,8 @@ pub(super) fn plan_step<M: Fmi2Model>(rng: &mut Rng, o: &Oracle) -> Planned<M> {
         success: fmi2OK,
         h,
         setup: None,
+        restore: None,
+        invoked: false,
         // SAFETY: `c` is live.
         run: Box::new(move |hs, c| unsafe { (hs.f.do_step)(c, t, h, fmi2True) }),
     }
@@ -260,6 +266,8 @@ pub(super) fn plan_setup<M: Fmi2Model>(rng: &mut Rng) -> Planned<M> {
         success: fmi2OK,
         h: 0.0,
         setup: Some((start_arg, stop_arg)),
+        restore: None,
+        invoked: false,
         // SAFETY: `c` is live.
         run: Box::new(move |hs, c| unsafe {
             (hs.f.setup_experiment)(

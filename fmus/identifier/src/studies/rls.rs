@@ -61,7 +61,7 @@ pub fn plant(id: i32, dt: f64, record: Option<&std::path::Path>) -> Result<Sampl
 }
 
 #[allow(clippy::large_enum_variant)]
-#[derive(Clone)]
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub(crate) enum Solver {
     M(Mff),
     S(Rls),
@@ -96,7 +96,7 @@ impl Solver {
 }
 
 /// Drive a solver with `(Φ, y)` per sample; ξ from the first second.
-#[derive(Clone)]
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Driver {
     pub(crate) s: Solver,
     warm: usize,
