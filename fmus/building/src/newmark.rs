@@ -27,6 +27,7 @@ use crate::frame::{add_element, Frame};
 use crate::geometry::N_FLOORS;
 use crate::hinge::HingeTrial;
 use crate::modal;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 mod jump;
@@ -128,18 +129,22 @@ pub struct ElementState {
 /// The time-stepping simulator of a [`Frame`].
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Simulator {
-    pub frame: Frame,
+    /// The frame (read-only; shared by copies of the simulator).
+    pub frame: Arc<Frame>,
     pub settings: Settings,
     /// Rayleigh coefficients (α, β).
     pub rayleigh: (f64, f64),
-    c: BandMatrix,
+    // The matrices below are read-only between changes of the step size or of the hinge
+    // active set, and then replaced whole: shared (`Arc`), so that a copy of the simulator
+    // (an FMU state saved before a step, to roll back to) copies the state, not them.
+    c: Arc<BandMatrix>,
     /// C and K_G by nonzeros, for the products of every iteration (the same bits as the
     /// band products, see [`SparseRows`]).
-    c_rows: SparseRows,
-    kg_rows: SparseRows,
-    base: BandMatrix,
-    initial_factor: BandCholesky,
-    tangent_factor: Option<(Vec<u8>, BandCholesky)>,
+    c_rows: Arc<SparseRows>,
+    kg_rows: Arc<SparseRows>,
+    base: Arc<BandMatrix>,
+    initial_factor: Arc<BandCholesky>,
+    tangent_factor: Option<(Vec<u8>, Arc<BandCholesky>)>,
     use_tangent: bool,
     /// Time \[s\] and the state at it.
     pub time: f64,
@@ -216,11 +221,11 @@ impl Simulator {
         Ok(Self {
             settings,
             rayleigh,
-            c_rows: c.to_sparse(),
-            kg_rows: frame.k_geometric.to_sparse(),
-            c,
-            base,
-            initial_factor,
+            c_rows: Arc::new(c.to_sparse()),
+            kg_rows: Arc::new(frame.k_geometric.to_sparse()),
+            c: Arc::new(c),
+            base: Arc::new(base),
+            initial_factor: Arc::new(initial_factor),
             tangent_factor: None,
             use_tangent: false,
             time: 0.0,
@@ -249,7 +254,7 @@ impl Simulator {
             s_cv: vec![0.0; n],
             s_u1: vec![0.0; n + 1],
             cv: vec![0.0; n],
-            frame,
+            frame: Arc::new(frame),
         })
     }
 
@@ -268,8 +273,9 @@ impl Simulator {
         base.axpy_mut(2.0 / dt, &self.c);
         let mut k0 = base.clone();
         k0.axpy_mut(1.0, &self.frame.k_elastic);
-        self.initial_factor = BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?;
-        self.base = base;
+        self.initial_factor =
+            Arc::new(BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?);
+        self.base = Arc::new(base);
         self.tangent_factor = None;
         self.use_tangent = false;
         self.settings.dt = dt;
@@ -365,12 +371,12 @@ impl Simulator {
 
     fn factor_tangent(&mut self) -> Result<(), StepError> {
         let t0 = Instant::now();
-        let mut k = self.base.clone();
+        let mut k = BandMatrix::clone(&self.base);
         for (e, s) in self.frame.elements.iter().zip(&self.trial) {
             add_element(&mut k, e, &e.global_stiffness(&s.hinge.tangent));
         }
         let f = BandCholesky::new(k).map_err(|_| StepError::NotPositiveDefinite)?;
-        self.tangent_factor = Some((Self::masks(&self.trial).collect(), f));
+        self.tangent_factor = Some((Self::masks(&self.trial).collect(), Arc::new(f)));
         self.use_tangent = true;
         self.stats.factorisations += 1;
         self.stats.factorisation += t0.elapsed();
