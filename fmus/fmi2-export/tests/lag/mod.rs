@@ -181,6 +181,7 @@ static VARIABLES: [VariableSpec; 16] = [
 ];
 
 #[allow(non_snake_case)]
+#[derive(Clone)]
 pub struct Lag {
     t: f64,
     u: f64,
