@@ -44,6 +44,10 @@
 //!   same FMU is one). The state stays valid and may be set again.
 //! - `fmi2FreeFMUstate(c, s)`: `s` must not be null; `*s == NULL` is a no-op (fmi2OK,
 //!   nothing written); otherwise the state is freed and `*s` set to NULL.
+//!   States live until freed this way: `fmi2FreeInstance` does not free the states of the
+//!   instance (the importer may still hold their pointers), so an importer frees them
+//!   first; a state of an instance in `Fatal` can no longer be freed (no call but
+//!   `fmi2FreeInstance` is allowed there).
 //!
 //! # Checks on a state pointer
 //! A state is a `Box` whose first fields are a header: a magic number (overwritten when
