@@ -3,6 +3,7 @@
 
 use super::{Simulator, StepError};
 use crate::banded::BandCholesky;
+use std::sync::Arc;
 
 impl Simulator {
     /// Integrate with the Newmark parameters (γ, β) instead of average acceleration
@@ -43,8 +44,9 @@ impl Simulator {
         base.axpy_mut(cc, &self.c);
         let mut k0 = base.clone();
         k0.axpy_mut(1.0, &self.frame.k_elastic);
-        self.initial_factor = BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?;
-        self.base = base;
+        self.initial_factor =
+            Arc::new(BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?);
+        self.base = Arc::new(base);
         self.tangent_factor = None;
         self.use_tangent = false;
         self.settings.dt = dt;
