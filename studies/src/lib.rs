@@ -11,3 +11,4 @@ pub mod placement;
 pub mod plot;
 pub mod reference;
 pub mod tsk;
+pub mod tsk_loop;

@@ -10,7 +10,7 @@ use tsk_fuzzy::train::{train, TrainOptions};
 /// What `cosim tsk train` asks for, as given on the command line.
 #[derive(Debug, Clone)]
 pub struct TrainArgs {
-    /// inverse-numerical | forward-accel | inverse-controller.
+    /// inverse-numerical | forward-accel | inverse-controller | inverse-loop.
     pub case: String,
     /// Output folder.
     pub out: PathBuf,
@@ -30,10 +30,30 @@ pub struct TrainArgs {
     pub clustering: String,
     /// Reject ratio of the subtractive clustering.
     pub reject: f64,
+    /// Folder of the benchmark records for the closed-loop data of `inverse-loop` (None:
+    /// the synthetic motion).
+    pub records: Option<PathBuf>,
 }
 
 /// Parse the options of [`TrainArgs`] and run [`train_cmd`].
 pub fn train_from(a: &TrainArgs) -> Result<(), String> {
+    if a.case == crate::tsk_loop::CASE {
+        let o = crate::tsk_loop::LoopOptions {
+            seed: a.seed,
+            pop: a.pop,
+            gens: a.gens,
+            threads: a.threads,
+            reject: a.reject,
+            records: a.records.clone(),
+        };
+        return crate::tsk_loop::train(&a.out, &o);
+    }
+    if a.records.is_some() {
+        return Err(format!(
+            "--records is read by --case {} only",
+            crate::tsk_loop::CASE
+        ));
+    }
     let joint = match a.clustering.as_str() {
         "joint" => true,
         "inputs" => false,

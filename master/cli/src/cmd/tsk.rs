@@ -35,7 +35,8 @@ macro_rules! train_args {
 }
 
 train_args! {
-    /// inverse-numerical | forward-accel | inverse-controller.
+    /// inverse-numerical | forward-accel | inverse-controller | inverse-loop (the controller's
+    /// inverse model trained for the closed loop: docs/tsk.md).
     #[arg(long)]
     case: String,
     /// Output folder.
@@ -65,6 +66,10 @@ train_args! {
     /// Reject ratio of the subtractive clustering (Chiu: 0.15).
     #[arg(long, default_value_t = 0.15)]
     reject: f64,
+    /// Folder of the benchmark records for the closed-loop data of inverse-loop (El Centro
+    /// 1.0, Hachinohe 1.0); default: the synthetic motion.
+    #[arg(long)]
+    records: Option<std::path::PathBuf>,
 }
 
 /// Run a `cosim tsk` action.
