@@ -154,8 +154,17 @@ fn forward_model_replaces_the_measured_force() {
                         full = false;
                         0.0
                     }),
+                    "xd" => back(j).map(|s| dv[s]).unwrap_or_else(|| {
+                        full = false;
+                        0.0
+                    }),
+                    "x" => 0.0,
                     "Fd" => fd[k] * 1e-3,
-                    "Fmr" => pred[k] * 1e-3,
+                    // Fmr(T-j): the forward prediction for the sample j - 1 periods back
+                    "Fmr" => back(j).map(|s| pred[s] * 1e-3).unwrap_or_else(|| {
+                        full = false;
+                        0.0
+                    }),
                     s => panic!("{s}"),
                 }
             })

@@ -25,7 +25,7 @@ use nsga2::Rng;
 use std::path::{Path, PathBuf};
 use tsk_fuzzy::data::Excitation;
 
-/// The control period the data are sampled at [s] (= the lag unit of the model).
+/// The control period the data are sampled at \[s\] (= the lag unit of the model).
 pub const DT: f64 = 0.005;
 
 /// One device's samples at [`DT`]: index k = sample t_k.
