@@ -10,7 +10,10 @@ use std::path::{Path, PathBuf};
 
 fn main() -> Result<(), String> {
     let a: Vec<String> = std::env::args().collect();
-    let (records, model) = (PathBuf::from(&a[1]), PathBuf::from(&a[2]));
+    let [_, records, model] = &a[..] else {
+        return Err("usage: tskinv_reference RECORDS_DIR MODEL.json".into());
+    };
+    let (records, model) = (PathBuf::from(records), PathBuf::from(model));
     let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."));
     let cases = ten_cases();
     let opts = Options {
