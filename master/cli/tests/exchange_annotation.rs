@@ -153,7 +153,7 @@ fn a_system_without_annotation_runs_jacobi_and_a_bad_value_is_an_error() {
     assert!(!o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     let want = format!(
-        "{}:{line}: <Exchange>: algorithm=\"seidel\" is not jacobi or gauss-seidel",
+        "{}:{line}: <Exchange>: algorithm=\"seidel\" is not jacobi, gauss-seidel or iterated-gauss-seidel",
         bad.join("SystemStructure.ssd").display()
     );
     assert!(err.contains(&want), "{err}\nwant {want}");

@@ -11,6 +11,15 @@
 //! reference, in batches; the call order is that of FMI 2.0 Co-Simulation (see
 //! [`crate::import`]). A failed call is an [`FmuError`] (instance, function, status, the
 //! slave's last message).
+//!
+//! # State
+//! The iterated exchange ([`crate::algorithm::Algorithm::IteratedGaussSeidel`]) repeats a
+//! step from the same communication point: it saves a slave's state before the step
+//! ([`Slave::save_state`], `fmi2GetFMUstate` into one slot per slave, reused from step to
+//! step), rolls it back before a repetition ([`Slave::restore_state`], `fmi2SetFMUstate`)
+//! and frees the slot at the end ([`Slave::free_state`], `fmi2FreeFMUstate`). A slave that
+//! does not declare `canGetAndSetFMUstate` ([`Slave::can_save_state`]) cannot be rolled
+//! back: the default methods return an error saying so.
 
 use crate::error::FmuError;
 use crate::import::Instance;
@@ -83,6 +92,37 @@ pub trait Slave {
     fn terminate(&mut self) -> Result<(), FmuError>;
     /// The slave's last logged Warning-or-worse message, if any.
     fn last_message(&self) -> Option<String>;
+    /// Whether the slave's state can be saved and restored: by default what the model
+    /// description declares (`canGetAndSetFMUstate`).
+    fn can_save_state(&self) -> bool {
+        self.model_description()
+            .co_simulation
+            .as_ref()
+            .is_some_and(|c| c.can_get_and_set_fmu_state)
+    }
+    /// `fmi2GetFMUstate` into the slave's one state slot (overwriting the last saved state).
+    fn save_state(&mut self) -> Result<(), FmuError> {
+        Err(no_state(self.name(), "fmi2GetFMUstate"))
+    }
+    /// `fmi2SetFMUstate` from the slot: the slave is where [`Slave::save_state`] left it.
+    fn restore_state(&mut self) -> Result<(), FmuError> {
+        Err(no_state(self.name(), "fmi2SetFMUstate"))
+    }
+    /// `fmi2FreeFMUstate` of the slot (nothing if none is saved).
+    fn free_state(&mut self) -> Result<(), FmuError> {
+        Ok(())
+    }
+}
+
+/// The error of a state function on a slave without state support.
+pub fn no_state(instance: &str, function: &'static str) -> FmuError {
+    FmuError {
+        instance: instance.to_string(),
+        function,
+        status: fmi2_export::ffi::fmi2Error,
+        last_message: Some("this slave cannot save and restore its state".into()),
+        time: None,
+    }
 }
 
 impl Slave for Instance {
@@ -141,5 +181,14 @@ impl Slave for Instance {
     }
     fn last_message(&self) -> Option<String> {
         Instance::last_message(self)
+    }
+    fn save_state(&mut self) -> Result<(), FmuError> {
+        Instance::save_state(self)
+    }
+    fn restore_state(&mut self) -> Result<(), FmuError> {
+        Instance::restore_state(self)
+    }
+    fn free_state(&mut self) -> Result<(), FmuError> {
+        Instance::free_state(self)
     }
 }

@@ -205,7 +205,9 @@ pub(super) fn bind(
     }
     let order = match cfg.algorithm {
         Algorithm::Jacobi => (0..slaves.len()).collect(),
-        Algorithm::GaussSeidel => gauss_seidel_order(&slaves, &edges)?,
+        Algorithm::GaussSeidel | Algorithm::IteratedGaussSeidel(_) => {
+            gauss_seidel_order(&slaves, &edges)?
+        }
     };
     Ok(Built { slaves, order })
 }

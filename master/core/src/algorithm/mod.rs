@@ -21,6 +21,10 @@
 //!    - [`Algorithm::GaussSeidel`]: in the order of [`crate::system::graph`], each sets its
 //!      inputs, steps and immediately refreshes its outputs, so later instances see t_{k+1}
 //!      values;
+//!    - [`Algorithm::IteratedGaussSeidel`]: the Gauss–Seidel sweep repeated with rollback
+//!      (`fmi2GetFMUstate` / `fmi2SetFMUstate`) until the outputs read across backward edges
+//!      agree with the values the sweep was given: the implicit coupling ([`iterate`] has
+//!      the fixed-point equations, the tolerances and what is iterated);
 //!
 //!    then the row at t_{k+1};
 //! 5. when h does not divide stop − t0 ([`crate::run::Grid`]): one final round in which
@@ -53,8 +57,12 @@
 
 mod build;
 mod config;
+pub mod iterate;
 
-pub use config::{Algorithm, InitialExchange, RunConfig, RunStats};
+pub use config::{
+    Algorithm, InitialExchange, Iteration, IterationOptions, IterationStats, Predictor, Relaxation,
+    RunConfig, RunStats,
+};
 
 use crate::error::{Error, FmuError, Result};
 use crate::model_description::VarType;
@@ -73,6 +81,7 @@ pub struct Execution {
     caches: Vec<Vec<f64>>,
     cfg: RunConfig,
     in_fmu: Duration,
+    coupling: iterate::Coupling,
 }
 
 /// A recorded column: a cached Real or a variable read separately.
@@ -126,7 +135,11 @@ impl Execution {
                 )));
             }
         }
+        if cfg.algorithm.iteration().is_some() {
+            iterate::check_state_support(&b.slaves, &b.order)?;
+        }
         Ok(Execution {
+            coupling: iterate::Coupling::default(),
             live: vec![false; b.slaves.len()],
             caches: Vec::new(),
             slaves: b.slaves,
@@ -153,6 +166,9 @@ impl Execution {
         }
         if cfg.stop < cfg.start {
             return Err(Error::config("the stop time is before the start time"));
+        }
+        if let Some(it) = cfg.algorithm.iteration() {
+            it.check()?;
         }
         Ok(())
     }
@@ -281,9 +297,13 @@ impl Execution {
         observers: &mut [&mut dyn Observer],
     ) -> Result<RunStats> {
         let wall = Instant::now();
-        let steps = match self.step_all(record, observers) {
+        let steps = match self
+            .step_all(record, observers)
+            .and_then(|n| self.free_states().map(|()| n))
+        {
             Ok(steps) => steps,
             Err(e) => {
+                let _ = self.free_states();
                 self.terminate_after(&e);
                 return Err(e);
             }
@@ -306,6 +326,7 @@ impl Execution {
             steps,
             wall: wall.elapsed(),
             in_fmu: self.in_fmu,
+            iteration: self.coupling.stats,
         })
     }
 
@@ -361,6 +382,7 @@ impl Execution {
         let mut zero = self.cfg.initial == InitialExchange::Zero;
         let mut bar = Progress::new(grid.steps(), self.cfg.progress);
         let order = std::mem::take(&mut self.order);
+        let mut sweep: Vec<(usize, f64, f64)> = Vec::with_capacity(order.len());
         for k in 0..n {
             let tk = t0 + k as f64 * h;
             let due = |m: u64| k.is_multiple_of(m) && k + m <= n;
@@ -389,6 +411,22 @@ impl Execution {
                         }
                     }
                 }
+                Algorithm::IteratedGaussSeidel(it) => {
+                    sweep.clear();
+                    for &s in &order {
+                        let m = self.slaves[s].multiple;
+                        if due(m) {
+                            sweep.push((s, tk, m as f64 * h));
+                        }
+                    }
+                    if zero {
+                        for &(s, t, hs) in &sweep {
+                            self.step_one(s, t, hs, true, true)?;
+                        }
+                    } else {
+                        self.iterated_step(&sweep, it, 1.0)?;
+                    }
+                }
             }
             self.in_fmu += c.elapsed();
             zero = false;
@@ -403,10 +441,23 @@ impl Execution {
             // every instance from its last communication point to the stop time
             let c = Instant::now();
             let last = |m: u64| t0 + ((n / m) * m) as f64 * h;
-            for &s in &order {
-                let tl = last(self.slaves[s].multiple);
-                let gs = self.cfg.algorithm == Algorithm::GaussSeidel;
-                self.step_one(s, tl, stop - tl, zero, gs)?;
+            match self.cfg.algorithm.iteration() {
+                Some(it) if !zero => {
+                    sweep.clear();
+                    for &s in &order {
+                        let tl = last(self.slaves[s].multiple);
+                        sweep.push((s, tl, stop - tl));
+                    }
+                    let ratio = (stop - (t0 + n as f64 * h)) / h;
+                    self.iterated_step(&sweep, it, ratio)?;
+                }
+                _ => {
+                    for &s in &order {
+                        let tl = last(self.slaves[s].multiple);
+                        let gs = self.cfg.algorithm.sequential();
+                        self.step_one(s, tl, stop - tl, zero, gs)?;
+                    }
+                }
             }
             if self.cfg.algorithm == Algorithm::Jacobi {
                 for &s in &order {

@@ -13,6 +13,8 @@ pub struct Instance {
     c: fmi2Component,
     f: Fmi2Functions,
     name: String,
+    /// The one saved state (`fmi2GetFMUstate` reuses it); null when none is saved.
+    state: fmi2FMUstate,
     // Both must outlive `c`: the FMU keeps pointers to them.
     _callbacks: Box<fmi2CallbackFunctions>,
     sink: Box<LogSink>,
@@ -56,6 +58,7 @@ impl Instance {
             c,
             f,
             name: name.into(),
+            state: std::ptr::null_mut(),
             _callbacks: cbs,
             sink,
         })
@@ -144,6 +147,51 @@ impl Instance {
         // SAFETY: live component.
         let s = unsafe { (self.f.do_step)(self.c, t, h, fmi2True) };
         self.check_at("fmi2DoStep", s, Some(t))
+    }
+
+    /// `fmi2GetFMUstate` into the instance's one state slot: the first call lets the FMU
+    /// allocate it, later calls pass it back to be overwritten (FMI 2.0 §2.1.8).
+    pub fn save_state(&mut self) -> Result<(), FmuError> {
+        // SAFETY: live component; `state` is null or a state this component returned.
+        let s = unsafe { (self.f.get_fmu_state)(self.c, &mut self.state) };
+        self.check("fmi2GetFMUstate", s)?;
+        if self.state.is_null() {
+            return Err(FmuError {
+                instance: self.name.clone(),
+                function: "fmi2GetFMUstate",
+                status: fmi2Error,
+                last_message: Some("fmi2GetFMUstate returned OK but no state".into()),
+                time: None,
+            });
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetFMUstate` with the state [`Instance::save_state`] saved last.
+    pub fn restore_state(&mut self) -> Result<(), FmuError> {
+        if self.state.is_null() {
+            return Err(FmuError {
+                instance: self.name.clone(),
+                function: "fmi2SetFMUstate",
+                status: fmi2Error,
+                last_message: Some("no state saved".into()),
+                time: None,
+            });
+        }
+        // SAFETY: live component, a state it returned.
+        let s = unsafe { (self.f.set_fmu_state)(self.c, self.state) };
+        self.check("fmi2SetFMUstate", s)
+    }
+
+    /// `fmi2FreeFMUstate` of the saved state, if any.
+    pub fn free_state(&mut self) -> Result<(), FmuError> {
+        if self.state.is_null() {
+            return Ok(());
+        }
+        // SAFETY: live component, a state it returned; nulled by the FMU (and here).
+        let s = unsafe { (self.f.free_fmu_state)(self.c, &mut self.state) };
+        self.state = std::ptr::null_mut();
+        self.check("fmi2FreeFMUstate", s)
     }
 
     /// `fmi2Terminate`.
@@ -239,6 +287,10 @@ fn fmi2_bool(b: bool) -> fmi2Boolean {
 
 impl Drop for Instance {
     fn drop(&mut self) {
+        if !self.state.is_null() {
+            // SAFETY: live component, a state it returned, freed once before the instance.
+            unsafe { (self.f.free_fmu_state)(self.c, &mut self.state) };
+        }
         // SAFETY: c is live and freed exactly once.
         unsafe { (self.f.free_instance)(self.c) };
     }

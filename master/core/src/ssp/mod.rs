@@ -15,8 +15,11 @@
 //!   `<ssc:Annotation type="com.github.cosim"><cosim:StepMultiple value="2"/>`;
 //! - the exchange the system is meant for from the annotation of `DefaultExperiment`
 //!   `<ssc:Annotation type="com.github.cosim"><cosim:Exchange algorithm="gauss-seidel"/>`
-//!   (`jacobi` or `gauss-seidel`, into `spec.experiment.algorithm`; written back by
-//!   [`write_ssd`], ignored by other tools).
+//!   (`jacobi`, `gauss-seidel` or `iterated-gauss-seidel`, the last with the optional
+//!   attributes `relativeTolerance`, `absoluteTolerance`, `maxIterations`,
+//!   `relaxation="aitken|none"`, `predictor="linear|hold"`
+//!   ([`crate::algorithm::Iteration::from_attributes`]), into `spec.experiment.algorithm`;
+//!   written back by [`write_ssd`], ignored by other tools).
 //!
 //! Anything else that changes the meaning (nested systems, system connectors in
 //! connections, parameter mappings, other transformations) is an error. Every error names

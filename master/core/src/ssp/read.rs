@@ -1,7 +1,7 @@
 //! Reading SSD and SSV files (see the [module docs](super)).
 
 use super::{ns, SspError};
-use crate::algorithm::Algorithm;
+use crate::algorithm::{Algorithm, Iteration};
 use crate::archive::{unpack, TempDir};
 use crate::model_description::xml::{self, Element};
 use crate::system::{Connection, SystemSpec, Value, VarRef};
@@ -243,10 +243,16 @@ pub fn parse_ssd_mapped(
                 spec.experiment.algorithm = Some(match v.trim() {
                     "jacobi" => Algorithm::Jacobi,
                     "gauss-seidel" => Algorithm::GaussSeidel,
+                    "iterated-gauss-seidel" => Algorithm::IteratedGaussSeidel(
+                        Iteration::from_attributes(|a| x.attr(a)).map_err(|m| cx.err(x, m))?,
+                    ),
                     _ => {
                         return Err(cx.err(
                             x,
-                            format!("algorithm=\"{v}\" is not jacobi or gauss-seidel"),
+                            format!(
+                                "algorithm=\"{v}\" is not jacobi, gauss-seidel or \
+                                 iterated-gauss-seidel"
+                            ),
                         ))
                     }
                 });

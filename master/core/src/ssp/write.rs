@@ -168,9 +168,16 @@ pub fn write_ssd(spec: &SystemSpec, sources: &[String]) -> Result<String> {
     if let Some(a) = e.algorithm {
         let _ = write!(
             notes,
-            "<ssc:Annotation type=\"{}\"><cosim:Exchange algorithm=\"{}\"/></ssc:Annotation>",
+            "<ssc:Annotation type=\"{}\"><cosim:Exchange algorithm=\"{}\"{}/></ssc:Annotation>",
             ns::COSIM_TYPE,
-            a.name()
+            a.name(),
+            a.iteration()
+                .map(|it| it
+                    .attributes()
+                    .iter()
+                    .map(|(k, v)| format!(" {k}=\"{v}\""))
+                    .collect::<String>())
+                .unwrap_or_default()
         );
     }
     if notes.is_empty() {

@@ -7,9 +7,12 @@
 //!
 //! The exchange ([`exchange`]): `--algorithm` if given, else the one the SSD names in its
 //! annotation `<cosim:Exchange algorithm="…"/>`, else Jacobi (what fmpy and libcosim do);
-//! [`run`] prints which one and why on stderr.
+//! [`run`] prints which one and why on stderr, and after an iterated run its sweeps per step
+//! (a warning when steps did not converge).
 
-use crate::algorithm::{Algorithm, Execution, InitialExchange, RunConfig, RunStats};
+use crate::algorithm::{
+    Algorithm, Execution, InitialExchange, IterationOptions, RunConfig, RunStats,
+};
 use crate::error::{Error, Result};
 use crate::observer::CsvObserver;
 use crate::system::{Value, VarRef};
@@ -28,6 +31,8 @@ pub struct RunArgs {
     pub step: Option<f64>,
     /// Exchange algorithm (`None`: the SSD's annotation, else Jacobi).
     pub algorithm: Option<Algorithm>,
+    /// Settings of the iterated exchange.
+    pub iteration: IterationOptions,
     /// First-step exchange.
     pub initial: InitialExchange,
     /// CSV file (default stdout).
@@ -63,10 +68,11 @@ pub fn run(a: &RunArgs) -> Result<RunStats> {
         spec.experiment.step = Some(h);
     }
     let (algorithm, why) = exchange(a.algorithm, &spec);
+    let algorithm = algorithm.with_options(&a.iteration)?;
     eprintln!(
         "{}: {} exchange ({why})",
         a.system.display(),
-        algorithm.name()
+        algorithm.describe()
     );
     let mut cfg = RunConfig::from_spec(&spec)?.algorithm(algorithm);
     cfg.initial = a.initial;
@@ -91,7 +97,11 @@ pub fn run(a: &RunArgs) -> Result<RunStats> {
         None => Box::new(std::io::BufWriter::new(std::io::stdout())),
     };
     let mut csv = CsvObserver::new(sink, a.decimate);
-    ex.run(&record, &mut [&mut csv])
+    let st = ex.run(&record, &mut [&mut csv])?;
+    if algorithm.iteration().is_some() {
+        eprintln!("{}: {}", a.system.display(), st.iteration.summary());
+    }
+    Ok(st)
 }
 
 /// The exchange of a run and why: `flag` (`--algorithm`) wins, then the SSD's annotation,

@@ -1,6 +1,7 @@
 //! In-process mock slaves for the algorithm tests: Real variables by value reference, a
 //! step function written in Rust, and a shared log of every call, so that a test can check
-//! what each slave saw and in which order — no FMU, no `dist/`.
+//! what each slave saw and in which order — no FMU, no `dist/`. Shared by several test crates, each using a part of it.
+#![allow(dead_code)]
 
 use cosim_master::model_description::{
     Causality, CoSimulation, ModelDescription, ModelStructure, ScalarVariable, Unknown, VarType,
@@ -39,6 +40,8 @@ pub struct Mock {
     log: Log,
     caps: Capabilities,
     last: Option<String>,
+    /// The saved state (`fmi2GetFMUstate`): every value, when state support is on.
+    saved: Option<Vec<f64>>,
 }
 
 /// A variable of a mock: name, causality, start value.
@@ -118,7 +121,16 @@ impl Mock {
                 max_step: None,
             },
             last: None,
+            saved: None,
         }
+    }
+
+    /// With state support: `canGetAndSetFMUstate` declared, the state = every value.
+    pub fn with_state(mut self) -> Mock {
+        if let Some(c) = self.md.co_simulation.as_mut() {
+            c.can_get_and_set_fmu_state = true;
+        }
+        self
     }
 
     /// With other capabilities.
@@ -227,5 +239,29 @@ impl Slave for Mock {
     }
     fn last_message(&self) -> Option<String> {
         self.last.clone()
+    }
+    fn save_state(&mut self) -> Result<(), FmuError> {
+        if !self.can_save_state() {
+            return Err(cosim_master::slave::no_state(&self.name, "fmi2GetFMUstate"));
+        }
+        self.record("fmi2GetFMUstate", f64::NAN, 0.0);
+        self.saved = Some(self.values.clone());
+        Ok(())
+    }
+    fn restore_state(&mut self) -> Result<(), FmuError> {
+        self.record("fmi2SetFMUstate", f64::NAN, 0.0);
+        match &self.saved {
+            Some(v) => {
+                self.values.clone_from(v);
+                Ok(())
+            }
+            None => Err(cosim_master::slave::no_state(&self.name, "fmi2SetFMUstate")),
+        }
+    }
+    fn free_state(&mut self) -> Result<(), FmuError> {
+        if self.saved.take().is_some() {
+            self.record("fmi2FreeFMUstate", f64::NAN, 0.0);
+        }
+        Ok(())
     }
 }

@@ -1,0 +1,350 @@
+//! The iterated Gauss–Seidel exchange with rollback on in-process mock slaves (no FMU): a
+//! linear ODE split over two slaves with a stiff coupling, where plain Gauss–Seidel at the
+//! step is unstable and the iterated scheme converges to the monolithic implicit solution
+//! (closed form); the rollback restores every repeated step exactly; a source that depends
+//! on no coupling variable steps once and needs no state support; non-convergence is
+//! reported in the run statistics, not silently; a slave that cannot save its state is a
+//! configuration error naming it; the SSD annotation carries the scheme and its settings.
+
+mod mock;
+
+use cosim_master::algorithm::{Algorithm, Execution, Iteration, Predictor, Relaxation, RunConfig};
+use cosim_master::model_description::Causality::{Input, Output, Parameter};
+use cosim_master::observer::TimeSeries;
+use cosim_master::slave::Slave;
+use cosim_master::system::{SystemSpec, Value};
+use mock::{Log, Mock, Var};
+
+/// x' = −λ·x + c·u as a slave named `name` (state `x`, input `u`, parameters `lambda`, `c`),
+/// one backward-Euler step with u held: x ← (x + h·c·u) / (1 + h·λ).
+fn part(name: &str, x0: f64, log: &Log) -> Mock {
+    let step = Box::new(|v: &mut [f64], _: f64, h: f64| {
+        let (x, u, lambda, c) = (v[0], v[1], v[2], v[3]);
+        v[0] = (x + h * c * u) / (1.0 + h * lambda);
+        Ok(())
+    });
+    let vars = [
+        Var("x", Output, x0),
+        Var("u", Input, 0.0),
+        Var("lambda", Parameter, 0.0),
+        Var("c", Parameter, 0.0),
+    ];
+    Mock::new(name, &vars, &[&[]], step, log)
+}
+
+/// A source without inputs: `y` = the end time of its last step.
+fn clock(log: &Log) -> Mock {
+    let step = Box::new(|v: &mut [f64], t: f64, h: f64| {
+        v[0] = t + h;
+        Ok(())
+    });
+    Mock::new("clock", &[Var("y", Output, 0.0)], &[&[]], step, log)
+}
+
+// [x, y]' = A [x, y], A = [[−λ, c], [d, −μ]]: eigenvalues −1 ± 50i, stiff coupling.
+const LAMBDA: f64 = 1.0;
+const MU: f64 = 1.0;
+const C: f64 = 50.0;
+const D: f64 = -50.0;
+
+fn system(stop: f64, h: f64, with_clock: bool) -> SystemSpec {
+    let mut s = SystemSpec::new("split");
+    s.component("a", "a.fmu"); // never read: the slaves are given
+    s.component("b", "b.fmu");
+    if with_clock {
+        s.component("clock", "clock.fmu");
+    }
+    s.param("a", "lambda", Value::Real(LAMBDA));
+    s.param("a", "c", Value::Real(C));
+    s.param("b", "lambda", Value::Real(MU));
+    s.param("b", "c", Value::Real(D));
+    s.connect("b.x", "a.u").unwrap();
+    s.connect("a.x", "b.u").unwrap();
+    s.experiment.stop = Some(stop);
+    s.experiment.step = Some(h);
+    s
+}
+
+fn slaves(log: &Log, state: bool, with_clock: bool) -> Vec<Box<dyn Slave>> {
+    let (a, b) = (part("a", 1.0, log), part("b", 0.0, log));
+    let mut v: Vec<Box<dyn Slave>> = if state {
+        vec![Box::new(a.with_state()), Box::new(b.with_state())]
+    } else {
+        vec![Box::new(a), Box::new(b)]
+    };
+    if with_clock {
+        v.push(Box::new(clock(log)));
+    }
+    v
+}
+
+fn run(
+    s: &SystemSpec,
+    slaves: Vec<Box<dyn Slave>>,
+    alg: Algorithm,
+) -> Result<(TimeSeries, cosim_master::algorithm::RunStats), cosim_master::Error> {
+    let cfg = RunConfig::from_spec(s)?.algorithm(alg);
+    let mut ts = TimeSeries::default();
+    let st = Execution::with_slaves(s, slaves, cfg)?.run(&["a.x", "b.x"], &mut [&mut ts])?;
+    Ok((ts, st))
+}
+
+/// One monolithic backward-Euler step of the whole system: (I − hA)⁻¹ z, by Cramer's rule.
+fn implicit_step(z: [f64; 2], h: f64) -> [f64; 2] {
+    let (m11, m12, m21, m22) = (1.0 + h * LAMBDA, -h * C, -h * D, 1.0 + h * MU);
+    let det = m11 * m22 - m12 * m21;
+    [
+        (m22 * z[0] - m12 * z[1]) / det,
+        (m11 * z[1] - m21 * z[0]) / det,
+    ]
+}
+
+fn tight() -> Iteration {
+    Iteration {
+        rel_tol: 1e-12,
+        abs_tol: 1e-14,
+        max_iterations: 20,
+        ..Iteration::default()
+    }
+}
+
+#[test]
+fn iterated_gauss_seidel_is_the_monolithic_implicit_solution_where_plain_gauss_seidel_blows_up() {
+    // h = 0.1: h²·c·d = −25, plain Gauss–Seidel's step matrix has an eigenvalue ≈ −18.8
+    let (h, stop) = (0.1, 1.05); // ten full steps and a final one of 0.05 s
+    let mut z = [1.0, 0.0];
+    for _ in 0..10 {
+        z = implicit_step(z, h);
+    }
+    z = implicit_step(z, 0.05);
+    for predictor in [Predictor::Linear, Predictor::Hold] {
+        let it = Iteration {
+            predictor,
+            ..tight()
+        };
+        let l = Log::default();
+        let (ts, st) = run(
+            &system(stop, h, false),
+            slaves(&l, true, false),
+            Algorithm::IteratedGaussSeidel(it),
+        )
+        .unwrap();
+        let (x, y) = (
+            *ts.get("a.x").unwrap().last().unwrap(),
+            *ts.get("b.x").unwrap().last().unwrap(),
+        );
+        let scale = z[0].abs().max(z[1].abs());
+        assert!(
+            (x - z[0]).abs() <= 1e-9 * scale && (y - z[1]).abs() <= 1e-9 * scale,
+            "{predictor:?}: ({x}, {y}) vs the implicit solution ({}, {})",
+            z[0],
+            z[1]
+        );
+        let i = st.iteration;
+        assert_eq!((i.steps, i.non_converged), (11, 0), "{i:?}");
+        // the map of the coupling variable is affine: Aitken's secant is exact at sweep 3
+        assert!(i.max_sweeps <= 4, "{i:?}");
+        assert!(i.mean_sweeps() >= 2.0, "{i:?}");
+    }
+    // plain Gauss–Seidel at the same step
+    let l = Log::default();
+    let (ts, st) = run(
+        &system(stop, h, false),
+        slaves(&l, false, false),
+        Algorithm::GaussSeidel,
+    )
+    .unwrap();
+    let x = *ts.get("a.x").unwrap().last().unwrap();
+    assert!(x.abs() > 1e9, "plain Gauss–Seidel stays bounded: {x}");
+    assert_eq!(st.iteration, Default::default());
+}
+
+#[test]
+fn the_rollback_repeats_each_step_from_the_same_state_and_a_free_source_steps_once() {
+    let l = Log::default();
+    let (h, stop) = (0.1, 0.5);
+    let (_, st) = run(
+        &system(stop, h, true),
+        slaves(&l, true, true),
+        Algorithm::IteratedGaussSeidel(tight()),
+    )
+    .unwrap();
+    let calls = l.borrow();
+    let of = |n: &str, f: &str| {
+        calls
+            .iter()
+            .filter(|c| c.instance == n && c.function == f)
+            .cloned()
+            .collect::<Vec<_>>()
+    };
+    for n in ["a", "b"] {
+        let steps = of(n, "fmi2DoStep");
+        assert_eq!(steps.len() as u64, st.iteration.sweeps, "{n}");
+        assert_eq!(of(n, "fmi2GetFMUstate").len(), 5, "{n}: one save per step");
+        assert_eq!(
+            of(n, "fmi2SetFMUstate").len() as u64,
+            st.iteration.sweeps - 5,
+            "{n}: a restore before every repeated sweep"
+        );
+        assert_eq!(
+            of(n, "fmi2FreeFMUstate").len(),
+            1,
+            "{n}: freed once at the end"
+        );
+        // every repetition of a step starts from the state of its first attempt, bit for bit
+        for k in 0..5 {
+            let t = k as f64 * h;
+            let at: Vec<_> = steps.iter().filter(|c| (c.t - t).abs() < 1e-12).collect();
+            assert!(at.len() >= 2, "{n} at {t}: {} sweeps", at.len());
+            for c in &at[1..] {
+                assert_eq!(
+                    c.values[0].to_bits(),
+                    at[0].values[0].to_bits(),
+                    "{n} at {t}"
+                );
+            }
+            // and the input differs from sweep to sweep until it settles
+            assert_ne!(at[0].values[1], at[1].values[1], "{n} at {t}");
+        }
+    }
+    // the clock reads nothing: one step per base step, never saved or rolled back
+    assert_eq!(of("clock", "fmi2DoStep").len(), 5);
+    assert!(of("clock", "fmi2GetFMUstate").is_empty());
+    assert!(of("clock", "fmi2SetFMUstate").is_empty());
+}
+
+#[test]
+fn a_diverging_iteration_is_reported_not_silent() {
+    // without relaxation the fixed-point map of this coupling has the factor −20.7
+    let it = Iteration {
+        relaxation: Relaxation::None,
+        max_iterations: 4,
+        ..tight()
+    };
+    let l = Log::default();
+    let (h, stop) = (0.1, 0.3);
+    let (_, st) = run(
+        &system(stop, h, false),
+        slaves(&l, true, false),
+        Algorithm::IteratedGaussSeidel(it),
+    )
+    .unwrap();
+    let i = st.iteration;
+    assert_eq!((i.steps, i.non_converged, i.max_sweeps), (3, 3, 4), "{i:?}");
+    assert_eq!(i.first_non_converged, Some(0.0));
+    assert!(i.worst_residual > 1.0, "{i:?}");
+    let s = i.summary();
+    assert!(s.contains("warning: 3 of 3 steps did not converge"), "{s}");
+    // with Aitken the same settings converge
+    let l = Log::default();
+    let it = Iteration {
+        relaxation: Relaxation::Aitken,
+        ..it
+    };
+    let (_, st) = run(
+        &system(stop, h, false),
+        slaves(&l, true, false),
+        Algorithm::IteratedGaussSeidel(it),
+    )
+    .unwrap();
+    assert_eq!(st.iteration.non_converged, 0, "{:?}", st.iteration);
+}
+
+#[test]
+fn a_slave_without_state_support_is_a_configuration_error_naming_it() {
+    let l = Log::default();
+    let sl: Vec<Box<dyn Slave>> = vec![
+        Box::new(part("a", 1.0, &l).with_state()),
+        Box::new(part("b", 0.0, &l)),
+        Box::new(clock(&l)), // no state either, but it is never rolled back
+    ];
+    let s = system(0.3, 0.1, true);
+    let cfg = RunConfig::from_spec(&s)
+        .unwrap()
+        .algorithm(Algorithm::IteratedGaussSeidel(Iteration::default()));
+    let e = Execution::with_slaves(&s, sl, cfg).err().expect("refused");
+    let m = e.to_string();
+    assert!(
+        m.contains("instance b") && m.contains("canGetAndSetFMUstate"),
+        "{m}"
+    );
+    assert!(
+        l.borrow().is_empty(),
+        "refused before any call: {:?}",
+        l.borrow()
+    );
+    // the clock alone without state support is accepted
+    let l = Log::default();
+    assert!(run(
+        &system(0.3, 0.1, true),
+        slaves(&l, true, true),
+        Algorithm::IteratedGaussSeidel(Iteration::default())
+    )
+    .is_ok());
+}
+
+#[test]
+fn bad_iteration_settings_are_refused() {
+    let s = system(0.3, 0.1, false);
+    for (it, what) in [
+        (
+            Iteration {
+                max_iterations: 0,
+                ..Iteration::default()
+            },
+            "most iterations",
+        ),
+        (
+            Iteration {
+                rel_tol: 0.0,
+                abs_tol: 0.0,
+                ..Iteration::default()
+            },
+            "both 0",
+        ),
+        (
+            Iteration {
+                rel_tol: f64::NAN,
+                ..Iteration::default()
+            },
+            "finite",
+        ),
+    ] {
+        let l = Log::default();
+        let cfg = RunConfig::from_spec(&s)
+            .unwrap()
+            .algorithm(Algorithm::IteratedGaussSeidel(it));
+        let m = Execution::with_slaves(&s, slaves(&l, true, false), cfg)
+            .err()
+            .expect("refused")
+            .to_string();
+        assert!(m.contains(what), "{m}");
+    }
+}
+
+#[test]
+fn the_ssd_annotation_carries_the_scheme_and_its_settings() {
+    let it = Iteration {
+        rel_tol: 2.5e-5,
+        abs_tol: 1e-3,
+        max_iterations: 6,
+        relaxation: Relaxation::None,
+        predictor: Predictor::Hold,
+    };
+    let got = Iteration::from_attributes(|a| {
+        it.attributes()
+            .iter()
+            .find(|(k, _)| *k == a)
+            .map(|(_, v)| Box::leak(v.clone().into_boxed_str()) as &str)
+    })
+    .unwrap();
+    assert_eq!(got, it);
+    let dflt = Iteration::from_attributes(|_| None).unwrap();
+    assert_eq!(dflt, Iteration::default());
+    let e = Iteration::from_attributes(|a| (a == "relaxation").then_some("sor")).unwrap_err();
+    assert!(e.contains("relaxation=\"sor\""), "{e}");
+    assert_eq!(
+        "iterated-gauss-seidel".parse::<Algorithm>().unwrap(),
+        Algorithm::IteratedGaussSeidel(Iteration::default())
+    );
+}
