@@ -70,7 +70,7 @@ pub fn semi_active_demo(
         fmus,
         layout: None,
         normalisers: None,
-        algorithm: Algorithm::GaussSeidel,
+        algorithm: systems::DEFAULT_EXCHANGE,
         step: steps.coupling,
         control_step: steps.control,
     };
@@ -203,8 +203,9 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         a.step,
         a.control_step,
         match a.algorithm {
-            Algorithm::Jacobi => "Jacobi",
-            Algorithm::GaussSeidel => "Gauss–Seidel",
+            Algorithm::Jacobi => "Jacobi".to_string(),
+            Algorithm::GaussSeidel => "Gauss–Seidel".to_string(),
+            Algorithm::IteratedGaussSeidel(it) => format!("iterated Gauss–Seidel, {}", it.describe()),
         },
         a.step,
         a.control_step,

@@ -68,7 +68,7 @@ pub fn builtin_spec_steps(
     spec.experiment.start = 0.0;
     spec.experiment.stop = Some(duration);
     spec.experiment.step = Some(steps.coupling);
-    spec.experiment.algorithm = Some(cosim_master::algorithm::Algorithm::GaussSeidel);
+    spec.experiment.algorithm = Some(super::systems::DEFAULT_EXCHANGE);
     Ok(spec)
 }
 

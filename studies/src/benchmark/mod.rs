@@ -232,6 +232,9 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
     let mut ts = TimeSeries::default();
     let stats = ex.run(&names, &mut [&mut ts])?;
     let wall = t.elapsed().as_secs_f64();
+    if stats.iteration.non_converged > 0 {
+        eprintln!("[{}] {}: {}", spec.name, case.id, stats.iteration.summary());
+    }
     let col = |n: &str| {
         ts.get(n)
             .map(<[f64]>::to_vec)
@@ -317,6 +320,7 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
         envelopes,
         trace,
         tracking,
+        iteration: stats.iteration,
     })
 }
 

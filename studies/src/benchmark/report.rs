@@ -29,6 +29,8 @@ pub struct CaseResult {
     /// Force tracking error of a controlled system: ‖f − f_des‖ / ‖f_des‖ over every storey
     /// with devices and every step (f_des as sent, f as applied at the same sample).
     pub tracking: Option<f64>,
+    /// What the iterated exchange did (zeros for the other exchanges and the reference).
+    pub iteration: cosim_master::algorithm::IterationStats,
 }
 
 /// Peak responses per storey / floor 1…20.

@@ -260,6 +260,11 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
     s
 }
 
+/// The exchange the benchmark systems are run with (`cosim benchmark`, `cosim demo`, the
+/// exported systems' SSD annotation).
+pub const DEFAULT_EXCHANGE: cosim_master::algorithm::Algorithm =
+    cosim_master::algorithm::Algorithm::GaussSeidel;
+
 /// Modes of the LQG design model in the study: 10 (20 states, J17), the controller's
 /// default. With the truncated modes' force-feedthrough residual in the design model
 /// (docs/controller.md, "Design order") 8 or more modes control the Table 3-4 layout as

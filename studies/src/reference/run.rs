@@ -280,6 +280,7 @@ pub fn run_with_accelerations(
         envelopes,
         trace,
         tracking: None,
+        iteration: Default::default(),
     };
     Ok((result, accel))
 }

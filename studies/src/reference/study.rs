@@ -283,6 +283,8 @@ pub fn coupling(
                 "max_rel_err_pct".into(),
                 "wall_s_per_case".into(),
                 "x_real_time".into(),
+                "sweeps_per_step".into(),
+                "non_converged_steps".into(),
             ])
             .collect(),
         rows: Vec::new(),
@@ -291,7 +293,7 @@ pub fn coupling(
         let r = reference(v, ref_h, t, i)?;
         let rc = criteria(&r, &i.normalisers);
         let simulated: f64 = r.iter().map(|c| c.responses.damage.run_time).sum();
-        let mut push = |scheme: String, h: String, c: &[Criteria], wall: f64| {
+        let mut push = |scheme: String, h: String, c: &[Criteria], wall: f64, it: &[_]| {
             let mut row = vec![v.name().to_string(), scheme, h];
             let errs: Vec<f64> = rel_j.iter().map(|&j| max_rel(c, &rc, j)).collect();
             row.extend(errs.iter().map(|&e| pct(e)));
@@ -300,6 +302,16 @@ pub fn coupling(
             row.push(pct(errs.iter().copied().fold(0.0, f64::max)));
             row.push(format!("{:.2}", wall / c.len() as f64));
             row.push(format!("{:.0}", simulated / wall));
+            let its: &[cosim_master::algorithm::IterationStats] = it;
+            let (steps, sweeps) = its
+                .iter()
+                .fold((0, 0), |(a, b), s| (a + s.steps, b + s.sweeps));
+            row.push(if steps > 0 {
+                format!("{:.2}", sweeps as f64 / steps as f64)
+            } else {
+                "-".into()
+            });
+            row.push(its.iter().map(|s| s.non_converged).sum::<u64>().to_string());
             tab.rows.push(row);
         };
         push(
@@ -307,20 +319,29 @@ pub fn coupling(
             ref_h.to_string(),
             &rc,
             r.iter().map(|c| c.wall).sum(),
+            &[],
         );
         for &a in algorithms {
             for &h in coupling_steps {
                 let steps = Steps::new(h, t)?;
                 let c = cosim(v, steps, a, i)?;
                 let name = match a {
-                    Algorithm::Jacobi => "Jacobi",
-                    Algorithm::GaussSeidel => "Gauss-Seidel",
+                    Algorithm::Jacobi => "Jacobi".to_string(),
+                    Algorithm::GaussSeidel => "Gauss-Seidel".to_string(),
+                    Algorithm::IteratedGaussSeidel(it) => {
+                        format!(
+                            "iterated GS rtol={:e} max={}",
+                            it.rel_tol, it.max_iterations
+                        )
+                    }
                 };
+                let its: Vec<_> = c.iter().map(|c| c.iteration).collect();
                 push(
-                    name.into(),
+                    name,
                     h.to_string(),
                     &criteria(&c, &i.normalisers),
                     c.iter().map(|c| c.wall).sum(),
+                    &its,
                 );
             }
         }

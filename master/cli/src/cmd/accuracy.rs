@@ -41,7 +41,9 @@ pub struct AccuracyArgs {
     /// The co-simulation's coupling step [s] (rate; 0: reference only).
     #[arg(long = "coupling-step", default_value_t = 0.0005)]
     pub coupling_step: f64,
-    /// Exchange schemes, comma-separated (coupling): jacobi, gauss-seidel.
+    /// Exchange schemes, comma-separated (coupling): jacobi, gauss-seidel,
+    /// iterated-gauss-seidel, or iterated-gauss-seidel:RTOL[:MAX] (relative coupling tolerance
+    /// and most sweeps per step).
     #[arg(long, default_value = "jacobi,gauss-seidel")]
     pub algorithms: String,
     /// Uncontrolled normalisers (default: COSIM_NORMALISERS, else
@@ -149,7 +151,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
             let algorithms = a
                 .algorithms
                 .split(',')
-                .map(|s| s.trim().parse())
+                .map(|s| scheme(s.trim()))
                 .collect::<Result<Vec<_>, _>>()?;
             study::coupling(
                 &systems,
@@ -197,4 +199,27 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
         println!("wrote {}", f.display());
     }
     Ok(())
+}
+
+/// A scheme of `--algorithms`: a name, or `iterated-gauss-seidel:RTOL[:MAX]`.
+fn scheme(s: &str) -> Result<cosim_master::algorithm::Algorithm, String> {
+    let mut parts = s.split(':');
+    let a: cosim_master::algorithm::Algorithm = parts
+        .next()
+        .unwrap_or_default()
+        .parse()
+        .map_err(|e: cosim_master::Error| e.to_string())?;
+    let num = |p: Option<&str>| {
+        p.map(|x| {
+            x.parse::<f64>()
+                .map_err(|_| format!("--algorithms {s}: {x} is not a number"))
+        })
+        .transpose()
+    };
+    let o = cosim_master::algorithm::IterationOptions {
+        rel_tol: num(parts.next())?,
+        max_iterations: num(parts.next())?.map(|m| m as u32),
+        abs_tol: None,
+    };
+    a.with_options(&o).map_err(|e| e.to_string())
 }

@@ -37,9 +37,12 @@ pub struct BenchmarkArgs {
     /// co-simulated).
     #[arg(long)]
     pub normalisers: Option<PathBuf>,
-    /// jacobi or gauss-seidel.
-    #[arg(long, default_value = "gauss-seidel")]
-    pub algorithm: String,
+    /// jacobi, gauss-seidel or iterated-gauss-seidel (default: the benchmark systems'
+    /// exchange).
+    #[arg(long)]
+    pub algorithm: Option<cosim_master::algorithm::Algorithm>,
+    #[command(flatten)]
+    pub iteration: super::IterationArgs,
     /// Coupling step h [s] of the built-in systems: the master's communication step between
     /// frame, dampers and controller (alias --step).
     #[arg(long = "coupling-step", visible_alias = "step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_COUPLING_STEP)]
@@ -64,7 +67,11 @@ pub fn run(a: BenchmarkArgs) -> Result<(), String> {
         fmus: a.fmus,
         layout: a.layout,
         normalisers: a.normalisers,
-        algorithm: a.algorithm.parse()?,
+        algorithm: a
+            .algorithm
+            .unwrap_or(cosim_studies::benchmark::systems::DEFAULT_EXCHANGE)
+            .with_options(&a.iteration.options())
+            .map_err(|e| e.to_string())?,
     };
     for f in cosim_studies::benchmark::benchmark(&b)? {
         super::say(format_args!("wrote {}", f.display()))?;

@@ -14,6 +14,34 @@ pub mod validate;
 
 use std::path::PathBuf;
 
+/// The settings of the iterated Gauss–Seidel exchange (`--algorithm iterated-gauss-seidel`).
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct IterationArgs {
+    /// Iterated exchange: relative tolerance of the coupling variables (of each one's largest
+    /// magnitude in the run so far; default 1e-4).
+    #[arg(long)]
+    pub coupling_tolerance: Option<f64>,
+    /// Iterated exchange: absolute tolerance of the coupling variables, in their own units
+    /// (default 1e-9).
+    #[arg(long)]
+    pub coupling_abs_tolerance: Option<f64>,
+    /// Iterated exchange: the most Gauss–Seidel sweeps per step (default 8); a step not
+    /// converged then is kept and counted in a warning.
+    #[arg(long)]
+    pub max_iterations: Option<u32>,
+}
+
+impl IterationArgs {
+    /// As the master library's options.
+    pub fn options(&self) -> cosim_master::algorithm::IterationOptions {
+        cosim_master::algorithm::IterationOptions {
+            rel_tol: self.coupling_tolerance,
+            abs_tol: self.coupling_abs_tolerance,
+            max_iterations: self.max_iterations,
+        }
+    }
+}
+
 /// Print `line` on the standard output. A reader that closed the pipe early (`cosim validate
 /// … | head`) is no error: the rest of the output is dropped quietly (never a panic).
 pub fn say(line: impl std::fmt::Display) -> Result<(), String> {

@@ -22,10 +22,13 @@ pub struct RunArgs {
     /// Communication step h [s] (required for an FMU; systems: OSP baseStepSize).
     #[arg(long)]
     pub step: Option<f64>,
-    /// Systems: jacobi or gauss-seidel (default: the one the SSD's annotation names, else
-    /// jacobi).
+    /// Systems: jacobi, gauss-seidel or iterated-gauss-seidel (Gauss–Seidel sweeps repeated
+    /// with rollback until the coupling variables agree; needs FMUs that can save their
+    /// state) (default: the one the SSD's annotation names, else jacobi).
     #[arg(long)]
     pub algorithm: Option<cosim_master::algorithm::Algorithm>,
+    #[command(flatten)]
+    pub iteration: super::IterationArgs,
     /// Systems: first-step exchange, propagate (libcosim) or zero (fmpy simulate_ssp).
     #[arg(long, default_value = "propagate")]
     pub initial: String,
@@ -116,6 +119,7 @@ fn run_system(a: RunArgs, result: Option<ResultFile>) -> Result<(), String> {
         stop_time: a.stop_time,
         step: a.step,
         algorithm: a.algorithm,
+        iteration: a.iteration.options(),
         initial: match a.initial.as_str() {
             "propagate" => cosim_master::algorithm::InitialExchange::Propagate,
             "zero" => cosim_master::algorithm::InitialExchange::Zero,
