@@ -348,3 +348,63 @@ fn the_ssd_annotation_carries_the_scheme_and_its_settings() {
         Algorithm::IteratedGaussSeidel(Iteration::default())
     );
 }
+
+/// x' = u with u held over the step (x ← x + h·u), input `u`, output `x`.
+fn integrator(log: &Log) -> Mock {
+    let step = Box::new(|v: &mut [f64], _: f64, h: f64| {
+        v[0] += h * v[1];
+        Ok(())
+    });
+    let vars = [Var("x", Output, 0.0), Var("u", Input, 0.0)];
+    Mock::new("int", &vars, &[&[]], step, log)
+}
+
+#[test]
+fn the_step_average_hold_integrates_a_ramp_exactly_where_the_latest_value_errs_at_first_order() {
+    // u = t from the clock (stepped first, so the integrator sees u(t_k + h)); x(T) = T²/2
+    use cosim_master::system::InputHold;
+    let (h, stop) = (0.1, 1.0);
+    for (hold, alg) in [
+        (InputHold::Latest, Algorithm::GaussSeidel),
+        (InputHold::Average, Algorithm::GaussSeidel),
+        (InputHold::Average, Algorithm::IteratedGaussSeidel(tight())),
+    ] {
+        let l = Log::default();
+        let mut s = SystemSpec::new("ramp");
+        s.component("int", "int.fmu").input_hold = hold;
+        s.component("clock", "clock.fmu");
+        s.connect("clock.y", "int.u").unwrap();
+        s.experiment.stop = Some(stop);
+        s.experiment.step = Some(h);
+        let sl: Vec<Box<dyn Slave>> = vec![Box::new(integrator(&l)), Box::new(clock(&l))];
+        let cfg = RunConfig::from_spec(&s).unwrap().algorithm(alg);
+        let mut ts = TimeSeries::default();
+        Execution::with_slaves(&s, sl, cfg)
+            .unwrap()
+            .run(&["int.x"], &mut [&mut ts])
+            .unwrap();
+        let x = *ts.get("int.x").unwrap().last().unwrap();
+        let want = match hold {
+            InputHold::Average => stop * stop / 2.0,
+            InputHold::Latest => stop * stop / 2.0 + stop * h / 2.0,
+        };
+        assert!((x - want).abs() < 1e-12, "{hold:?} {alg:?}: {x} vs {want}");
+        // what the integrator held over each step
+        for c in l
+            .borrow()
+            .iter()
+            .filter(|c| c.instance == "int" && c.function == "fmi2DoStep")
+        {
+            let u = match hold {
+                InputHold::Average => c.t + h / 2.0,
+                InputHold::Latest => c.t + h,
+            };
+            assert!(
+                (c.values[1] - u).abs() < 1e-12,
+                "{hold:?} at {}: {}",
+                c.t,
+                c.values[1]
+            );
+        }
+    }
+}

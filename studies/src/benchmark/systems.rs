@@ -8,6 +8,10 @@
 //! bldg.d[i] → damper_i.x      bldg.dv[i] → damper_i.v      damper_i.force → bldg.f[i]
 //! damper_i (damper_01 … damper_20): n_devices = n_i, voltage (input, start value) = 0 or 10 V
 //! ```
+//! The damper instances hold their inputs at the step average (`InputHold::Average`): the
+//! mr_damper FMU integrates its ODEs with x, ẋ held over the step, so the mean of the
+//! stroke's start and end values is the midpoint rule (with the iterated exchange, second
+//! order; the end value is exact only when the exchange iterates).
 //! Controlled systems ([`Variant::Controlled`], law codes of the `controller` FMU) add `ctrl`
 //! (n_dev\[i\] = the layout, dt_control = the control step T ([`Steps`]: an integer multiple
 //! of the coupling step h), default sensor mask 2, 4, …, 20):
@@ -22,7 +26,7 @@
 //! evaluation divides by that frame's seismic weight (`evaluation::SEISMIC_WEIGHT_FRAME`).
 
 use crate::evaluation::ControlSystem;
-use cosim_master::system::{SystemSpec, Value};
+use cosim_master::system::{InputHold, SystemSpec, Value};
 use std::path::Path;
 
 /// Devices per storey, the default layout and the parser of `--layout`: the controller's
@@ -241,7 +245,8 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
             continue;
         }
         let d = damper_instance(i);
-        s.component(&d, fmu_dir.join("mr_damper.fmu"));
+        // the damper integrates its stroke held over the step: hold the step's mean
+        s.component(&d, fmu_dir.join("mr_damper.fmu")).input_hold = InputHold::Average;
         s.param(&d, "n_devices", Value::Integer(n as i32));
         c(&mut s, format!("bldg.d[{i}]"), format!("{d}.x"));
         c(&mut s, format!("bldg.dv[{i}]"), format!("{d}.v"));

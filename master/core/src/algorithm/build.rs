@@ -26,6 +26,14 @@ pub(super) struct Bound {
     pub in_val: Vec<f64>,
     /// (source slave, position in its cache, factor, offset) per input.
     pub in_src: Vec<(usize, usize, f64, f64)>,
+    /// Per input: whether its source is a continuous output (else discrete: piecewise
+    /// constant, never averaged or iterated).
+    pub in_continuous: Vec<bool>,
+    /// Inputs held at the step average ([`crate::system::InputHold::Average`]).
+    pub average: bool,
+    /// The inputs' values at the start of the current step and the latest exchanged ones.
+    pub in_start: Vec<f64>,
+    pub in_end: Vec<f64>,
     /// Real variables read after every step of this slave (connected outputs + recorded).
     pub out_vr: Vec<u32>,
 }
@@ -129,6 +137,10 @@ pub(super) fn bind(
             in_vr: Vec::new(),
             in_val: Vec::new(),
             in_src: Vec::new(),
+            in_continuous: Vec::new(),
+            average: c.input_hold == crate::system::InputHold::Average,
+            in_start: Vec::new(),
+            in_end: Vec::new(),
             out_vr: Vec::new(),
         });
     }
@@ -200,7 +212,11 @@ pub(super) fn bind(
         let s = &mut slaves[b];
         s.in_vr.push(vi.value_reference);
         s.in_val.push(0.0);
+        s.in_start.push(0.0);
+        s.in_end.push(0.0);
         s.in_src.push((a, pos, k.factor, k.offset));
+        s.in_continuous
+            .push(vo.variability == crate::model_description::Variability::Continuous);
         edges.push((a, vo.name.clone(), b, vi.name.clone()));
     }
     let order = match cfg.algorithm {

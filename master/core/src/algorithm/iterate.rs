@@ -45,8 +45,15 @@
 //!   steps once and is neither saved nor rolled back. Every other due instance must be able
 //!   to save and restore its state (`canGetAndSetFMUstate`); otherwise
 //!   [`super::Execution::new`] refuses the system, naming the instance.
-//! - A step without coupling variables (no backward edge among the due instances) is one
-//!   plain Gauss–Seidel sweep.
+//! - Only continuous outputs are coupling variables. A discrete output (piecewise constant,
+//!   e.g. a sampled controller command) read across a backward edge keeps its value at t_k
+//!   in every sweep — what it is over [t_k, t_{k+1}) — as in plain Gauss–Seidel; iterating
+//!   it would apply the command of the next sample one step early.
+//! - A step without coupling variables (no backward edge from a continuous output among the
+//!   due instances) is one plain Gauss–Seidel sweep.
+//! - An instance with [`crate::system::InputHold::Average`] holds over its step the mean of
+//!   each continuous input's value at t_k and its value in the sweep; with the iterated
+//!   exchange that is the trapezoidal (midpoint) hold of the converged end value.
 //! - With [`super::InitialExchange::Zero`] the first step (inputs 0) is one plain sweep.
 //! - The final partial step is iterated like the others.
 
@@ -61,6 +68,8 @@ pub(super) struct Coupling {
     pos: Vec<Option<usize>>,
     /// The coupling variables of this step: (slave, position in its output cache).
     torn: Vec<(usize, usize)>,
+    /// Discrete outputs read across backward edges: held at their value at t_k.
+    held: Vec<(usize, usize)>,
     /// Per slave: whether its step depends on the coupling variables.
     affected: Vec<bool>,
     u_in: Vec<f64>,
@@ -82,6 +91,7 @@ pub(super) fn coupling_sets(
     sweep: impl Iterator<Item = usize> + Clone,
     pos: &mut Vec<Option<usize>>,
     torn: &mut Vec<(usize, usize)>,
+    held: &mut Vec<(usize, usize)>,
     affected: &mut Vec<bool>,
 ) {
     pos.clear();
@@ -90,16 +100,19 @@ pub(super) fn coupling_sets(
         pos[s] = Some(p);
     }
     torn.clear();
+    held.clear();
     affected.clear();
     affected.resize(slaves.len(), false);
     for (p, s) in sweep.enumerate() {
         let mut a = false;
-        for &(src, c, _, _) in &slaves[s].in_src {
+        let sl = &slaves[s];
+        for (&(src, c, _, _), &continuous) in sl.in_src.iter().zip(&sl.in_continuous) {
             match pos[src] {
-                Some(q) if q >= p => {
+                Some(q) if q >= p && continuous => {
                     torn.push((src, c));
                     a = true;
                 }
+                Some(q) if q >= p => held.push((src, c)),
                 Some(_) => a |= affected[src],
                 None => {}
             }
@@ -108,17 +121,21 @@ pub(super) fn coupling_sets(
     }
     torn.sort_unstable();
     torn.dedup();
+    held.sort_unstable();
+    held.dedup();
 }
 
 /// The instances the iterated exchange must roll back when all step (the most there can
 /// be): an error naming the first that cannot save its state.
 pub(super) fn check_state_support(slaves: &[Bound], order: &[usize]) -> Result<()> {
-    let (mut pos, mut torn, mut affected) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut pos, mut torn, mut held, mut affected) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     coupling_sets(
         slaves,
         order.iter().copied(),
         &mut pos,
         &mut torn,
+        &mut held,
         &mut affected,
     );
     for &s in order {
@@ -163,6 +180,7 @@ impl Execution {
             sweep.iter().map(|x| x.0),
             &mut cp.pos,
             &mut cp.torn,
+            &mut cp.held,
             &mut cp.affected,
         );
         if cp.scale.len() != self.caches.len() {
@@ -172,6 +190,7 @@ impl Execution {
         if cp.torn.is_empty() {
             for &(s, t, h) in sweep {
                 self.step_one(s, t, h, false, true)?;
+                self.commit_inputs(s);
             }
             cp.stats.steps += 1;
             cp.stats.sweeps += 1;
@@ -220,6 +239,9 @@ impl Execution {
             for (&(s, c), &u) in cp.torn.iter().zip(&cp.u_in) {
                 self.caches[s][c] = u;
             }
+            for &(s, c) in &cp.held {
+                self.caches[s][c] = cp.start[s][c];
+            }
             for &(s, t, h) in sweep {
                 if sweeps == 1 || cp.affected[s] {
                     self.step_one(s, t, h, false, true)?;
@@ -263,6 +285,9 @@ impl Execution {
                 *u += if cp.affected[s] { omega * r } else { *r };
                 *rp = *r;
             }
+        }
+        for &(s, _, _) in sweep {
+            self.commit_inputs(s);
         }
         let st = &mut cp.stats;
         st.steps += 1;

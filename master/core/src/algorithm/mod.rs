@@ -194,18 +194,44 @@ impl Execution {
         })
     }
 
+    /// The exchanged input values of `s` into its `in_end`.
     #[inline]
-    fn set_inputs(&mut self, s: usize, zero: bool) -> Result<()> {
+    fn gather_inputs(&mut self, s: usize, zero: bool) {
         let caches = &self.caches;
         let sl = &mut self.slaves[s];
-        for (x, &(src, pos, f, o)) in sl.in_val.iter_mut().zip(&sl.in_src) {
+        for (x, &(src, pos, f, o)) in sl.in_end.iter_mut().zip(&sl.in_src) {
             let y = if zero { 0.0 } else { caches[src][pos] };
             *x = f * y + o;
+        }
+    }
+
+    /// Set the inputs of `s` for its step: the exchanged values, or for an instance with
+    /// [`crate::system::InputHold::Average`] their mean with the values at the step's start.
+    #[inline]
+    fn set_inputs(&mut self, s: usize, zero: bool) -> Result<()> {
+        self.gather_inputs(s, zero);
+        let sl = &mut self.slaves[s];
+        if sl.average {
+            let v = sl.in_val.iter_mut().zip(&sl.in_continuous);
+            for ((x, &c), (a, b)) in v.zip(sl.in_start.iter().zip(&sl.in_end)) {
+                *x = if c { 0.5 * (a + b) } else { *b };
+            }
+        } else {
+            sl.in_val.copy_from_slice(&sl.in_end);
         }
         if !sl.in_vr.is_empty() {
             sl.inst.set_real(&sl.in_vr, &sl.in_val)?;
         }
         Ok(())
+    }
+
+    /// The step of `s` is final: its exchanged inputs are the next step's start values.
+    #[inline]
+    fn commit_inputs(&mut self, s: usize) {
+        let sl = &mut self.slaves[s];
+        if sl.average {
+            sl.in_start.copy_from_slice(&sl.in_end);
+        }
     }
 
     #[inline]
@@ -221,10 +247,12 @@ impl Execution {
     #[inline]
     fn step_one(&mut self, s: usize, t: f64, h: f64, zero: bool, get: bool) -> Result<()> {
         self.set_inputs(s, zero)?;
-        self.slaves[s]
-            .inst
-            .do_step(t, h)
-            .map_err(|e| step_err(e, t))?;
+        let sl = &mut self.slaves[s];
+        sl.inst.do_step(t, h).map_err(|e| step_err(e, t))?;
+        if sl.average && !sl.in_vr.is_empty() {
+            // the outputs at t + h see the inputs at t + h
+            sl.inst.set_real(&sl.in_vr, &sl.in_end)?;
+        }
         if get {
             self.get_outputs(s)?;
         }
@@ -263,8 +291,13 @@ impl Execution {
             sl.inst.exit_initialization_mode()?;
             *live = true;
         }
+        let zero = self.cfg.initial == InitialExchange::Zero;
         for s in 0..self.slaves.len() {
             self.get_outputs(s)?;
+        }
+        for s in 0..self.slaves.len() {
+            self.gather_inputs(s, zero);
+            self.commit_inputs(s);
         }
         Ok(())
     }
@@ -395,6 +428,7 @@ impl Execution {
                         let m = self.slaves[s].multiple;
                         if due(m) {
                             self.step_one(s, tk, m as f64 * h, zero, false)?;
+                            self.commit_inputs(s);
                         }
                     }
                     for &s in &order {
@@ -408,6 +442,7 @@ impl Execution {
                         let m = self.slaves[s].multiple;
                         if due(m) {
                             self.step_one(s, tk, m as f64 * h, zero, true)?;
+                            self.commit_inputs(s);
                         }
                     }
                 }
@@ -422,6 +457,7 @@ impl Execution {
                     if zero {
                         for &(s, t, hs) in &sweep {
                             self.step_one(s, t, hs, true, true)?;
+                            self.commit_inputs(s);
                         }
                     } else {
                         self.iterated_step(&sweep, it, 1.0)?;
@@ -456,6 +492,7 @@ impl Execution {
                         let tl = last(self.slaves[s].multiple);
                         let gs = self.cfg.algorithm.sequential();
                         self.step_one(s, tl, stop - tl, zero, gs)?;
+                        self.commit_inputs(s);
                     }
                 }
             }

@@ -12,7 +12,9 @@
 //! - `ssd:DefaultExperiment startTime stopTime` and the OSP annotation
 //!   `osp:FixedStepAlgorithm baseStepSize`;
 //! - a component's step multiple from the annotation
-//!   `<ssc:Annotation type="com.github.cosim"><cosim:StepMultiple value="2"/>`;
+//!   `<ssc:Annotation type="com.github.cosim"><cosim:StepMultiple value="2"/>`, and what its
+//!   inputs hold over a step from `<cosim:InputHold mode="average"/>` (`latest` or `average`,
+//!   [`crate::system::InputHold`]) in the same annotation;
 //! - the exchange the system is meant for from the annotation of `DefaultExperiment`
 //!   `<ssc:Annotation type="com.github.cosim"><cosim:Exchange algorithm="gauss-seidel"/>`
 //!   (`jacobi`, `gauss-seidel` or `iterated-gauss-seidel`, the last with the optional

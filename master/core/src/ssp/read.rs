@@ -345,10 +345,22 @@ fn component(
                 .ok_or_else(|| cx.err(m, format!("value=\"{v}\" is not a positive integer")))?;
         }
     }
+    let mut hold = crate::system::InputHold::Latest;
+    for a in annotations(e, ns::COSIM_TYPE) {
+        if let Some(m) = a.child("InputHold") {
+            let v = cx.req(m, "mode")?;
+            hold = match v.trim() {
+                "latest" => crate::system::InputHold::Latest,
+                "average" => crate::system::InputHold::Average,
+                _ => return Err(cx.err(m, format!("mode=\"{v}\" is not latest or average"))),
+            };
+        }
+    }
     let c = spec.component(name, path);
     c.exposed = exposed;
     c.params = params;
     c.step_multiple = multiple;
+    c.input_hold = hold;
     Ok(())
 }
 

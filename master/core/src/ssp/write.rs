@@ -121,8 +121,15 @@ pub fn write_ssd(spec: &SystemSpec, sources: &[String]) -> Result<String> {
                 esc(&ssv_file(spec, &c.name))
             );
         }
+        let mut notes = String::new();
         if c.step_multiple != 1 {
-            let _ = writeln!(s, "        <ssd:Annotations><ssc:Annotation type=\"{}\"><cosim:StepMultiple value=\"{}\"/></ssc:Annotation></ssd:Annotations>", ns::COSIM_TYPE, c.step_multiple);
+            let _ = write!(notes, "<cosim:StepMultiple value=\"{}\"/>", c.step_multiple);
+        }
+        if c.input_hold != crate::system::InputHold::Latest {
+            let _ = write!(notes, "<cosim:InputHold mode=\"{}\"/>", c.input_hold.name());
+        }
+        if !notes.is_empty() {
+            let _ = writeln!(s, "        <ssd:Annotations><ssc:Annotation type=\"{}\">{notes}</ssc:Annotation></ssd:Annotations>", ns::COSIM_TYPE);
         }
         let _ = writeln!(s, "      </ssd:Component>");
     }

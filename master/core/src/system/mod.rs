@@ -72,6 +72,36 @@ pub struct Component {
     /// Extra variables exposed as SSD connectors (so tools that record connectors, e.g.
     /// fmpy's `simulate_ssp`, see them); connected variables are exposed anyway.
     pub exposed: Vec<String>,
+    /// What the instance's connected inputs hold over its step.
+    pub input_hold: InputHold,
+}
+
+/// What an instance's connected inputs hold over a step [t_k, t_k + H] (an FMU without
+/// `canInterpolateInputs` keeps a set input constant over its step).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InputHold {
+    /// The value the exchange gives for the step (Jacobi: the source at t_k; Gauss–Seidel
+    /// after the source and the iterated exchange: the source at t_k + H).
+    #[default]
+    Latest,
+    /// The mean of the value the input had at the step's start and the one the exchange
+    /// gives now, ½(u(t_k) + u(t_k + H)): the midpoint rule for an instance that integrates
+    /// its inputs held over the step — second order with the iterated exchange, where
+    /// u(t_k + H) is the end value. After the step the inputs are set to u(t_k + H), so the
+    /// outputs read at t_k + H see the end values (direct feedthrough). SSD annotation
+    /// `<cosim:InputHold mode="average"/>`. Inputs from discrete outputs (piecewise
+    /// constant: a sampled command) keep the latest value.
+    Average,
+}
+
+impl InputHold {
+    /// The annotation's `mode`: `latest` or `average`.
+    pub fn name(self) -> &'static str {
+        match self {
+            InputHold::Latest => "latest",
+            InputHold::Average => "average",
+        }
+    }
 }
 
 /// `instance.variable`.
@@ -163,6 +193,7 @@ impl SystemSpec {
             step_multiple: 1,
             params: Vec::new(),
             exposed: Vec::new(),
+            input_hold: InputHold::Latest,
         });
         self.components.last_mut().expect("just pushed")
     }
