@@ -364,10 +364,24 @@ fn the_step_average_hold_integrates_a_ramp_exactly_where_the_latest_value_errs_a
     // u = t from the clock (stepped first, so the integrator sees u(t_k + h)); x(T) = T²/2
     use cosim_master::system::InputHold;
     let (h, stop) = (0.1, 1.0);
-    for (hold, alg) in [
-        (InputHold::Latest, Algorithm::GaussSeidel),
-        (InputHold::Average, Algorithm::GaussSeidel),
-        (InputHold::Average, Algorithm::IteratedGaussSeidel(tight())),
+    // (the hold, the exchange, what takes effect: Average with the iterated exchange only)
+    for (hold, alg, eff) in [
+        (InputHold::Latest, Algorithm::GaussSeidel, InputHold::Latest),
+        (
+            InputHold::Average,
+            Algorithm::GaussSeidel,
+            InputHold::Latest,
+        ),
+        (
+            InputHold::Latest,
+            Algorithm::IteratedGaussSeidel(tight()),
+            InputHold::Latest,
+        ),
+        (
+            InputHold::Average,
+            Algorithm::IteratedGaussSeidel(tight()),
+            InputHold::Average,
+        ),
     ] {
         let l = Log::default();
         let mut s = SystemSpec::new("ramp");
@@ -384,7 +398,7 @@ fn the_step_average_hold_integrates_a_ramp_exactly_where_the_latest_value_errs_a
             .run(&["int.x"], &mut [&mut ts])
             .unwrap();
         let x = *ts.get("int.x").unwrap().last().unwrap();
-        let want = match hold {
+        let want = match eff {
             InputHold::Average => stop * stop / 2.0,
             InputHold::Latest => stop * stop / 2.0 + stop * h / 2.0,
         };
@@ -395,7 +409,7 @@ fn the_step_average_hold_integrates_a_ramp_exactly_where_the_latest_value_errs_a
             .iter()
             .filter(|c| c.instance == "int" && c.function == "fmi2DoStep")
         {
-            let u = match hold {
+            let u = match eff {
                 InputHold::Average => c.t + h / 2.0,
                 InputHold::Latest => c.t + h,
             };
@@ -407,4 +421,39 @@ fn the_step_average_hold_integrates_a_ramp_exactly_where_the_latest_value_errs_a
             );
         }
     }
+}
+
+#[test]
+fn an_instance_no_coupling_variable_depends_on_steps_once_with_the_converged_inputs() {
+    // `mon` reads a.x and feeds nothing: it needs no state and steps once per step, after
+    // the sweeps, seeing the value a.x converged to
+    let step = Box::new(|v: &mut [f64], _: f64, _: f64| {
+        v[1] = v[0];
+        Ok(())
+    });
+    let l = Log::default();
+    let vars = [Var("u", Input, 0.0), Var("m", Output, 0.0)];
+    let mon = Mock::new("mon", &vars, &[&["u"]], step, &l);
+    let mut s = system(0.5, 0.1, false);
+    s.component("mon", "mon.fmu");
+    s.connect("a.x", "mon.u").unwrap();
+    let mut sl = slaves(&l, true, false);
+    sl.push(Box::new(mon));
+    let cfg = RunConfig::from_spec(&s)
+        .unwrap()
+        .algorithm(Algorithm::IteratedGaussSeidel(tight()));
+    let mut ts = TimeSeries::default();
+    let st = Execution::with_slaves(&s, sl, cfg)
+        .unwrap()
+        .run(&["a.x", "mon.m"], &mut [&mut ts])
+        .unwrap();
+    assert!(st.iteration.sweeps >= 2 * st.iteration.steps);
+    // (at t0 the monitor has not stepped yet)
+    assert_eq!(ts.get("a.x").unwrap()[1..], ts.get("mon.m").unwrap()[1..]);
+    let steps = l
+        .borrow()
+        .iter()
+        .filter(|c| c.instance == "mon" && c.function == "fmi2DoStep")
+        .count();
+    assert_eq!(steps, 5);
 }

@@ -155,8 +155,9 @@ fn cosim(
     };
     let r = bm::run_cases(&spec, &o)?;
     eprintln!(
-        "co-simulation {} {algorithm:?} h = {} s, T = {} s: {:.1} s wall",
+        "co-simulation {} {} h = {} s, T = {} s: {:.1} s wall",
         v.name(),
+        algorithm.describe(),
         steps.coupling,
         steps.control,
         r.iter().map(|c| c.wall).sum::<f64>()
@@ -330,8 +331,13 @@ pub fn coupling(
                     Algorithm::GaussSeidel => "Gauss-Seidel".to_string(),
                     Algorithm::IteratedGaussSeidel(it) => {
                         format!(
-                            "iterated GS rtol={:e} max={}",
-                            it.rel_tol, it.max_iterations
+                            "iterated GS rtol={:e} max={}{}",
+                            it.rel_tol,
+                            it.max_iterations,
+                            match it.predictor {
+                                cosim_master::algorithm::Predictor::Linear => "",
+                                cosim_master::algorithm::Predictor::Hold => " hold",
+                            }
                         )
                     }
                 };

@@ -42,8 +42,8 @@ pub struct AccuracyArgs {
     #[arg(long = "coupling-step", default_value_t = 0.0005)]
     pub coupling_step: f64,
     /// Exchange schemes, comma-separated (coupling): jacobi, gauss-seidel,
-    /// iterated-gauss-seidel, or iterated-gauss-seidel:RTOL[:MAX] (relative coupling tolerance
-    /// and most sweeps per step).
+    /// iterated-gauss-seidel, or iterated-gauss-seidel:RTOL[:MAX[:linear|hold]] (relative
+    /// coupling tolerance, most sweeps per step, predictor).
     #[arg(long, default_value = "jacobi,gauss-seidel")]
     pub algorithms: String,
     /// Uncontrolled normalisers (default: COSIM_NORMALISERS, else
@@ -221,5 +221,21 @@ fn scheme(s: &str) -> Result<cosim_master::algorithm::Algorithm, String> {
         max_iterations: num(parts.next())?.map(|m| m as u32),
         abs_tol: None,
     };
-    a.with_options(&o).map_err(|e| e.to_string())
+    let a = a.with_options(&o).map_err(|e| e.to_string())?;
+    match (a, parts.next()) {
+        (cosim_master::algorithm::Algorithm::IteratedGaussSeidel(mut it), Some(p)) => {
+            it.predictor = match p {
+                "linear" => cosim_master::algorithm::Predictor::Linear,
+                "hold" => cosim_master::algorithm::Predictor::Hold,
+                _ => {
+                    return Err(format!(
+                        "--algorithms {s}: predictor {p} is not linear or hold"
+                    ))
+                }
+            };
+            Ok(cosim_master::algorithm::Algorithm::IteratedGaussSeidel(it))
+        }
+        (_, Some(_)) => Err(format!("--algorithms {s}: too many fields")),
+        (a, None) => Ok(a),
+    }
 }

@@ -138,7 +138,9 @@ pub(super) fn bind(
             in_val: Vec::new(),
             in_src: Vec::new(),
             in_continuous: Vec::new(),
-            average: c.input_hold == crate::system::InputHold::Average,
+            // the step average needs the converged end value: iterated exchange only
+            average: c.input_hold == crate::system::InputHold::Average
+                && cfg.algorithm.iteration().is_some(),
             in_start: Vec::new(),
             in_end: Vec::new(),
             out_vr: Vec::new(),

@@ -42,9 +42,13 @@
 //!   extrapolates over the last base step, so for a source with m_i > 1 it is a hold.
 //! - An instance whose inputs depend on no coupling variable (directly or through instances
 //!   stepped before it: e.g. a ground-motion source) gives the same step in every sweep: it
-//!   steps once and is neither saved nor rolled back. Every other due instance must be able
-//!   to save and restore its state (`canGetAndSetFMUstate`); otherwise
-//!   [`super::Execution::new`] refuses the system, naming the instance.
+//!   steps once, in the first sweep, and is neither saved nor rolled back. An instance whose
+//!   step no coupling variable depends on (its outputs feed only instances after it that
+//!   are of the same kind, or discrete backward edges: e.g. a controller whose commands are
+//!   sampled) steps once after the last sweep, with the converged inputs, and is not saved
+//!   either. Every other due instance is iterated and must be able to save and restore its
+//!   state (`canGetAndSetFMUstate`); otherwise [`super::Execution::new`] refuses the
+//!   system, naming the instance.
 //! - Only continuous outputs are coupling variables. A discrete output (piecewise constant,
 //!   e.g. a sampled controller command) read across a backward edge keeps its value at t_k
 //!   in every sweep — what it is over [t_k, t_{k+1}) — as in plain Gauss–Seidel; iterating
@@ -61,6 +65,23 @@ use super::build::Bound;
 use super::{Execution, Iteration, IterationStats, Predictor, Relaxation};
 use crate::error::{Error, Result};
 
+/// How an instance takes part in an iterated step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub(super) enum Role {
+    /// Not due.
+    #[default]
+    Idle,
+    /// Its step depends on no coupling variable: stepped once, in the first sweep.
+    Once,
+    /// Its step depends on the coupling variables and a coupling variable depends on it:
+    /// saved, rolled back and stepped in every sweep.
+    Iterated,
+    /// Its step depends on the coupling variables but no coupling variable depends on it
+    /// (an instance at the end of the chain, e.g. a controller whose outputs are discrete):
+    /// stepped once after the sweeps, with the converged inputs.
+    After,
+}
+
 /// The reusable buffers and the statistics of the iteration.
 #[derive(Default)]
 pub(super) struct Coupling {
@@ -68,10 +89,8 @@ pub(super) struct Coupling {
     pos: Vec<Option<usize>>,
     /// The coupling variables of this step: (slave, position in its output cache).
     torn: Vec<(usize, usize)>,
-    /// Discrete outputs read across backward edges: held at their value at t_k.
-    held: Vec<(usize, usize)>,
-    /// Per slave: whether its step depends on the coupling variables.
-    affected: Vec<bool>,
+    /// Per slave: its part in the step.
+    role: Vec<Role>,
     u_in: Vec<f64>,
     r: Vec<f64>,
     r_prev: Vec<f64>,
@@ -85,25 +104,24 @@ pub(super) struct Coupling {
     pub stats: IterationStats,
 }
 
-/// The coupling variables and the affected instances of a sweep (slaves in order).
+/// The coupling variables and the role of every instance in a sweep (slaves in order; see [`Role`]).
 pub(super) fn coupling_sets(
     slaves: &[Bound],
     sweep: impl Iterator<Item = usize> + Clone,
     pos: &mut Vec<Option<usize>>,
     torn: &mut Vec<(usize, usize)>,
-    held: &mut Vec<(usize, usize)>,
-    affected: &mut Vec<bool>,
+    role: &mut Vec<Role>,
 ) {
     pos.clear();
     pos.resize(slaves.len(), None);
-    for (p, s) in sweep.clone().enumerate() {
+    let mut order = Vec::new();
+    for (p, s) in sweep.enumerate() {
         pos[s] = Some(p);
+        order.push(s);
     }
     torn.clear();
-    held.clear();
-    affected.clear();
-    affected.resize(slaves.len(), false);
-    for (p, s) in sweep.enumerate() {
+    let mut affected = vec![false; slaves.len()];
+    for (p, &s) in order.iter().enumerate() {
         let mut a = false;
         let sl = &slaves[s];
         for (&(src, c, _, _), &continuous) in sl.in_src.iter().zip(&sl.in_continuous) {
@@ -112,7 +130,7 @@ pub(super) fn coupling_sets(
                     torn.push((src, c));
                     a = true;
                 }
-                Some(q) if q >= p => held.push((src, c)),
+                Some(q) if q >= p => {} // discrete: its value at t_k, constant
                 Some(_) => a |= affected[src],
                 None => {}
             }
@@ -121,26 +139,45 @@ pub(super) fn coupling_sets(
     }
     torn.sort_unstable();
     torn.dedup();
-    held.sort_unstable();
-    held.dedup();
+    // needed: a coupling variable depends on its step (through forward edges)
+    let mut needed = vec![false; slaves.len()];
+    for &(s, _) in torn.iter() {
+        needed[s] = true;
+    }
+    for &t in order.iter().rev() {
+        if needed[t] {
+            for &(src, _, _, _) in &slaves[t].in_src {
+                if pos[src].is_some_and(|q| Some(q) < pos[t]) {
+                    needed[src] = true;
+                }
+            }
+        }
+    }
+    role.clear();
+    role.resize(slaves.len(), Role::Idle);
+    for &s in &order {
+        role[s] = match (affected[s], needed[s]) {
+            (false, _) => Role::Once,
+            (true, true) => Role::Iterated,
+            (true, false) => Role::After,
+        };
+    }
 }
 
 /// The instances the iterated exchange must roll back when all step (the most there can
 /// be): an error naming the first that cannot save its state.
 pub(super) fn check_state_support(slaves: &[Bound], order: &[usize]) -> Result<()> {
-    let (mut pos, mut torn, mut held, mut affected) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut pos, mut torn, mut role) = (Vec::new(), Vec::new(), Vec::new());
     coupling_sets(
         slaves,
         order.iter().copied(),
         &mut pos,
         &mut torn,
-        &mut held,
-        &mut affected,
+        &mut role,
     );
     for &s in order {
         let sl = &slaves[s];
-        if affected[s] && !sl.inst.can_save_state() {
+        if role[s] == Role::Iterated && !sl.inst.can_save_state() {
             return Err(Error::config(format!(
                 "instance {} ({}): the iterated Gauss–Seidel exchange repeats its steps, but it \
                  cannot save and restore its state (its model description does not declare \
@@ -180,8 +217,7 @@ impl Execution {
             sweep.iter().map(|x| x.0),
             &mut cp.pos,
             &mut cp.torn,
-            &mut cp.held,
-            &mut cp.affected,
+            &mut cp.role,
         );
         if cp.scale.len() != self.caches.len() {
             cp.scale = self.caches.iter().map(|c| vec![0.0; c.len()]).collect();
@@ -200,7 +236,7 @@ impl Execution {
             return Ok(());
         }
         for &(s, t, _) in sweep {
-            if cp.affected[s] {
+            if cp.role[s] == Role::Iterated {
                 self.slaves[s]
                     .inst
                     .save_state()
@@ -228,7 +264,7 @@ impl Execution {
             sweeps += 1;
             if sweeps > 1 {
                 for &(s, t, _) in sweep {
-                    if cp.affected[s] {
+                    if cp.role[s] == Role::Iterated {
                         self.slaves[s]
                             .inst
                             .restore_state()
@@ -239,12 +275,11 @@ impl Execution {
             for (&(s, c), &u) in cp.torn.iter().zip(&cp.u_in) {
                 self.caches[s][c] = u;
             }
-            for &(s, c) in &cp.held {
-                self.caches[s][c] = cp.start[s][c];
-            }
             for &(s, t, h) in sweep {
-                if sweeps == 1 || cp.affected[s] {
-                    self.step_one(s, t, h, false, true)?;
+                let r = cp.role[s];
+                if r == Role::Iterated || (sweeps == 1 && r == Role::Once) {
+                    self.gather_in_sweep(cp, s);
+                    self.step_gathered(s, t, h, true)?;
                 }
             }
             // residual in tolerances
@@ -282,8 +317,18 @@ impl Execution {
             // a source that does not depend on u stepped once: its output is exact now
             let parts = cp.u_in.iter_mut().zip(&cp.r).zip(cp.r_prev.iter_mut());
             for (((u, r), rp), &(s, _)) in parts.zip(&cp.torn) {
-                *u += if cp.affected[s] { omega * r } else { *r };
+                *u += if cp.role[s] == Role::Iterated {
+                    omega * r
+                } else {
+                    *r
+                };
                 *rp = *r;
+            }
+        }
+        for &(s, t, h) in sweep {
+            if cp.role[s] == Role::After {
+                self.gather_in_sweep(cp, s);
+                self.step_gathered(s, t, h, true)?;
             }
         }
         for &(s, _, _) in sweep {
@@ -296,6 +341,24 @@ impl Execution {
         std::mem::swap(&mut cp.last, &mut cp.start);
         cp.have_last = true;
         Ok(())
+    }
+
+    /// The inputs of `s` in a sweep: the latest values, except that a discrete output of an
+    /// instance stepped after `s` is read at its value at t_k (plain Gauss–Seidel's value,
+    /// whatever the sweeps before stored).
+    fn gather_in_sweep(&mut self, cp: &Coupling, s: usize) {
+        let caches = &self.caches;
+        let sl = &mut self.slaves[s];
+        let me = cp.pos[s];
+        let ins = sl.in_src.iter().zip(&sl.in_continuous);
+        for (x, (&(src, c, f, o), &continuous)) in sl.in_end.iter_mut().zip(ins) {
+            let y = if !continuous && cp.pos[src] >= me {
+                cp.start[src][c]
+            } else {
+                caches[src][c]
+            };
+            *x = f * y + o;
+        }
     }
 
     /// `fmi2FreeFMUstate` for every slave (those that saved none do nothing).

@@ -210,6 +210,12 @@ impl Execution {
     #[inline]
     fn set_inputs(&mut self, s: usize, zero: bool) -> Result<()> {
         self.gather_inputs(s, zero);
+        self.set_gathered(s)
+    }
+
+    /// Set the gathered inputs `in_end` of `s` (averaged where asked).
+    #[inline]
+    fn set_gathered(&mut self, s: usize) -> Result<()> {
         let sl = &mut self.slaves[s];
         if sl.average {
             let v = sl.in_val.iter_mut().zip(&sl.in_continuous);
@@ -246,7 +252,14 @@ impl Execution {
     /// Set the inputs of `s`, step it and (`get`) read its outputs.
     #[inline]
     fn step_one(&mut self, s: usize, t: f64, h: f64, zero: bool, get: bool) -> Result<()> {
-        self.set_inputs(s, zero)?;
+        self.gather_inputs(s, zero);
+        self.step_gathered(s, t, h, get)
+    }
+
+    /// Step `s` with its gathered inputs (see [`Execution::step_one`]).
+    #[inline]
+    fn step_gathered(&mut self, s: usize, t: f64, h: f64, get: bool) -> Result<()> {
+        self.set_gathered(s)?;
         let sl = &mut self.slaves[s];
         sl.inst.do_step(t, h).map_err(|e| step_err(e, t))?;
         if sl.average && !sl.in_vr.is_empty() {

@@ -77,7 +77,11 @@ pub struct Component {
 }
 
 /// What an instance's connected inputs hold over a step [t_k, t_k + H] (an FMU without
-/// `canInterpolateInputs` keeps a set input constant over its step).
+/// `canInterpolateInputs` keeps a set input constant over its step). `Average` takes effect
+/// under the iterated exchange only, where the end value is the converged one; Jacobi and
+/// plain Gauss–Seidel hold the latest value (the mean with a lagged or unconverged value
+/// destabilises them: the benchmark's passive-on system with Gauss–Seidel at 5 ms had a
+/// peak acceleration 7× too high).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum InputHold {
     /// The value the exchange gives for the step (Jacobi: the source at t_k; Gauss–Seidel
