@@ -1,6 +1,6 @@
-//! The exchange a system is meant for: `cosim export` names Gauss–Seidel for the built-in
-//! benchmark systems in the SSD annotation `<cosim:Exchange algorithm="…"/>`, and `cosim run`
-//! without `--algorithm` uses it; an SSD without the annotation runs Jacobi (as fmpy and
+//! The exchange a system is meant for: `cosim export` names the iterated Gauss–Seidel (with
+//! its settings) for the built-in benchmark systems in the SSD annotation
+//! `<cosim:Exchange algorithm="…"/>`, and `cosim run` without `--algorithm` uses it; an SSD without the annotation runs Jacobi (as fmpy and
 //! libcosim); `--algorithm` wins; a bad value is an error with file and line. Needs the packed
 //! FMUs in dist/.
 
@@ -28,7 +28,7 @@ fn run(system: &Path, out: &Path, record: &str, extra: &[&str]) -> (String, Stri
 }
 
 #[test]
-fn exported_benchmark_system_runs_the_gauss_seidel_it_names() {
+fn exported_benchmark_system_runs_the_exchange_it_names() {
     let t = TempDir::new("exchange-export").unwrap();
     let dir = t.path().join("passive-on");
     let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
@@ -41,29 +41,40 @@ fn exported_benchmark_system_runs_the_gauss_seidel_it_names() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let ssd = std::fs::read_to_string(dir.join("SystemStructure.ssd")).unwrap();
     assert!(
-        ssd.contains("<ssc:Annotation type=\"com.github.cosim\"><cosim:Exchange algorithm=\"gauss-seidel\"/></ssc:Annotation>"),
+        ssd.contains("<ssc:Annotation type=\"com.github.cosim\"><cosim:Exchange algorithm=\"iterated-gauss-seidel\" relativeTolerance=\"1e-3\" absoluteTolerance=\"1e-9\" maxIterations=\"8\" relaxation=\"aitken\" predictor=\"linear\"/></ssc:Annotation>"),
         "{ssd}"
+    );
+    assert!(
+        ssd.contains("<cosim:InputHold mode=\"average\"/>"),
+        "the dampers hold the step average: {ssd}"
     );
     let rec = "bldg.a[20],bldg.d[1],damper_01.force";
     let p = |n: &str| t.path().join(n);
     let (plain, why) = run(&dir, &p("plain.csv"), rec, &[]);
-    let (gs, flag) = run(&dir, &p("gs.csv"), rec, &["--algorithm", "gauss-seidel"]);
+    let (gs, flag) = run(
+        &dir,
+        &p("gs.csv"),
+        rec,
+        &["--algorithm", "iterated-gauss-seidel"],
+    );
+    let (plain_gs, _) = run(&dir, &p("pgs.csv"), rec, &["--algorithm", "gauss-seidel"]);
     let (jac, _) = run(&dir, &p("jacobi.csv"), rec, &["--algorithm", "jacobi"]);
     assert_eq!(plain.lines().count(), 202);
     assert!(
         plain == gs,
-        "no --algorithm = the annotation's gauss-seidel"
+        "no --algorithm = the annotation's iterated-gauss-seidel"
     );
+    assert!(plain != plain_gs, "plain gauss-seidel gives another result");
     assert!(
         plain != jac,
         "jacobi gives another result: the comparison can fail"
     );
     assert!(
-        why.contains("gauss-seidel exchange (named by the SSD's annotation)"),
+        why.contains("iterated-gauss-seidel (rtol 1e-3, atol 1e-9, ≤ 8 sweeps, Aitken, linear predictor) exchange (named by the SSD's annotation)"),
         "{why}"
     );
     assert!(
-        flag.contains("gauss-seidel exchange (--algorithm)"),
+        flag.contains("iterated-gauss-seidel (rtol 1e-3, atol 1e-9, ≤ 8 sweeps, Aitken, linear predictor) exchange (--algorithm)"),
         "{flag}"
     );
     // the committed example is the same export

@@ -266,9 +266,14 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
 }
 
 /// The exchange the benchmark systems are run with (`cosim benchmark`, `cosim demo`, the
-/// exported systems' SSD annotation).
+/// exported systems' SSD annotation): the iterated Gauss–Seidel with its default settings —
+/// at the default 5 ms the coupling error of plain Gauss–Seidel (passive-on peak
+/// acceleration 12.6 % off the monolithic reference) drops to that of the monolithic
+/// solution at the same step (0.34 %), docs/benchmark-accuracy.md.
 pub const DEFAULT_EXCHANGE: cosim_master::algorithm::Algorithm =
-    cosim_master::algorithm::Algorithm::GaussSeidel;
+    cosim_master::algorithm::Algorithm::IteratedGaussSeidel(
+        cosim_master::algorithm::Iteration::DEFAULT,
+    );
 
 /// Modes of the LQG design model in the study: 10 (20 states, J17), the controller's
 /// default. With the truncated modes' force-feedthrough residual in the design model

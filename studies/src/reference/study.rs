@@ -263,7 +263,7 @@ pub fn rate(
 }
 
 /// The co-simulation error against the reference (step `ref_h`, the same T) for every
-/// system, scheme and coupling step: largest relative error (%) over the cases of J1–J7 and
+/// system, scheme and coupling step (and of the reference itself at each coupling step): largest relative error (%) over the cases of J1–J7 and
 /// J10, largest absolute error of J8 and J9, wall time per case and × real time.
 pub fn coupling(
     systems: &[Variant],
@@ -322,6 +322,17 @@ pub fn coupling(
             r.iter().map(|c| c.wall).sum(),
             &[],
         );
+        // the monolithic solution at each coupling step: what no coupling can beat there
+        for &h in coupling_steps.iter().filter(|&&h| h != ref_h) {
+            let m = reference(v, h, t, i)?;
+            push(
+                "reference".into(),
+                h.to_string(),
+                &criteria(&m, &i.normalisers),
+                m.iter().map(|c| c.wall).sum(),
+                &[],
+            );
+        }
         for &a in algorithms {
             for &h in coupling_steps {
                 let steps = Steps::new(h, t)?;

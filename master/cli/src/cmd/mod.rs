@@ -18,7 +18,7 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct IterationArgs {
     /// Iterated exchange: relative tolerance of the coupling variables (of each one's largest
-    /// magnitude in the run so far; default 1e-4).
+    /// magnitude in the run so far; default 1e-3).
     #[arg(long)]
     pub coupling_tolerance: Option<f64>,
     /// Iterated exchange: absolute tolerance of the coupling variables, in their own units

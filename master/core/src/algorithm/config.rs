@@ -30,7 +30,7 @@ impl Algorithm {
     }
 
     /// The name and, for the iterated scheme, its settings (`iterated-gauss-seidel
-    /// (rtol 1e-4, atol 1e-9, ≤ 8 sweeps, Aitken, linear predictor)`).
+    /// (rtol 1e-3, atol 1e-9, ≤ 8 sweeps, Aitken, linear predictor)`).
     pub fn describe(self) -> String {
         match self {
             Algorithm::IteratedGaussSeidel(it) => format!("{} ({})", self.name(), it.describe()),
@@ -158,7 +158,7 @@ impl Iteration {
     /// The defaults (chosen by measurement on the benchmark systems,
     /// docs/benchmark-accuracy.md).
     pub const DEFAULT: Iteration = Iteration {
-        rel_tol: 1e-4,
+        rel_tol: 1e-3,
         abs_tol: 1e-9,
         max_iterations: 8,
         relaxation: Relaxation::Aitken,

@@ -91,6 +91,8 @@ pub(super) struct Coupling {
     torn: Vec<(usize, usize)>,
     /// Per slave: its part in the step.
     role: Vec<Role>,
+    /// The sweep (slaves) the sets above were derived for.
+    sweep_of: Vec<usize>,
     u_in: Vec<f64>,
     r: Vec<f64>,
     r_prev: Vec<f64>,
@@ -212,13 +214,17 @@ impl Execution {
         it: Iteration,
         ratio: f64,
     ) -> Result<()> {
-        coupling_sets(
-            &self.slaves,
-            sweep.iter().map(|x| x.0),
-            &mut cp.pos,
-            &mut cp.torn,
-            &mut cp.role,
-        );
+        if !cp.sweep_of.iter().copied().eq(sweep.iter().map(|x| x.0)) {
+            coupling_sets(
+                &self.slaves,
+                sweep.iter().map(|x| x.0),
+                &mut cp.pos,
+                &mut cp.torn,
+                &mut cp.role,
+            );
+            cp.sweep_of.clear();
+            cp.sweep_of.extend(sweep.iter().map(|x| x.0));
+        }
         if cp.scale.len() != self.caches.len() {
             cp.scale = self.caches.iter().map(|c| vec![0.0; c.len()]).collect();
         }
