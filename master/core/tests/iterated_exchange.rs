@@ -4,7 +4,10 @@
 //! (closed form); the rollback restores every repeated step exactly; a source that depends
 //! on no coupling variable steps once and needs no state support; non-convergence is
 //! reported in the run statistics, not silently; a slave that cannot save its state is a
-//! configuration error naming it; the SSD annotation carries the scheme and its settings.
+//! configuration error naming it; the SSD annotation carries the scheme and its settings;
+//! the step-average input hold integrates a ramp exactly (iterated exchange only); an
+//! instance no coupling variable depends on steps once with the converged inputs; a
+//! discrete output read before its source steps keeps its value at the step's start.
 
 mod mock;
 
@@ -456,4 +459,81 @@ fn an_instance_no_coupling_variable_depends_on_steps_once_with_the_converged_inp
         .filter(|c| c.instance == "mon" && c.function == "fmi2DoStep")
         .count();
     assert_eq!(steps, 5);
+}
+
+#[test]
+fn a_discrete_output_read_before_its_source_steps_keeps_its_value_at_the_step_start() {
+    // p reads q.z and s.w (continuous, coupling variables) and s.y (discrete, a sampled
+    // command); s is iterated (its w is a coupling variable), so in the later sweeps its
+    // y already holds the end-of-step sample: p must still see y(t_k) in every sweep
+    let l = Log::default();
+    let plant = Box::new(|v: &mut [f64], _: f64, h: f64| {
+        v[0] = (v[0] + h * (v[1] + v[2] + v[3])) / (1.0 + h);
+        Ok(())
+    });
+    let vars = [
+        Var("x", Output, 1.0),
+        Var("f", Input, 0.0),
+        Var("c", Input, 0.0),
+        Var("g", Input, 0.0),
+    ];
+    let p = Mock::new("p", &vars, &[&[]], plant, &l).with_state();
+    let spring = Box::new(|v: &mut [f64], _: f64, _: f64| {
+        v[0] = -2.0 * v[1];
+        Ok(())
+    });
+    let vars = [Var("z", Output, 0.0), Var("x", Input, 0.0)];
+    // (z and w depend directly on their inputs: p steps first)
+    let q = Mock::new("q", &vars, &[&["x"]], spring, &l).with_state();
+    let sampler = Box::new(|v: &mut [f64], _: f64, _: f64| {
+        v[0] = v[2];
+        v[1] = 0.5 * v[2];
+        Ok(())
+    });
+    let vars = [
+        Var("y", Output, 0.0),
+        Var("w", Output, 0.0),
+        Var("u", Input, 0.0),
+    ];
+    let smp = Mock::new("s", &vars, &[&[], &["u"]], sampler, &l)
+        .discrete("y")
+        .with_state();
+    let mut s = SystemSpec::new("sampled");
+    for n in ["p", "q", "s"] {
+        s.component(n, format!("{n}.fmu"));
+    }
+    s.connect("q.z", "p.f").unwrap();
+    s.connect("s.y", "p.c").unwrap();
+    s.connect("s.w", "p.g").unwrap();
+    s.connect("p.x", "q.x").unwrap();
+    s.connect("p.x", "s.u").unwrap();
+    s.experiment.stop = Some(0.5);
+    s.experiment.step = Some(0.1);
+    let sl: Vec<Box<dyn Slave>> = vec![Box::new(p), Box::new(q), Box::new(smp)];
+    let cfg = RunConfig::from_spec(&s)
+        .unwrap()
+        .algorithm(Algorithm::IteratedGaussSeidel(tight()));
+    let ex = Execution::with_slaves(&s, sl, cfg).unwrap();
+    assert_eq!(ex.order(), ["p", "q", "s"]);
+    let mut ts = TimeSeries::default();
+    let st = ex.run(&["s.y", "p.x"], &mut [&mut ts]).unwrap();
+    assert!(
+        st.iteration.sweeps >= 2 * st.iteration.steps,
+        "{:?}",
+        st.iteration
+    );
+    let y = ts.get("s.y").unwrap();
+    let seen: Vec<_> = l
+        .borrow()
+        .iter()
+        .filter(|c| c.instance == "p" && c.function == "fmi2DoStep")
+        .map(|c| (c.t, c.values[2]))
+        .collect();
+    assert_eq!(seen.len() as u64, st.iteration.sweeps);
+    for (t, c) in seen {
+        let k = (t / 0.1).round() as usize;
+        assert_eq!(c, y[k], "p at t = {t} saw {c}, s.y(t_k) = {}", y[k]);
+    }
+    // y changes from step to step, so seeing y(t_{k+1}) would differ
+    assert!(y.windows(2).all(|w| w[0] != w[1]), "{y:?}");
 }

@@ -125,6 +125,18 @@ impl Mock {
         }
     }
 
+    /// With the variable `name` declared discrete (piecewise constant).
+    pub fn discrete(mut self, name: &str) -> Mock {
+        let v = self
+            .md
+            .model_variables
+            .iter_mut()
+            .find(|v| v.name == name)
+            .expect("declared");
+        v.variability = Variability::Discrete;
+        self
+    }
+
     /// With state support: `canGetAndSetFMUstate` declared, the state = every value.
     pub fn with_state(mut self) -> Mock {
         if let Some(c) = self.md.co_simulation.as_mut() {
