@@ -50,12 +50,13 @@ def outputs(ssp: Path) -> list[str]:
 def exported(request, tmp_path_factory, dist_dir, cosim) -> tuple[str, Path]:
     out = tmp_path_factory.mktemp(request.param) / f"{request.param}.ssp"
     ssp = ssp_tools.export(request.param, out)
-    # the SSD names the Gauss-Seidel exchange (what `cosim run` uses without --algorithm);
-    # fmpy and libcosim below read it with this annotation
+    # the SSD names the iterated Gauss-Seidel exchange (what `cosim run` uses without
+    # --algorithm) and the dampers' step-average input hold; fmpy and libcosim below read it
+    # with these annotations
     with zipfile.ZipFile(ssp) as z:
         root = ET.fromstring(z.read("SystemStructure.ssd"))
     exchange = [e.get("algorithm") for e in root.iter("{https://github.com/cosim/annotations}Exchange")]
-    assert exchange == ["gauss-seidel"], exchange
+    assert exchange == ["iterated-gauss-seidel"], exchange
     return request.param, ssp
 
 
