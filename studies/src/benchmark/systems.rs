@@ -8,6 +8,10 @@
 //! bldg.d[i] → damper_i.x      bldg.dv[i] → damper_i.v      damper_i.force → bldg.f[i]
 //! damper_i (damper_01 … damper_20): n_devices = n_i, voltage (input, start value) = 0 or 10 V
 //! ```
+//! The damper instances hold their inputs at the step average (`InputHold::Average`): the
+//! mr_damper FMU integrates its ODEs with x, ẋ held over the step, so the mean of the
+//! stroke's start and end values is the midpoint rule (with the iterated exchange, second
+//! order; the end value is exact only when the exchange iterates).
 //! Controlled systems ([`Variant::Controlled`], law codes of the `controller` FMU) add `ctrl`
 //! (n_dev\[i\] = the layout, dt_control = the control step T ([`Steps`]: an integer multiple
 //! of the coupling step h), default sensor mask 2, 4, …, 20):
@@ -22,7 +26,7 @@
 //! evaluation divides by that frame's seismic weight (`evaluation::SEISMIC_WEIGHT_FRAME`).
 
 use crate::evaluation::ControlSystem;
-use cosim_master::system::{SystemSpec, Value};
+use cosim_master::system::{InputHold, SystemSpec, Value};
 use std::path::Path;
 
 /// Devices per storey, the default layout and the parser of `--layout`: the controller's
@@ -241,7 +245,8 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
             continue;
         }
         let d = damper_instance(i);
-        s.component(&d, fmu_dir.join("mr_damper.fmu"));
+        // the damper integrates its stroke held over the step: hold the step's mean
+        s.component(&d, fmu_dir.join("mr_damper.fmu")).input_hold = InputHold::Average;
         s.param(&d, "n_devices", Value::Integer(n as i32));
         c(&mut s, format!("bldg.d[{i}]"), format!("{d}.x"));
         c(&mut s, format!("bldg.dv[{i}]"), format!("{d}.v"));
@@ -259,6 +264,16 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
     s.experiment.step = Some(h);
     s
 }
+
+/// The exchange the benchmark systems are run with (`cosim benchmark`, `cosim demo`, the
+/// exported systems' SSD annotation): the iterated Gauss–Seidel with its default settings —
+/// at the default 5 ms the coupling error of plain Gauss–Seidel (passive-on peak
+/// acceleration 12.6 % off the monolithic reference) drops to that of the monolithic
+/// solution at the same step (0.34 %), docs/benchmark-accuracy.md.
+pub const DEFAULT_EXCHANGE: cosim_master::algorithm::Algorithm =
+    cosim_master::algorithm::Algorithm::IteratedGaussSeidel(
+        cosim_master::algorithm::Iteration::DEFAULT,
+    );
 
 /// Modes of the LQG design model in the study: 10 (20 states, J17), the controller's
 /// default. With the truncated modes' force-feedthrough residual in the design model

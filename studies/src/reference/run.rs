@@ -303,6 +303,7 @@ pub fn run_observed(
         envelopes,
         trace,
         tracking: None,
+        iteration: Default::default(),
     };
     Ok((result, accel))
 }

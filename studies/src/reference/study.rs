@@ -158,8 +158,9 @@ fn cosim(
     };
     let r = bm::run_cases(&spec, &o)?;
     eprintln!(
-        "co-simulation {} {algorithm:?} h = {} s, T = {} s: {:.1} s wall",
+        "co-simulation {} {} h = {} s, T = {} s: {:.1} s wall",
         v.name(),
+        algorithm.describe(),
         steps.coupling,
         steps.control,
         r.iter().map(|c| c.wall).sum::<f64>()
@@ -265,7 +266,7 @@ pub fn rate(
 }
 
 /// The co-simulation error against the reference (step `ref_h`, the same T) for every
-/// system, scheme and coupling step: largest relative error (%) over the cases of J1–J7 and
+/// system, scheme and coupling step (and of the reference itself at each coupling step): largest relative error (%) over the cases of J1–J7 and
 /// J10, largest absolute error of J8 and J9, wall time per case and × real time.
 pub fn coupling(
     systems: &[Variant],
@@ -286,6 +287,8 @@ pub fn coupling(
                 "max_rel_err_pct".into(),
                 "wall_s_per_case".into(),
                 "x_real_time".into(),
+                "sweeps_per_step".into(),
+                "non_converged_steps".into(),
             ])
             .collect(),
         rows: Vec::new(),
@@ -294,7 +297,7 @@ pub fn coupling(
         let r = reference(v, ref_h, t, i)?;
         let rc = criteria(&r, &i.normalisers);
         let simulated: f64 = r.iter().map(|c| c.responses.damage.run_time).sum();
-        let mut push = |scheme: String, h: String, c: &[Criteria], wall: f64| {
+        let mut push = |scheme: String, h: String, c: &[Criteria], wall: f64, it: &[_]| {
             let mut row = vec![v.name().to_string(), scheme, h];
             let errs: Vec<f64> = rel_j.iter().map(|&j| max_rel(c, &rc, j)).collect();
             row.extend(errs.iter().map(|&e| pct(e)));
@@ -303,6 +306,16 @@ pub fn coupling(
             row.push(pct(errs.iter().copied().fold(0.0, f64::max)));
             row.push(format!("{:.2}", wall / c.len() as f64));
             row.push(format!("{:.0}", simulated / wall));
+            let its: &[cosim_master::algorithm::IterationStats] = it;
+            let (steps, sweeps) = its
+                .iter()
+                .fold((0, 0), |(a, b), s| (a + s.steps, b + s.sweeps));
+            row.push(if steps > 0 {
+                format!("{:.2}", sweeps as f64 / steps as f64)
+            } else {
+                "-".into()
+            });
+            row.push(its.iter().map(|s| s.non_converged).sum::<u64>().to_string());
             tab.rows.push(row);
         };
         push(
@@ -310,20 +323,45 @@ pub fn coupling(
             ref_h.to_string(),
             &rc,
             r.iter().map(|c| c.wall).sum(),
+            &[],
         );
+        // the monolithic solution at each coupling step: what no coupling can beat there
+        for &h in coupling_steps.iter().filter(|&&h| h != ref_h) {
+            let m = reference(v, h, t, i)?;
+            push(
+                "reference".into(),
+                h.to_string(),
+                &criteria(&m, &i.normalisers),
+                m.iter().map(|c| c.wall).sum(),
+                &[],
+            );
+        }
         for &a in algorithms {
             for &h in coupling_steps {
                 let steps = Steps::new(h, t)?;
                 let c = cosim(v, steps, a, i)?;
                 let name = match a {
-                    Algorithm::Jacobi => "Jacobi",
-                    Algorithm::GaussSeidel => "Gauss-Seidel",
+                    Algorithm::Jacobi => "Jacobi".to_string(),
+                    Algorithm::GaussSeidel => "Gauss-Seidel".to_string(),
+                    Algorithm::IteratedGaussSeidel(it) => {
+                        format!(
+                            "iterated GS rtol={:e} max={}{}",
+                            it.rel_tol,
+                            it.max_iterations,
+                            match it.predictor {
+                                cosim_master::algorithm::Predictor::Linear => "",
+                                cosim_master::algorithm::Predictor::Hold => " hold",
+                            }
+                        )
+                    }
                 };
+                let its: Vec<_> = c.iter().map(|c| c.iteration).collect();
                 push(
-                    name.into(),
+                    name,
                     h.to_string(),
                     &criteria(&c, &i.normalisers),
                     c.iter().map(|c| c.wall).sum(),
+                    &its,
                 );
             }
         }

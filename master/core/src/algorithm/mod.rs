@@ -21,6 +21,10 @@
 //!    - [`Algorithm::GaussSeidel`]: in the order of [`crate::system::graph`], each sets its
 //!      inputs, steps and immediately refreshes its outputs, so later instances see t_{k+1}
 //!      values;
+//!    - [`Algorithm::IteratedGaussSeidel`]: the Gauss–Seidel sweep repeated with rollback
+//!      (`fmi2GetFMUstate` / `fmi2SetFMUstate`) until the outputs read across backward edges
+//!      agree with the values the sweep was given: the implicit coupling ([`iterate`] has
+//!      the fixed-point equations, the tolerances and what is iterated);
 //!
 //!    then the row at t_{k+1};
 //! 5. when h does not divide stop − t0 ([`crate::run::Grid`]): one final round in which
@@ -53,8 +57,12 @@
 
 mod build;
 mod config;
+pub mod iterate;
 
-pub use config::{Algorithm, InitialExchange, RunConfig, RunStats};
+pub use config::{
+    Algorithm, InitialExchange, Iteration, IterationOptions, IterationStats, Predictor, Relaxation,
+    RunConfig, RunStats,
+};
 
 use crate::error::{Error, FmuError, Result};
 use crate::model_description::VarType;
@@ -73,6 +81,7 @@ pub struct Execution {
     caches: Vec<Vec<f64>>,
     cfg: RunConfig,
     in_fmu: Duration,
+    coupling: iterate::Coupling,
 }
 
 /// A recorded column: a cached Real or a variable read separately.
@@ -126,7 +135,11 @@ impl Execution {
                 )));
             }
         }
+        if cfg.algorithm.iteration().is_some() {
+            iterate::check_state_support(&b.slaves, &b.order)?;
+        }
         Ok(Execution {
+            coupling: iterate::Coupling::default(),
             live: vec![false; b.slaves.len()],
             caches: Vec::new(),
             slaves: b.slaves,
@@ -154,6 +167,9 @@ impl Execution {
         if cfg.stop < cfg.start {
             return Err(Error::config("the stop time is before the start time"));
         }
+        if let Some(it) = cfg.algorithm.iteration() {
+            it.check()?;
+        }
         Ok(())
     }
 
@@ -178,18 +194,50 @@ impl Execution {
         })
     }
 
+    /// The exchanged input values of `s` into its `in_end`.
     #[inline]
-    fn set_inputs(&mut self, s: usize, zero: bool) -> Result<()> {
+    fn gather_inputs(&mut self, s: usize, zero: bool) {
         let caches = &self.caches;
         let sl = &mut self.slaves[s];
-        for (x, &(src, pos, f, o)) in sl.in_val.iter_mut().zip(&sl.in_src) {
+        for (x, &(src, pos, f, o)) in sl.in_end.iter_mut().zip(&sl.in_src) {
             let y = if zero { 0.0 } else { caches[src][pos] };
             *x = f * y + o;
+        }
+    }
+
+    /// Set the inputs of `s` for its step: the exchanged values, or for an instance with
+    /// [`crate::system::InputHold::Average`] their mean with the values at the step's start.
+    #[inline]
+    fn set_inputs(&mut self, s: usize, zero: bool) -> Result<()> {
+        self.gather_inputs(s, zero);
+        self.set_gathered(s)
+    }
+
+    /// Set the gathered inputs `in_end` of `s` (averaged where asked).
+    #[inline]
+    fn set_gathered(&mut self, s: usize) -> Result<()> {
+        let sl = &mut self.slaves[s];
+        if sl.average {
+            let v = sl.in_val.iter_mut().zip(&sl.in_continuous);
+            for ((x, &c), (a, b)) in v.zip(sl.in_start.iter().zip(&sl.in_end)) {
+                *x = if c { 0.5 * (a + b) } else { *b };
+            }
+        } else {
+            sl.in_val.copy_from_slice(&sl.in_end);
         }
         if !sl.in_vr.is_empty() {
             sl.inst.set_real(&sl.in_vr, &sl.in_val)?;
         }
         Ok(())
+    }
+
+    /// The step of `s` is final: its exchanged inputs are the next step's start values.
+    #[inline]
+    fn commit_inputs(&mut self, s: usize) {
+        let sl = &mut self.slaves[s];
+        if sl.average {
+            sl.in_start.copy_from_slice(&sl.in_end);
+        }
     }
 
     #[inline]
@@ -204,11 +252,20 @@ impl Execution {
     /// Set the inputs of `s`, step it and (`get`) read its outputs.
     #[inline]
     fn step_one(&mut self, s: usize, t: f64, h: f64, zero: bool, get: bool) -> Result<()> {
-        self.set_inputs(s, zero)?;
-        self.slaves[s]
-            .inst
-            .do_step(t, h)
-            .map_err(|e| step_err(e, t))?;
+        self.gather_inputs(s, zero);
+        self.step_gathered(s, t, h, get)
+    }
+
+    /// Step `s` with its gathered inputs (see [`Execution::step_one`]).
+    #[inline]
+    fn step_gathered(&mut self, s: usize, t: f64, h: f64, get: bool) -> Result<()> {
+        self.set_gathered(s)?;
+        let sl = &mut self.slaves[s];
+        sl.inst.do_step(t, h).map_err(|e| step_err(e, t))?;
+        if sl.average && !sl.in_vr.is_empty() {
+            // the outputs at t + h see the inputs at t + h
+            sl.inst.set_real(&sl.in_vr, &sl.in_end)?;
+        }
         if get {
             self.get_outputs(s)?;
         }
@@ -247,8 +304,13 @@ impl Execution {
             sl.inst.exit_initialization_mode()?;
             *live = true;
         }
+        let zero = self.cfg.initial == InitialExchange::Zero;
         for s in 0..self.slaves.len() {
             self.get_outputs(s)?;
+        }
+        for s in 0..self.slaves.len() {
+            self.gather_inputs(s, zero);
+            self.commit_inputs(s);
         }
         Ok(())
     }
@@ -281,9 +343,13 @@ impl Execution {
         observers: &mut [&mut dyn Observer],
     ) -> Result<RunStats> {
         let wall = Instant::now();
-        let steps = match self.step_all(record, observers) {
+        let steps = match self
+            .step_all(record, observers)
+            .and_then(|n| self.free_states().map(|()| n))
+        {
             Ok(steps) => steps,
             Err(e) => {
+                let _ = self.free_states();
                 self.terminate_after(&e);
                 return Err(e);
             }
@@ -306,6 +372,7 @@ impl Execution {
             steps,
             wall: wall.elapsed(),
             in_fmu: self.in_fmu,
+            iteration: self.coupling.stats,
         })
     }
 
@@ -361,6 +428,7 @@ impl Execution {
         let mut zero = self.cfg.initial == InitialExchange::Zero;
         let mut bar = Progress::new(grid.steps(), self.cfg.progress);
         let order = std::mem::take(&mut self.order);
+        let mut sweep: Vec<(usize, f64, f64)> = Vec::with_capacity(order.len());
         for k in 0..n {
             let tk = t0 + k as f64 * h;
             let due = |m: u64| k.is_multiple_of(m) && k + m <= n;
@@ -373,6 +441,7 @@ impl Execution {
                         let m = self.slaves[s].multiple;
                         if due(m) {
                             self.step_one(s, tk, m as f64 * h, zero, false)?;
+                            self.commit_inputs(s);
                         }
                     }
                     for &s in &order {
@@ -386,7 +455,25 @@ impl Execution {
                         let m = self.slaves[s].multiple;
                         if due(m) {
                             self.step_one(s, tk, m as f64 * h, zero, true)?;
+                            self.commit_inputs(s);
                         }
+                    }
+                }
+                Algorithm::IteratedGaussSeidel(it) => {
+                    sweep.clear();
+                    for &s in &order {
+                        let m = self.slaves[s].multiple;
+                        if due(m) {
+                            sweep.push((s, tk, m as f64 * h));
+                        }
+                    }
+                    if zero {
+                        for &(s, t, hs) in &sweep {
+                            self.step_one(s, t, hs, true, true)?;
+                            self.commit_inputs(s);
+                        }
+                    } else {
+                        self.iterated_step(&sweep, it, 1.0)?;
                     }
                 }
             }
@@ -403,10 +490,24 @@ impl Execution {
             // every instance from its last communication point to the stop time
             let c = Instant::now();
             let last = |m: u64| t0 + ((n / m) * m) as f64 * h;
-            for &s in &order {
-                let tl = last(self.slaves[s].multiple);
-                let gs = self.cfg.algorithm == Algorithm::GaussSeidel;
-                self.step_one(s, tl, stop - tl, zero, gs)?;
+            match self.cfg.algorithm.iteration() {
+                Some(it) if !zero => {
+                    sweep.clear();
+                    for &s in &order {
+                        let tl = last(self.slaves[s].multiple);
+                        sweep.push((s, tl, stop - tl));
+                    }
+                    let ratio = (stop - (t0 + n as f64 * h)) / h;
+                    self.iterated_step(&sweep, it, ratio)?;
+                }
+                _ => {
+                    for &s in &order {
+                        let tl = last(self.slaves[s].multiple);
+                        let gs = self.cfg.algorithm.sequential();
+                        self.step_one(s, tl, stop - tl, zero, gs)?;
+                        self.commit_inputs(s);
+                    }
+                }
             }
             if self.cfg.algorithm == Algorithm::Jacobi {
                 for &s in &order {

@@ -1,7 +1,7 @@
 //! Reading SSD and SSV files (see the [module docs](super)).
 
 use super::{ns, SspError};
-use crate::algorithm::Algorithm;
+use crate::algorithm::{Algorithm, Iteration};
 use crate::archive::{unpack, TempDir};
 use crate::model_description::xml::{self, Element};
 use crate::system::{Connection, SystemSpec, Value, VarRef};
@@ -243,10 +243,16 @@ pub fn parse_ssd_mapped(
                 spec.experiment.algorithm = Some(match v.trim() {
                     "jacobi" => Algorithm::Jacobi,
                     "gauss-seidel" => Algorithm::GaussSeidel,
+                    "iterated-gauss-seidel" => Algorithm::IteratedGaussSeidel(
+                        Iteration::from_attributes(|a| x.attr(a)).map_err(|m| cx.err(x, m))?,
+                    ),
                     _ => {
                         return Err(cx.err(
                             x,
-                            format!("algorithm=\"{v}\" is not jacobi or gauss-seidel"),
+                            format!(
+                                "algorithm=\"{v}\" is not jacobi, gauss-seidel or \
+                                 iterated-gauss-seidel"
+                            ),
                         ))
                     }
                 });
@@ -339,10 +345,22 @@ fn component(
                 .ok_or_else(|| cx.err(m, format!("value=\"{v}\" is not a positive integer")))?;
         }
     }
+    let mut hold = crate::system::InputHold::Latest;
+    for a in annotations(e, ns::COSIM_TYPE) {
+        if let Some(m) = a.child("InputHold") {
+            let v = cx.req(m, "mode")?;
+            hold = match v.trim() {
+                "latest" => crate::system::InputHold::Latest,
+                "average" => crate::system::InputHold::Average,
+                _ => return Err(cx.err(m, format!("mode=\"{v}\" is not latest or average"))),
+            };
+        }
+    }
     let c = spec.component(name, path);
     c.exposed = exposed;
     c.params = params;
     c.step_multiple = multiple;
+    c.input_hold = hold;
     Ok(())
 }
 
