@@ -7,6 +7,7 @@ pub mod bench;
 pub mod benchmark;
 pub mod demo;
 pub mod evaluation;
+pub mod lqg_weights;
 pub mod placement;
 pub mod plot;
 pub mod reference;

@@ -270,7 +270,7 @@ impl DesignFile {
     }
 }
 
-type Key = (usize, [u32; N], [bool; N], [u64; 4]);
+type Key = (usize, [u32; N], [bool; N], [u64; 6]);
 
 /// The default building's design models (by `n_modes`) and gains (by parameter set).
 struct DefaultCache {
@@ -310,6 +310,8 @@ pub fn default_gains(
             w.q_accel.to_bits(),
             w.r_force.to_bits(),
             w.gamma_g.to_bits(),
+            w.q_drift.to_bits(),
+            w.q_velocity.to_bits(),
             dt.to_bits(),
         ],
     );

@@ -59,7 +59,13 @@ pub fn parse_weights(s: &str) -> Result<Weights, String> {
             "q" => w.q_accel = v,
             "r" => w.r_force = v,
             "gamma" => w.gamma_g = v,
-            other => return Err(format!("weights: unknown key {other:?} (q, r, gamma)")),
+            "drift" => w.q_drift = v,
+            "velocity" => w.q_velocity = v,
+            other => {
+                return Err(format!(
+                    "weights: unknown key {other:?} (q, r, gamma, drift, velocity)"
+                ))
+            }
         }
     }
     Ok(w)
@@ -90,7 +96,7 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
         .collect();
     Ok(format!(
         "design model: {} modes (state dimension {}), frequencies [Hz] {}\n\
-         devices {} in {} storeys, {} sensors, weights q={} r={} gamma={}, dt={} s\n\
+         devices {} in {} storeys, {} sensors, weights q={} r={} gamma={} drift={} velocity={}, dt={} s\n\
          regulator CARE residual {:.2e}, closed-loop abscissa {:.4} 1/s\n\
          estimator CARE residual {:.2e}, observer abscissa {:.4} 1/s\n\
          wrote {}",
@@ -103,6 +109,8 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
         w.q_accel,
         w.r_force,
         w.gamma_g,
+        w.q_drift,
+        w.q_velocity,
         args.dt,
         g.checks.regulator_residual,
         g.checks.regulator_abscissa,

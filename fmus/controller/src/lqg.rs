@@ -8,6 +8,13 @@
 //! PÃ + ÃᵀP − PBR̃⁻¹BᵀP + Q̃ = 0,      K = R̃⁻¹(Ñᵀ + BᵀP),      u = −K x̂      (4.27–4.29)
 //! ```
 //!
+//! Beyond the thesis' index the regulated output may also weight the storey drifts
+//! `d = C_d x` (`q_drift` I₂₀, [1/m²]) and the storey drift velocities `ḋ = C_v x`
+//! (`q_velocity` I₂₀, [s²/m²]), `C_d = [TΦ, 0]`, `C_v = [0, TΦ]` with T the drift operator
+//! (`d_i = x_i − x_{i−1}`, `x_0 = 0`); neither has a force feedthrough, so they add
+//! `q_d C_dᵀC_d + q_v C_vᵀC_v` to `C_eᵀQC_e` and nothing to `Ñ`, `R̃`. With both 0 (the
+//! thesis) the design is the acceleration-only one.
+//!
 //! **Kalman estimator** (eq. 4.34–4.40): ẍ_g white with intensity γ_g (relative to a unit
 //! measurement-noise intensity), measurement `y = C_m x + D_m f + F_m ẍ_g + v`:
 //!
@@ -31,23 +38,55 @@ use crate::linalg::{lyapunov, spectral_abscissa, zoh};
 use crate::riccati::{care, CareSolution};
 use nalgebra::DMatrix;
 
-/// LQG weights; defaults are the thesis' values read in SI units (accelerations in m/s²,
-/// forces in N per device): q = 3e9, r = 1/16, γ_g = 25.
+/// LQG weights in SI units (accelerations in m/s², drifts in m, drift velocities in m/s,
+/// forces in N per device). `q_accel`, `r_force`, `gamma_g` are the thesis' three numbers
+/// (3e9, 1/16, 25 in the thesis); `q_drift`, `q_velocity` (module docs) default to 0 in files
+/// written before they existed.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Weights {
+    /// Weight on each floor's absolute acceleration [s⁴/m²].
     pub q_accel: f64,
+    /// Weight on each per-device force [1/N²].
     pub r_force: f64,
+    /// Ground-acceleration to sensor-noise intensity ratio of the Kalman filter.
     pub gamma_g: f64,
+    /// Weight on each storey drift [1/m²].
+    #[serde(default)]
+    pub q_drift: f64,
+    /// Weight on each storey drift velocity [s²/m²].
+    #[serde(default)]
+    pub q_velocity: f64,
+}
+
+impl Weights {
+    /// The thesis' weights read in SI units: q = 3e9 on the accelerations, r = 1/16, γ_g = 25,
+    /// no drift or velocity weight.
+    pub const THESIS: Self = Self {
+        q_accel: 3e9,
+        r_force: 1.0 / 16.0,
+        gamma_g: 25.0,
+        q_drift: 0.0,
+        q_velocity: 0.0,
+    };
 }
 
 impl Default for Weights {
     fn default() -> Self {
-        Self {
-            q_accel: 3e9,
-            r_force: 1.0 / 16.0,
-            gamma_g: 25.0,
-        }
+        Self::THESIS
     }
+}
+
+/// The drift operator T (20 × 20): `d_i = x_i − x_{i−1}` of the floor displacements, `x_0 = 0`.
+pub fn drift_operator() -> DMatrix<f64> {
+    DMatrix::from_fn(N, N, |r, c| {
+        if r == c {
+            1.0
+        } else if c + 1 == r {
+            -1.0
+        } else {
+            0.0
+        }
+    })
 }
 
 /// The computed LQG: continuous gains, the discrete estimator and the checks.
@@ -80,8 +119,14 @@ pub fn design(
     if !mask.iter().any(|&m| m) {
         return Err("the sensor mask selects no floor".into());
     }
-    if !(w.q_accel > 0.0 && w.r_force > 0.0 && w.gamma_g > 0.0) {
-        return Err(format!("weights must be > 0: {w:?}"));
+    let q = [w.q_accel, w.q_drift, w.q_velocity];
+    if !(w.r_force > 0.0 && w.gamma_g > 0.0)
+        || !q.iter().all(|q| q.is_finite() && *q >= 0.0)
+        || !q.iter().any(|&q| q > 0.0)
+    {
+        return Err(format!(
+            "weights: r and gamma must be > 0, the q's >= 0 and one of them > 0: {w:?}"
+        ));
     }
     if !(dt.is_finite() && dt > 0.0) {
         return Err(format!("dt_control = {dt} must be > 0"));
@@ -96,7 +141,17 @@ pub fn design(
     let rt = &r + de.transpose() * &q * &de;
     let rti = rt.clone().try_inverse().ok_or("R̃ is singular")?;
     let at = &dm.a - &b * &rti * nt.transpose();
-    let qt = dm.ce.transpose() * &q * &dm.ce - &nt * &rti * nt.transpose();
+    let mut qt = dm.ce.transpose() * &q * &dm.ce - &nt * &rti * nt.transpose();
+    if w.q_drift > 0.0 || w.q_velocity > 0.0 {
+        let r = dm.omega.len();
+        let td = drift_operator() * &dm.phi;
+        let tdt = td.transpose() * &td;
+        let mut add = DMatrix::zeros(2 * r, 2 * r);
+        add.view_mut((0, 0), (r, r)).copy_from(&(&tdt * w.q_drift));
+        add.view_mut((r, r), (r, r))
+            .copy_from(&(&tdt * w.q_velocity));
+        qt += add;
+    }
     let g = &b * &rti * b.transpose();
     let regulator = care(&at, &g, &qt).ok_or("regulator CARE failed")?;
     let k = &rti * (nt.transpose() + b.transpose() * &regulator.x);

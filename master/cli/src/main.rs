@@ -73,6 +73,11 @@ enum Command {
     /// one solve, no FMI) and the accuracy studies: `convergence` (in its step h), `rate`
     /// (J1-J6 against the control step), `coupling` (co-simulation error per scheme and step).
     Accuracy(cmd::accuracy::AccuracyArgs),
+    /// The LQG primary controller's weight study on the monolithic reference: every
+    /// combination of the weights (accelerations, drifts, velocities, forces), the Kalman
+    /// filter's ratio, the design model's modes and the sensor sets drives the active system
+    /// through the ten records and the synthetic motion; CSV/markdown of J1-J6 per case.
+    LqgWeights(cmd::lqg_weights::LqgWeightsArgs),
 }
 
 /// Preload the libraries asked for, then run the command.
@@ -94,6 +99,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         Command::Place(a) => done(cmd::place::run(a)),
         Command::Bench(a) => done(cmd::bench::run(a)),
         Command::Accuracy(a) => done(cmd::accuracy::run(a)),
+        Command::LqgWeights(a) => done(cmd::lqg_weights::run(a)),
     }
 }
 

@@ -3,7 +3,8 @@
 //! weights ([`controller::Weights::default`]), accelerometers on floors 2, 4, …, 20 (0.03 V
 //! noise, 12-bit A/D, seed 1: [`controller::Config::default`]), measured forces in the
 //! estimator, the MaxMin forward model on the mr-damper defaults and TSKInv's inverse model
-//! from the controller FMU's resources (`tskinv-inverse.json`).
+//! from the controller FMU's resources (`tskinv-inverse.json`). A [`Design`] other than the
+//! default (weights, design order, sensors) is what the LQG weight study varies.
 
 use super::super::benchmark::systems::{Layout, STUDY_MODES};
 use controller::design::default_gains;
@@ -12,11 +13,35 @@ use controller::{Config, Controller, Law, Weights, DEFAULT_SENSORS, N};
 use std::path::Path;
 use std::sync::Arc;
 
-/// The controller with law `law` (code of [`controller::Law`]) for `layout`, sampling every
-/// `dt_control` seconds; `tsk_inverse` is read for TSKInv only.
+/// The LQG design of the primary controller: weights, modes of the design model, floors with
+/// accelerometers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Design {
+    /// LQG weights.
+    pub weights: Weights,
+    /// Modes of the design model.
+    pub n_modes: usize,
+    /// Accelerometers on floor i (index i − 1).
+    pub sensors: [bool; N],
+}
+
+impl Default for Design {
+    /// The benchmark systems' design (the controller FMU's defaults).
+    fn default() -> Self {
+        Self {
+            weights: Weights::default(),
+            n_modes: STUDY_MODES as usize,
+            sensors: DEFAULT_SENSORS,
+        }
+    }
+}
+
+/// The controller with law `law` (code of [`controller::Law`]) for `layout` and the LQG
+/// `design`, sampling every `dt_control` seconds; `tsk_inverse` is read for TSKInv only.
 pub fn build(
     law: i32,
     layout: &Layout,
+    design: &Design,
     dt_control: f64,
     tsk_inverse: &Path,
 ) -> Result<Controller, String> {
@@ -24,10 +49,10 @@ pub fn build(
     let mut n_dev = [0u32; N];
     n_dev.copy_from_slice(layout);
     let gains = default_gains(
-        STUDY_MODES as usize,
+        design.n_modes,
         &n_dev,
-        &DEFAULT_SENSORS,
-        &Weights::default(),
+        &design.sensors,
+        &design.weights,
         dt_control,
     )
     .map_err(|e| format!("controller design: {e}"))?;

@@ -28,6 +28,8 @@ pub struct Settings {
     pub tsk_inverse: PathBuf,
     /// Devices per storey.
     pub layout: Layout,
+    /// The primary controller's LQG design.
+    pub design: control::Design,
 }
 
 impl Settings {
@@ -41,6 +43,7 @@ impl Settings {
             records,
             tsk_inverse: root.join("fmus/controller-fmu/resources/tskinv-inverse.json"),
             layout: systems::DEFAULT_LAYOUT,
+            design: control::Design::default(),
         }
     }
 
@@ -108,7 +111,13 @@ pub fn run_with_accelerations(
         plant.voltage = [v; N_FLOORS];
     }
     let mut ctrl = match law {
-        Some(c) => Some(control::build(c, &s.layout, s.dt_control, &s.tsk_inverse)?),
+        Some(c) => Some(control::build(
+            c,
+            &s.layout,
+            &s.design,
+            s.dt_control,
+            &s.tsk_inverse,
+        )?),
         None => None,
     };
     // the step grid: N full steps and, if h does not divide the record, a shorter last one

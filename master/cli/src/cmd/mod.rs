@@ -6,6 +6,7 @@ pub mod benchmark;
 pub mod demo;
 pub mod design;
 pub mod export;
+pub mod lqg_weights;
 pub mod pack;
 pub mod place;
 pub mod run;

@@ -1,0 +1,179 @@
+//! `cosim lqg-weights`: the weight study of the LQG primary controller on the monolithic
+//! reference (active system through the ten records and the synthetic motion; see
+//! `cosim_studies::lqg_weights`). The defaults are the grid of results/benchmark/lqg-weights.
+
+use clap::Args;
+use cosim_studies::benchmark::{self as bm, sources, systems};
+use cosim_studies::lqg_weights::{self as lw, Grid, Inputs, SensorSet};
+use cosim_studies::reference::Settings;
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct LqgWeightsArgs {
+    /// Folder of the ten benchmark records (default: COSIM_RECORDS).
+    #[arg(long)]
+    pub records: Option<String>,
+    /// all, or record case ids such as elcentro-1.0,northridge-1.0.
+    #[arg(long, default_value = "all")]
+    pub cases: String,
+    /// Synthetic cases (the motion of `cosim demo semi-active`), comma-separated intensities;
+    /// empty: none.
+    #[arg(long, default_value = "0.5,1.0,1.5")]
+    pub synthetic: String,
+    /// Weights on the floor absolute accelerations [s^4/m^2], comma-separated.
+    #[arg(long, default_value = "3e9")]
+    pub q: String,
+    /// Weights on the storey drifts [1/m^2], comma-separated.
+    #[arg(long = "q-drift", default_value = "0,1e13,2e13")]
+    pub q_drift: String,
+    /// Weights on the storey drift velocities [s^2/m^2], comma-separated.
+    #[arg(long = "q-velocity", default_value = "0")]
+    pub q_velocity: String,
+    /// Weights on the per-device forces [1/N^2], comma-separated.
+    #[arg(long, default_value = "0.0625,0.125")]
+    pub r: String,
+    /// Kalman filter ground-acceleration to sensor-noise intensity ratios, comma-separated.
+    #[arg(long, default_value = "25,5,0.2")]
+    pub gamma: String,
+    /// Modes of the design model, comma-separated.
+    #[arg(long, default_value = "10,20")]
+    pub modes: String,
+    /// Accelerometer floor sets, comma-separated: even (2,4,…,20), all, quarters (4,8,…,20),
+    /// or floors joined by '-'.
+    #[arg(long, default_value = "even")]
+    pub sensors: String,
+    /// Semi-active laws run with the first and the chosen design, comma-separated
+    /// (coc, mcoc, maxmin, …); empty: none.
+    #[arg(long, default_value = "")]
+    pub laws: String,
+    /// The reference's integration step h [s].
+    #[arg(long, default_value_t = 0.005)]
+    pub step: f64,
+    /// Control step T [s].
+    #[arg(long = "control-step", default_value_t = systems::DEFAULT_CONTROL_STEP)]
+    pub control_step: f64,
+    /// Uncontrolled normalisers of the records (default: COSIM_NORMALISERS, else
+    /// results/uncontrolled/normalisers.csv as `cosim benchmark` finds it).
+    #[arg(long)]
+    pub normalisers: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "out/lqg-weights")]
+    pub out: PathBuf,
+}
+
+fn list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>, String> {
+    s.split(',')
+        .filter(|x| !x.trim().is_empty())
+        .map(|x| {
+            x.trim()
+                .parse::<T>()
+                .map_err(|_| format!("--{what}: {x:?} is not a number"))
+        })
+        .collect()
+}
+
+/// Run the study and print the files written.
+pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
+    let grid = Grid {
+        q_accel: list(&a.q, "q")?,
+        q_drift: list(&a.q_drift, "q-drift")?,
+        q_velocity: list(&a.q_velocity, "q-velocity")?,
+        r_force: list(&a.r, "r")?,
+        gamma_g: list(&a.gamma, "gamma")?,
+        modes: list(&a.modes, "modes")?,
+        sensors: a
+            .sensors
+            .split(',')
+            .map(|s| SensorSet::parse(s.trim()))
+            .collect::<Result<_, _>>()?,
+    };
+    let laws = a
+        .laws
+        .split(',')
+        .filter(|s| !s.trim().is_empty())
+        .map(|s| match systems::Variant::parse(s.trim()) {
+            Some(systems::Variant::Controlled(c)) => Ok(c),
+            _ => Err(format!("--laws: {s:?} is not a controlled system")),
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let records = match sources::records(a.records.as_deref())? {
+        sources::Records::Folder(d) => d.path,
+        sources::Records::Synthetic { .. } => {
+            return Err("the study needs the record folder: --records DIR".into())
+        }
+    };
+    let mut cases = if a.cases.is_empty() {
+        Vec::new()
+    } else {
+        bm::select(bm::ten_cases(), &a.cases)?
+    };
+    let file = sources::normalisers(a.normalisers.as_deref())?
+        .ok_or("no normalisers file found: --normalisers FILE")?
+        .path;
+    let table = cosim_studies::evaluation::NormaliserTable::read(&file)?;
+    let mut normalisers = cases
+        .iter()
+        .map(|c| {
+            table
+                .get(&c.file, c.scale)
+                .copied()
+                .ok_or_else(|| format!("{}: no row for {} x{}", file.display(), c.file, c.scale))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let root = bm::repo_root();
+    let settings = Settings::new(a.step, a.control_step, Some(records), &root);
+    settings.control_multiple()?;
+    let synthetic: Vec<f64> = list(&a.synthetic, "synthetic")?;
+    let synthetic: Vec<bm::Case> = bm::synthetic_cases()
+        .into_iter()
+        .filter(|c| synthetic.iter().any(|&s| (s - c.scale).abs() < 1e-9))
+        .collect();
+    if !synthetic.is_empty() {
+        eprintln!(
+            "normalisers of the synthetic cases: the uncontrolled reference ({} case(s))",
+            synthetic.len()
+        );
+        normalisers.extend(lw::uncontrolled_normalisers(&synthetic, &settings)?);
+        cases.extend(synthetic);
+    }
+    eprintln!(
+        "{} candidate(s) x {} case(s), reference h = {} s, T = {} s; normalisers: {}",
+        grid.candidates().len(),
+        cases.len(),
+        a.step,
+        a.control_step,
+        file.display()
+    );
+    let inputs = Inputs {
+        settings,
+        cases,
+        normalisers,
+        laws,
+    };
+    let outcome = lw::run(&grid, &inputs, |line| eprintln!("{line}"))?;
+    let cmd = std::env::args().skip(1).collect::<Vec<_>>().join(" ");
+    let note = format!(
+        "Made by `cosim {cmd}` (monolithic reference, h = {} s, T = {} s; J normalised by the \
+         uncontrolled normalisers file for the records, by the uncontrolled reference for the \
+         synthetic motion).",
+        a.step, a.control_step
+    );
+    for f in lw::write(&outcome, &a.out, &note)? {
+        println!("wrote {}", f.display());
+    }
+    if let Some(k) = outcome.chosen {
+        let (c, e) = &outcome.candidates[k];
+        println!(
+            "chosen: candidate {} ({}), max(J1, J2, J4, J5) = {:.4}{}",
+            k + 1,
+            lw::label(c),
+            e.margin(),
+            if e.admissible() {
+                ""
+            } else {
+                ": no candidate keeps J1, J2, J4, J5 < 1 in every case"
+            }
+        );
+    }
+    Ok(())
+}
