@@ -562,10 +562,10 @@
       <Real min="0" start="3000000000"/></ScalarVariable>
     <!-- 169 --><ScalarVariable name="r_weight" valueReference="1007" causality="parameter" variability="fixed" initial="exact"
       description="LQG weight on each per-device force (SI)">
-      <Real min="0" start="0.0625"/></ScalarVariable>
+      <Real min="0" start="0.125"/></ScalarVariable>
     <!-- 170 --><ScalarVariable name="gamma_g" valueReference="1008" causality="parameter" variability="fixed" initial="exact"
       description="Ratio of ground-acceleration to sensor-noise intensity for the Kalman filter">
-      <Real min="0" start="25"/></ScalarVariable>
+      <Real min="0" start="0.2"/></ScalarVariable>
     <!-- 171 --><ScalarVariable name="mhf_gain" valueReference="1009" causality="parameter" variability="fixed" initial="exact"
       description="Modulated homogeneous friction gain g_n per device">
       <Real unit="N/m" min="0" start="50000000"/></ScalarVariable>
@@ -580,7 +580,7 @@
       <Integer start="1"/></ScalarVariable>
     <!-- 175 --><ScalarVariable name="n_modes" valueReference="2" causality="parameter" variability="fixed" initial="exact"
       description="Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation">
-      <Integer min="1" max="20" start="10"/></ScalarVariable>
+      <Integer min="1" max="20" start="20"/></ScalarVariable>
     <!-- 176 --><ScalarVariable name="adc_bits" valueReference="3" causality="parameter" variability="fixed" initial="exact"
       description="A/D resolution in bits; 0 = no quantisation">
       <Integer min="0" max="24" start="12"/></ScalarVariable>
@@ -722,6 +722,12 @@
     <!-- 222 --><ScalarVariable name="input_timing" valueReference="6" causality="parameter" variability="fixed" initial="exact"
       description="When the inputs set before fmi2DoStep(t, h) were sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the controller after its sensors' sources): they are then used one step later, the first being those set during initialisation (docs/controller.md)">
       <Integer start="0" min="0" max="1"/></ScalarVariable>
+    <!-- 223 --><ScalarVariable name="q_drift" valueReference="1011" causality="parameter" variability="fixed" initial="exact"
+      description="LQG weight on each storey drift (SI, 1/m2)">
+      <Real min="0" start="20000000000000"/></ScalarVariable>
+    <!-- 224 --><ScalarVariable name="q_velocity" valueReference="1012" causality="parameter" variability="fixed" initial="exact"
+      description="LQG weight on each storey drift velocity (SI, s2/m2)">
+      <Real min="0" start="0"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

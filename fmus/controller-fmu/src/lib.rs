@@ -107,8 +107,8 @@ impl ControllerFmu {
             q_accel: self.r(vr::Q_WEIGHT),
             r_force: self.r(vr::R_WEIGHT),
             gamma_g: self.r(vr::GAMMA_G),
-            q_drift: 0.0,
-            q_velocity: 0.0,
+            q_drift: self.r(vr::Q_DRIFT),
+            q_velocity: self.r(vr::Q_VELOCITY),
         };
         let n_modes = usize::try_from(self.ints[vr::N_MODES as usize]).unwrap_or(0);
         let gains = if self.design.is_empty() {

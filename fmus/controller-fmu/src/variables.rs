@@ -5,7 +5,8 @@
 //! - Real inputs: `ag` 0, `a[i]` 100 + i, `f_meas[i]` 200 + i, `d[i]` 300 + i, `dv[i]` 400 + i;
 //! - Real outputs: `voltage[i]` 500 + i, `f_des[i]` 600 + i, `f_act[i]` 700 + i,
 //!   `a_meas[i]` 800 + i;
-//! - Real parameters 1000–1010;
+//! - Real parameters 1000–1012 (`q_drift` 1011 and `q_velocity` 1012 last in
+//!   `<ModelVariables>`);
 //! - Integer parameters: `law` 0, `seed` 1, `n_modes` 2, `adc_bits` 3, `signum_n` 4,
 //!   `estimator_force` 5, `input_timing` 6 (last in `<ModelVariables>`), `n_dev[i]` 100 + i;
 //! - Boolean parameters `sensor[i]` 100 + i; String parameters `design` 0, `tsk_inverse` 1,
@@ -13,7 +14,11 @@
 //!
 //! Outputs change only at samples inside `fmi2DoStep` (no direct feedthrough).
 
+use controller::Weights;
 use fmi2_export::{ValueRef, VariableSpec};
+
+/// The controller crate's default weights (the FMU's start values).
+const W: Weights = Weights::DEFAULT;
 
 pub const AG: ValueRef = 0;
 pub const A0: ValueRef = 100;
@@ -36,7 +41,9 @@ pub const R_WEIGHT: ValueRef = 1007;
 pub const GAMMA_G: ValueRef = 1008;
 pub const MHF_GAIN: ValueRef = 1009;
 pub const SIGNUM_K: ValueRef = 1010;
-pub const LAST_REAL_PARAM: ValueRef = SIGNUM_K;
+pub const Q_DRIFT: ValueRef = 1011;
+pub const Q_VELOCITY: ValueRef = 1012;
+pub const LAST_REAL_PARAM: ValueRef = Q_VELOCITY;
 
 /// Integer value references.
 pub const LAW: ValueRef = 0;
@@ -179,7 +186,7 @@ const REAL_PARAMS: [VariableSpec; 11] = [
     VariableSpec::real_parameter(
         "q_weight",
         Q_WEIGHT,
-        3e9,
+        W.q_accel,
         "",
         "LQG weight on each floor absolute acceleration (SI)",
     )
@@ -187,7 +194,7 @@ const REAL_PARAMS: [VariableSpec; 11] = [
     VariableSpec::real_parameter(
         "r_weight",
         R_WEIGHT,
-        0.0625,
+        W.r_force,
         "",
         "LQG weight on each per-device force (SI)",
     )
@@ -195,7 +202,7 @@ const REAL_PARAMS: [VariableSpec; 11] = [
     VariableSpec::real_parameter(
         "gamma_g",
         GAMMA_G,
-        25.0,
+        W.gamma_g,
         "",
         "Ratio of ground-acceleration to sensor-noise intensity for the Kalman filter",
     )
@@ -220,7 +227,7 @@ const REAL_PARAMS: [VariableSpec; 11] = [
 const INT_PARAMS: [VariableSpec; 6] = [
     VariableSpec::integer_parameter("law", LAW, 2, "Voltage law: 0 passive-off, 1 passive-on, 2 COC, 3 MCOC, 4 MaxMin, 5 TSKInv, 6 Lyapunov, 7 decentralised bang-bang, 8 maximum energy dissipation, 9 modulated homogeneous friction, 10 signum, 11 active").with_min(0.0).with_max(11.0),
     VariableSpec::integer_parameter("seed", SEED, 1, "Seed of the sensor noise"),
-    VariableSpec::integer_parameter("n_modes", N_MODES, 10, "Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation").with_min(1.0).with_max(20.0),
+    VariableSpec::integer_parameter("n_modes", N_MODES, controller::DEFAULT_MODES as i32, "Modes of the design model (state dimension 2*n_modes) when the design is computed at initialisation").with_min(1.0).with_max(20.0),
     VariableSpec::integer_parameter("adc_bits", ADC_BITS, 12, "A/D resolution in bits; 0 = no quantisation").with_min(0.0).with_max(24.0),
     VariableSpec::integer_parameter("signum_n", SIGNUM_N, 6, "Signum law N (eq. 4.23)").with_min(1.0).with_max(1000.0),
     VariableSpec::integer_parameter("estimator_force", ESTIMATOR_FORCE, 0, "Forces fed to the Kalman estimator: 0 measured f_meas, 1 desired f_des (thesis 4.34)").with_min(0.0).with_max(1.0),
@@ -259,6 +266,25 @@ const TIMING_PARAM: [VariableSpec; 1] = [VariableSpec::integer_parameter(
 .with_min(0.0)
 .with_max(1.0)];
 
+const WEIGHT_PARAMS: [VariableSpec; 2] = [
+    VariableSpec::real_parameter(
+        "q_drift",
+        Q_DRIFT,
+        W.q_drift,
+        "",
+        "LQG weight on each storey drift (SI, 1/m2)",
+    )
+    .with_min(0.0),
+    VariableSpec::real_parameter(
+        "q_velocity",
+        Q_VELOCITY,
+        W.q_velocity,
+        "",
+        "LQG weight on each storey drift velocity (SI, s2/m2)",
+    )
+    .with_min(0.0),
+];
+
 const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] {
     let mut out = [IN_AG[0]; N];
     let (mut k, mut p) = (0, 0);
@@ -275,7 +301,7 @@ const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] 
     out
 }
 
-const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3 + 1;
+const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3 + 1 + 2;
 
 /// All variables, in the order of the XML.
 pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
@@ -294,4 +320,5 @@ pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
     &SENSOR,
     &DESIGN_PARAM,
     &TIMING_PARAM,
+    &WEIGHT_PARAMS,
 ]);

@@ -3,8 +3,8 @@
 //!
 //! ```text
 //! cosim design --out design.json [--layout 2,2,2,2,2,2,2,2,2,1,1,1,1,1,1,1,0,0,0,0]
-//!              [--sensors 2,4,6,8,10,12,14,16,18,20] [--weights q=3e9,r=0.0625,gamma=25]
-//!              [--modes 5] [--dt 0.005]
+//!              [--sensors 2,4,6,8,10,12,14,16,18,20] [--weights q=3e9,r=0.125,gamma=0.2,drift=2e13]
+//!              [--modes 20] [--dt 0.005]
 //! ```
 
 use crate::design::{compute_gains, DesignFile};
@@ -22,7 +22,8 @@ pub struct DesignArgs {
     pub layout: Option<String>,
     /// Floors with accelerometers, comma separated; default 2,4,…,20.
     pub sensors: Option<String>,
-    /// LQG weights `q=…,r=…,gamma=…` (any subset; defaults 3e9, 1/16, 25).
+    /// LQG weights `q=…,r=…,gamma=…,drift=…,velocity=…` (any subset; defaults
+    /// [`Weights::default`]).
     pub weights: Option<String>,
     /// Modes of the design model.
     pub modes: usize,

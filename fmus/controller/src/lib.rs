@@ -46,10 +46,12 @@ pub const DEFAULT_SENSORS: [bool; N] = {
     m
 };
 
-/// Default number of modes of the design model (state dimension 2 × 10 = 20): with the
-/// Table 3-4 layout 8 modes are the least that control well through El Centro
-/// (docs/controller.md, "Design order"); 10 leave a margin.
-pub const DEFAULT_MODES: usize = 10;
+/// Default number of modes of the design model: all 20 (state dimension 40). With the
+/// thesis' acceleration-only weights 8 modes are the least that control the Table 3-4 layout
+/// well through El Centro (docs/controller.md, "Design order"); with the drift weight of the
+/// default [`Weights`] a truncated design excites its truncated modes (the weight study,
+/// docs/controller.md "Weights"), the full one does not.
+pub const DEFAULT_MODES: usize = 20;
 
 /// Default control period \[s\].
 pub const DEFAULT_DT: f64 = 0.005;

@@ -68,11 +68,21 @@ impl Weights {
         q_drift: 0.0,
         q_velocity: 0.0,
     };
+
+    /// The default: the design chosen by the weight study (`cosim lqg-weights`,
+    /// docs/controller.md "Weights"), with [`crate::DEFAULT_MODES`] modes.
+    pub const DEFAULT: Self = Self {
+        q_accel: 3e9,
+        r_force: 0.125,
+        gamma_g: 0.2,
+        q_drift: 2e13,
+        q_velocity: 0.0,
+    };
 }
 
 impl Default for Weights {
     fn default() -> Self {
-        Self::THESIS
+        Self::DEFAULT
     }
 }
 
@@ -120,10 +130,11 @@ pub fn design(
         return Err("the sensor mask selects no floor".into());
     }
     let q = [w.q_accel, w.q_drift, w.q_velocity];
-    if !(w.r_force > 0.0 && w.gamma_g > 0.0)
-        || !q.iter().all(|q| q.is_finite() && *q >= 0.0)
-        || !q.iter().any(|&q| q > 0.0)
-    {
+    let valid = w.r_force > 0.0
+        && w.gamma_g > 0.0
+        && q.iter().all(|q| q.is_finite() && *q >= 0.0)
+        && q.iter().any(|&q| q > 0.0);
+    if !valid {
         return Err(format!(
             "weights: r and gamma must be > 0, the q's >= 0 and one of them > 0: {w:?}"
         ));

@@ -260,11 +260,10 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
     s
 }
 
-/// Modes of the LQG design model in the study: 10 (20 states, J17), the controller's
-/// default. With the truncated modes' force-feedthrough residual in the design model
-/// (docs/controller.md, "Design order") 8 or more modes control the Table 3-4 layout as
-/// well as all 20 (active LQG, El Centro 1.0: 2.84 m/s² peak with 10, 2.87 with 20).
-pub const STUDY_MODES: i32 = 10;
+/// Modes of the LQG design model in the study: the controller's default
+/// ([`controller::DEFAULT_MODES`], all 20: 40 states, J17), which its default weights (with
+/// the storey-drift weight) need; docs/controller.md, "Weights".
+pub const STUDY_MODES: i32 = controller::DEFAULT_MODES as i32;
 
 /// The controller's instance name.
 pub const CONTROLLER: &str = "ctrl";

@@ -154,7 +154,7 @@ pub struct Evaluated {
     pub variant: Variant,
     /// J1–J17 per case (in the order of [`Inputs::cases`]).
     pub criteria: Vec<Criteria>,
-    /// Wall time of the runs [s].
+    /// Wall time of the runs \[s\].
     pub wall: f64,
 }
 

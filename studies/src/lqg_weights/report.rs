@@ -78,23 +78,20 @@ pub fn write(o: &Outcome, out: &Path, note: &str) -> Result<Files, String> {
         );
         let _ = writeln!(md, "| {} |", cells.join(" | "));
     }
-    match o.chosen {
-        Some(k) => {
-            let e = &o.candidates[k].1;
-            let _ = writeln!(
-                md,
-                "\nChosen: candidate {} ({}), max(J1, J2, J4, J5) = {:.4}: {}.",
-                k + 1,
-                label(&o.candidates[k].0),
-                e.margin(),
-                if e.admissible() {
-                    "admissible"
-                } else {
-                    "NOT admissible (no candidate of the grid is)"
-                }
-            );
-        }
-        None => {}
+    if let Some(k) = o.chosen {
+        let e = &o.candidates[k].1;
+        let _ = writeln!(
+            md,
+            "\nChosen: candidate {} ({}), max(J1, J2, J4, J5) = {:.4}: {}.",
+            k + 1,
+            label(&o.candidates[k].0),
+            e.margin(),
+            if e.admissible() {
+                "admissible"
+            } else {
+                "NOT admissible (no candidate of the grid is)"
+            }
+        );
     }
     write_file(out.join("candidates.csv"), &csv, &mut files)?;
     write_file(out.join("candidates.md"), &md, &mut files)?;

@@ -15,7 +15,8 @@ pub struct DesignArgs {
     /// Floors with accelerometers, comma separated; default 2,4,…,20.
     #[arg(long)]
     pub sensors: Option<String>,
-    /// LQG weights `q=…,r=…,gamma=…` (any subset; defaults 3e9, 1/16, 25).
+    /// LQG weights `q=…,r=…,gamma=…,drift=…,velocity=…` (any subset; defaults: the
+    /// controller's, docs/controller.md "Weights").
     #[arg(long)]
     pub weights: Option<String>,
     /// Modes of the design model.
