@@ -9,9 +9,10 @@
 //! For each candidate and case: J1–J6 (normalised by the uncontrolled responses: the
 //! normalisers file for the records, the uncontrolled reference on the same synthetic
 //! motion), the worst case over all cases, and whether it is **admissible**: J1, J2, J4 and
-//! J5 below 1 in every case. The chosen design is the candidate with the smallest
-//! `max(J1, J2, J4, J5)` over the cases (admissible exactly when that is below 1), ties to
-//! the earlier candidate; the tables say whether it is admissible. Optionally the semi-active
+//! J5 below 1 in every case. The chosen design is the candidate with the smallest **excess**
+//! `Σ_cases Σ_{J1,J2,J4,J5} max(0, J − 1)` (0 exactly for the admissible ones), then the
+//! smallest **margin** `max(J1, J2, J4, J5)` over the cases, ties to the earlier candidate;
+//! the tables say whether it is admissible. Optionally the semi-active
 //! laws (COC, MCOC, MaxMin, …: the same primary controller) run with the first candidate
 //! (put the old design first) and the chosen one.
 
@@ -176,6 +177,14 @@ impl Evaluated {
             .fold(f64::NEG_INFINITY, f64::max)
     }
 
+    /// `Σ max(0, J − 1)` of J1, J2, J4, J5 over the cases.
+    pub fn excess(&self) -> f64 {
+        self.criteria
+            .iter()
+            .flat_map(|c| BOUNDED.iter().map(move |&j| (c[j] - 1.0).max(0.0)))
+            .sum()
+    }
+
     /// J1, J2, J4 and J5 below 1 in every case.
     pub fn admissible(&self) -> bool {
         self.margin() < 1.0
@@ -187,7 +196,8 @@ impl Evaluated {
 pub struct Outcome {
     /// Every candidate with its active system's criteria.
     pub candidates: Vec<(Candidate, Evaluated)>,
-    /// Index of the chosen candidate (the smallest margin; see [`Evaluated::admissible`]).
+    /// Index of the chosen candidate (the smallest excess, then margin; see
+    /// [`Evaluated::admissible`]).
     pub chosen: Option<usize>,
     /// The semi-active laws with the first candidate's design and with the chosen one (when
     /// there is one): (law, first, chosen).
@@ -215,12 +225,17 @@ pub fn evaluate(variant: Variant, design: &Design, inputs: &Inputs) -> Result<Ev
     })
 }
 
-/// The candidate with the smallest margin (module docs); None only without candidates.
+/// The candidate with the smallest excess, then margin (module docs); None only without
+/// candidates.
 pub fn choose(candidates: &[(Candidate, Evaluated)]) -> Option<usize> {
+    let key = |e: &Evaluated| (e.excess(), e.margin());
     candidates
         .iter()
         .enumerate()
-        .min_by(|a, b| a.1 .1.margin().total_cmp(&b.1 .1.margin()))
+        .min_by(|a, b| {
+            let (ka, kb) = (key(&a.1 .1), key(&b.1 .1));
+            ka.0.total_cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+        })
         .map(|(k, _)| k)
 }
 

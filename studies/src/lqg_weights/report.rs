@@ -43,10 +43,11 @@ pub fn write(o: &Outcome, out: &Path, note: &str) -> Result<Files, String> {
     );
     let mut md = format!(
         "# LQG weight study: the active system's worst case over {} cases\n\n{note}\n\n\
-         Admissible: J1, J2, J4 and J5 below 1 in every case; the chosen candidate is the \
-         one with the smallest max(J1, J2, J4, J5) over the cases.\n\n\
-         | # | q | q_drift | q_velocity | r | γ_g | modes | sensors | {} | max(J1,J2,J4,J5) | admissible |\n\
-         |---|---|---|---|---|---|---|---|{}---|---|\n",
+         Admissible: J1, J2, J4 and J5 below 1 in every case. Excess: the sum over the cases \
+         of max(0, J − 1) for J1, J2, J4, J5 (0 when admissible); margin: their largest value \
+         over the cases. The chosen candidate has the smallest excess, then margin.\n\n\
+         | # | q | q_drift | q_velocity | r | γ_g | modes | sensors | {} | excess | margin | admissible |\n\
+         |---|---|---|---|---|---|---|---|{}---|---|---|\n",
         o.cases.len(),
         J.join(" | "),
         "---|".repeat(6)
@@ -67,6 +68,7 @@ pub fn write(o: &Outcome, out: &Path, note: &str) -> Result<Files, String> {
         let chosen = o.chosen == Some(k);
         let mut cells = prefix.clone();
         cells.extend(j6(&e.worst()));
+        cells.push(format!("{:.4}", e.excess()));
         cells.push(format!("{:.4}", e.margin()));
         cells.push(
             match (e.admissible(), chosen) {
@@ -82,9 +84,10 @@ pub fn write(o: &Outcome, out: &Path, note: &str) -> Result<Files, String> {
         let e = &o.candidates[k].1;
         let _ = writeln!(
             md,
-            "\nChosen: candidate {} ({}), max(J1, J2, J4, J5) = {:.4}: {}.",
+            "\nChosen: candidate {} ({}), excess {:.4}, max(J1, J2, J4, J5) = {:.4}: {}.",
             k + 1,
             label(&o.candidates[k].0),
+            e.excess(),
             e.margin(),
             if e.admissible() {
                 "admissible"

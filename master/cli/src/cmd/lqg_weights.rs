@@ -164,9 +164,10 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
     if let Some(k) = outcome.chosen {
         let (c, e) = &outcome.candidates[k];
         println!(
-            "chosen: candidate {} ({}), max(J1, J2, J4, J5) = {:.4}{}",
+            "chosen: candidate {} ({}), excess {:.4}, max(J1, J2, J4, J5) = {:.4}{}",
             k + 1,
             lw::label(c),
+            e.excess(),
             e.margin(),
             if e.admissible() {
                 ""
