@@ -184,3 +184,55 @@ fn design_file_round_trip_and_recompute() {
     assert!(rel <= 1e-9);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn drift_and_velocity_weights_enter_the_regulator_riccati_equation() {
+    // Only drift and drift-velocity weights (no acceleration term: Ñ = 0, R̃ = R): the
+    // regulator's P must solve AᵀP + PA − PBR⁻¹BᵀP + q_d C_dᵀC_d + q_v C_vᵀC_v = 0 with the
+    // drifts built here floor by floor from the mode shapes (d_i = x_i − x_{i−1}, x_0 = 0).
+    let dm = model(6);
+    let r = dm.omega.len();
+    let w = Weights {
+        q_accel: 0.0,
+        q_drift: 2e13,
+        q_velocity: 3e11,
+        ..Weights::default()
+    };
+    let l = lqg::design(&dm, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &w, DEFAULT_DT).unwrap();
+    let mut cd = DMatrix::zeros(20, 2 * r);
+    let mut cv = DMatrix::zeros(20, 2 * r);
+    for i in 0..20 {
+        for k in 0..r {
+            let below = if i == 0 { 0.0 } else { dm.phi[(i - 1, k)] };
+            cd[(i, k)] = dm.phi[(i, k)] - below;
+            cv[(i, r + k)] = dm.phi[(i, k)] - below;
+        }
+    }
+    let q = cd.transpose() * &cd * w.q_drift + cv.transpose() * &cv * w.q_velocity;
+    let b = &dm.bf * DesignModel::kf(&DEFAULT_LAYOUT);
+    let m = b.ncols();
+    let p = &l.regulator.x;
+    let res = dm.a.transpose() * p + p * &dm.a - p * &b * b.transpose() * p / w.r_force + &q;
+    let rel = res.norm() / q.norm();
+    println!("drift/velocity-weighted CARE residual {rel:.2e} ({m} inputs)");
+    assert!(rel < 1e-8, "{rel}");
+    assert!(l.regulator_abscissa < 0.0);
+    // K = R⁻¹BᵀP (no cross term).
+    let k = b.transpose() * p / w.r_force;
+    assert!((&k - &l.k).norm() <= 1e-9 * k.norm());
+    // A design with no q at all is refused.
+    let none = Weights {
+        q_accel: 0.0,
+        q_drift: 0.0,
+        q_velocity: 0.0,
+        ..Weights::default()
+    };
+    assert!(lqg::design(&dm, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &none, DEFAULT_DT).is_err());
+}
+
+#[test]
+fn weights_of_older_design_files_read_without_drift_terms() {
+    let w: Weights =
+        serde_json::from_str(r#"{"q_accel": 3e9, "r_force": 0.0625, "gamma_g": 25.0}"#).unwrap();
+    assert_eq!(w, Weights::THESIS);
+}
