@@ -124,6 +124,15 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
     let settings = Settings::new(a.step, a.control_step, Some(records), &root);
     settings.control_multiple()?;
     let synthetic: Vec<f64> = list(&a.synthetic, "synthetic")?;
+    if let Some(x) = synthetic.iter().find(|&&x| {
+        !bm::synthetic_cases()
+            .iter()
+            .any(|c| (c.scale - x).abs() < 1e-9)
+    }) {
+        return Err(format!(
+            "--synthetic: {x} is not an intensity of the synthetic cases (0.5, 1.0, 1.5)"
+        ));
+    }
     let synthetic: Vec<bm::Case> = bm::synthetic_cases()
         .into_iter()
         .filter(|c| synthetic.iter().any(|&s| (s - c.scale).abs() < 1e-9))
