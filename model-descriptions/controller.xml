@@ -565,7 +565,7 @@
       <Real min="0" start="0.125"/></ScalarVariable>
     <!-- 170 --><ScalarVariable name="gamma_g" valueReference="1008" causality="parameter" variability="fixed" initial="exact"
       description="Ratio of ground-acceleration to sensor-noise intensity for the Kalman filter">
-      <Real min="0" start="0.2"/></ScalarVariable>
+      <Real min="0" start="25"/></ScalarVariable>
     <!-- 171 --><ScalarVariable name="mhf_gain" valueReference="1009" causality="parameter" variability="fixed" initial="exact"
       description="Modulated homogeneous friction gain g_n per device">
       <Real unit="N/m" min="0" start="50000000"/></ScalarVariable>

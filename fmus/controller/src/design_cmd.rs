@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! cosim design --out design.json [--layout 2,2,2,2,2,2,2,2,2,1,1,1,1,1,1,1,0,0,0,0]
-//!              [--sensors 2,4,6,8,10,12,14,16,18,20] [--weights q=3e9,r=0.125,gamma=0.2,drift=2e13]
+//!              [--sensors 2,4,6,8,10,12,14,16,18,20] [--weights q=3e9,r=0.125,gamma=25,drift=2e13]
 //!              [--modes 20] [--dt 0.005]
 //! ```
 

@@ -69,12 +69,13 @@ impl Weights {
         q_velocity: 0.0,
     };
 
-    /// The default: the design chosen by the weight study (`cosim lqg-weights`,
-    /// docs/controller.md "Weights"), with [`crate::DEFAULT_MODES`] modes.
+    /// The default: candidate 24 of the weight study (`cosim lqg-weights`,
+    /// docs/controller.md "Weights"), with [`crate::DEFAULT_MODES`] modes: the thesis's q and
+    /// γ_g, r doubled, a storey-drift weight.
     pub const DEFAULT: Self = Self {
         q_accel: 3e9,
         r_force: 0.125,
-        gamma_g: 0.2,
+        gamma_g: 25.0,
         q_drift: 2e13,
         q_velocity: 0.0,
     };
