@@ -3,8 +3,8 @@
 //!
 //! ```text
 //! cosim design --out design.json [--layout 2,2,2,2,2,2,2,2,2,1,1,1,1,1,1,1,0,0,0,0]
-//!              [--sensors 2,4,6,8,10,12,14,16,18,20] [--weights q=3e9,r=0.0625,gamma=25]
-//!              [--modes 5] [--dt 0.005]
+//!              [--sensors 2,4,6,8,10,12,14,16,18,20] [--weights q=3e9,r=0.125,gamma=25,drift=2e13]
+//!              [--modes 20] [--dt 0.005]
 //! ```
 
 use crate::design::{compute_gains, DesignFile};
@@ -22,7 +22,8 @@ pub struct DesignArgs {
     pub layout: Option<String>,
     /// Floors with accelerometers, comma separated; default 2,4,…,20.
     pub sensors: Option<String>,
-    /// LQG weights `q=…,r=…,gamma=…` (any subset; defaults 3e9, 1/16, 25).
+    /// LQG weights `q=…,r=…,gamma=…,drift=…,velocity=…` (any subset; defaults
+    /// [`Weights::default`]).
     pub weights: Option<String>,
     /// Modes of the design model.
     pub modes: usize,
@@ -59,7 +60,13 @@ pub fn parse_weights(s: &str) -> Result<Weights, String> {
             "q" => w.q_accel = v,
             "r" => w.r_force = v,
             "gamma" => w.gamma_g = v,
-            other => return Err(format!("weights: unknown key {other:?} (q, r, gamma)")),
+            "drift" => w.q_drift = v,
+            "velocity" => w.q_velocity = v,
+            other => {
+                return Err(format!(
+                    "weights: unknown key {other:?} (q, r, gamma, drift, velocity)"
+                ))
+            }
         }
     }
     Ok(w)
@@ -90,7 +97,7 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
         .collect();
     Ok(format!(
         "design model: {} modes (state dimension {}), frequencies [Hz] {}\n\
-         devices {} in {} storeys, {} sensors, weights q={} r={} gamma={}, dt={} s\n\
+         devices {} in {} storeys, {} sensors, weights q={} r={} gamma={} drift={} velocity={}, dt={} s\n\
          regulator CARE residual {:.2e}, closed-loop abscissa {:.4} 1/s\n\
          estimator CARE residual {:.2e}, observer abscissa {:.4} 1/s\n\
          wrote {}",
@@ -103,6 +110,8 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
         w.q_accel,
         w.r_force,
         w.gamma_g,
+        w.q_drift,
+        w.q_velocity,
         args.dt,
         g.checks.regulator_residual,
         g.checks.regulator_abscissa,

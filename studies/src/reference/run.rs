@@ -31,6 +31,8 @@ pub struct Settings {
     /// Newmark (γ, β) of the frame instead of average acceleration (an experiment with
     /// numerical damping, [`building::Simulator::set_newmark_mut`]); None: (1/2, 1/4).
     pub newmark: Option<(f64, f64)>,
+    /// The primary controller's LQG design.
+    pub design: control::Design,
 }
 
 impl Settings {
@@ -45,6 +47,7 @@ impl Settings {
             tsk_inverse: root.join("fmus/controller-fmu/resources/tskinv-inverse.json"),
             layout: systems::DEFAULT_LAYOUT,
             newmark: None,
+            design: control::Design::default(),
         }
     }
 
@@ -129,7 +132,13 @@ pub fn run_observed(
         plant.voltage = [v; N_FLOORS];
     }
     let mut ctrl = match law {
-        Some(c) => Some(control::build(c, &s.layout, s.dt_control, &s.tsk_inverse)?),
+        Some(c) => Some(control::build(
+            c,
+            &s.layout,
+            &s.design,
+            s.dt_control,
+            &s.tsk_inverse,
+        )?),
         None => None,
     };
     // the step grid: N full steps and, if h does not divide the record, a shorter last one
