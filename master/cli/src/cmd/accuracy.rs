@@ -2,6 +2,7 @@
 //! studies around it (its convergence in h, J1–J6 against the control step, the
 //! co-simulation's coupling error).
 
+use super::number_list;
 use clap::Args;
 use cosim_studies::benchmark::{self as bm, sources, systems::Variant};
 use cosim_studies::reference::study::{self, Inputs};
@@ -77,16 +78,6 @@ pub struct AccuracyArgs {
     pub out: PathBuf,
 }
 
-fn list(s: &str, what: &str) -> Result<Vec<f64>, String> {
-    s.split(',')
-        .map(|x| {
-            x.trim()
-                .parse::<f64>()
-                .map_err(|_| format!("--{what}: {x:?} is not a number"))
-        })
-        .collect()
-}
-
 /// Run the study and print the files written.
 pub fn run(a: AccuracyArgs) -> Result<(), String> {
     let systems = a
@@ -139,18 +130,21 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
         a.cases
     );
     let files = match a.study.as_str() {
-        "convergence" => {
-            study::convergence(&systems, &list(&a.steps, "steps")?, a.control_step, &inputs)?
-                .write(
-                    &a.out,
-                    "convergence",
-                    "The monolithic reference's convergence in its step h",
-                    &note,
-                )?
-        }
+        "convergence" => study::convergence(
+            &systems,
+            &number_list(&a.steps, "steps")?,
+            a.control_step,
+            &inputs,
+        )?
+        .write(
+            &a.out,
+            "convergence",
+            "The monolithic reference's convergence in its step h",
+            &note,
+        )?,
         "rate" => study::rate(
             &systems,
-            &list(&a.control_steps, "control-steps")?,
+            &number_list(&a.control_steps, "control-steps")?,
             a.reference_step,
             (a.coupling_step > 0.0).then_some(a.coupling_step),
             &inputs,
@@ -169,7 +163,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
                 .collect::<Result<Vec<_>, _>>()?;
             study::coupling(
                 &systems,
-                &list(&a.steps, "steps")?,
+                &number_list(&a.steps, "steps")?,
                 &algorithms,
                 a.control_step,
                 a.reference_step,
@@ -195,7 +189,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
                 &systems,
                 &inputs.cases,
                 &s,
-                &list(&a.output_steps, "output-steps")?,
+                &number_list(&a.output_steps, "output-steps")?,
             )?
             .write(
                 &a.out,

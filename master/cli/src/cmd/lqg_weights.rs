@@ -2,6 +2,7 @@
 //! reference (active system through the ten records and the synthetic motion; see
 //! `cosim_studies::lqg_weights`). The defaults are the grid of results/benchmark/lqg-weights.
 
+use super::number_list;
 use clap::Args;
 use cosim_studies::benchmark::{self as bm, sources, systems};
 use cosim_studies::lqg_weights::{self as lw, Grid, Inputs, SensorSet};
@@ -61,26 +62,15 @@ pub struct LqgWeightsArgs {
     pub out: PathBuf,
 }
 
-fn list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>, String> {
-    s.split(',')
-        .filter(|x| !x.trim().is_empty())
-        .map(|x| {
-            x.trim()
-                .parse::<T>()
-                .map_err(|_| format!("--{what}: {x:?} is not a number"))
-        })
-        .collect()
-}
-
 /// Run the study and print the files written.
 pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
     let grid = Grid {
-        q_accel: list(&a.q, "q")?,
-        q_drift: list(&a.q_drift, "q-drift")?,
-        q_velocity: list(&a.q_velocity, "q-velocity")?,
-        r_force: list(&a.r, "r")?,
-        gamma_g: list(&a.gamma, "gamma")?,
-        modes: list(&a.modes, "modes")?,
+        q_accel: number_list(&a.q, "q")?,
+        q_drift: number_list(&a.q_drift, "q-drift")?,
+        q_velocity: number_list(&a.q_velocity, "q-velocity")?,
+        r_force: number_list(&a.r, "r")?,
+        gamma_g: number_list(&a.gamma, "gamma")?,
+        modes: number_list(&a.modes, "modes")?,
         sensors: a
             .sensors
             .split(',')
@@ -123,7 +113,7 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
     let root = bm::repo_root();
     let settings = Settings::new(a.step, a.control_step, Some(records), &root);
     settings.control_multiple()?;
-    let synthetic: Vec<f64> = list(&a.synthetic, "synthetic")?;
+    let synthetic: Vec<f64> = number_list(&a.synthetic, "synthetic")?;
     if let Some(x) = synthetic.iter().find(|&&x| {
         !bm::synthetic_cases()
             .iter()

@@ -15,6 +15,19 @@ pub mod validate;
 
 use std::path::PathBuf;
 
+/// A comma-separated list of numbers (`--steps 0.005,0.001`), empty entries skipped; a bad
+/// entry names its option (`what`, without the dashes).
+pub(crate) fn number_list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>, String> {
+    s.split(',')
+        .filter(|x| !x.trim().is_empty())
+        .map(|x| {
+            x.trim()
+                .parse::<T>()
+                .map_err(|_| format!("--{what}: {x:?} is not a number"))
+        })
+        .collect()
+}
+
 /// The settings of the iterated Gauss–Seidel exchange (`--algorithm iterated-gauss-seidel`).
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct IterationArgs {
