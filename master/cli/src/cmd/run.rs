@@ -96,7 +96,7 @@ pub fn run(a: RunArgs) -> Result<(), String> {
     let names: Vec<&str> = cols.iter().map(String::as_str).collect();
     let sink: Box<dyn std::io::Write> = match &result {
         Some(r) => Box::new(std::io::BufWriter::new(r.create()?)),
-        None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
+        None => Box::new(std::io::BufWriter::new(cosim_master::io::StdoutSink::new())),
     };
     let mut w = CsvWriter::with_text_columns(sink, &names, &sim.text_columns())
         .map_err(|e| e.to_string())?;

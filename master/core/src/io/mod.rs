@@ -5,7 +5,9 @@ pub mod input;
 pub mod locate;
 pub mod output;
 pub mod result_file;
+pub mod stdout;
 
 pub use input::{isclose, InputTable};
 pub use output::{format_repr, CsvWriter};
 pub use result_file::ResultFile;
+pub use stdout::StdoutSink;

@@ -94,7 +94,7 @@ pub fn run(a: &RunArgs) -> Result<RunStats> {
         Some(p) => Box::new(std::io::BufWriter::new(
             std::fs::File::create(p).map_err(|e| Error::io("", p, e))?,
         )),
-        None => Box::new(std::io::BufWriter::new(std::io::stdout())),
+        None => Box::new(std::io::BufWriter::new(crate::io::StdoutSink::new())),
     };
     let mut csv = CsvObserver::new(sink, a.decimate);
     let st = ex.run(&record, &mut [&mut csv])?;
