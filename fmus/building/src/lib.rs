@@ -7,6 +7,8 @@
 //!   plastic hinges at both ends;
 //! - [`frame`]: assembly, P-Δ, the linear model (M, C, K, r, G, floor DOFs);
 //! - [`modal`]: undamped modes and Rayleigh damping;
+//! - [`monitor_truth`]: tangent frequencies, tangent storey stiffness and hinge state per
+//!   storey (the truth for structural health monitoring);
 //! - [`banded`]: banded Cholesky;
 //! - [`newmark`]: Newmark average acceleration with Newton iterations (and a snapshot of the
 //!   committed state, to take a step again with other loads);
@@ -25,6 +27,7 @@ pub mod frame;
 pub mod geometry;
 pub mod hinge;
 pub mod modal;
+pub mod monitor_truth;
 pub mod newmark;
 pub mod pushover;
 pub mod response;

@@ -163,6 +163,11 @@ impl Tracker {
         Self::rms(self.sum_shear2, self.duration)
     }
 
+    /// Peak so far of the curvature ductility of each member end (element order).
+    pub fn hinge_peaks(&self) -> &[[f64; 2]] {
+        &self.hinge_peak
+    }
+
     /// max_{t,j} μ_j.
     pub fn peak_ductility(&self) -> f64 {
         Self::max_of(self.hinge_peak.as_flattened())
