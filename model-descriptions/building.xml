@@ -11,6 +11,10 @@
   communication step, which is split into Newmark steps no longer than step_size. Outputs are
   the state at the end of the last step: no direct feedthrough.
   All outputs are per frame (half the building's seismic mass).
+  Monitoring truth (vr 801-805, 821-840, 861-880; Integer 3, 4, 101-120, 201-220): tangent
+  frequencies of the first 5 lateral modes and tangent storey stiffness of the equivalent
+  shear model from the hinge states of the last step, hinge state per storey
+  (docs/building.md, "Monitoring truth"); computed only when read.
 -->
 <fmiModelDescription
   fmiVersion="2.0"
@@ -42,6 +46,8 @@
     <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
   </UnitDefinitions>
 
   <LogCategories>
@@ -354,6 +360,180 @@
       <Integer start="5" min="2" max="50"/></ScalarVariable>
     <!-- 150 --><ScalarVariable name="p_delta" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Include the P-Delta geometric stiffness of the gravity loads">
       <Boolean start="false"/></ScalarVariable>
+    <!-- 151 --><ScalarVariable name="f_tangent[1]" valueReference="801" causality="output" variability="discrete" initial="calculated" description="Tangent frequency (hinge states of the last step) of lateral mode 1">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 152 --><ScalarVariable name="f_tangent[2]" valueReference="802" causality="output" variability="discrete" initial="calculated" description="Tangent frequency (hinge states of the last step) of lateral mode 2">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 153 --><ScalarVariable name="f_tangent[3]" valueReference="803" causality="output" variability="discrete" initial="calculated" description="Tangent frequency (hinge states of the last step) of lateral mode 3">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 154 --><ScalarVariable name="f_tangent[4]" valueReference="804" causality="output" variability="discrete" initial="calculated" description="Tangent frequency (hinge states of the last step) of lateral mode 4">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 155 --><ScalarVariable name="f_tangent[5]" valueReference="805" causality="output" variability="discrete" initial="calculated" description="Tangent frequency (hinge states of the last step) of lateral mode 5">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 156 --><ScalarVariable name="k_tangent[1]" valueReference="821" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 1">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 157 --><ScalarVariable name="k_tangent[2]" valueReference="822" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 2">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 158 --><ScalarVariable name="k_tangent[3]" valueReference="823" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 3">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 159 --><ScalarVariable name="k_tangent[4]" valueReference="824" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 4">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 160 --><ScalarVariable name="k_tangent[5]" valueReference="825" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 5">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 161 --><ScalarVariable name="k_tangent[6]" valueReference="826" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 6">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 162 --><ScalarVariable name="k_tangent[7]" valueReference="827" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 7">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 163 --><ScalarVariable name="k_tangent[8]" valueReference="828" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 8">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 164 --><ScalarVariable name="k_tangent[9]" valueReference="829" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 9">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 165 --><ScalarVariable name="k_tangent[10]" valueReference="830" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 10">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 166 --><ScalarVariable name="k_tangent[11]" valueReference="831" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 11">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 167 --><ScalarVariable name="k_tangent[12]" valueReference="832" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 12">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 168 --><ScalarVariable name="k_tangent[13]" valueReference="833" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 13">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 169 --><ScalarVariable name="k_tangent[14]" valueReference="834" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 14">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 170 --><ScalarVariable name="k_tangent[15]" valueReference="835" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 15">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 171 --><ScalarVariable name="k_tangent[16]" valueReference="836" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 16">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 172 --><ScalarVariable name="k_tangent[17]" valueReference="837" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 17">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 173 --><ScalarVariable name="k_tangent[18]" valueReference="838" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 18">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 174 --><ScalarVariable name="k_tangent[19]" valueReference="839" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 19">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 175 --><ScalarVariable name="k_tangent[20]" valueReference="840" causality="output" variability="discrete" initial="calculated" description="Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey 20">
+      <Real unit="N/m"/></ScalarVariable>
+    <!-- 176 --><ScalarVariable name="storey_peak_ductility[1]" valueReference="861" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 1">
+      <Real/></ScalarVariable>
+    <!-- 177 --><ScalarVariable name="storey_peak_ductility[2]" valueReference="862" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 2">
+      <Real/></ScalarVariable>
+    <!-- 178 --><ScalarVariable name="storey_peak_ductility[3]" valueReference="863" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 3">
+      <Real/></ScalarVariable>
+    <!-- 179 --><ScalarVariable name="storey_peak_ductility[4]" valueReference="864" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 4">
+      <Real/></ScalarVariable>
+    <!-- 180 --><ScalarVariable name="storey_peak_ductility[5]" valueReference="865" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 5">
+      <Real/></ScalarVariable>
+    <!-- 181 --><ScalarVariable name="storey_peak_ductility[6]" valueReference="866" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 6">
+      <Real/></ScalarVariable>
+    <!-- 182 --><ScalarVariable name="storey_peak_ductility[7]" valueReference="867" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 7">
+      <Real/></ScalarVariable>
+    <!-- 183 --><ScalarVariable name="storey_peak_ductility[8]" valueReference="868" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 8">
+      <Real/></ScalarVariable>
+    <!-- 184 --><ScalarVariable name="storey_peak_ductility[9]" valueReference="869" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 9">
+      <Real/></ScalarVariable>
+    <!-- 185 --><ScalarVariable name="storey_peak_ductility[10]" valueReference="870" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 10">
+      <Real/></ScalarVariable>
+    <!-- 186 --><ScalarVariable name="storey_peak_ductility[11]" valueReference="871" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 11">
+      <Real/></ScalarVariable>
+    <!-- 187 --><ScalarVariable name="storey_peak_ductility[12]" valueReference="872" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 12">
+      <Real/></ScalarVariable>
+    <!-- 188 --><ScalarVariable name="storey_peak_ductility[13]" valueReference="873" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 13">
+      <Real/></ScalarVariable>
+    <!-- 189 --><ScalarVariable name="storey_peak_ductility[14]" valueReference="874" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 14">
+      <Real/></ScalarVariable>
+    <!-- 190 --><ScalarVariable name="storey_peak_ductility[15]" valueReference="875" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 15">
+      <Real/></ScalarVariable>
+    <!-- 191 --><ScalarVariable name="storey_peak_ductility[16]" valueReference="876" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 16">
+      <Real/></ScalarVariable>
+    <!-- 192 --><ScalarVariable name="storey_peak_ductility[17]" valueReference="877" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 17">
+      <Real/></ScalarVariable>
+    <!-- 193 --><ScalarVariable name="storey_peak_ductility[18]" valueReference="878" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 18">
+      <Real/></ScalarVariable>
+    <!-- 194 --><ScalarVariable name="storey_peak_ductility[19]" valueReference="879" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 19">
+      <Real/></ScalarVariable>
+    <!-- 195 --><ScalarVariable name="storey_peak_ductility[20]" valueReference="880" causality="output" variability="continuous" initial="calculated" description="Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i = 20">
+      <Real/></ScalarVariable>
+    <!-- 196 --><ScalarVariable name="active_hinges[1]" valueReference="101" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 1">
+      <Integer/></ScalarVariable>
+    <!-- 197 --><ScalarVariable name="active_hinges[2]" valueReference="102" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 2">
+      <Integer/></ScalarVariable>
+    <!-- 198 --><ScalarVariable name="active_hinges[3]" valueReference="103" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 3">
+      <Integer/></ScalarVariable>
+    <!-- 199 --><ScalarVariable name="active_hinges[4]" valueReference="104" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 4">
+      <Integer/></ScalarVariable>
+    <!-- 200 --><ScalarVariable name="active_hinges[5]" valueReference="105" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 5">
+      <Integer/></ScalarVariable>
+    <!-- 201 --><ScalarVariable name="active_hinges[6]" valueReference="106" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 6">
+      <Integer/></ScalarVariable>
+    <!-- 202 --><ScalarVariable name="active_hinges[7]" valueReference="107" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 7">
+      <Integer/></ScalarVariable>
+    <!-- 203 --><ScalarVariable name="active_hinges[8]" valueReference="108" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 8">
+      <Integer/></ScalarVariable>
+    <!-- 204 --><ScalarVariable name="active_hinges[9]" valueReference="109" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 9">
+      <Integer/></ScalarVariable>
+    <!-- 205 --><ScalarVariable name="active_hinges[10]" valueReference="110" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 10">
+      <Integer/></ScalarVariable>
+    <!-- 206 --><ScalarVariable name="active_hinges[11]" valueReference="111" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 11">
+      <Integer/></ScalarVariable>
+    <!-- 207 --><ScalarVariable name="active_hinges[12]" valueReference="112" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 12">
+      <Integer/></ScalarVariable>
+    <!-- 208 --><ScalarVariable name="active_hinges[13]" valueReference="113" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 13">
+      <Integer/></ScalarVariable>
+    <!-- 209 --><ScalarVariable name="active_hinges[14]" valueReference="114" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 14">
+      <Integer/></ScalarVariable>
+    <!-- 210 --><ScalarVariable name="active_hinges[15]" valueReference="115" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 15">
+      <Integer/></ScalarVariable>
+    <!-- 211 --><ScalarVariable name="active_hinges[16]" valueReference="116" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 16">
+      <Integer/></ScalarVariable>
+    <!-- 212 --><ScalarVariable name="active_hinges[17]" valueReference="117" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 17">
+      <Integer/></ScalarVariable>
+    <!-- 213 --><ScalarVariable name="active_hinges[18]" valueReference="118" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 18">
+      <Integer/></ScalarVariable>
+    <!-- 214 --><ScalarVariable name="active_hinges[19]" valueReference="119" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 19">
+      <Integer/></ScalarVariable>
+    <!-- 215 --><ScalarVariable name="active_hinges[20]" valueReference="120" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step among the columns of storey i and the beams of floor i, i = 20">
+      <Integer/></ScalarVariable>
+    <!-- 216 --><ScalarVariable name="yielded_hinges[1]" valueReference="201" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 1">
+      <Integer/></ScalarVariable>
+    <!-- 217 --><ScalarVariable name="yielded_hinges[2]" valueReference="202" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 2">
+      <Integer/></ScalarVariable>
+    <!-- 218 --><ScalarVariable name="yielded_hinges[3]" valueReference="203" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 3">
+      <Integer/></ScalarVariable>
+    <!-- 219 --><ScalarVariable name="yielded_hinges[4]" valueReference="204" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 4">
+      <Integer/></ScalarVariable>
+    <!-- 220 --><ScalarVariable name="yielded_hinges[5]" valueReference="205" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 5">
+      <Integer/></ScalarVariable>
+    <!-- 221 --><ScalarVariable name="yielded_hinges[6]" valueReference="206" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 6">
+      <Integer/></ScalarVariable>
+    <!-- 222 --><ScalarVariable name="yielded_hinges[7]" valueReference="207" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 7">
+      <Integer/></ScalarVariable>
+    <!-- 223 --><ScalarVariable name="yielded_hinges[8]" valueReference="208" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 8">
+      <Integer/></ScalarVariable>
+    <!-- 224 --><ScalarVariable name="yielded_hinges[9]" valueReference="209" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 9">
+      <Integer/></ScalarVariable>
+    <!-- 225 --><ScalarVariable name="yielded_hinges[10]" valueReference="210" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 10">
+      <Integer/></ScalarVariable>
+    <!-- 226 --><ScalarVariable name="yielded_hinges[11]" valueReference="211" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 11">
+      <Integer/></ScalarVariable>
+    <!-- 227 --><ScalarVariable name="yielded_hinges[12]" valueReference="212" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 12">
+      <Integer/></ScalarVariable>
+    <!-- 228 --><ScalarVariable name="yielded_hinges[13]" valueReference="213" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 13">
+      <Integer/></ScalarVariable>
+    <!-- 229 --><ScalarVariable name="yielded_hinges[14]" valueReference="214" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 14">
+      <Integer/></ScalarVariable>
+    <!-- 230 --><ScalarVariable name="yielded_hinges[15]" valueReference="215" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 15">
+      <Integer/></ScalarVariable>
+    <!-- 231 --><ScalarVariable name="yielded_hinges[16]" valueReference="216" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 16">
+      <Integer/></ScalarVariable>
+    <!-- 232 --><ScalarVariable name="yielded_hinges[17]" valueReference="217" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 17">
+      <Integer/></ScalarVariable>
+    <!-- 233 --><ScalarVariable name="yielded_hinges[18]" valueReference="218" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 18">
+      <Integer/></ScalarVariable>
+    <!-- 234 --><ScalarVariable name="yielded_hinges[19]" valueReference="219" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 19">
+      <Integer/></ScalarVariable>
+    <!-- 235 --><ScalarVariable name="yielded_hinges[20]" valueReference="220" causality="output" variability="discrete" initial="calculated" description="Member ends that have yielded so far among the columns of storey i and the beams of floor i, i = 20">
+      <Integer/></ScalarVariable>
+    <!-- 236 --><ScalarVariable name="active_hinges_total" valueReference="3" causality="output" variability="discrete" initial="calculated" description="Member ends yielding in the last step (all members)">
+      <Integer/></ScalarVariable>
+    <!-- 237 --><ScalarVariable name="tangent_status" valueReference="4" causality="output" variability="discrete" initial="calculated" description="0, or the sum of: 1 tangent not positive definite (k_tangent 0), 2 fewer than 5 lateral modes (missing f_tangent 0), 4 a storey drift not positive (its k_tangent 0)">
+      <Integer/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -475,6 +655,93 @@
       <Unknown index="136" dependencies=""/>
       <Unknown index="137" dependencies=""/>
       <Unknown index="138" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies=""/>
+      <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies=""/>
+      <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="22"/>
@@ -594,6 +861,93 @@
       <Unknown index="136"/>
       <Unknown index="137"/>
       <Unknown index="138"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,16 +8,23 @@
 //! held (zero-order hold) over the communication step; the outputs are the state at
 //! t + h. A changed sub-step length refactors the initial matrix (no cost when the
 //! communication step stays the same).
+//!
+//! The monitoring truth (`building::monitor_truth`: tangent frequencies, tangent storey
+//! stiffness, hinge state per storey) is computed lazily: on the first read of one of its
+//! outputs after a step, kept for the rest of that step, and reused as long as the set of
+//! yielding hinge ends is the same as at the last evaluation (the truth is a function of that
+//! set alone). A run that does not read these outputs pays nothing for them.
 
 pub mod variables;
 
+use building::monitor_truth::{self as mt, HingeSummary, Monitor, Truth};
 use building::{response, FloorResponse, Frame, Params, Settings, Simulator, Tracker};
 use fmi2_export::{
     Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start, ValueRef,
     VariableSpec,
 };
 use std::collections::HashMap;
-use std::sync::{Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 use variables as vr;
 
 const N_REAL_PARAMS: usize = (vr::GRAVITY - vr::DAMPING_RATIO + 1) as usize;
@@ -28,6 +35,78 @@ struct Running {
     sim: Simulator,
     tracker: Tracker,
     response: FloorResponse,
+    /// Derived from the state on demand: not part of the saved state.
+    #[serde(skip)]
+    truth: TruthCache,
+}
+
+/// The monitoring truth of the current step (filled on the first read) and of the last
+/// evaluation (by its active set).
+#[derive(Debug, Clone, Default)]
+struct TruthCache {
+    now: OnceLock<Arc<(Vec<u8>, Truth)>>,
+    hinges: OnceLock<HingeSummary>,
+    last: Option<Arc<(Vec<u8>, Truth)>>,
+}
+
+impl TruthCache {
+    /// Forget the values of the step (called before the state changes).
+    fn advance(&mut self) {
+        if let Some(v) = self.now.take() {
+            self.last = Some(v);
+        }
+        self.hinges.take();
+    }
+}
+
+impl Running {
+    fn truth(&self) -> Truth {
+        self.truth
+            .now
+            .get_or_init(|| {
+                let frame = &self.sim.frame;
+                let monitor = monitor_cached(frame);
+                let mask = mt::active_masks(&self.sim.elements);
+                if mask.iter().all(|&m| m == 0) {
+                    return Arc::new((mask, monitor.elastic));
+                }
+                match &self.truth.last {
+                    Some(last) if last.0 == mask => last.clone(),
+                    _ => {
+                        let t = monitor.evaluate(frame, &mask);
+                        Arc::new((mask, t))
+                    }
+                }
+            })
+            .1
+    }
+
+    fn hinges(&self) -> &HingeSummary {
+        self.truth.hinges.get_or_init(|| {
+            HingeSummary::of(
+                &self.sim.frame,
+                &self.sim.elements,
+                Some(self.tracker.hinge_peaks()),
+            )
+        })
+    }
+}
+
+/// The fixed parts of the monitoring truth by the parameters (load pattern, elastic truth).
+fn monitor_cached(frame: &Frame) -> Arc<Monitor> {
+    type Cache = Mutex<HashMap<String, Arc<Monitor>>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    // every parameter, exactly (Debug of f64 round-trips)
+    let key = format!("{:?}", frame.params);
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    if let Some(m) = cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+        return m;
+    }
+    let m = Arc::new(Monitor::new(frame));
+    if let Ok(mut c) = cache.lock() {
+        c.insert(key, m.clone());
+    }
+    m
 }
 
 /// The FMU's model.
@@ -100,6 +179,64 @@ impl BuildingFmu {
         (vr::DAMPING_RATIO..=vr::GRAVITY)
             .contains(&v)
             .then(|| (v - vr::DAMPING_RATIO) as usize)
+    }
+
+    /// A monitoring-truth Real output: `Ok(None)` if `v` is not one.
+    fn truth_output(&self, v: ValueRef) -> ModelResult<Option<f64>> {
+        let in_range = |base: ValueRef, n: ValueRef| {
+            (base + 1..=base + n)
+                .contains(&v)
+                .then(|| (v - base - 1) as usize)
+        };
+        let (f, k, mu) = (
+            in_range(vr::F_TANGENT0, mt::N_MODES as ValueRef),
+            in_range(vr::K_TANGENT0, 20),
+            in_range(vr::STOREY_DUCTILITY0, 20),
+        );
+        if f.is_none() && k.is_none() && mu.is_none() {
+            return Ok(None);
+        }
+        let truth = match &self.running {
+            Some(run) if mu.is_some() => return Ok(mu.map(|i| run.hinges().peak_ductility[i])),
+            Some(run) => run.truth(),
+            // before initialization: at rest, no hinge has yielded
+            None if mu.is_some() => return Ok(Some(0.0)),
+            None => monitor_cached(&Frame::benchmark(self.params()?)).elastic,
+        };
+        Ok(f.map(|i| truth.frequencies[i])
+            .or_else(|| k.map(|i| truth.storey_stiffness[i])))
+    }
+
+    /// A monitoring-truth Integer output: `Ok(None)` if `v` is not one.
+    fn truth_integer(&self, v: ValueRef) -> ModelResult<Option<i32>> {
+        let family = |base: ValueRef| {
+            (base + 1..=base + 20)
+                .contains(&v)
+                .then(|| (v - base - 1) as usize)
+        };
+        let (a, y) = (family(vr::ACTIVE_HINGES0), family(vr::YIELDED_HINGES0));
+        if a.is_none() && y.is_none() && !matches!(v, vr::ACTIVE_HINGES_TOTAL | vr::TANGENT_STATUS)
+        {
+            return Ok(None);
+        }
+        let Some(run) = &self.running else {
+            return Ok(Some(if v == vr::TANGENT_STATUS {
+                monitor_cached(&Frame::benchmark(self.params()?))
+                    .elastic
+                    .status
+            } else {
+                0
+            }));
+        };
+        if v == vr::TANGENT_STATUS {
+            return Ok(Some(run.truth().status));
+        }
+        let h = run.hinges();
+        Ok(Some(match (a, y) {
+            (Some(i), _) => h.active[i],
+            (_, Some(i)) => h.yielded[i],
+            _ => h.active_total,
+        }))
     }
 
     fn output(&self, v: ValueRef) -> Option<f64> {
@@ -216,6 +353,7 @@ impl Fmi2Model for BuildingFmu {
             sim,
             tracker: Tracker::new(n_el),
             response,
+            truth: TruthCache::default(),
         }));
         Ok(())
     }
@@ -226,6 +364,7 @@ impl Fmi2Model for BuildingFmu {
             .running
             .as_mut()
             .ok_or_else(|| ModelError::new("fmi2DoStep before fmi2ExitInitializationMode"))?;
+        run.truth.advance();
         let n = ((h / step_size) * (1.0 - 1e-12)).ceil().max(1.0);
         let dt = h / n;
         run.sim
@@ -247,10 +386,13 @@ impl Fmi2Model for BuildingFmu {
             _ if (vr::F0 + 1..=vr::F0 + 20).contains(&v) => {
                 Ok(self.forces[(v - vr::F0 - 1) as usize])
             }
-            _ => Self::param_index(v)
+            _ => match Self::param_index(v)
                 .map(|i| self.reals[i])
                 .or_else(|| self.output(v))
-                .ok_or_else(|| no_var("Real", v)),
+            {
+                Some(x) => Ok(x),
+                None => self.truth_output(v)?.ok_or_else(|| no_var("Real", v)),
+            },
         }
     }
 
@@ -279,7 +421,7 @@ impl Fmi2Model for BuildingFmu {
                 .map_or(0, |r| response::plastic_connections(&r.sim) as i32)),
             vr::DAMPING_MODE_I => Ok(self.damping_modes.0),
             vr::DAMPING_MODE_J => Ok(self.damping_modes.1),
-            _ => Err(no_var("Integer", v)),
+            _ => self.truth_integer(v)?.ok_or_else(|| no_var("Integer", v)),
         }
     }
 

@@ -5,8 +5,15 @@
 //! - Real inputs: `ag` 0, `f[i]` 100 + i;
 //! - Real outputs: `a[i]` 200 + i, `x[i]` 300 + i, `v[i]` 400 + i, `d[i]` 500 + i,
 //!   `dv[i]` 600 + i, `base_shear` 700, running peaks, norms and damage 701–715;
+//! - monitoring truth (Real outputs): `f_tangent[k]` 800 + k (k = 1…5), `k_tangent[i]`
+//!   820 + i, `storey_peak_ductility[i]` 860 + i;
 //! - Real parameters 1000–1008; Integer: output `plastic_connections` 0, parameters
-//!   `damping_mode_i` 1, `damping_mode_j` 2; Boolean parameter `p_delta` 0.
+//!   `damping_mode_i` 1, `damping_mode_j` 2, outputs `active_hinges_total` 3,
+//!   `tangent_status` 4, `active_hinges[i]` 100 + i, `yielded_hinges[i]` 200 + i;
+//!   Boolean parameter `p_delta` 0.
+//!
+//! The monitoring truth (`building::monitor_truth`) is computed only when one of its
+//! outputs is read, once per step (and per set of yielding hinge ends).
 //!
 //! Outputs are the state at the end of the last step (computed with the inputs held over
 //! that step): no output depends directly on an input (no direct feedthrough), so a
@@ -40,6 +47,12 @@ pub const INPUT_ENERGY: ValueRef = 713;
 pub const DAMPING_ENERGY: ValueRef = 714;
 pub const DEVICE_ENERGY: ValueRef = 715;
 pub const LAST_OUTPUT: ValueRef = DEVICE_ENERGY;
+/// Monitoring truth: `f_tangent[k]` = `F_TANGENT0 + k`, k = 1…5.
+pub const F_TANGENT0: ValueRef = 800;
+/// `k_tangent[i]` = `K_TANGENT0 + i`.
+pub const K_TANGENT0: ValueRef = 820;
+/// `storey_peak_ductility[i]` = `STOREY_DUCTILITY0 + i`.
+pub const STOREY_DUCTILITY0: ValueRef = 860;
 
 pub const DAMPING_RATIO: ValueRef = 1000;
 pub const POST_YIELD_RATIO: ValueRef = 1001;
@@ -55,18 +68,47 @@ pub const GRAVITY: ValueRef = 1008;
 pub const PLASTIC_CONNECTIONS: ValueRef = 0;
 pub const DAMPING_MODE_I: ValueRef = 1;
 pub const DAMPING_MODE_J: ValueRef = 2;
+pub const ACTIVE_HINGES_TOTAL: ValueRef = 3;
+pub const TANGENT_STATUS: ValueRef = 4;
+/// `active_hinges[i]` = `ACTIVE_HINGES0 + i`.
+pub const ACTIVE_HINGES0: ValueRef = 100;
+/// `yielded_hinges[i]` = `YIELDED_HINGES0 + i`.
+pub const YIELDED_HINGES0: ValueRef = 200;
 /// Boolean value references.
 pub const P_DELTA: ValueRef = 0;
 
 /// 20 rows of a per-floor family: `name[i]`, vr `base + i`.
 macro_rules! family {
     ($mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal) => {
+        family!(@rows VariableSpec::$mk, $name, $base, $unit, $desc;
+            1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20)
+    };
+    (fn $mk:path, $name:literal, $base:expr, $unit:literal, $desc:literal) => {
         family!(@rows $mk, $name, $base, $unit, $desc;
             1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20)
     };
-    (@rows $mk:ident, $name:literal, $base:expr, $unit:literal, $desc:literal; $($i:literal)*) => {
-        [$(VariableSpec::$mk(concat!($name, "[", $i, "]"), $base + $i, $unit, concat!($desc, " ", $i)),)*]
+    (@rows $mk:path, $name:literal, $base:expr, $unit:literal, $desc:literal; $($i:literal)*) => {
+        [$($mk(concat!($name, "[", $i, "]"), $base + $i, $unit, concat!($desc, " ", $i)),)*]
     };
+}
+
+/// A discrete Integer output (the unit argument is unused: Integers carry none).
+const fn integer_output(
+    name: &'static str,
+    value_reference: ValueRef,
+    _unit: &'static str,
+    description: &'static str,
+) -> VariableSpec {
+    VariableSpec::real(
+        name,
+        value_reference,
+        C::Output,
+        V::Discrete,
+        Some(I::Calculated),
+        Start::None,
+        description,
+    )
+    .with_type(ScalarType::Integer)
 }
 
 const SCALAR_IN: [VariableSpec; 1] = [VariableSpec::real_input(
@@ -256,7 +298,53 @@ const PARAMS: [VariableSpec; 12] = [
     VariableSpec::boolean_parameter("p_delta", P_DELTA, false, "Include the P-Delta geometric stiffness of the gravity loads"),
 ];
 
-const N_VARS: usize = 1 + 20 * 6 + 16 + 1 + 12;
+const F_TANGENT: [VariableSpec; 5] = family!(@rows VariableSpec::real_discrete_output,
+    "f_tangent", F_TANGENT0, "Hz",
+    "Tangent frequency (hinge states of the last step) of lateral mode"; 1 2 3 4 5);
+const K_TANGENT: [VariableSpec; 20] = family!(
+    real_discrete_output,
+    "k_tangent",
+    K_TANGENT0,
+    "N/m",
+    "Tangent stiffness of the equivalent shear model (first-mode load pattern, hinge states of the last step) of storey"
+);
+const STOREY_DUCTILITY: [VariableSpec; 20] = family!(
+    real_output,
+    "storey_peak_ductility",
+    STOREY_DUCTILITY0,
+    "",
+    "Peak so far of the curvature ductility over the columns of storey i and the beams of floor i, i ="
+);
+const ACTIVE_HINGES: [VariableSpec; 20] = family!(
+    fn integer_output,
+    "active_hinges",
+    ACTIVE_HINGES0,
+    "",
+    "Member ends yielding in the last step among the columns of storey i and the beams of floor i, i ="
+);
+const YIELDED_HINGES: [VariableSpec; 20] = family!(
+    fn integer_output,
+    "yielded_hinges",
+    YIELDED_HINGES0,
+    "",
+    "Member ends that have yielded so far among the columns of storey i and the beams of floor i, i ="
+);
+const INT_TRUTH: [VariableSpec; 2] = [
+    integer_output(
+        "active_hinges_total",
+        ACTIVE_HINGES_TOTAL,
+        "",
+        "Member ends yielding in the last step (all members)",
+    ),
+    integer_output(
+        "tangent_status",
+        TANGENT_STATUS,
+        "",
+        "0, or the sum of: 1 tangent not positive definite (k_tangent 0), 2 fewer than 5 lateral modes (missing f_tangent 0), 4 a storey drift not positive (its k_tangent 0)",
+    ),
+];
+
+const N_VARS: usize = 1 + 20 * 6 + 16 + 1 + 12 + 5 + 20 * 4 + 2;
 
 const fn concat(parts: &[&[VariableSpec]]) -> [VariableSpec; N_VARS] {
     let mut out = [SCALAR_IN[0]; N_VARS];
@@ -285,6 +373,12 @@ static ALL: [VariableSpec; N_VARS] = concat(&[
     &SCALAR_OUT,
     &INT_OUT,
     &PARAMS,
+    &F_TANGENT,
+    &K_TANGENT,
+    &STOREY_DUCTILITY,
+    &ACTIVE_HINGES,
+    &YIELDED_HINGES,
+    &INT_TRUTH,
 ]);
 
 /// Every variable of the FMU, in the order of `<ModelVariables>`.
