@@ -14,11 +14,16 @@
 //! `K_t = K_0`, the initial stiffness of [`crate::modal`]. Everything below is a function of
 //! the active set A alone, which is what makes caching by A exact.
 //!
-//! **Tangent frequencies.** As in [`crate::modal`]: the massless rotations o are condensed
-//! statically, `K* = K_mm − K_mo K_oo⁻¹ K_om`, and `(M_m^{-1/2} K* M_m^{-1/2}) y = ω² y`.
-//! A mode is lateral when its share of kinetic energy on the horizontal DOFs, `Σ_horiz y_p²`
-//! (y of unit length), is ≥ ½. The outputs are `f_k = √max(ω_k², 0) / 2π` of the first
-//! [`N_MODES`] lateral modes in ascending frequency.
+//! **Tangent frequencies.** The undamped modes of `K_t φ = ω² M φ`; a mode is lateral when
+//! its share of kinetic energy on the horizontal DOFs, `Σ_horiz m_i φ_i²` (φᵀ M φ = 1), is
+//! ≥ ½, as in [`crate::modal`]. The outputs are `f_k = ω_k / 2π` of the first [`N_MODES`]
+//! lateral modes in ascending frequency. They are computed by subspace iteration
+//! ([`subspace`]) with [`SUBSPACE`] vectors started from the elastic modes, on the banded
+//! Cholesky factor of `K_t` that also gives the storey stiffness, to a relative change of
+//! the eigenvalues ≤ 1e-12. If that does not converge (or `K_t` is not positive definite),
+//! the dense method of [`crate::modal`] is the fallback: the massless rotations o condensed
+//! statically, `K* = K_mm − K_mo K_oo⁻¹ K_om`, `(M_m^{-1/2} K* M_m^{-1/2}) y = ω² y`,
+//! `f = √max(ω², 0) / 2π`.
 //!
 //! **Tangent storey stiffness.** The equivalent shear model of the 20 floors above ground:
 //! with l the 20 floor horizontal DOFs and r every other DOF (B-1 sway, vertical
@@ -55,8 +60,15 @@ use crate::newmark::ElementState;
 use crate::pushover::Pattern;
 use nalgebra::DMatrix;
 
+pub mod subspace;
+
 /// Number of lateral tangent frequencies reported.
 pub const N_MODES: usize = 5;
+/// Vectors of the subspace iteration.
+pub const SUBSPACE: usize = 12;
+/// Relative change of the eigenvalues at which the subspace iteration stops.
+const SUBSPACE_TOL: f64 = 1e-12;
+const SUBSPACE_ITERATIONS: usize = 60;
 
 /// Status bit: the tangent stiffness is not positive definite.
 pub const STATUS_NOT_POSITIVE_DEFINITE: i32 = 1;
@@ -125,6 +137,10 @@ pub struct Monitor {
     massless: Vec<usize>,
     /// Positions in `massive` of the horizontal DOFs.
     horizontal: Vec<usize>,
+    /// Horizontal DOFs (all of them).
+    horizontal_dofs: Vec<usize>,
+    /// Start of the subspace iteration: the lowest elastic modes.
+    start: Vec<Vec<f64>>,
     /// The load pattern p (Σ p = 1 N) at index i − 1 = floor i.
     pub pattern: [f64; N_FLOORS],
     /// The truth with no hinge active.
@@ -142,10 +158,17 @@ impl Monitor {
             .filter(|(_, &i)| frame.influence[i] > 0.0)
             .map(|(p, _)| p)
             .collect();
+        let start = crate::modal::modes(frame)
+            .into_iter()
+            .take(SUBSPACE)
+            .map(|m| m.shape.as_slice().to_vec())
+            .collect();
         let mut m = Self {
             massive,
             massless,
             horizontal,
+            horizontal_dofs: (0..n).filter(|&i| frame.influence[i] > 0.0).collect(),
+            start,
             pattern: Pattern::FirstMode.forces(frame),
             elastic: Truth {
                 frequencies: [0.0; N_MODES],
@@ -160,13 +183,67 @@ impl Monitor {
     /// The truth for the active masks `active` (one per element of `frame`).
     pub fn evaluate(&self, frame: &Frame, active: &[u8]) -> Truth {
         let k = tangent_stiffness(frame, active);
-        let (frequencies, s1) = self.frequencies(frame, &k);
-        let (storey_stiffness, s2) = self.storey_stiffness(frame, k);
+        let Ok(chol) = BandCholesky::new(k.clone()) else {
+            let (frequencies, status) = self.frequencies_dense(frame, &k);
+            return Truth {
+                frequencies,
+                storey_stiffness: [0.0; N_FLOORS],
+                status: status | STATUS_NOT_POSITIVE_DEFINITE,
+            };
+        };
+        let (storey_stiffness, s2) = self.storey_stiffness(frame, &chol);
+        let (frequencies, s1) = match self.frequencies_subspace(frame, &chol) {
+            Some(f) => (f, 0),
+            None => self.frequencies_dense(frame, &k),
+        };
         Truth {
             frequencies,
             storey_stiffness,
             status: s1 | s2,
         }
+    }
+
+    /// The lateral frequencies by subspace iteration; `None` if it does not converge or
+    /// finds fewer than [`N_MODES`] lateral modes among the converged ones.
+    pub fn frequencies_subspace(
+        &self,
+        frame: &Frame,
+        chol: &BandCholesky,
+    ) -> Option<[f64; N_MODES]> {
+        let lateral = |phi: &[f64]| {
+            self.horizontal_dofs
+                .iter()
+                .map(|&i| frame.mass[i] * phi[i] * phi[i])
+                .sum::<f64>()
+                >= 0.5
+        };
+        let wanted = |r: &subspace::Ritz| {
+            r.vectors
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| lateral(v))
+                .nth(N_MODES - 1)
+                .map_or(usize::MAX - 2, |(j, _)| j + 1)
+        };
+        let ritz = subspace::lowest(
+            chol,
+            &frame.mass,
+            &self.start,
+            SUBSPACE_TOL,
+            SUBSPACE_ITERATIONS,
+            wanted,
+        )?;
+        let mut f = [0.0; N_MODES];
+        let omega2 = ritz
+            .values
+            .iter()
+            .zip(&ritz.vectors)
+            .filter(|(_, v)| lateral(v))
+            .map(|(l, _)| *l);
+        for (fk, l) in f.iter_mut().zip(omega2) {
+            *fk = l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI);
+        }
+        f.iter().all(|x| x.is_finite()).then_some(f)
     }
 
     /// The truth of the committed element states, `elastic` when no hinge is active.
@@ -177,7 +254,8 @@ impl Monitor {
         self.evaluate(frame, &active_masks(elements))
     }
 
-    fn frequencies(&self, frame: &Frame, k: &BandMatrix) -> ([f64; N_MODES], i32) {
+    /// The lateral frequencies by the dense method of [`crate::modal`] (the fallback).
+    pub fn frequencies_dense(&self, frame: &Frame, k: &BandMatrix) -> ([f64; N_MODES], i32) {
         let mut f = [0.0; N_MODES];
         let k = k.to_dense();
         let pick = |rows: &[usize], cols: &[usize]| {
@@ -217,10 +295,7 @@ impl Monitor {
         (f, status)
     }
 
-    fn storey_stiffness(&self, frame: &Frame, k: BandMatrix) -> ([f64; N_FLOORS], i32) {
-        let Ok(chol) = BandCholesky::new(k) else {
-            return ([0.0; N_FLOORS], STATUS_NOT_POSITIVE_DEFINITE);
-        };
+    fn storey_stiffness(&self, frame: &Frame, chol: &BandCholesky) -> ([f64; N_FLOORS], i32) {
         let mut x = vec![0.0; frame.n_dofs()];
         for (i, &d) in frame.floor_dofs.iter().enumerate() {
             x[d] = self.pattern[i];

@@ -2,6 +2,8 @@
 //! storey) against independent references: the modal analysis, a dense static condensation
 //! by nalgebra, the closed form of a shear building, and a strong-motion run.
 
+#![allow(clippy::needless_range_loop)] // index loops over modes and storeys read as the equations
+
 mod common;
 
 use building::element::Member;
@@ -53,6 +55,45 @@ fn elastic_frequencies_equal_the_modal_analysis() {
         let k0 = frame.k_initial().to_dense();
         let kt = mt::tangent_stiffness(&frame, &vec![0; frame.elements.len()]).to_dense();
         assert!((&kt - &k0).amax() < 1e-12 * k0.amax());
+    }
+}
+
+/// The subspace iteration against the dense eigensolution (condensation, all modes) for
+/// damaged states: softened columns, beams, and both in several storeys.
+#[test]
+fn subspace_frequencies_equal_the_dense_ones() {
+    let frame = Frame::benchmark(Params::default());
+    let mon = Monitor::new(&frame);
+    let cases: Vec<Vec<u8>> = vec![
+        masks(&frame, |m| matches!(m, Member::Column { storey: 3, .. })),
+        masks(
+            &frame,
+            |m| matches!(m, Member::Beam { level, .. } if level % 3 == 0),
+        ),
+        masks(&frame, |m| match m {
+            Member::Column { storey, line } => storey > 14 && line % 2 == 0,
+            Member::Beam { level, bay } => (6..12).contains(&level) && bay != 2,
+        }),
+        // every end of every member yielding: the lowest tangent the model has
+        vec![3; frame.elements.len()],
+    ];
+    for active in cases {
+        let t = mon.evaluate(&frame, &active);
+        let k = mt::tangent_stiffness(&frame, &active);
+        // the subspace iteration converged (the values are not the fallback's)
+        let chol = building::banded::BandCholesky::new(k.clone()).unwrap();
+        let sub = mon.frequencies_subspace(&frame, &chol).expect("converged");
+        assert_eq!(sub, t.frequencies);
+        let (dense, status) = mon.frequencies_dense(&frame, &k);
+        assert_eq!((t.status, status), (0, 0));
+        for k in 0..N_MODES {
+            assert!(
+                rel(t.frequencies[k], dense[k]) < 1e-9,
+                "mode {k}: {} vs {}",
+                t.frequencies[k],
+                dense[k]
+            );
+        }
     }
 }
 
