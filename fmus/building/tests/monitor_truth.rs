@@ -320,3 +320,20 @@ fn a_strong_record_drops_the_tangent_truth_while_hinges_yield() {
         assert_eq!(mon.evaluate_states(&sim.frame, &sim.elements), mon.elastic);
     }
 }
+
+/// A mechanism: with no hardening (post-yield ratio 0) and every member end yielding the
+/// tangent is singular; the truth stays finite and says so.
+#[test]
+fn a_singular_tangent_gives_finite_values_and_a_status() {
+    let frame = Frame::benchmark(Params {
+        post_yield_ratio: 0.0,
+        ..Params::default()
+    });
+    let mon = Monitor::new(&frame);
+    let t = mon.evaluate(&frame, &vec![3; frame.elements.len()]);
+    println!("{t:?}");
+    assert_ne!(t.status & mt::STATUS_NOT_POSITIVE_DEFINITE, 0);
+    assert!(t.storey_stiffness.iter().all(|&k| k == 0.0));
+    assert!(t.frequencies.iter().all(|f| f.is_finite() && *f >= 0.0));
+    assert!(t.frequencies[0] < 0.01 * mon.elastic.frequencies[0]);
+}
