@@ -1,8 +1,10 @@
 //! Where a generation's new layouts are evaluated.
 //!
 //! - [`Backend::Threads`]: in this process, the (layout, case) pairs shared dynamically by N
-//!   threads; each layout's objectives are the case maximum ([`super::evaluate::combine`]),
-//!   assembled in case order, so the result does not depend on N.
+//!   threads; a layout's LQG is designed once, by the first of its cases to start (the
+//!   others wait for it), and its design file removed after its last case; each layout's
+//!   objectives are the case maximum ([`super::evaluate::combine`]), assembled in case
+//!   order, so the result does not depend on N.
 //! - [`Backend::Dask`]: a Dask distributed cluster (a scheduler address, or a `LocalCluster`
 //!   the driver starts). The embedded Python driver ([`DRIVER`]) receives shards of layouts
 //!   and runs `cosim place eval --layouts …` on the workers as a subprocess of this same
@@ -17,13 +19,14 @@
 //! answers `DONE`.
 
 use super::chromosome::{key, parse_layout, Layout};
+use super::design::LayoutDesign;
 use super::evaluate::{combine, Evaluator, Outcome};
 use super::state::parse_outcome;
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 /// The Dask driver, embedded in the binary and written next to the campaign at run time.
 pub const DRIVER: &str = include_str!("place_dask.py");
@@ -112,6 +115,8 @@ pub fn evaluate_threads(
     let done = AtomicUsize::new(0);
     type Slot = Option<Result<[f64; 3], String>>;
     let slots: Mutex<Vec<Slot>> = Mutex::new((0..total).map(|_| None).collect());
+    type Design = Option<Arc<Result<LayoutDesign, String>>>;
+    let designs: Vec<Mutex<Design>> = layouts.iter().map(|_| Mutex::new(None)).collect();
     std::thread::scope(|s| {
         for _ in 0..jobs.clamp(1, total.max(1)) {
             s.spawn(|| loop {
@@ -120,9 +125,20 @@ pub fn evaluate_threads(
                     break;
                 }
                 let (l, c) = (k / nc, k % nc);
-                let r = ev.case_objectives(&layouts[l], c);
+                let design = {
+                    let mut d = designs[l].lock().expect("no panic while holding");
+                    d.get_or_insert_with(|| Arc::new(ev.design(&layouts[l])))
+                        .clone()
+                };
+                let r = match design.as_ref() {
+                    Ok(d) => ev.case_objectives_with(&layouts[l], c, d),
+                    Err(e) => Err(e.clone()),
+                };
+                drop(design);
                 slots.lock().expect("no panic while holding")[k] = Some(r);
                 if left[l].fetch_sub(1, Ordering::SeqCst) == 1 {
+                    // the last case of the layout: its design file goes
+                    *designs[l].lock().expect("no panic while holding") = None;
                     progress(done.fetch_add(1, Ordering::SeqCst) + 1, layouts.len());
                 }
             });

@@ -9,21 +9,28 @@
 //! each normalised by the uncontrolled response of the same case (the normalisers file, or
 //! the uncontrolled system co-simulated on the same cases).
 //!
-//! The controller redesigns its LQG for every layout at initialisation (`n_dev[i]` = the
-//! layout, accelerometers on floors 4, 8, 12, 16 and 20 only): active control drives ideal
-//! 1000 kN actuators (`law` = active, forces clipped at nᵢ·1000 kN), semi-active control the
-//! same LQG through clipped-optimal control (COC) of 1000 kN MR dampers.
+//! The LQG is designed for every layout (`n_dev[i]` = the layout, accelerometers on floors
+//! 4, 8, 12, 16 and 20 only), once per layout by [`super::design`] and handed to the
+//! controller FMU of each case as its design file: active control drives ideal 1000 kN
+//! actuators (`law` = active, forces clipped at nᵢ·1000 kN), semi-active control the same
+//! LQG through clipped-optimal control (COC) of 1000 kN MR dampers.
+//!
+//! The co-simulations use the exchange of [`Evaluator::algorithm`] (`cosim place
+//! --algorithm`; docs/placement.md has the measured choice).
 //!
 //! A run that fails (diverging, bad layout) is an [`Outcome::Failed`] with its message: the
 //! campaign records it and gives it the objectives [`PENALTY`].
 
 use super::chromosome::{key, Layout};
+use super::design::{Designer, LayoutDesign};
 use crate::benchmark::{self as bm, sources, systems, Case, CaseResult, Options};
 use crate::evaluation::{self as ev, Normalisers};
+use controller::Weights;
 use cosim_master::algorithm::Algorithm;
 use cosim_master::io::locate;
 use cosim_master::system::{SystemSpec, Value};
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// The accelerometer floors of the placement study.
 pub const SENSORS: [usize; 5] = [4, 8, 12, 16, 20];
@@ -76,8 +83,17 @@ impl Kind {
     }
 }
 
+/// The LQG weights of the placement study (the controller's default, set explicitly so that
+/// the design of [`super::design`] and the FMU's parameters agree by construction).
+pub const WEIGHTS: Weights = Weights::DEFAULT;
+
+/// The accelerometer mask of [`SENSORS`].
+pub fn sensor_mask() -> [bool; controller::N] {
+    std::array::from_fn(|i| SENSORS.contains(&(i + 1)))
+}
+
 /// The controlled system of `layout`: the benchmark builder's, with the placement study's
-/// accelerometers and device capacity.
+/// accelerometers, LQG weights and device capacity.
 pub fn system(kind: Kind, layout: &Layout, fmu_dir: &std::path::Path, h: f64) -> SystemSpec {
     let mut s = systems::build(systems::Variant::Controlled(kind.law()), layout, fmu_dir, h);
     let sensor_of =
@@ -104,6 +120,15 @@ pub fn system(kind: Kind, layout: &Layout, fmu_dir: &std::path::Path, h: f64) ->
         );
     }
     s.param(systems::CONTROLLER, "f_capacity", Value::Real(CAPACITY));
+    for (name, v) in [
+        ("q_weight", WEIGHTS.q_accel),
+        ("r_weight", WEIGHTS.r_force),
+        ("gamma_g", WEIGHTS.gamma_g),
+        ("q_drift", WEIGHTS.q_drift),
+        ("q_velocity", WEIGHTS.q_velocity),
+    ] {
+        s.param(systems::CONTROLLER, name, Value::Real(v));
+    }
     s.name = format!("{}-{}", kind.name(), key(layout));
     s
 }
@@ -121,6 +146,8 @@ pub struct Sources {
     pub normalisers: Option<PathBuf>,
     /// Base step h \[s\].
     pub step: f64,
+    /// The co-simulation exchange.
+    pub algorithm: Algorithm,
 }
 
 /// The result of one layout.
@@ -159,6 +186,10 @@ pub struct Evaluator {
     pub normalisers: Vec<Normalisers>,
     /// Base step \[s\].
     pub step: f64,
+    /// The co-simulation exchange.
+    pub algorithm: Algorithm,
+    /// The LQG design of a layout (shared by clones).
+    pub designer: Arc<Designer>,
 }
 
 impl Evaluator {
@@ -205,6 +236,13 @@ impl Evaluator {
             normaliser_file,
             normalisers: Vec::new(),
             step: src.step,
+            algorithm: src.algorithm,
+            designer: Arc::new(Designer::new(
+                systems::STUDY_MODES as usize,
+                sensor_mask(),
+                WEIGHTS,
+                src.step,
+            )),
         };
         let opts = e.options();
         let uncontrolled = match &e.normaliser_file {
@@ -237,7 +275,7 @@ impl Evaluator {
             cases: self.cases.clone(),
             jobs: 1,
             normalisers: self.normaliser_file.clone(),
-            algorithm: Algorithm::GaussSeidel,
+            algorithm: self.algorithm,
             progress: false,
         }
     }
@@ -261,7 +299,19 @@ impl Evaluator {
                 .join(","),
             "--step".into(),
             format!("{}", self.step),
+            "--algorithm".into(),
+            self.algorithm.name().into(),
         ];
+        if let Some(it) = self.algorithm.iteration() {
+            a.extend([
+                "--coupling-tolerance".into(),
+                format!("{:e}", it.rel_tol),
+                "--coupling-abs-tolerance".into(),
+                format!("{:e}", it.abs_tol),
+                "--max-iterations".into(),
+                it.max_iterations.to_string(),
+            ]);
+        }
         if let Some(f) = &self.normaliser_file {
             a.push("--normalisers".into());
             a.push(f.display().to_string());
@@ -269,19 +319,48 @@ impl Evaluator {
         a
     }
 
-    /// One case of `layout`: its full result (J1–J17 through [`CaseResult::criteria`]).
-    pub fn run_case(&self, layout: &Layout, case: usize) -> Result<CaseResult, String> {
+    /// The LQG design of `layout` (an error for a layout without devices).
+    pub fn design(&self, layout: &Layout) -> Result<LayoutDesign, String> {
         if layout.iter().sum::<u32>() == 0 {
             return Err("the layout has no device".into());
         }
-        let spec = system(self.kind, layout, &self.fmu_dir, self.step);
+        self.designer.design(layout)
+    }
+
+    /// One case of `layout` with its design: the full result (J1–J17 through
+    /// [`CaseResult::criteria`]).
+    pub fn run_case_with(
+        &self,
+        layout: &Layout,
+        case: usize,
+        design: &LayoutDesign,
+    ) -> Result<CaseResult, String> {
+        let mut spec = system(self.kind, layout, &self.fmu_dir, self.step);
+        spec.param(
+            systems::CONTROLLER,
+            "design",
+            Value::String(design.path().display().to_string()),
+        );
         bm::run_case(&spec, &self.cases[case], &self.options())
             .map_err(|e| format!("{}: {e}", self.cases[case].id))
     }
 
-    /// J1–J3 of one case (errors for non-finite values).
-    pub fn case_objectives(&self, layout: &Layout, case: usize) -> Result<[f64; 3], String> {
-        let r = self.run_case(layout, case)?;
+    /// One case of `layout`, designed for this case alone.
+    pub fn run_case(&self, layout: &Layout, case: usize) -> Result<CaseResult, String> {
+        let d = self
+            .design(layout)
+            .map_err(|e| format!("{}: {e}", self.cases[case].id))?;
+        self.run_case_with(layout, case, &d)
+    }
+
+    /// J1–J3 of one case with its design (errors for non-finite values).
+    pub fn case_objectives_with(
+        &self,
+        layout: &Layout,
+        case: usize,
+        design: &LayoutDesign,
+    ) -> Result<[f64; 3], String> {
+        let r = self.run_case_with(layout, case, design)?;
         let j = r.criteria(&self.normalisers[case]);
         let o = [j[0], j[1], j[2]];
         if o.iter().any(|v| !v.is_finite()) {
@@ -290,18 +369,22 @@ impl Evaluator {
         Ok(o)
     }
 
-    /// The worst case over every case of `layout`, cases run one after the other.
+    /// The worst case over every case of `layout`, cases run one after the other on one
+    /// design.
     pub fn evaluate(&self, layout: &Layout) -> Outcome {
-        let per_case: Result<Vec<[f64; 3]>, String> = (0..self.cases.len())
-            .map(|c| self.case_objectives(layout, c))
-            .collect();
+        let per_case = self.design(layout).and_then(|d| {
+            (0..self.cases.len())
+                .map(|c| self.case_objectives_with(layout, c, &d))
+                .collect()
+        });
         combine(per_case)
     }
 
-    /// Full J1–J17 per case and the worst case, for a reported layout.
+    /// Full J1–J17 per case (one design), for a reported layout.
     pub fn criteria(&self, layout: &Layout) -> Result<Vec<CaseResult>, String> {
+        let d = self.design(layout)?;
         (0..self.cases.len())
-            .map(|c| self.run_case(layout, c))
+            .map(|c| self.run_case_with(layout, c, &d))
             .collect()
     }
 }

@@ -7,6 +7,7 @@
 //!   uncontrolled responses) through the benchmark systems with the LQG redesigned for the
 //!   layout (active: ideal actuators; semi-active: LQG + clipped-optimal control of MR
 //!   dampers);
+//! - [`design`]: the layout's LQG designed once and handed to every case's controller FMU;
 //! - [`campaign`]: the ask/tell loop with the memo of evaluated layouts;
 //! - [`state`]: the state on disk after every generation (atomic), the random state;
 //! - [`backend`]: evaluations on local threads or on a Dask cluster (`cosim place eval`
@@ -21,6 +22,7 @@ pub mod backend;
 pub mod campaign;
 pub mod chromosome;
 pub mod count;
+pub mod design;
 pub mod evaluate;
 pub mod picks;
 pub mod plots;

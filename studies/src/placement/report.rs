@@ -140,7 +140,7 @@ pub fn write_criteria(c: &Campaign, jobs: usize) -> Result<Vec<PathBuf>, String>
     )
 }
 
-/// The case results of one layout, cases on `jobs` threads, in case order.
+/// The case results of one layout (one design), cases on `jobs` threads, in case order.
 pub fn criteria_parallel(
     ev: &Evaluator,
     l: &Layout,
@@ -148,6 +148,7 @@ pub fn criteria_parallel(
 ) -> Result<Vec<crate::benchmark::CaseResult>, String> {
     use std::sync::atomic::{AtomicUsize, Ordering};
     let n = ev.cases.len();
+    let design = ev.design(l)?;
     let next = AtomicUsize::new(0);
     let slots = std::sync::Mutex::new((0..n).map(|_| None).collect::<Vec<_>>());
     std::thread::scope(|s| {
@@ -157,7 +158,7 @@ pub fn criteria_parallel(
                 if k >= n {
                     break;
                 }
-                let r = ev.run_case(l, k);
+                let r = ev.run_case_with(l, k, &design);
                 slots.lock().expect("no panic while holding")[k] = Some(r);
             });
         }
