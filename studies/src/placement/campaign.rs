@@ -104,6 +104,7 @@ impl Settings {
         let cases: Vec<&str> = ev.cases.iter().map(|c| c.id.as_str()).collect();
         v.push(("cases".into(), cases.join(",")));
         v.push(("step".into(), format!("{}", ev.step)));
+        v.push(("exchange".into(), ev.algorithm.describe()));
         v
     }
 
@@ -274,7 +275,11 @@ impl<'a> Campaign<'a> {
             if k == "generations" {
                 continue;
             }
-            let was = state.setting(&k).unwrap_or("");
+            // a state written before the exchange was a setting ran plain Gauss–Seidel
+            let was = state.setting(&k).unwrap_or(match k.as_str() {
+                "exchange" => "gauss-seidel",
+                _ => "",
+            });
             if was != v {
                 return Err(format!(
                     "{}: the campaign was started with {k} = {was}, this run has {v}",

@@ -57,6 +57,12 @@ pub struct SourceArgs {
     /// Base step h [s] (also the controller's sample period).
     #[arg(long, default_value_t = 0.005)]
     pub step: f64,
+    /// The co-simulation exchange: iterated-gauss-seidel (the benchmark's default),
+    /// gauss-seidel or jacobi (docs/placement.md, "Exchange").
+    #[arg(long, default_value = "iterated-gauss-seidel")]
+    pub algorithm: cosim_master::algorithm::Algorithm,
+    #[command(flatten)]
+    pub iteration: super::IterationArgs,
 }
 
 /// Where the evaluations run.
@@ -215,6 +221,10 @@ fn evaluator(s: &SourceArgs) -> Result<Evaluator, String> {
             fmus: s.fmus.clone(),
             normalisers: s.normalisers.clone(),
             step: s.step,
+            algorithm: s
+                .algorithm
+                .with_options(&s.iteration.options())
+                .map_err(|e| e.to_string())?,
         },
     )
 }
