@@ -6,6 +6,8 @@ record cases cut to their first 3 s) run
   * on a Dask LocalCluster of two workers (`--dask-local 2`: the workers run `cosim place
     eval` shards),
   * killed with SIGKILL after its first generation and resumed,
+  * on a Dask LocalCluster of two workers, one of which is killed with SIGKILL while a shard
+    is running on it (the shard is rerun elsewhere),
 
 must end with the same state file (population, objectives as f64 bits, memo) and the same
 fronts, byte for byte. Also: the final front is non-dominated and its objectives are the
@@ -166,3 +168,80 @@ def test_eval_shard_reproduces_the_memo_and_reports_failures(cosim, dist_dir, re
     lines = p.stdout.splitlines()
     assert lines[0] == f"{layout} {memo[layout]}"
     assert lines[1].startswith(f"{empty} failed ") and "no device" in lines[1]
+
+
+# The cosim of the Dask workers in the worker-death test. Every shard leaves a line with its
+# layouts; the first shard to start claims the victim role (mkdir is atomic), runs its
+# evaluation and then never returns, so that it is certainly in flight when the test kills
+# its worker, and the campaign can only finish if Dask runs that shard again.
+WORKER_WRAPPER = """#!/bin/sh
+log='{log}'
+printf '%s\\n' "$*" > "$log/started-$$"
+if mkdir "$log/victim" 2>/dev/null; then
+    '{cosim}' "$@" > /dev/null &
+    echo "$$ $PPID $!" > "$log/victim/pids.tmp"
+    mv "$log/victim/pids.tmp" "$log/victim/pids"
+    wait
+    exec sleep 600
+fi
+exec '{cosim}' "$@"
+"""
+
+
+def parent_of(pid: int) -> int:
+    """The parent process id of `pid` (from /proc/PID/stat; the name may hold spaces)."""
+    stat = Path(f"/proc/{pid}/stat").read_text()
+    return int(stat[stat.rindex(")") + 2 :].split()[1])
+
+
+def test_dask_worker_killed_mid_shard_is_rerun(cosim, dist_dir, records, reference, tmp_path):
+    log = tmp_path / "shards"
+    log.mkdir()
+    wrapper = tmp_path / "cosim-worker"
+    wrapper.write_text(WORKER_WRAPPER.format(log=log, cosim=cosim))
+    wrapper.chmod(0o755)
+    out = tmp_path / "dask-killed"
+    args = [
+        "run", "--out", str(out), "--dask-local", "2", "--python", os.environ.get("COSIM_PYTHON", sys.executable),
+        "--worker-cosim", str(wrapper), *CAMPAIGN, *common(records, dist_dir),
+    ]
+    with open(tmp_path / "stderr.txt", "w") as err:
+        p = subprocess.Popen([str(cosim), "place", *args], cwd=helpers.REPO_ROOT, stdout=subprocess.DEVNULL, stderr=err)
+    victim = log / "victim" / "pids"
+    stray: list[int] = []
+    try:
+        deadline = time.monotonic() + 300
+        while not victim.is_file():
+            if p.poll() is not None:
+                pytest.fail(f"the campaign ended (exit {p.returncode}) before any shard started:\n"
+                            + (tmp_path / "stderr.txt").read_text())
+            if time.monotonic() > deadline:
+                pytest.fail("no Dask shard started within 300 s:\n" + (tmp_path / "stderr.txt").read_text())
+            time.sleep(0.05)
+        shell, worker, evaluation = map(int, victim.read_text().split())
+        stray = [shell, evaluation]
+        # the victim's parent is a worker process of this campaign's LocalCluster, started by
+        # the driver (whose nannies live in it), itself started by cosim
+        assert parent_of(parent_of(worker)) == p.pid, "the shard's parent is not a Dask worker of this campaign"
+        os.kill(worker, signal.SIGKILL)
+        rc = p.wait(timeout=600)
+    finally:
+        for pid in stray:  # the victim's shell and its evaluation, orphaned by the kill
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    stderr = (tmp_path / "stderr.txt").read_text()
+    assert rc == 0, stderr
+    # the killed shard ran twice (its layouts were evaluated again), every other shard once
+    started = [f.read_text().strip() for f in log.glob("started-*")]
+    layouts = [a.split(" --layouts ")[-1] for a in started]
+    killed = (log / f"started-{shell}").read_text().strip().split(" --layouts ")[-1]
+    assert layouts.count(killed) == 2, (killed, layouts)
+    assert all(layouts.count(l) == 1 for l in layouts if l != killed)
+    counters = [l for l in (out / "state.txt").read_text().splitlines() if l.startswith("counters ")][0]
+    assert counters.split()[-1] == "0", f"failed evaluations after the worker's death: {counters}"
+    assert files(out) == files(reference)
