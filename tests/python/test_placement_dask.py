@@ -11,8 +11,9 @@ record cases cut to their first 3 s) run
 
 must end with the same state file (population, objectives as f64 bits, memo) and the same
 fronts, byte for byte. Also: the final front is non-dominated and its objectives are the
-memo's, an eval shard reproduces the campaign's numbers, and a failing layout is reported
-with its error instead of being dropped.
+memo's, an eval shard reproduces the campaign's numbers, a failing layout is reported
+with its error instead of being dropped, and the exchange is a campaign setting that a
+resume cannot change.
 """
 
 import os
@@ -245,3 +246,17 @@ def test_dask_worker_killed_mid_shard_is_rerun(cosim, dist_dir, records, referen
     counters = [l for l in (out / "state.txt").read_text().splitlines() if l.startswith("counters ")][0]
     assert counters.split()[-1] == "0", f"failed evaluations after the worker's death: {counters}"
     assert files(out) == files(reference)
+
+
+def test_the_exchange_is_a_campaign_setting(cosim, dist_dir, records, reference, tmp_path):
+    settings = [l for l in (reference / "state.txt").read_text().splitlines() if l.startswith("setting exchange ")]
+    assert settings and settings[0].startswith("setting exchange iterated-gauss-seidel ("), settings
+    # a resume with another exchange is refused (and changes nothing)
+    before = files(reference)
+    p = subprocess.run(
+        [str(cosim), "place", "resume", "--out", str(reference), "--algorithm", "gauss-seidel", "--no-criteria",
+         *common(records, dist_dir)],
+        cwd=helpers.REPO_ROOT, capture_output=True, text=True, timeout=300,
+    )
+    assert p.returncode != 0 and "exchange" in p.stderr and "gauss-seidel" in p.stderr, p.stderr
+    assert files(reference) == before

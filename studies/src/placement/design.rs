@@ -17,8 +17,10 @@
 //! text, read back with serde_json's `float_roundtrip`), so each co-simulation is bit for
 //! bit the one with the FMU's own design.
 //!
-//! A design file lives in the temporary folder while a [`LayoutDesign`] refers to it and is
-//! removed when it is dropped.
+//! A design file (≈ 200 kB, `cosim-place-design-<pid>-<n>.json`) lives in the temporary
+//! folder while a [`LayoutDesign`] refers to it and is removed when it is dropped; the
+//! evaluations keep one per layout in flight (about one per thread). A process killed
+//! meanwhile leaves those few files behind.
 
 use super::chromosome::Layout;
 use controller::design::{compute_gains, DesignFile};
