@@ -14,20 +14,28 @@
 //! | [`regress`] | RLS regressors from noisy accelerations (leaky integration) | (5-55) – (5-60) |
 //! | [`study`] | simulated, noisy measurements from the `shear-building` presets | §5.3.2, §5.4.3 |
 //! | [`linalg`] | symmetrisation, Cholesky with jitter, SPD checks | |
+//! | [`sensors`] | stuck, saturated and non-finite measurement channels | |
+//! | [`masked`] | the update without excluded channels; frozen parameters | |
+//! | [`alarm`] | damage alarm from k̂ and its standard deviation | |
+//! | [`monitor`] | sensor checks and alarm around an online identifier | |
 
 // Index loops mirror the matrix formulas.
 #![allow(clippy::needless_range_loop)]
 
+pub mod alarm;
 pub mod ekf;
 pub mod excite;
 pub mod excite_kf;
 pub mod linalg;
+pub mod masked;
 pub mod mff;
 pub mod model;
 pub mod models;
+pub mod monitor;
 pub mod online;
 pub mod regress;
 pub mod rls;
+pub mod sensors;
 pub mod studies;
 pub mod study;
 pub mod ukf;

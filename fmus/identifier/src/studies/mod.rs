@@ -5,6 +5,7 @@
 //! - [`rls`]: §5.4.3.1 (SDOF damage), §5.4.3.2 (2DOF damage cases, known/unknown input, and
 //!   single-factor RLS), §5.4.3.3 (3DOF, unknown roof load).
 
+pub mod alarm;
 pub mod kalman;
 pub mod rls;
 pub mod robust;

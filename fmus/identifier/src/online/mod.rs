@@ -44,8 +44,11 @@
 //! `RMS_so_far` is the running RMS from the start (the study code uses the whole-record RMS,
 //! which an online block cannot know). Or add noise upstream and leave `noise_ratio` = 0.
 
+mod step;
+
 use crate::excite_kf::ParamNoise;
-use crate::models::{BoucWenSdof, ShearLinear};
+use crate::models::BoucWenSdof;
+use crate::monitor::{Monitor, Report, Watch};
 use crate::regress::{CorrectorSdof, ShearRegressor};
 use crate::studies::rls::{Driver, Est};
 use crate::{Ekf, Model, Ukf};
@@ -136,6 +139,9 @@ pub struct Settings {
     /// filters: parameter noise on evidence of a change ([`crate::excite_kf`]); `false`: the
     /// thesis's update.
     pub excitation_aware: bool,
+    /// Sensor checks and damage alarm ([`crate::monitor`]).
+    #[serde(default)]
+    pub monitor: Monitor,
 }
 
 #[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
@@ -178,6 +184,7 @@ pub struct Online {
     held: Vec<f64>,
     /// Kalman filters with `excitation_aware`: the parameter noise ([`crate::excite_kf`]).
     kf_gate: Option<ParamNoise>,
+    watch: Watch,
 }
 
 fn diag(v: &[f64]) -> DMatrix<f64> {
@@ -225,12 +232,23 @@ impl Online {
             dt: 0.0,
             held: vec![0.0; n],
             kf_gate: None,
+            watch: Watch::new(n, &s.monitor, s.algorithm.is_kalman()),
             s,
         })
     }
 
     pub fn estimates(&self) -> &Estimates {
         &self.est
+    }
+
+    /// Sensor status, frozen storeys and damage alarm after the last sample.
+    pub fn report(&self) -> &Report {
+        &self.watch.report
+    }
+
+    /// The alarm baselines `k_ref` (None: not yet estimated).
+    pub fn k_ref(&self) -> Vec<Option<f64>> {
+        self.watch.k_ref()
     }
 
     fn build(&mut self, h: f64) -> Engine {
@@ -360,123 +378,5 @@ impl Online {
         }
         let rms = (self.sumsq[ch] / self.count).sqrt();
         v + self.s.noise_ratio * rms * self.rng.normal()
-    }
-
-    /// Process the sample at `t` (see the module docs).
-    pub fn step(
-        &mut self,
-        t: f64,
-        h: f64,
-        a_meas: &[f64],
-        ag: f64,
-        p: &[f64],
-    ) -> Result<(), String> {
-        let n = self.s.m.len();
-        if self.eng.is_none() {
-            self.dt = h;
-            self.eng = Some(self.build(h));
-        }
-        if !self.s.algorithm.is_kalman() && (h - self.dt).abs() > 1e-9 * self.dt {
-            return Err(format!("RLS needs a constant step: {h} after {}", self.dt));
-        }
-        self.count += 1.0;
-        let a: Vec<f64> = (0..n).map(|i| self.noisy(i, a_meas[i])).collect();
-        let ag = self.noisy(n, ag);
-        let s = &self.s;
-        let e = &mut self.est;
-        match self.eng.as_mut().expect("built") {
-            Engine::E(_) | Engine::U(_) => {
-                let mut u = vec![ag];
-                u.extend_from_slice(&p[..n]);
-                let (m_bw, m_lin) = (BoucWenSdof { m: s.m[0] }, ShearLinear { m: s.m.clone() });
-                let model: &dyn Model = if s.structure == Structure::BoucWen {
-                    &m_bw
-                } else {
-                    &m_lin
-                };
-                let y = DVector::from_column_slice(&a[..model.ny()]);
-                if let Some(g) = self.kf_gate.as_mut() {
-                    let (x, q, pm) = match self.eng.as_mut().expect("built") {
-                        Engine::E(f) => (&f.x, &mut f.q, &mut f.p),
-                        Engine::U(f) => (&f.x, &mut f.q, &mut f.p),
-                        _ => unreachable!(),
-                    };
-                    let mut yh = vec![0.0; model.ny()];
-                    model.h(x.as_slice(), &u, &mut yh);
-                    let innov2: f64 = y.iter().zip(&yh).map(|(a, b)| (a - b).powi(2)).sum();
-                    g.apply(innov2, y.norm_squared(), q, pm);
-                }
-                let (x, pd) = match self.eng.as_mut().expect("built") {
-                    Engine::E(f) => {
-                        f.update(model, &y, &u)?;
-                        let x = f.x.as_slice().to_vec();
-                        let pd: Vec<f64> = f.p.diagonal().iter().copied().collect();
-                        f.predict(model, &u, t, h);
-                        (x, pd)
-                    }
-                    Engine::U(f) => {
-                        f.update(model, &y, &u)?;
-                        let x = f.x.as_slice().to_vec();
-                        let pd: Vec<f64> = f.p.diagonal().iter().copied().collect();
-                        f.predict(model, &u, t, h)?;
-                        (x, pd)
-                    }
-                    _ => unreachable!(),
-                };
-                let sd = |j: usize| pd[j].max(0.0).sqrt();
-                if s.structure == Structure::BoucWen {
-                    (e.x[0], e.v[0], e.c[0], e.k[0]) = (x[0], x[1], x[3], x[4]);
-                    (e.sd_c[0], e.sd_k[0]) = (sd(3), sd(4));
-                    e.bw = [x[5], x[6], x[7]];
-                } else {
-                    for i in 0..n {
-                        (e.x[i], e.v[i]) = (x[2 * i], x[2 * i + 1]);
-                        (e.k[i], e.c[i]) = (x[2 * n + i], x[3 * n + i]);
-                        (e.sd_k[i], e.sd_c[i]) = (sd(2 * n + i), sd(3 * n + i));
-                    }
-                }
-            }
-            Engine::Sdof(reg, d) => {
-                if let Some((phi, y)) = reg.step(a[0], a[0] - ag, p[0]) {
-                    let np = d.s.theta().len();
-                    d.step(&phi.columns(0, np).into_owned(), &y)?;
-                }
-                let th = d.s.theta();
-                (e.c[0], e.k[0]) = (th[0], th[1]);
-                if th.len() == 4 {
-                    (e.bw[0], e.bw[1]) = (th[2], th[3]);
-                }
-                (e.lambda_c[0], e.lambda_k[0]) = (d.s.lambda(0), d.s.lambda(1));
-                (e.sd_c[0], e.sd_k[0]) = (d.sd(0), d.sd(1));
-            }
-            Engine::Shear(reg, d) => {
-                let ui = s.algorithm == Algorithm::AmffUi;
-                let mut ar = vec![0.0; n];
-                let mut lhs = vec![0.0; n];
-                for i in 0..n {
-                    let pk = if ui && s.unknown_floor == i + 1 {
-                        0.0
-                    } else {
-                        p[i]
-                    };
-                    ar[i] = if ui && s.unknown_floor == 0 {
-                        a[i]
-                    } else {
-                        a[i] - ag
-                    };
-                    lhs[i] = s.m[i] * a[i] - pk;
-                }
-                let (phi, y) = reg.step(&ar, &lhs);
-                d.step(&phi, &y)?;
-                let th = d.s.theta();
-                for i in 0..n {
-                    (e.k[i], e.c[i]) = (th[i], th[n + i]);
-                    (e.lambda_k[i], e.lambda_c[i]) = (d.s.lambda(i), d.s.lambda(n + i));
-                    (e.sd_k[i], e.sd_c[i]) = (d.sd(i), d.sd(n + i));
-                }
-                e.u_hat = d.s.f_hat();
-            }
-        }
-        Ok(())
     }
 }
