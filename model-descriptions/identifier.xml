@@ -4,7 +4,10 @@
   (joint state-parameter), RLS with one forgetting factor, AMFF-RLS and AMFF-RLS-UI (unknown
   input). Inputs: measured floor accelerations a_meas[i], ground acceleration ag, known loads
   p[i]; outputs: estimates k_hat[i], c_hat[i], Bouc-Wen parameters, the unknown input u_hat,
-  forgetting factors lambda_k[i], lambda_c[i], standard deviations sd_k[i], sd_c[i]. All 20 floors are always present; entries above
+  forgetting factors lambda_k[i], lambda_c[i], standard deviations sd_k[i], sd_c[i];
+  monitoring: sensor_status[i], sensor_status_ag, n_bad_sensors (stuck, saturated, non-finite
+  channels, excluded from the update), frozen[i], and the damage alarm alarm[i], alarm_time[i],
+  alarm_size[i], alarm_confidence[i], alarm_any, alarm_first_time. All 20 floors are always present; entries above
   n_storeys are ignored (inputs) or 0 (outputs). Estimates change only in fmi2DoStep (no direct
   feedthrough). The contract: fmus/identifier-fmu/tests/contract.rs checks it against
   fmus/identifier-fmu/src/variables.rs, both ways. See docs/identifier.md.
@@ -40,6 +43,7 @@
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
 
   <LogCategories>
@@ -618,6 +622,304 @@
       <Real unit="N.s/m"/></ScalarVariable>
     <!-- 283 --><ScalarVariable name="sd_c[20]" valueReference="1320" causality="output" variability="discrete" initial="calculated" description="Standard deviation of c_hat[20] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)">
       <Real unit="N.s/m"/></ScalarVariable>
+    <!-- 284 --><ScalarVariable name="sensor_check" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="1: stuck (constant longer than stuck_window) and saturated (clipped) channels are detected and excluded; 0: only non-finite values are (always excluded)">
+      <Integer start="1" min="0" max="1"/></ScalarVariable>
+    <!-- 285 --><ScalarVariable name="stuck_window" valueReference="22" causality="parameter" variability="fixed" initial="exact" description="A channel repeating the identical value for longer than this is reported stuck (a run longer than 0.1 s is excluded from its first sample on)">
+      <Real unit="s" start="0.5" min="0.0"/></ScalarVariable>
+    <!-- 286 --><ScalarVariable name="alarm_threshold" valueReference="19" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: relative stiffness loss 1 - k_hat/k_ref above which a storey may alarm">
+      <Real start="0.1" min="0.0" max="1.0"/></ScalarVariable>
+    <!-- 287 --><ScalarVariable name="alarm_z" valueReference="20" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: the loss must exceed this many standard deviations sd_k">
+      <Real start="3.0" min="0.0"/></ScalarVariable>
+    <!-- 288 --><ScalarVariable name="alarm_hold" valueReference="21" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: the loss must persist this long while the data excite (0: 1 s for the Kalman filters, 2 s for the RLS family)">
+      <Real unit="s" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 289 --><ScalarVariable name="k_ref[1]" valueReference="1401" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 1 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 290 --><ScalarVariable name="k_ref[2]" valueReference="1402" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 2 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 291 --><ScalarVariable name="k_ref[3]" valueReference="1403" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 3 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 292 --><ScalarVariable name="k_ref[4]" valueReference="1404" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 4 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 293 --><ScalarVariable name="k_ref[5]" valueReference="1405" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 5 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 294 --><ScalarVariable name="k_ref[6]" valueReference="1406" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 6 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 295 --><ScalarVariable name="k_ref[7]" valueReference="1407" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 7 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 296 --><ScalarVariable name="k_ref[8]" valueReference="1408" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 8 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 297 --><ScalarVariable name="k_ref[9]" valueReference="1409" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 9 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 298 --><ScalarVariable name="k_ref[10]" valueReference="1410" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 10 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 299 --><ScalarVariable name="k_ref[11]" valueReference="1411" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 11 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 300 --><ScalarVariable name="k_ref[12]" valueReference="1412" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 12 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 301 --><ScalarVariable name="k_ref[13]" valueReference="1413" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 13 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 302 --><ScalarVariable name="k_ref[14]" valueReference="1414" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 14 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 303 --><ScalarVariable name="k_ref[15]" valueReference="1415" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 15 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 304 --><ScalarVariable name="k_ref[16]" valueReference="1416" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 16 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 305 --><ScalarVariable name="k_ref[17]" valueReference="1417" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 17 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 306 --><ScalarVariable name="k_ref[18]" valueReference="1418" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 18 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 307 --><ScalarVariable name="k_ref[19]" valueReference="1419" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 19 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 308 --><ScalarVariable name="k_ref[20]" valueReference="1420" causality="parameter" variability="fixed" initial="exact" description="Undamaged stiffness of storey 20 for the alarm (0: estimated in the first well-excited window)">
+      <Real unit="N/m" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 309 --><ScalarVariable name="alarm_first_time" valueReference="5" causality="output" variability="discrete" initial="calculated" description="Time of the first damage alarm of any storey (-1: none)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 310 --><ScalarVariable name="alarm_time[1]" valueReference="1501" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 1 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 311 --><ScalarVariable name="alarm_time[2]" valueReference="1502" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 2 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 312 --><ScalarVariable name="alarm_time[3]" valueReference="1503" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 3 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 313 --><ScalarVariable name="alarm_time[4]" valueReference="1504" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 4 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 314 --><ScalarVariable name="alarm_time[5]" valueReference="1505" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 5 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 315 --><ScalarVariable name="alarm_time[6]" valueReference="1506" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 6 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 316 --><ScalarVariable name="alarm_time[7]" valueReference="1507" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 7 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 317 --><ScalarVariable name="alarm_time[8]" valueReference="1508" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 8 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 318 --><ScalarVariable name="alarm_time[9]" valueReference="1509" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 9 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 319 --><ScalarVariable name="alarm_time[10]" valueReference="1510" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 10 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 320 --><ScalarVariable name="alarm_time[11]" valueReference="1511" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 11 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 321 --><ScalarVariable name="alarm_time[12]" valueReference="1512" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 12 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 322 --><ScalarVariable name="alarm_time[13]" valueReference="1513" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 13 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 323 --><ScalarVariable name="alarm_time[14]" valueReference="1514" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 14 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 324 --><ScalarVariable name="alarm_time[15]" valueReference="1515" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 15 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 325 --><ScalarVariable name="alarm_time[16]" valueReference="1516" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 16 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 326 --><ScalarVariable name="alarm_time[17]" valueReference="1517" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 17 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 327 --><ScalarVariable name="alarm_time[18]" valueReference="1518" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 18 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 328 --><ScalarVariable name="alarm_time[19]" valueReference="1519" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 19 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 329 --><ScalarVariable name="alarm_time[20]" valueReference="1520" causality="output" variability="discrete" initial="calculated" description="Time the damage alarm of storey 20 was raised (-1: not raised)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 330 --><ScalarVariable name="alarm_size[1]" valueReference="1601" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 1: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 331 --><ScalarVariable name="alarm_size[2]" valueReference="1602" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 2: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 332 --><ScalarVariable name="alarm_size[3]" valueReference="1603" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 3: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 333 --><ScalarVariable name="alarm_size[4]" valueReference="1604" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 4: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 334 --><ScalarVariable name="alarm_size[5]" valueReference="1605" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 5: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 335 --><ScalarVariable name="alarm_size[6]" valueReference="1606" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 6: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 336 --><ScalarVariable name="alarm_size[7]" valueReference="1607" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 7: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 337 --><ScalarVariable name="alarm_size[8]" valueReference="1608" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 8: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 338 --><ScalarVariable name="alarm_size[9]" valueReference="1609" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 9: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 339 --><ScalarVariable name="alarm_size[10]" valueReference="1610" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 10: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 340 --><ScalarVariable name="alarm_size[11]" valueReference="1611" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 11: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 341 --><ScalarVariable name="alarm_size[12]" valueReference="1612" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 12: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 342 --><ScalarVariable name="alarm_size[13]" valueReference="1613" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 13: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 343 --><ScalarVariable name="alarm_size[14]" valueReference="1614" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 14: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 344 --><ScalarVariable name="alarm_size[15]" valueReference="1615" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 15: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 345 --><ScalarVariable name="alarm_size[16]" valueReference="1616" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 16: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 346 --><ScalarVariable name="alarm_size[17]" valueReference="1617" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 17: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 347 --><ScalarVariable name="alarm_size[18]" valueReference="1618" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 18: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 348 --><ScalarVariable name="alarm_size[19]" valueReference="1619" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 19: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 349 --><ScalarVariable name="alarm_size[20]" valueReference="1620" causality="output" variability="discrete" initial="calculated" description="Estimated relative stiffness loss of storey 20: 1 - k_hat/k_ref (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 350 --><ScalarVariable name="alarm_confidence[1]" valueReference="1701" causality="output" variability="discrete" initial="calculated" description="Loss of storey 1 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 351 --><ScalarVariable name="alarm_confidence[2]" valueReference="1702" causality="output" variability="discrete" initial="calculated" description="Loss of storey 2 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 352 --><ScalarVariable name="alarm_confidence[3]" valueReference="1703" causality="output" variability="discrete" initial="calculated" description="Loss of storey 3 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 353 --><ScalarVariable name="alarm_confidence[4]" valueReference="1704" causality="output" variability="discrete" initial="calculated" description="Loss of storey 4 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 354 --><ScalarVariable name="alarm_confidence[5]" valueReference="1705" causality="output" variability="discrete" initial="calculated" description="Loss of storey 5 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 355 --><ScalarVariable name="alarm_confidence[6]" valueReference="1706" causality="output" variability="discrete" initial="calculated" description="Loss of storey 6 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 356 --><ScalarVariable name="alarm_confidence[7]" valueReference="1707" causality="output" variability="discrete" initial="calculated" description="Loss of storey 7 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 357 --><ScalarVariable name="alarm_confidence[8]" valueReference="1708" causality="output" variability="discrete" initial="calculated" description="Loss of storey 8 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 358 --><ScalarVariable name="alarm_confidence[9]" valueReference="1709" causality="output" variability="discrete" initial="calculated" description="Loss of storey 9 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 359 --><ScalarVariable name="alarm_confidence[10]" valueReference="1710" causality="output" variability="discrete" initial="calculated" description="Loss of storey 10 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 360 --><ScalarVariable name="alarm_confidence[11]" valueReference="1711" causality="output" variability="discrete" initial="calculated" description="Loss of storey 11 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 361 --><ScalarVariable name="alarm_confidence[12]" valueReference="1712" causality="output" variability="discrete" initial="calculated" description="Loss of storey 12 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 362 --><ScalarVariable name="alarm_confidence[13]" valueReference="1713" causality="output" variability="discrete" initial="calculated" description="Loss of storey 13 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 363 --><ScalarVariable name="alarm_confidence[14]" valueReference="1714" causality="output" variability="discrete" initial="calculated" description="Loss of storey 14 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 364 --><ScalarVariable name="alarm_confidence[15]" valueReference="1715" causality="output" variability="discrete" initial="calculated" description="Loss of storey 15 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 365 --><ScalarVariable name="alarm_confidence[16]" valueReference="1716" causality="output" variability="discrete" initial="calculated" description="Loss of storey 16 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 366 --><ScalarVariable name="alarm_confidence[17]" valueReference="1717" causality="output" variability="discrete" initial="calculated" description="Loss of storey 17 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 367 --><ScalarVariable name="alarm_confidence[18]" valueReference="1718" causality="output" variability="discrete" initial="calculated" description="Loss of storey 18 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 368 --><ScalarVariable name="alarm_confidence[19]" valueReference="1719" causality="output" variability="discrete" initial="calculated" description="Loss of storey 19 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 369 --><ScalarVariable name="alarm_confidence[20]" valueReference="1720" causality="output" variability="discrete" initial="calculated" description="Loss of storey 20 in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)">
+      <Real/></ScalarVariable>
+    <!-- 370 --><ScalarVariable name="n_bad_sensors" valueReference="10" causality="output" variability="discrete" initial="calculated" description="Number of measured channels (a_meas and ag) reported bad">
+      <Integer/></ScalarVariable>
+    <!-- 371 --><ScalarVariable name="sensor_status_ag" valueReference="11" causality="output" variability="discrete" initial="calculated" description="Status of ag: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 372 --><ScalarVariable name="alarm_any" valueReference="12" causality="output" variability="discrete" initial="calculated" description="1 when any storey has raised its damage alarm (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 373 --><ScalarVariable name="sensor_status[1]" valueReference="101" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[1]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 374 --><ScalarVariable name="sensor_status[2]" valueReference="102" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[2]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 375 --><ScalarVariable name="sensor_status[3]" valueReference="103" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[3]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 376 --><ScalarVariable name="sensor_status[4]" valueReference="104" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[4]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 377 --><ScalarVariable name="sensor_status[5]" valueReference="105" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[5]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 378 --><ScalarVariable name="sensor_status[6]" valueReference="106" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[6]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 379 --><ScalarVariable name="sensor_status[7]" valueReference="107" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[7]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 380 --><ScalarVariable name="sensor_status[8]" valueReference="108" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[8]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 381 --><ScalarVariable name="sensor_status[9]" valueReference="109" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[9]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 382 --><ScalarVariable name="sensor_status[10]" valueReference="110" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[10]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 383 --><ScalarVariable name="sensor_status[11]" valueReference="111" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[11]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 384 --><ScalarVariable name="sensor_status[12]" valueReference="112" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[12]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 385 --><ScalarVariable name="sensor_status[13]" valueReference="113" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[13]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 386 --><ScalarVariable name="sensor_status[14]" valueReference="114" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[14]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 387 --><ScalarVariable name="sensor_status[15]" valueReference="115" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[15]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 388 --><ScalarVariable name="sensor_status[16]" valueReference="116" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[16]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 389 --><ScalarVariable name="sensor_status[17]" valueReference="117" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[17]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 390 --><ScalarVariable name="sensor_status[18]" valueReference="118" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[18]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 391 --><ScalarVariable name="sensor_status[19]" valueReference="119" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[19]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 392 --><ScalarVariable name="sensor_status[20]" valueReference="120" causality="output" variability="discrete" initial="calculated" description="Status of a_meas[20]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite">
+      <Integer/></ScalarVariable>
+    <!-- 393 --><ScalarVariable name="alarm[1]" valueReference="201" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 1: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 394 --><ScalarVariable name="alarm[2]" valueReference="202" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 2: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 395 --><ScalarVariable name="alarm[3]" valueReference="203" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 3: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 396 --><ScalarVariable name="alarm[4]" valueReference="204" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 4: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 397 --><ScalarVariable name="alarm[5]" valueReference="205" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 5: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 398 --><ScalarVariable name="alarm[6]" valueReference="206" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 6: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 399 --><ScalarVariable name="alarm[7]" valueReference="207" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 7: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 400 --><ScalarVariable name="alarm[8]" valueReference="208" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 8: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 401 --><ScalarVariable name="alarm[9]" valueReference="209" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 9: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 402 --><ScalarVariable name="alarm[10]" valueReference="210" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 10: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 403 --><ScalarVariable name="alarm[11]" valueReference="211" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 11: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 404 --><ScalarVariable name="alarm[12]" valueReference="212" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 12: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 405 --><ScalarVariable name="alarm[13]" valueReference="213" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 13: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 406 --><ScalarVariable name="alarm[14]" valueReference="214" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 14: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 407 --><ScalarVariable name="alarm[15]" valueReference="215" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 15: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 408 --><ScalarVariable name="alarm[16]" valueReference="216" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 16: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 409 --><ScalarVariable name="alarm[17]" valueReference="217" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 17: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 410 --><ScalarVariable name="alarm[18]" valueReference="218" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 18: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 411 --><ScalarVariable name="alarm[19]" valueReference="219" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 19: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 412 --><ScalarVariable name="alarm[20]" valueReference="220" causality="output" variability="discrete" initial="calculated" description="Damage alarm of storey 20: 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)">
+      <Integer/></ScalarVariable>
+    <!-- 413 --><ScalarVariable name="frozen[1]" valueReference="301" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[1] and c_hat[1] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 414 --><ScalarVariable name="frozen[2]" valueReference="302" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[2] and c_hat[2] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 415 --><ScalarVariable name="frozen[3]" valueReference="303" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[3] and c_hat[3] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 416 --><ScalarVariable name="frozen[4]" valueReference="304" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[4] and c_hat[4] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 417 --><ScalarVariable name="frozen[5]" valueReference="305" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[5] and c_hat[5] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 418 --><ScalarVariable name="frozen[6]" valueReference="306" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[6] and c_hat[6] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 419 --><ScalarVariable name="frozen[7]" valueReference="307" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[7] and c_hat[7] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 420 --><ScalarVariable name="frozen[8]" valueReference="308" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[8] and c_hat[8] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 421 --><ScalarVariable name="frozen[9]" valueReference="309" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[9] and c_hat[9] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 422 --><ScalarVariable name="frozen[10]" valueReference="310" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[10] and c_hat[10] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 423 --><ScalarVariable name="frozen[11]" valueReference="311" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[11] and c_hat[11] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 424 --><ScalarVariable name="frozen[12]" valueReference="312" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[12] and c_hat[12] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 425 --><ScalarVariable name="frozen[13]" valueReference="313" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[13] and c_hat[13] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 426 --><ScalarVariable name="frozen[14]" valueReference="314" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[14] and c_hat[14] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 427 --><ScalarVariable name="frozen[15]" valueReference="315" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[15] and c_hat[15] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 428 --><ScalarVariable name="frozen[16]" valueReference="316" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[16] and c_hat[16] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 429 --><ScalarVariable name="frozen[17]" valueReference="317" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[17] and c_hat[17] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 430 --><ScalarVariable name="frozen[18]" valueReference="318" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[18] and c_hat[18] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 431 --><ScalarVariable name="frozen[19]" valueReference="319" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[19] and c_hat[19] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
+    <!-- 432 --><ScalarVariable name="frozen[20]" valueReference="320" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[20] and c_hat[20] are held because a channel they need is excluded">
+      <Integer/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -786,6 +1088,130 @@
       <Unknown index="281" dependencies=""/>
       <Unknown index="282" dependencies=""/>
       <Unknown index="283" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies=""/>
+      <Unknown index="348" dependencies=""/>
+      <Unknown index="349" dependencies=""/>
+      <Unknown index="350" dependencies=""/>
+      <Unknown index="351" dependencies=""/>
+      <Unknown index="352" dependencies=""/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies=""/>
+      <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
+      <Unknown index="358" dependencies=""/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies=""/>
+      <Unknown index="361" dependencies=""/>
+      <Unknown index="362" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
+      <Unknown index="365" dependencies=""/>
+      <Unknown index="366" dependencies=""/>
+      <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies=""/>
+      <Unknown index="369" dependencies=""/>
+      <Unknown index="370" dependencies=""/>
+      <Unknown index="371" dependencies=""/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="373" dependencies=""/>
+      <Unknown index="374" dependencies=""/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies=""/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies=""/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies=""/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies=""/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies=""/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies=""/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
+      <Unknown index="423" dependencies=""/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies=""/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies=""/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies=""/>
+      <Unknown index="430" dependencies=""/>
+      <Unknown index="431" dependencies=""/>
+      <Unknown index="432" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="42"/>
@@ -952,6 +1378,130 @@
       <Unknown index="281"/>
       <Unknown index="282"/>
       <Unknown index="283"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -19,14 +19,17 @@ use fmi2_export::{
     Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start, ValueRef,
     VariableSpec,
 };
+use identifier::alarm::AlarmSettings;
+use identifier::monitor::Monitor;
 use identifier::online::{Algorithm, InputTiming, Online, Settings, Structure};
 use variables::{self as vr, N_MAX};
 
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 struct Params {
-    ints: [i32; 9],
-    reals: [f64; 9],
+    ints: [i32; 10],
+    reals: [f64; 13],
     m: [f64; N_MAX],
+    k_ref: [f64; N_MAX],
     k0: [f64; N_MAX],
     c0: [f64; N_MAX],
 }
@@ -99,8 +102,22 @@ impl IdentifierFmu {
                 unknown = 3;
             }
         }
-        let _ = n;
+        let monitor = Monitor {
+            sensor_check: match self.int(vr::SENSOR_CHECK) {
+                0 => false,
+                1 => true,
+                c => return Err(err(format!("sensor_check = {c} is not 0 or 1"))),
+            },
+            stuck_window: self.real(vr::STUCK_WINDOW),
+            alarm: AlarmSettings {
+                threshold: self.real(vr::ALARM_THRESHOLD),
+                z: self.real(vr::ALARM_Z),
+                hold: self.real(vr::ALARM_HOLD),
+                k_ref: self.par.k_ref[..n].to_vec(),
+            },
+        };
         Ok(Settings {
+            monitor,
             algorithm,
             input_timing,
             structure,
@@ -134,7 +151,7 @@ impl IdentifierFmu {
         let arr = (1..=N_MAX).contains(&i);
         match v {
             vr::AG => Some(&mut self.ag),
-            vr::NOISE_RATIO..=vr::ALPHA0 => {
+            vr::NOISE_RATIO..=vr::STUCK_WINDOW => {
                 Some(&mut self.par.reals[(v - vr::NOISE_RATIO) as usize])
             }
             _ if arr && v / 100 == vr::A_MEAS / 100 => Some(&mut self.a[i - 1]),
@@ -142,6 +159,7 @@ impl IdentifierFmu {
             _ if arr && v / 100 == vr::M / 100 => Some(&mut self.par.m[i - 1]),
             _ if arr && v / 100 == vr::K0 / 100 => Some(&mut self.par.k0[i - 1]),
             _ if arr && v / 100 == vr::C0 / 100 => Some(&mut self.par.c0[i - 1]),
+            _ if arr && v / 100 == vr::K_REF / 100 => Some(&mut self.par.k_ref[i - 1]),
             _ => None,
         }
     }
@@ -150,6 +168,7 @@ impl IdentifierFmu {
         let Some(o) = &self.online else {
             return Some(match v {
                 vr::U_HAT => 0.0,
+                vr::ALARM_FIRST_TIME => -1.0,
                 vr::BETA_HAT => self.real(vr::BETA0),
                 vr::GAMMA_HAT => self.real(vr::GAMMA0),
                 vr::ALPHA_HAT => self.real(vr::ALPHA0),
@@ -159,17 +178,20 @@ impl IdentifierFmu {
                         3 => self.par.k0[i - 1],
                         4 => self.par.c0[i - 1],
                         5 | 6 => 1.0,
+                        15 => -1.0,
                         _ => 0.0,
                     }
                 }
             });
         };
         let e = o.estimates();
+        let r = o.report();
         let n = e.k.len();
         let i = (v % 100) as usize;
         let get = |s: &[f64]| if i <= n { s[i - 1] } else { 0.0 };
         Some(match v {
             vr::U_HAT => e.u_hat,
+            vr::ALARM_FIRST_TIME => r.alarm_first_time,
             vr::BETA_HAT => e.bw[0],
             vr::GAMMA_HAT => e.bw[1],
             vr::ALPHA_HAT => e.bw[2],
@@ -182,7 +204,40 @@ impl IdentifierFmu {
                 8 => get(&e.v),
                 12 => get(&e.sd_k),
                 13 => get(&e.sd_c),
+                15 if i > n => -1.0,
+                15 => get(&r.alarm_time),
+                16 => get(&r.alarm_size),
+                17 => get(&r.alarm_confidence),
                 _ => return None,
+            },
+        })
+    }
+}
+
+impl IdentifierFmu {
+    /// Sensor status, alarms and frozen flags (0 before initialisation and above n_storeys).
+    fn integer_output(&self, v: ValueRef) -> Option<i32> {
+        let i = (v % 100) as usize;
+        let known = matches!(v, vr::N_BAD_SENSORS | vr::SENSOR_STATUS_AG | vr::ALARM_ANY)
+            || ((1..=N_MAX).contains(&i) && (1..=3).contains(&(v / 100)));
+        if !known {
+            return None;
+        }
+        let Some(o) = &self.online else {
+            return Some(0);
+        };
+        let r = o.report();
+        let n = r.frozen.len();
+        let flag = |s: &[bool]| i32::from(i <= n && s[i - 1]);
+        Some(match v {
+            vr::N_BAD_SENSORS => r.n_bad as i32,
+            vr::SENSOR_STATUS_AG => r.status[n] as i32,
+            vr::ALARM_ANY => i32::from(r.alarm_any),
+            _ => match v / 100 {
+                1 if i <= n => r.status[i - 1] as i32,
+                1 => 0,
+                2 => flag(&r.alarm),
+                _ => flag(&r.frozen),
             },
         })
     }
@@ -207,9 +262,10 @@ impl Fmi2Model for IdentifierFmu {
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut s = Self {
             par: Params {
-                ints: [0; 9],
-                reals: [0.0; 9],
+                ints: [0; 10],
+                reals: [0.0; 13],
                 m: [0.0; N_MAX],
+                k_ref: [0.0; N_MAX],
                 k0: [0.0; N_MAX],
                 c0: [0.0; N_MAX],
             },
@@ -256,13 +312,14 @@ impl Fmi2Model for IdentifierFmu {
         let i = (v % 100) as usize;
         match v {
             vr::AG => Ok(self.ag),
-            vr::NOISE_RATIO..=vr::ALPHA0 => Ok(self.real(v)),
+            vr::NOISE_RATIO..=vr::STUCK_WINDOW => Ok(self.real(v)),
             _ if (1..=N_MAX).contains(&i) => match v / 100 {
                 1 => Ok(self.a[i - 1]),
                 2 => Ok(self.p[i - 1]),
                 9 => Ok(self.par.m[i - 1]),
                 10 => Ok(self.par.k0[i - 1]),
                 11 => Ok(self.par.c0[i - 1]),
+                14 => Ok(self.par.k_ref[i - 1]),
                 _ => Err(err(format!("no Real variable {v}"))),
             },
             _ => Err(err(format!("no Real variable {v}"))),
@@ -283,10 +340,10 @@ impl Fmi2Model for IdentifierFmu {
     }
 
     fn get_integer(&self, v: ValueRef) -> ModelResult<i32> {
-        self.par
-            .ints
-            .get(v as usize)
-            .copied()
+        if let Some(x) = self.par.ints.get(v as usize) {
+            return Ok(*x);
+        }
+        self.integer_output(v)
             .ok_or_else(|| err(format!("no Integer variable {v}")))
     }
 

@@ -9,11 +9,16 @@
 //! `lambda_k[i]` 500+i, `lambda_c[i]` 600+i, `x_hat[i]` 700+i, `v_hat[i]` 800+i;
 //! parameters `m[i]` 900+i, `k0[i]` 1000+i, `c0[i]` 1100+i. Integer: `algorithm` 0,
 //! `n_storeys` 1, `preset` 2, `structure` 3, `unknown_floor` 4, `seed` 5, `hysteresis` 6,
-//! `input_timing` 7, `update` 8; then outputs `sd_k[i]` 1200+i, `sd_c[i]` 1300+i (the last
-//! in `<ModelVariables>`).
+//! `input_timing` 7, `update` 8; then outputs `sd_k[i]` 1200+i, `sd_c[i]` 1300+i.
+//! Monitoring (after those in `<ModelVariables>`): Integer parameter `sensor_check` 9; Real
+//! parameters `stuck_window` 22, `alarm_threshold` 19, `alarm_z` 20, `alarm_hold` 21,
+//! `k_ref[i]` 1400+i; Real outputs `alarm_first_time` 5, `alarm_time[i]` 1500+i,
+//! `alarm_size[i]` 1600+i, `alarm_confidence[i]` 1700+i; Integer outputs `n_bad_sensors` 10,
+//! `sensor_status_ag` 11, `alarm_any` 12, `sensor_status[i]` 100+i, `alarm[i]` 200+i,
+//! `frozen[i]` 300+i.
 //! No output depends directly on an input: estimates change only in `fmi2DoStep`.
 
-use fmi2_export::{ValueRef, VariableSpec};
+use fmi2_export::{ScalarType, ValueRef, VariableSpec};
 
 pub const N_MAX: usize = 20;
 
@@ -44,6 +49,15 @@ pub const K0: ValueRef = 1000;
 pub const C0: ValueRef = 1100;
 pub const SD_K: ValueRef = 1200;
 pub const SD_C: ValueRef = 1300;
+pub const ALARM_FIRST_TIME: ValueRef = 5;
+pub const ALARM_THRESHOLD: ValueRef = 19;
+pub const ALARM_Z: ValueRef = 20;
+pub const ALARM_HOLD: ValueRef = 21;
+pub const STUCK_WINDOW: ValueRef = 22;
+pub const K_REF: ValueRef = 1400;
+pub const ALARM_TIME: ValueRef = 1500;
+pub const ALARM_SIZE: ValueRef = 1600;
+pub const ALARM_CONFIDENCE: ValueRef = 1700;
 
 pub const ALGORITHM: ValueRef = 0;
 pub const N_STOREYS: ValueRef = 1;
@@ -54,14 +68,34 @@ pub const SEED: ValueRef = 5;
 pub const HYSTERESIS: ValueRef = 6;
 pub const INPUT_TIMING: ValueRef = 7;
 pub const UPDATE: ValueRef = 8;
+pub const SENSOR_CHECK: ValueRef = 9;
+/// Integer outputs.
+pub const N_BAD_SENSORS: ValueRef = 10;
+pub const SENSOR_STATUS_AG: ValueRef = 11;
+pub const ALARM_ANY: ValueRef = 12;
+pub const SENSOR_STATUS: ValueRef = 100;
+pub const ALARM: ValueRef = 200;
+pub const FROZEN: ValueRef = 300;
 
 /// Every output, with no direct dependencies.
 pub fn feedthrough() -> Vec<(ValueRef, Vec<ValueRef>)> {
-    let mut v: Vec<_> = [U_HAT, BETA_HAT, GAMMA_HAT, ALPHA_HAT]
+    let mut v: Vec<_> = [U_HAT, BETA_HAT, GAMMA_HAT, ALPHA_HAT, ALARM_FIRST_TIME]
         .iter()
         .map(|o| (*o, vec![]))
         .collect();
-    for base in [K_HAT, C_HAT, LAMBDA_K, LAMBDA_C, X_HAT, V_HAT, SD_K, SD_C] {
+    for base in [
+        K_HAT,
+        C_HAT,
+        LAMBDA_K,
+        LAMBDA_C,
+        X_HAT,
+        V_HAT,
+        SD_K,
+        SD_C,
+        ALARM_TIME,
+        ALARM_SIZE,
+        ALARM_CONFIDENCE,
+    ] {
         for i in 1..=N_MAX as ValueRef {
             v.push((base + i, vec![]));
         }
@@ -108,6 +142,22 @@ macro_rules! table {
             VariableSpec::integer_parameter("update", UPDATE, 0, "0 the thesis's update, 1 excitation-aware: RLS family forgets, Kalman filters open the parameter noise, only while the data excite and show a change (docs/identifier.md)").with_min(0.0).with_max(1.0),
             $(VariableSpec::real_discrete_output(concat!("sd_k[", $i, "]"), SD_K + $i, "N/m", concat!("Standard deviation of k_hat[", $i, "] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)")),)*
             $(VariableSpec::real_discrete_output(concat!("sd_c[", $i, "]"), SD_C + $i, "N.s/m", concat!("Standard deviation of c_hat[", $i, "] (Kalman filters: from the covariance; RLS family: scaled by the estimated residual variance)")),)*
+            VariableSpec::integer_parameter("sensor_check", SENSOR_CHECK, 1, "1: stuck (constant longer than stuck_window) and saturated (clipped) channels are detected and excluded; 0: only non-finite values are (always excluded)").with_min(0.0).with_max(1.0),
+            VariableSpec::real_parameter("stuck_window", STUCK_WINDOW, 0.5, "s", "A channel repeating the identical value for longer than this is reported stuck (a run longer than 0.1 s is excluded from its first sample on)").with_min(0.0),
+            VariableSpec::real_parameter("alarm_threshold", ALARM_THRESHOLD, 0.1, "", "Damage alarm: relative stiffness loss 1 - k_hat/k_ref above which a storey may alarm").with_min(0.0).with_max(1.0),
+            VariableSpec::real_parameter("alarm_z", ALARM_Z, 3.0, "", "Damage alarm: the loss must exceed this many standard deviations sd_k").with_min(0.0),
+            VariableSpec::real_parameter("alarm_hold", ALARM_HOLD, 0.0, "s", "Damage alarm: the loss must persist this long while the data excite (0: 1 s for the Kalman filters, 2 s for the RLS family)").with_min(0.0),
+            $(VariableSpec::real_parameter(concat!("k_ref[", $i, "]"), K_REF + $i, 0.0, "N/m", concat!("Undamaged stiffness of storey ", $i, " for the alarm (0: estimated in the first well-excited window)")).with_min(0.0),)*
+            VariableSpec::real_discrete_output("alarm_first_time", ALARM_FIRST_TIME, "s", "Time of the first damage alarm of any storey (-1: none)"),
+            $(VariableSpec::real_discrete_output(concat!("alarm_time[", $i, "]"), ALARM_TIME + $i, "s", concat!("Time the damage alarm of storey ", $i, " was raised (-1: not raised)")),)*
+            $(VariableSpec::real_discrete_output(concat!("alarm_size[", $i, "]"), ALARM_SIZE + $i, "", concat!("Estimated relative stiffness loss of storey ", $i, ": 1 - k_hat/k_ref (0 until k_ref is known)")),)*
+            $(VariableSpec::real_discrete_output(concat!("alarm_confidence[", $i, "]"), ALARM_CONFIDENCE + $i, "", concat!("Loss of storey ", $i, " in standard deviations: (k_ref - k_hat)/sd_k (0 until k_ref is known)")),)*
+            VariableSpec::real_discrete_output("n_bad_sensors", N_BAD_SENSORS, "", "Number of measured channels (a_meas and ag) reported bad").with_type(ScalarType::Integer),
+            VariableSpec::real_discrete_output("sensor_status_ag", SENSOR_STATUS_AG, "", "Status of ag: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite").with_type(ScalarType::Integer),
+            VariableSpec::real_discrete_output("alarm_any", ALARM_ANY, "", "1 when any storey has raised its damage alarm (latched)").with_type(ScalarType::Integer),
+            $(VariableSpec::real_discrete_output(concat!("sensor_status[", $i, "]"), SENSOR_STATUS + $i, "", concat!("Status of a_meas[", $i, "]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite")).with_type(ScalarType::Integer),)*
+            $(VariableSpec::real_discrete_output(concat!("alarm[", $i, "]"), ALARM + $i, "", concat!("Damage alarm of storey ", $i, ": 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)")).with_type(ScalarType::Integer),)*
+            $(VariableSpec::real_discrete_output(concat!("frozen[", $i, "]"), FROZEN + $i, "", concat!("1 while k_hat[", $i, "] and c_hat[", $i, "] are held because a channel they need is excluded")).with_type(ScalarType::Integer),)*
         ]
     };
 }

@@ -174,3 +174,76 @@ fn an_unknown_update_is_refused_at_initialisation() {
     let e = m.exit_initialization().unwrap_err();
     assert!(format!("{e:?}").contains("update = 2"), "{e:?}");
 }
+
+#[test]
+fn bad_sensors_and_the_damage_alarm_through_the_adapter() {
+    // UKF, update = 1, on the 2DOF damage case (k2 10 → 5 at 5 s); a NaN burst on a_meas[2]
+    // over 8.0-8.3 s, a_meas[1] stuck at 0 from 15 s
+    let cfg = (preset(5).unwrap().build)();
+    let mut b = ShearBuilding::new(cfg, 0.0).unwrap();
+    let ctx = InstantiateContext {
+        instance_name: "id".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    let mut m = IdentifierFmu::instantiate(&ctx).unwrap();
+    for (name, v) in [
+        ("preset", 5.0),
+        ("algorithm", 3.0),
+        ("noise_ratio", 0.01),
+        ("sigma_a", 0.02),
+        ("update", 1.0),
+    ] {
+        set(&mut m, name, v);
+    }
+    let int = |m: &IdentifierFmu, v: u32| m.get_integer(v).unwrap();
+    assert_eq!(int(&m, vr::SENSOR_CHECK), 1);
+    m.enter_initialization().unwrap();
+    m.exit_initialization().unwrap();
+    let h = 0.01;
+    for k in 0..2000 {
+        let t = k as f64 * h;
+        let u = Inputs {
+            ag: ag(t),
+            ..Default::default()
+        };
+        let o = b.outputs(&u);
+        let a1 = if t >= 15.0 { 0.0 } else { o.a[0] };
+        let a2 = if (8.0..8.3).contains(&t) {
+            f64::NAN
+        } else {
+            o.a[1]
+        };
+        m.set_real(vr::AG, u.ag).unwrap();
+        m.set_real(vr::A_MEAS + 1, a1).unwrap();
+        m.set_real(vr::A_MEAS + 2, a2).unwrap();
+        m.do_step(t, h).unwrap();
+        b.advance(&u, t, h).unwrap();
+        let st2 = int(&m, vr::SENSOR_STATUS + 2);
+        assert_eq!(st2, if (8.0..8.3).contains(&t) { 3 } else { 0 }, "t = {t}");
+        for v in [vr::K_HAT + 1, vr::K_HAT + 2, vr::SD_K + 1, vr::SD_K + 2] {
+            assert!(m.get_real(v).unwrap().is_finite(), "t = {t}");
+        }
+        if t > 12.0 && t < 15.0 {
+            assert_eq!(int(&m, vr::N_BAD_SENSORS), 0);
+        }
+    }
+    // a_meas[1] stuck: reported, storeys 1 and 2 frozen
+    assert_eq!(int(&m, vr::SENSOR_STATUS + 1), 1);
+    assert_eq!(int(&m, vr::SENSOR_STATUS_AG), 0);
+    assert_eq!(int(&m, vr::N_BAD_SENSORS), 1);
+    assert_eq!((int(&m, vr::FROZEN + 1), int(&m, vr::FROZEN + 2)), (1, 1));
+    // the real loss of storey 2 alarmed after the damage, storey 1 not
+    assert_eq!((int(&m, vr::ALARM + 1), int(&m, vr::ALARM + 2)), (0, 1));
+    assert_eq!(int(&m, vr::ALARM_ANY), 1);
+    let t2 = m.get_real(vr::ALARM_TIME + 2).unwrap();
+    assert!(t2 > 5.0 && t2 < 8.0, "alarm_time[2] = {t2}");
+    assert_eq!(m.get_real(vr::ALARM_FIRST_TIME).unwrap(), t2);
+    assert_eq!(m.get_real(vr::ALARM_TIME + 1).unwrap(), -1.0);
+    let size = m.get_real(vr::ALARM_SIZE + 2).unwrap();
+    assert!((size - 0.5).abs() < 0.1, "alarm_size[2] = {size}");
+    assert!(m.get_real(vr::ALARM_CONFIDENCE + 2).unwrap() > 3.0);
+    // storeys above n_storeys
+    assert_eq!(int(&m, vr::ALARM + 3), 0);
+    assert_eq!(m.get_real(vr::ALARM_TIME + 3).unwrap(), -1.0);
+}

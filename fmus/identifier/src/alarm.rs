@@ -23,8 +23,9 @@
 //! C_s = d_s > d_min  ∧  z_s > z_min        (defaults d_min = 0.10, z_min = 3)
 //! ```
 //! A timer τ_s runs while `C_s` holds and the data excite; it is reset when `C_s` fails
-//! while the data excite, and whenever storey s is frozen (a bad sensor never counts
-//! towards an alarm); while the data do not excite it is held (neither runs nor resets).
+//! while the data excite, whenever storey s is frozen and for the first [`T_THAW`] s of
+//! excited samples after (a bad sensor never counts towards an alarm, nor the
+//! re-convergence after it); while the data do not excite it is held (neither runs nor resets).
 //! When `τ_s ≥ T_hold` (default 1 s for the Kalman filters, 2 s for the RLS family: their
 //! estimate of an undamaged storey dips 10–15 % for about a second while a damaged
 //! neighbour is tracked) the alarm is raised: `alarm[s]` = 1, latched until the
@@ -41,6 +42,8 @@ pub const G_ON: f64 = 1.0;
 pub const T_SETTLE: f64 = 2.0;
 /// Baseline length \[s\] of well-excited, informed samples.
 pub const T_BASE: f64 = 1.0;
+/// Excited time after a storey was last frozen before it may count towards an alarm \[s\].
+pub const T_THAW: f64 = 3.0;
 /// Hold time by default \[s\]: Kalman filters, RLS family.
 pub const HOLD_KF: f64 = 1.0;
 pub const HOLD_RLS: f64 = 2.0;
@@ -80,6 +83,8 @@ pub struct Storey {
     base_t: f64,
     base_n: f64,
     timer: f64,
+    /// Excited time since the storey was last frozen.
+    thawed: f64,
     pub alarm: bool,
     /// Time the alarm was raised (−1 before).
     pub time: f64,
@@ -111,6 +116,7 @@ impl Alarms {
                     base_t: 0.0,
                     base_n: 0.0,
                     timer: 0.0,
+                    thawed: f64::INFINITY,
                     alarm: false,
                     time: -1.0,
                     size: 0.0,
@@ -137,6 +143,9 @@ impl Alarms {
             let valid = ki.is_finite() && si.is_finite() && ki > 0.0;
             if frozen[i] || !valid {
                 st.timer = 0.0;
+                if frozen[i] {
+                    st.thawed = 0.0;
+                }
                 continue;
             }
             let Some(kr) = st.k_ref else {
@@ -155,6 +164,11 @@ impl Alarms {
             st.size = 1.0 - ki / kr;
             st.confidence = if si > 0.0 { (kr - ki) / si } else { 0.0 };
             if !excite {
+                continue;
+            }
+            st.thawed += dt;
+            if st.thawed < T_THAW {
+                st.timer = 0.0;
                 continue;
             }
             if st.size > self.s.threshold && st.confidence > self.s.z {

@@ -109,6 +109,20 @@ impl Excitation {
         ((z - 1.0) / (self.z_full - 1.0)).clamp(self.c_min, 1.0)
     }
 
+    /// A sample without data: the short residual power relaxes to the long one (ratio → 1).
+    pub fn idle(&mut self) {
+        self.e_short += self.w_short * (self.e_long - self.e_short);
+    }
+
+    /// Number of directions.
+    pub fn len(&self) -> usize {
+        self.bar.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.bar.is_empty()
+    }
+
     /// Update with the powers `‖φ_i‖²` of this sample; returns the gates `g_i`.
     pub fn gates(&mut self, power: &[f64]) -> Vec<f64> {
         power

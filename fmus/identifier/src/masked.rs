@@ -150,6 +150,32 @@ fn restore(x: &mut [f64], p: &mut DMatrix<f64>, idx: &[usize], x0: &[f64], p0: &
     }
 }
 
+/// Kalman filters, linear storeys: add `q` to the velocity process noise of the `n` floors
+/// (the unknown `ag`'s power, `Q_v += ⟨ag²⟩Δt²`, while `ag` is excluded).
+pub fn inflate_velocities(q_m: &mut DMatrix<f64>, n: usize, q: f64) {
+    if q != 0.0 {
+        for i in 0..n {
+            q_m[(2 * i + 1, 2 * i + 1)] += q;
+        }
+    }
+}
+
+/// RLS family, no usable row: the excitation-aware update's power trackers see a sample of
+/// zero power (no data is no excitation), so that after the gap forgetting restarts from
+/// the data's power, not from the power before the gap; the residual-power ratio relaxes
+/// to 1 (no evidence of a change during a gap).
+pub(crate) fn rls_idle(s: &mut Solver) {
+    let x = match s {
+        Solver::M(m) => m.excitation.as_mut(),
+        Solver::S(r) => r.excitation.as_mut(),
+    };
+    if let Some(x) = x {
+        let z = vec![0.0; x.len()];
+        x.gates(&z);
+        x.idle();
+    }
+}
+
 /// RLS family: restore the parameters `idx` of `s` to their values in `before`.
 pub(crate) fn rls_restore(s: &mut Solver, before: &Solver, idx: &[usize]) {
     match (s, before) {

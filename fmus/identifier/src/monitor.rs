@@ -46,6 +46,7 @@ pub struct Report {
 }
 
 /// The values an identifier may use at one sample.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Clean {
     pub a: Vec<f64>,
     pub ag: f64,
@@ -54,6 +55,8 @@ pub struct Clean {
     pub ok: Vec<bool>,
     /// Usable and healthy for the recovery time (RLS family).
     pub ok_settled: Vec<bool>,
+    /// Time since `ag` was last excluded \[s\].
+    pub ag_quiet: f64,
 }
 
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
@@ -119,8 +122,33 @@ impl Watch {
                 .iter()
                 .map(|v| if v.is_finite() { *v } else { 0.0 })
                 .collect(),
+            ag_quiet: t - self.last_bad[n],
             ok,
             ok_settled,
+        }
+    }
+
+    /// Per channel, the samples before the last one to process again without it.
+    pub fn redo(&self) -> Vec<usize> {
+        self.sensors.ch.iter().map(|c| c.redo).collect()
+    }
+
+    /// Mark channels `chs` excluded in `c` (the sample at `t`), as [`Watch::inputs`] would.
+    pub fn exclude(&mut self, c: &mut Clean, chs: &[usize], t: f64) {
+        let n = self.last_bad.len() - 1;
+        for &i in chs {
+            self.last_bad[i] = t;
+            c.ok[i] = false;
+            c.ok_settled[i] = false;
+        }
+        if chs.contains(&n) {
+            c.ag = 0.0;
+            c.ag_quiet = 0.0;
+        }
+        for i in 0..n {
+            if !c.ok[i] {
+                c.a[i] = c.ag;
+            }
         }
     }
 

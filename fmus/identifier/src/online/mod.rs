@@ -185,6 +185,8 @@ pub struct Online {
     /// Kalman filters with `excitation_aware`: the parameter noise ([`crate::excite_kf`]).
     kf_gate: Option<ParamNoise>,
     watch: Watch,
+    /// The states before the last samples (see [`step`]).
+    snaps: std::collections::VecDeque<step::Snap>,
 }
 
 fn diag(v: &[f64]) -> DMatrix<f64> {
@@ -233,6 +235,7 @@ impl Online {
             held: vec![0.0; n],
             kf_gate: None,
             watch: Watch::new(n, &s.monitor, s.algorithm.is_kalman()),
+            snaps: Default::default(),
             s,
         })
     }

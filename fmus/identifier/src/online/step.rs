@@ -1,11 +1,41 @@
 //! One sample of [`Online`]: the sensor checks ([`crate::monitor`]), the update without the
 //! excluded channels ([`crate::masked`]), the estimates, the damage alarm.
+//!
+//! A run of identical samples (stuck, or a plateau at the clip level) is recognised after
+//! its first samples have been processed ([`crate::sensors`]). The states before the last
+//! samples are kept ([`Snap`], [`crate::sensors::EXCLUDE_AFTER`] worth); when a channel
+//! reports that its run began r samples ago, those samples are processed again from the
+//! kept state without the channel. The outputs of those samples were already delivered;
+//! the outputs from the current sample on are as if the channel had been excluded from the
+//! start of its run.
 
-use super::{Algorithm, Engine, Online, Structure};
+use super::{Algorithm, Engine, Estimates, Online, Structure};
+use crate::excite_kf::ParamNoise;
 use crate::masked;
 use crate::models::{BoucWenSdof, ShearLinear};
+use crate::monitor::{Clean, Watch};
 use crate::Model;
+use ground_motion::Rng;
 use nalgebra::DVector;
+
+/// The state before a sample, and that sample.
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
+pub(super) struct Snap {
+    eng: Option<Engine>,
+    est: Estimates,
+    kf_gate: Option<ParamNoise>,
+    rng: Rng,
+    sumsq: Vec<f64>,
+    count: f64,
+    watch: Watch,
+    t: f64,
+    h: f64,
+    clean: Clean,
+}
+
+/// Time `ag` must be healthy again before the Kalman filters' storeys are thawed \[s\]:
+/// the states predicted with `ag` = 0 re-converge (measured: 2DOF, a 0.3 s gap).
+pub const KF_AG_RECOVER: f64 = 2.0;
 
 impl Online {
     /// Process the sample at `t` (see the module docs).
@@ -26,7 +56,73 @@ impl Online {
             return Err(format!("RLS needs a constant step: {h} after {}", self.dt));
         }
         let recover = 3.0 / (2.0 * std::f64::consts::PI * self.s.fc.max(1e-9));
-        let clean = self.watch.inputs(t, h, a_meas, ag, p, recover);
+        let mut clean = self.watch.inputs(t, h, a_meas, ag, p, recover);
+        let redo = self.watch.redo();
+        let back = redo
+            .iter()
+            .copied()
+            .max()
+            .unwrap_or(0)
+            .min(self.snaps.len());
+        if back > 0 {
+            // process the last `back` samples again without the channels whose run began there
+            let old: Vec<Snap> = self.snaps.drain(self.snaps.len() - back..).collect();
+            for (j, snap) in old.into_iter().enumerate() {
+                let age = back - j; // samples before the current one
+                let Snap {
+                    eng,
+                    est,
+                    kf_gate,
+                    rng,
+                    sumsq,
+                    count,
+                    mut watch,
+                    t: tk,
+                    h: hk,
+                    clean: mut ck,
+                } = snap;
+                if j == 0 {
+                    (self.eng, self.est, self.kf_gate, self.rng) = (eng, est, kf_gate, rng);
+                    (self.sumsq, self.count) = (sumsq, count);
+                }
+                let chs: Vec<usize> = (0..=n).filter(|&c| redo[c] >= age).collect();
+                watch.exclude(&mut ck, &chs, tk);
+                self.watch = watch;
+                self.push_snap(tk, hk, &ck);
+                self.process(tk, hk, &ck)?;
+            }
+            clean = self.watch.inputs(t, h, a_meas, ag, p, recover);
+        }
+        if self.s.monitor.sensor_check {
+            self.push_snap(t, h, &clean);
+        }
+        self.process(t, h, &clean)
+    }
+
+    /// Keep the state before the sample at `t` (at most [`crate::sensors::EXCLUDE_AFTER`]
+    /// worth of samples).
+    fn push_snap(&mut self, t: f64, h: f64, clean: &Clean) {
+        let depth = (crate::sensors::EXCLUDE_AFTER / h.max(1e-12)).ceil() as usize + 2;
+        while self.snaps.len() >= depth {
+            self.snaps.pop_front();
+        }
+        self.snaps.push_back(Snap {
+            eng: self.eng.clone(),
+            est: self.est.clone(),
+            kf_gate: self.kf_gate.clone(),
+            rng: self.rng.clone(),
+            sumsq: self.sumsq.clone(),
+            count: self.count,
+            watch: self.watch.clone(),
+            t,
+            h,
+            clean: clean.clone(),
+        });
+    }
+
+    /// The update with the checked inputs `clean`.
+    fn process(&mut self, t: f64, h: f64, clean: &Clean) -> Result<(), String> {
+        let n = self.s.m.len();
         let p = &clean.p;
         self.count += 1.0;
         let a: Vec<f64> = (0..n).map(|i| self.noisy(i, clean.a[i])).collect();
@@ -44,7 +140,15 @@ impl Online {
                 let ny = model.ny();
                 let y = DVector::from_column_slice(&a[..ny]);
                 let rows: Vec<usize> = (0..ny).filter(|&i| clean.ok[i]).collect();
-                frozen = masked::kf_frozen(&clean.ok, n);
+                let mut ok = clean.ok.clone();
+                ok[n] = ok[n] && clean.ag_quiet > KF_AG_RECOVER;
+                frozen = masked::kf_frozen(&ok, n);
+                // ag unknown: its power enters the velocities as process noise
+                let q_add = if clean.ok[n] {
+                    0.0
+                } else {
+                    self.sumsq[n] / self.count.max(1.0) * h * h
+                };
                 let pidx: Vec<usize> = if bw {
                     if frozen[0] {
                         (3..8).collect()
@@ -74,14 +178,19 @@ impl Online {
                         masked::kf_update(f, model, &y, &u, &rows, &pidx)?;
                         let x = f.x.as_slice().to_vec();
                         let pd: Vec<f64> = f.p.diagonal().iter().copied().collect();
+                        masked::inflate_velocities(&mut f.q, ny, q_add);
                         f.predict(model, &u, t, h);
+                        masked::inflate_velocities(&mut f.q, ny, -q_add);
                         (x, pd)
                     }
                     Engine::U(f) => {
                         masked::kf_update(f, model, &y, &u, &rows, &pidx)?;
                         let x = f.x.as_slice().to_vec();
                         let pd: Vec<f64> = f.p.diagonal().iter().copied().collect();
-                        f.predict(model, &u, t, h)?;
+                        masked::inflate_velocities(&mut f.q, ny, q_add);
+                        let r = f.predict(model, &u, t, h);
+                        masked::inflate_velocities(&mut f.q, ny, -q_add);
+                        r?;
                         (x, pd)
                     }
                     _ => unreachable!(),
@@ -106,6 +215,8 @@ impl Online {
                     if use_it {
                         let np = d.s.theta().len();
                         d.step(&phi.columns(0, np).into_owned(), &y)?;
+                    } else {
+                        masked::rls_idle(&mut d.s);
                     }
                 }
                 let th = d.s.theta();
@@ -142,7 +253,9 @@ impl Online {
                 frozen = fr;
                 if rows.len() == n {
                     d.step(&phi, &y)?;
-                } else if !rows.is_empty() {
+                } else if rows.is_empty() {
+                    masked::rls_idle(&mut d.s);
+                } else {
                     let before = d.s.clone();
                     let phi_r = phi.select_rows(rows.iter());
                     let y_r = DVector::from_iterator(rows.len(), rows.iter().map(|&r| y[r]));
