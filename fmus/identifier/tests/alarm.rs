@@ -111,8 +111,11 @@ fn bad_sensors_are_reported_excluded_frozen_and_never_alarm() {
                 let k8 = (8.1 / dt).round() as usize;
                 assert!(r.frozen[1][k8..].iter().all(|f| *f), "{alg:?}: not frozen");
                 let (k2, sd2) = (&r.h.est[1], &r.h.est[3]);
-                assert!(k2[k8..].iter().all(|v| *v == k2[k8]), "{alg:?}: k2 moved");
-                assert!(sd2[k8..].windows(2).all(|w| w[1] >= w[0] * (1.0 - 1e-12)));
+                // (held to round-off: the UKF's predicted mean of an unchanged parameter)
+                let moved = k2[k8..].iter().map(|v| (v / k2[k8] - 1.0).abs());
+                let moved = moved.fold(0.0, f64::max);
+                assert!(moved < 1e-9, "{alg:?}: k2 moved by {moved:e}");
+                assert!(sd2[k8..].windows(2).all(|w| w[1] >= w[0] * (1.0 - 1e-9)));
                 let rep = r.online.report();
                 assert!(!rep.alarm[0], "{alg:?} damaged {damaged}: storey 1 alarmed");
                 if !damaged {
