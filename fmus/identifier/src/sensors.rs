@@ -9,7 +9,7 @@
 //! |---|---|---|---|
 //! | 3 non-finite | `x_k` NaN or ±∞ | that sample | at once, while it lasts |
 //! | 2 saturated | a run of identical samples at the channel's peak magnitude `|x_k| ≥ (1 − 10⁻⁹) x̄` that returns to the magnitude of an earlier such run, or lasts longer than [`EXCLUDE_AFTER`] (plateaus at ±L: clipping) | every sample while saturated (the samples between the plateaus too: a filter that sees only the small part of a clipped record is pulled off, measured) | from the detection until [`SAT_CLEAR`] s without a sample at the clip level ±L |
-//! | 1 stuck / silent | a run of bit-identical samples `x_k = x_{k−1} = …` | the whole run once it is longer than [`EXCLUDE_AFTER`] s | once the run is longer than the window `stuck_window` (default [`STUCK_WINDOW`] s), until a new value arrives |
+//! | 1 stuck / silent | a run of bit-identical samples `x_k = x_{k−1} = …` | the whole run once it is longer than [`EXCLUDE_AFTER`] s (or the window, if shorter) | once the run is longer than the window `stuck_window` (default [`STUCK_WINDOW`] s), until a new value arrives |
 //! | 0 ok | otherwise | | |
 //!
 //! A channel is checked for stuck values and saturation only once it is *alive*: once it has
@@ -88,7 +88,7 @@ impl Channel {
             self.excluding_run = false;
         }
         let run = self.reps as f64 * dt;
-        let long = run > EXCLUDE_AFTER - 0.5 * dt;
+        let long = run > EXCLUDE_AFTER.min(window) - 0.5 * dt;
         if repeat && at(self.peak) {
             let start = self.k - self.reps;
             let again = self
