@@ -11,7 +11,12 @@
 //! the structure parameters (masses, initial guesses, P₀, unknown floor) by those of the
 //! thesis study of `shear_building` preset 1–7 (docs/identifier.md). `update` 0 runs the
 //! thesis's update, 1 the excitation-aware one; `sd_k[i]`, `sd_c[i]` are the estimates'
-//! standard deviations.
+//! standard deviations. Monitoring ([`identifier::monitor`]): `sensor_status[i]`,
+//! `sensor_status_ag`, `n_bad_sensors`, `frozen[i]` (Integer outputs) report stuck,
+//! saturated and non-finite channels, which are excluded from the update (NaN inputs are not
+//! an error); `alarm[i]`, `alarm_any` (Integer) and `alarm_time[i]`, `alarm_size[i]`,
+//! `alarm_confidence[i]`, `alarm_first_time` (Real) are the damage alarm
+//! ([`identifier::alarm`]).
 
 pub mod variables;
 
