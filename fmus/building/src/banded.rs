@@ -115,13 +115,24 @@ impl BandMatrix {
         let mut start = Vec::with_capacity(n + 1);
         let (mut cols, mut vals) = (Vec::new(), Vec::new());
         start.push(0);
+        let mut row = Vec::new();
         for i in 0..n {
-            for j in i.saturating_sub(b)..(i + b + 1).min(n) {
-                let a = self.get(i, j);
-                if a != 0.0 {
-                    cols.push(j as u32);
-                    vals.push(a);
+            row.clear();
+            row.extend(
+                (i.saturating_sub(b)..(i + b + 1).min(n))
+                    .map(|j| (j as u32, self.get(i, j)))
+                    .filter(|&(_, a)| a != 0.0),
+            );
+            // leading zeros up to a multiple of four entries, on the row's first column
+            if let Some(&(j0, _)) = row.first() {
+                for _ in 0..(4 - row.len() % 4) % 4 {
+                    cols.push(j0);
+                    vals.push(0.0);
                 }
+            }
+            for &(j, a) in &row {
+                cols.push(j);
+                vals.push(a);
             }
             start.push(cols.len());
         }
@@ -134,15 +145,18 @@ impl BandMatrix {
     }
 }
 
-/// A matrix by rows of its nonzero entries in ascending column order (compressed rows).
+/// A matrix by rows of its nonzero entries in ascending column order (compressed rows),
+/// each row led by zero entries (on its first column) up to a multiple of four entries, so
+/// that the product runs over whole chunks of four.
 ///
 /// [`Self::mul_vec`] gives the same bits as [`BandMatrix::mul_vec`] of the band it came
 /// from: that one also sums each `y_i` from +0 in ascending column order (the lower part
 /// of row i, the diagonal, then the upper part collected from the later rows), and a
 /// skipped term is `0 · x_j = ±0`, which leaves a sum that started at +0 unchanged
-/// (`s + ±0 = s` for `s ≠ 0`, and `+0 + ±0 = +0`). Only a non-finite `x_j` next to a
-/// zero entry would differ (NaN there); such an `x` makes every caller fail anyway.
-/// Cost: one multiply-add per nonzero (here 2361 of the band's 14,841 entries for C).
+/// (`s + ±0 = s` for `s ≠ 0`, and `+0 + ±0 = +0`); the leading zeros are such terms too.
+/// Only a non-finite `x_j` next to a zero entry would differ (NaN there); such an `x` makes
+/// every caller fail anyway. Cost: one multiply-add per stored entry (here 2361 nonzeros of
+/// the band's 14,841 entries for C, 2,860 with the padding).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SparseRows {
     n: usize,
@@ -152,9 +166,9 @@ pub struct SparseRows {
 }
 
 impl SparseRows {
-    /// Number of stored (nonzero) entries.
+    /// Number of nonzero entries.
     pub fn nonzeros(&self) -> usize {
-        self.vals.len()
+        self.vals.iter().filter(|&&a| a != 0.0).count()
     }
 
     /// `y = A x`.
@@ -163,11 +177,16 @@ impl SparseRows {
         let (x, y) = (&x[..n], &mut y[..n]);
         for (yi, w) in y.iter_mut().zip(self.start.windows(2)) {
             let (cols, vals) = (&self.cols[w[0]..w[1]], &self.vals[w[0]..w[1]]);
+            // SAFETY: every stored column is < n = x.len() (built so by `to_sparse`, the
+            // fields are private).
+            let xj = |j: u32| unsafe { *x.get_unchecked(j as usize) };
             let mut acc = 0.0;
-            for (&j, &a) in cols.iter().zip(vals) {
-                // SAFETY: every stored column is < n = x.len() (built so by `to_sparse`,
-                // the fields are private).
-                acc += a * unsafe { *x.get_unchecked(j as usize) };
+            // rows are whole chunks of four (see the type's docs)
+            for (j, a) in cols.chunks_exact(4).zip(vals.chunks_exact(4)) {
+                acc += a[0] * xj(j[0]);
+                acc += a[1] * xj(j[1]);
+                acc += a[2] * xj(j[2]);
+                acc += a[3] * xj(j[3]);
             }
             *yi = acc;
         }
@@ -228,33 +247,44 @@ impl BandCholesky {
     pub fn solve_mut(&self, x: &mut [f64]) {
         let (n, b) = (self.l.n, self.l.b);
         let w = b + 1;
-        let d = &self.l.data;
+        let d = &self.l.data[..n * w];
         let x = &mut x[..n];
-        // row i of L: d[i w + b - i + k] = L[i][k], k = first..=i (slices: no bounds checks)
-        for (i, &lo) in self.first.iter().enumerate() {
-            let row = &d[i * w + b - (i - lo)..(i + 1) * w];
-            let (before, rest) = x.split_at_mut(i);
-            let mut s = rest[0];
-            // the same sequence of subtractions, four per loop trip (fewer loop overheads)
-            let (lc, xc) = (row[..i - lo].chunks_exact(4), before[lo..].chunks_exact(4));
-            let (lr, xr) = (lc.remainder(), xc.remainder());
-            for (l, xk) in lc.zip(xc) {
-                s -= l[0] * xk[0];
-                s -= l[1] * xk[1];
-                s -= l[2] * xk[2];
-                s -= l[3] * xk[3];
+        assert_eq!(self.first.len(), n);
+        // Row i of L: d[i w + b - i + k] = L[i][k] for k = first[i]..=i, first[i] ≤ i
+        // (built so in `new`; the fields are private). The loops below index d and x
+        // without bounds checks: every k is in first[i]..=i ⊂ 0..n, so the x index is < n
+        // and the d index is in i w + b - i + (i - b..=i) ⊂ i w..(i + 1) w ⊂ 0..n w.
+        let row = |i: usize| i * w + b - i;
+        for i in 0..n {
+            let lo = self.first[i];
+            debug_assert!(lo <= i && i - lo <= b);
+            let r = row(i);
+            // SAFETY: see above.
+            let (l, xk) = unsafe { (|k: usize| *d.get_unchecked(r + k), |k| *x.get_unchecked(k)) };
+            // the plain ascending sequence of subtractions, four per loop trip
+            let mut s = xk(i);
+            let mut k = lo;
+            while k + 4 <= i {
+                s -= l(k) * xk(k);
+                s -= l(k + 1) * xk(k + 1);
+                s -= l(k + 2) * xk(k + 2);
+                s -= l(k + 3) * xk(k + 3);
+                k += 4;
             }
-            for (l, xk) in lr.iter().zip(xr) {
-                s -= l * xk;
+            while k < i {
+                s -= l(k) * xk(k);
+                k += 1;
             }
-            rest[0] = s / row[i - lo];
+            x[i] = s / l(i);
         }
-        for (i, &lo) in self.first.iter().enumerate().rev() {
-            let row = &d[i * w + b - (i - lo)..(i + 1) * w];
+        for i in (0..n).rev() {
+            let lo = self.first[i];
+            let r = row(i);
+            let li = &d[r + lo..=r + i];
             let (before, rest) = x.split_at_mut(i);
-            rest[0] /= row[i - lo];
+            rest[0] /= li[i - lo];
             let xi = rest[0];
-            for (l, xk) in row[..i - lo].iter().zip(&mut before[lo..]) {
+            for (l, xk) in li[..i - lo].iter().zip(&mut before[lo..]) {
                 *xk -= l * xi;
             }
         }

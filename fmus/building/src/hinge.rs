@@ -68,6 +68,10 @@ impl HingeProps {
 
     /// Return map from the committed plastic rotations `theta_p` for the end rotations
     /// `theta` (relative to the chord).
+    ///
+    /// Inlined up to the elastic check (the common case, called for every element in every
+    /// iteration); the plastic return map is a separate function.
+    #[inline]
     pub fn trial(&self, theta: [f64; 2], theta_p: [f64; 2]) -> HingeTrial {
         let k = self.elastic_tangent();
         let h = self.hardening;
@@ -77,8 +81,8 @@ impl HingeProps {
         ];
         let xi = [m_tr[0] - h * theta_p[0], m_tr[1] - h * theta_p[1]];
         if xi[0].abs() <= self.my && xi[1].abs() <= self.my {
-            // elastic at both ends (the common case): what the active-set loop below
-            // returns for an empty set, without it
+            // elastic at both ends (the common case): what the active-set loop of
+            // `plastic_trial` returns for an empty set, without it
             return HingeTrial {
                 moment: m_tr,
                 theta_p,
@@ -86,6 +90,15 @@ impl HingeProps {
                 tangent: k,
             };
         }
+        self.plastic_trial(theta_p, m_tr, xi)
+    }
+
+    /// The return map of [`Self::trial`] when an end is over yield: the trial moments `m_tr`
+    /// and the distances `xi = m_tr − H θ_p` from the back moments.
+    #[inline(never)]
+    fn plastic_trial(&self, theta_p: [f64; 2], m_tr: [f64; 2], xi: [f64; 2]) -> HingeTrial {
+        let k = self.elastic_tangent();
+        let h = self.hardening;
         let mut active: u8 = (0..2)
             .filter(|&a| xi[a].abs() > self.my)
             .fold(0, |m, a| m | (1 << a));

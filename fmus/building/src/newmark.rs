@@ -31,6 +31,8 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 mod jump;
+mod kernel;
+mod residual;
 mod scheme;
 mod snapshot;
 pub use snapshot::Snapshot;
@@ -162,9 +164,9 @@ pub struct Simulator {
     /// Plastic work of each hinge end \[J\].
     pub hinge_work: Vec<[f64; 2]>,
     pub stats: Stats,
-    /// Global DOF of each element end displacement, restrained ones padded to the dummy
+    /// The elements' state-determination kernels, on the element DOFs padded to the dummy
     /// index n (where displacement vectors hold 0 and force vectors collect nothing used).
-    pad_dofs: Vec<[usize; 6]>,
+    kernels: Arc<kernel::Kernels>,
     /// Internal forces at the committed state (length n + 1, see `pad_dofs`).
     f_int: Vec<f64>,
     p_ground: Vec<f64>,
@@ -181,6 +183,8 @@ pub struct Simulator {
     s_tmp: Vec<f64>,
     s_cv: Vec<f64>,
     s_u1: Vec<f64>,
+    /// The total load of the step being taken, p_ground + p_dev.
+    s_p: Vec<f64>,
     cv: Vec<f64>,
 }
 
@@ -216,11 +220,7 @@ impl Simulator {
         k0.axpy_mut(1.0, &frame.k_elastic);
         let initial_factor = BandCholesky::new(k0).map_err(|_| StepError::NotPositiveDefinite)?;
         let ne = frame.elements.len();
-        let pad_dofs = frame
-            .elements
-            .iter()
-            .map(|e| e.dofs.map(|d| d.unwrap_or(n)))
-            .collect();
+        let kernels = Arc::new(kernel::Kernels::new(&frame.elements, n));
         Ok(Self {
             settings,
             rayleigh,
@@ -242,7 +242,7 @@ impl Simulator {
             energies: Energies::default(),
             hinge_work: vec![[0.0; 2]; ne],
             stats: Stats::default(),
-            pad_dofs,
+            kernels,
             f_int: vec![0.0; n + 1],
             p_ground: vec![0.0; n],
             p_dev: vec![0.0; n],
@@ -257,6 +257,7 @@ impl Simulator {
             s_tmp: vec![0.0; n],
             s_cv: vec![0.0; n],
             s_u1: vec![0.0; n + 1],
+            s_p: vec![0.0; n],
             cv: vec![0.0; n],
             frame: Arc::new(frame),
         })
@@ -297,58 +298,19 @@ impl Simulator {
     }
 
     /// State determination at `u` (length n + 1, `u[n] = 0`): trial element states and
-    /// internal forces (incl. K_G u) into `s_f`.
-    ///
-    /// The same arithmetic as [`crate::element::Element::basic_deformations`],
-    /// [`crate::element::Element::basic_forces`] and
-    /// [`crate::element::Element::scatter_forces`], on the padded DOF map: a restrained
-    /// end adds `t · 0` to a deformation and its force goes to the dummy entry n, so the
-    /// loops have no branches and the results are the same to the last bit.
+    /// internal forces (incl. K_G u) into `s_f` (see [`kernel`]).
     fn state_determination(&mut self, u: &[f64]) {
         let Self {
             frame,
             kg_rows,
-            pad_dofs,
+            kernels,
             elements,
             trial,
             s_f,
             ..
         } = self;
         s_f.iter_mut().for_each(|x| *x = 0.0);
-        let n = frame.n_dofs();
-        let u = &u[..=n];
-        assert_eq!(s_f.len(), n + 1);
-        debug_assert!(pad_dofs.iter().flatten().all(|&k| k <= n));
-        for (((e, d), old), tr) in frame
-            .elements
-            .iter()
-            .zip(pad_dofs.iter())
-            .zip(elements.iter())
-            .zip(trial.iter_mut())
-        {
-            // SAFETY: every entry of `pad_dofs` is ≤ n (built so in `with_rayleigh`, never
-            // changed) and `u` and `s_f` have n + 1 entries (checked above): the gathers
-            // and scatters of the hot loop run without bounds checks.
-            let ue = d.map(|k| unsafe { *u.get_unchecked(k) });
-            let mut q = [0.0; 3];
-            for (k, uk) in ue.iter().enumerate() {
-                for (r, qr) in q.iter_mut().enumerate() {
-                    *qr += e.t[r][k] * uk;
-                }
-            }
-            let hinge = e.hinge.trial([q[1], q[2]], old.hinge.theta_p);
-            let p = [e.axial_stiffness * q[0], hinge.moment[0], hinge.moment[1]];
-            for (k, &dk) in d.iter().enumerate() {
-                let add = e.t[0][k] * p[0] + e.t[1][k] * p[1] + e.t[2][k] * p[2];
-                // SAFETY: as above (dk ≤ n < s_f.len()).
-                unsafe { *s_f.get_unchecked_mut(dk) += add };
-            }
-            *tr = ElementState {
-                deformation: q,
-                axial: p[0],
-                hinge,
-            };
-        }
+        kernels.determine(&frame.elements, elements, trial, u, s_f);
         if frame.params.p_delta {
             kg_rows.mul_vec(u, &mut self.s_tmp);
             for (f, g) in self.s_f.iter_mut().zip(&self.s_tmp) {
@@ -400,6 +362,12 @@ impl Simulator {
             *pd = 0.0;
         }
         self.frame.add_device_forces(forces, &mut p_dev);
+        for (p, (pg, pd)) in self.s_p[..n]
+            .iter_mut()
+            .zip(p_ground[..n].iter().zip(&p_dev[..n]))
+        {
+            *p = pg + pd;
+        }
 
         self.s_du.iter_mut().for_each(|x| *x = 0.0);
         let mut trial_is_committed = true;
@@ -445,39 +413,14 @@ impl Simulator {
             } else {
                 &self.s_f
             };
-            // Residual, its max norm and the scale. Maxima are exact in any order, so they
-            // are taken over four lanes (vectorisable); NaN is caught separately since a
-            // comparison ignores it.
-            let mut rmax4 = [0.0f64; 4];
-            let mut scale4 = [1.0f64; 4];
-            let mut nan = false;
-            let it_r = self.s_r[..n].chunks_mut(4);
-            let it_in = self.frame.mass[..n]
-                .chunks(4)
-                .zip(self.s_a[..n].chunks(4))
-                .zip(p_ground[..n].chunks(4).zip(p_dev[..n].chunks(4)))
-                .zip(self.s_cv[..n].chunks(4).zip(f_int[..n].chunks(4)));
-            for (r, (((m, a), (pg, pd)), (cv, f))) in it_r.zip(it_in) {
-                for l in 0..r.len() {
-                    let ma = m[l] * a[l];
-                    let p = pg[l] + pd[l];
-                    let rl = p - ma - cv[l] - f[l];
-                    r[l] = rl;
-                    nan |= rl.is_nan();
-                    let x = rl.abs();
-                    rmax4[l] = if x > rmax4[l] { x } else { rmax4[l] };
-                    let y = p.abs();
-                    let y = if ma.abs() > y { ma.abs() } else { y };
-                    let y = if f[l].abs() > y { f[l].abs() } else { y };
-                    scale4[l] = if y > scale4[l] { y } else { scale4[l] };
-                }
-            }
-            let rmax = if nan {
-                f64::NAN
-            } else {
-                rmax4.iter().fold(0.0f64, |m, &x| m.max(x))
-            };
-            let scale = scale4.iter().fold(1.0f64, |m, &x| m.max(x));
+            let (rmax, scale) = residual::residual(
+                &mut self.s_r[..n],
+                &self.s_p,
+                &self.frame.mass,
+                &self.s_a,
+                &self.s_cv,
+                f_int,
+            );
             self.stats.assembly += t0.elapsed();
             if !rmax.is_finite() {
                 self.p_ground = p_ground_old;

@@ -2,12 +2,12 @@
 //! step, to compare two builds bit for bit.
 //!
 //! ```text
-//! cargo run --release -p building --example frame_step -- --records DIR [--cases all|quick]
+//! cargo run --release -p building --example frame_step -- --records DIR [--cases all|quick|elcentro]
 //!     [--repeat 5] [--c 2e7] [--fmax 1e6] [--dump FILE]
 //! ```
 //!
-//! For each case (record × scale, the ten benchmark cases; `quick`: El Centro, Northridge and
-//! Kobe at scale 1.0) and for c = 0 and c = `--c`: the storey forces are the velocity feedback
+//! For each case (record × scale, the ten benchmark cases; `quick`: the four records at scale
+//! 1.0; `elcentro`: El Centro 1.0 alone, for `valgrind --tool=callgrind`) and for c = 0 and c = `--c`: the storey forces are the velocity feedback
 //! `f_i = clamp(c · dv_i, ±f_max)` on the previous step's response (as in the `controlled`
 //! example). Prints the best-of-`--repeat` wall time per `step_mut` call (the loop does
 //! nothing else while timed: the hash is taken in a separate, untimed run), Newton
@@ -124,7 +124,12 @@ fn main() -> Result<(), String> {
     let gain = num(&args, "--c", 2e7)?;
     let fmax = num(&args, "--fmax", 1e6)?;
     let repeat = num(&args, "--repeat", 5.0)?.max(1.0) as usize;
-    let quick = arg(&args, "--cases").as_deref() == Some("quick");
+    let which = arg(&args, "--cases").unwrap_or_else(|| "all".into());
+    if !["all", "quick", "elcentro"].contains(&which.as_str()) {
+        return Err(format!(
+            "--cases {which:?}: expected all, quick or elcentro"
+        ));
+    }
     let mut dump_out = match arg(&args, "--dump") {
         Some(p) => Some(std::fs::File::create(&p).map_err(|e| format!("{p}: {e}"))?),
         None => None,
@@ -145,7 +150,9 @@ fn main() -> Result<(), String> {
     let base = new_sim(h)?;
     let (mut total_steps, mut total_time) = (0u64, 0.0);
     for (name, file, scale) in cases {
-        if quick && scale != 1.0 {
+        if (which == "quick" && scale != 1.0)
+            || (which == "elcentro" && !(file == "elcentro_1940_ns.txt" && scale == 1.0))
+        {
             continue;
         }
         let rec = Record::read(records.join(file), Units::Auto).map_err(|e| e.to_string())?;
