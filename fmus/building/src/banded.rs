@@ -271,21 +271,38 @@ impl BandCholesky {
                 s -= l(k + 3) * xk(k + 3);
                 k += 4;
             }
-            while k < i {
+            if k + 2 <= i {
                 s -= l(k) * xk(k);
-                k += 1;
+                s -= l(k + 1) * xk(k + 1);
+                k += 2;
+            }
+            if k < i {
+                s -= l(k) * xk(k);
             }
             x[i] = s / l(i);
         }
         for i in (0..n).rev() {
             let lo = self.first[i];
             let r = row(i);
-            let li = &d[r + lo..=r + i];
-            let (before, rest) = x.split_at_mut(i);
-            rest[0] /= li[i - lo];
-            let xi = rest[0];
-            for (l, xk) in li[..i - lo].iter().zip(&mut before[lo..]) {
-                *xk -= l * xi;
+            // SAFETY: as above (k in lo..=i).
+            unsafe {
+                let xi = *x.get_unchecked(i) / *d.get_unchecked(r + i);
+                *x.get_unchecked_mut(i) = xi;
+                let mut k = lo;
+                while k + 4 <= i {
+                    for j in k..k + 4 {
+                        *x.get_unchecked_mut(j) -= *d.get_unchecked(r + j) * xi;
+                    }
+                    k += 4;
+                }
+                if k + 2 <= i {
+                    *x.get_unchecked_mut(k) -= *d.get_unchecked(r + k) * xi;
+                    *x.get_unchecked_mut(k + 1) -= *d.get_unchecked(r + k + 1) * xi;
+                    k += 2;
+                }
+                if k < i {
+                    *x.get_unchecked_mut(k) -= *d.get_unchecked(r + k) * xi;
+                }
             }
         }
     }

@@ -368,6 +368,7 @@ impl Simulator {
         {
             *p = pg + pd;
         }
+        let p_scale = residual::load_scale(&self.s_p[..n]);
 
         self.s_du.iter_mut().for_each(|x| *x = 0.0);
         let mut trial_is_committed = true;
@@ -416,6 +417,7 @@ impl Simulator {
             let (rmax, scale) = residual::residual(
                 &mut self.s_r[..n],
                 &self.s_p,
+                p_scale,
                 &self.frame.mass,
                 &self.s_a,
                 &self.s_cv,
