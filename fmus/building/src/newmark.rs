@@ -523,7 +523,12 @@ impl Simulator {
         for (k, (old, new)) in self.elements.iter().zip(&self.trial).enumerate() {
             for a in 0..2 {
                 let dtp = new.hinge.theta_p[a] - old.hinge.theta_p[a];
-                self.hinge_work[k][a] += 0.5 * (old.hinge.moment[a] + new.hinge.moment[a]) * dtp;
+                // an elastic end adds ±0 (finite moments), which leaves the work (a sum
+                // from +0, never −0) unchanged: skipped
+                if dtp != 0.0 {
+                    self.hinge_work[k][a] +=
+                        0.5 * (old.hinge.moment[a] + new.hinge.moment[a]) * dtp;
+                }
             }
             let q = new.deformation;
             let th = new.hinge.theta_p;

@@ -4,6 +4,7 @@
 //! ```text
 //! cargo run --release -p building --example frame_step -- --records DIR [--cases all|quick|elcentro]
 //!     [--repeat 5] [--c 2e7] [--fmax 1e6] [--dump FILE]
+//! cargo run --release -p building --example frame_step -- --solve
 //! ```
 //!
 //! For each case (record × scale, the ten benchmark cases; `quick`: the four records at scale
@@ -15,7 +16,10 @@
 //! element's deformations, axial force, hinge moments, plastic rotations and active set, and
 //! the six energies, after every step. `--dump FILE` writes the floor displacement and
 //! absolute acceleration histories and the final state (text, `{:e}` round trip) for a
-//! tolerance comparison when hashes differ.
+//! tolerance comparison when hashes differ. `--solve` times the banded Cholesky solve of the
+//! step's matrix `K_0 + (4/h²) M` alone (best of 5 × 20,000 solves), the part of a step whose
+//! time is set by the chain of divisions and dependent subtractions rather than by its
+//! instruction count.
 
 use building::{FloorResponse, Frame, Params, Settings, Simulator};
 use ground_motion::{Record, Units};
@@ -116,8 +120,36 @@ fn num(args: &[String], key: &str, default: f64) -> Result<f64, String> {
     })
 }
 
+/// Best time of one solve of K_0 + (4/h²) M (a factor with the step's profile) [s].
+fn time_solve(h: f64) -> Result<f64, String> {
+    use building::banded::BandCholesky;
+    let frame = Frame::benchmark(Params::default());
+    let mut k = frame.k_initial();
+    k.axpy_mut(4.0 / (h * h), &frame.mass_band());
+    let f = BandCholesky::new(k).map_err(|e| e.to_string())?;
+    let n = frame.n_dofs();
+    let rhs: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+    let mut x = rhs.clone();
+    let reps = 20_000;
+    let mut best = f64::INFINITY;
+    for _ in 0..5 {
+        let t0 = Instant::now();
+        for _ in 0..reps {
+            x.copy_from_slice(&rhs);
+            f.solve_mut(std::hint::black_box(&mut x));
+        }
+        best = best.min(t0.elapsed().as_secs_f64() / reps as f64);
+    }
+    std::hint::black_box(&x);
+    Ok(best)
+}
+
 fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
+    if args.iter().any(|a| a == "--solve") {
+        println!("banded solve: {:.2} us", time_solve(0.005)? * 1e6);
+        return Ok(());
+    }
     let records = arg(&args, "--records")
         .map(PathBuf::from)
         .ok_or("--records DIR is required: the folder holding elcentro_1940_ns.txt")?;
