@@ -17,9 +17,10 @@
 //! - `f_k` also accumulates from +0; a dropped ±0 term of the three changes at most the sign
 //!   of a zero `t·p` sum, and adding a zero (of either sign) to `f_k` leaves it unchanged.
 //!
-//! The scatters keep the ascending-k order, which matters where two ends share a DOF (the
-//! rigid floor's horizontal DOF at both ends of a beam). Any other element shape goes through
-//! the general loop. A non-finite `u` can differ in where the NaN appears, but it makes the
+//! The scatters keep the ascending-k order where it matters, i.e. where two ends share a
+//! DOF (the rigid floor's horizontal DOF at both ends of a beam); one kernel serves columns
+//! and beams, with the DOFs in the order of their roles (see [`Shape`]). Any other element
+//! shape goes through the general loop. A non-finite `u` can differ in where the NaN appears, but it makes the
 //! residual non-finite and the step fail either way.
 
 use super::ElementState;
@@ -28,13 +29,15 @@ use crate::element::Element;
 /// Which kernel an element uses (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 enum Shape {
-    /// `T_b` rows `[0, -1, 0, 0, 1, 0]`, `[c0, 0, 1, c1, 0, 0]`, `[c2, 0, 0, c3, 0, 1]`
-    /// (up to the signs of the zeros): a column from bottom to top.
-    Vertical,
-    /// `[-1, 0, 0, 1, 0, 0]`, `[0, c0, 1, 0, c1, 0]`, `[0, c2, 0, 0, c3, 1]`: a beam from left
-    /// to right.
-    Horizontal,
-    /// Anything else: the full 3 × 6 products.
+    /// An axis-aligned member: a column from bottom to top, `T_b` rows `[0, -1, 0, 0, 1, 0]`,
+    /// `[c0, 0, 1, c1, 0, 0]`, `[c2, 0, 0, c3, 0, 1]`, or a beam from left to right,
+    /// `[-1, 0, 0, 1, 0, 0]`, `[0, c0, 1, 0, c1, 0]`, `[0, c2, 0, 0, c3, 1]` (up to the signs
+    /// of the zeros). Its DOFs are kept in the order axial, transverse, rotation at end a,
+    /// the same at end b: the element order for a beam; for a column the axial and
+    /// transverse DOF of an end swap places, which leaves the scatter's result unchanged
+    /// when the two are different DOFs (checked when the kernel is built).
+    Aligned,
+    /// Anything else: the full 3 × 6 products, DOFs in element order.
     General,
 }
 
@@ -42,7 +45,8 @@ enum Shape {
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub(super) struct Kernel {
     shape: Shape,
-    /// Global DOF of each end displacement, restrained ones padded to n.
+    /// Global DOF of each end displacement (in the order of [`Shape`]), restrained ones
+    /// padded to n.
     d: [u32; 6],
     /// The four transverse entries `c0…c3` of `T_b` (see [`Shape`]).
     c: [f64; 4],
@@ -56,15 +60,25 @@ pub(super) struct Kernels {
     list: Vec<Kernel>,
 }
 
-fn shape_of(t: &[[f64; 6]; 3]) -> (Shape, [f64; 4]) {
+/// The kernel of an element with `T_b` = `t` and padded DOFs `d` (element order): its
+/// shape, DOFs in the kernel's order and transverse entries.
+fn kernel_of(t: &[[f64; 6]; 3], d: [u32; 6], dummy: u32) -> Kernel {
     let zero = |r: usize, ks: &[usize]| ks.iter().all(|&k| t[r][k] == 0.0);
+    // two DOFs whose scatters may be swapped: different, or both the dummy
+    let swappable = |a: u32, b: u32| a != b || a == dummy;
     if t[0] == [0.0, -1.0, 0.0, 0.0, 1.0, 0.0]
         && zero(1, &[1, 4, 5])
         && t[1][2] == 1.0
         && zero(2, &[1, 2, 4])
         && t[2][5] == 1.0
+        && swappable(d[0], d[1])
+        && swappable(d[3], d[4])
     {
-        return (Shape::Vertical, [t[1][0], t[1][3], t[2][0], t[2][3]]);
+        return Kernel {
+            shape: Shape::Aligned,
+            d: [d[1], d[0], d[2], d[4], d[3], d[5]],
+            c: [t[1][0], t[1][3], t[2][0], t[2][3]],
+        };
     }
     if t[0] == [-1.0, 0.0, 0.0, 1.0, 0.0, 0.0]
         && zero(1, &[0, 3, 5])
@@ -72,9 +86,17 @@ fn shape_of(t: &[[f64; 6]; 3]) -> (Shape, [f64; 4]) {
         && zero(2, &[0, 2, 3])
         && t[2][5] == 1.0
     {
-        return (Shape::Horizontal, [t[1][1], t[1][4], t[2][1], t[2][4]]);
+        return Kernel {
+            shape: Shape::Aligned,
+            d,
+            c: [t[1][1], t[1][4], t[2][1], t[2][4]],
+        };
     }
-    (Shape::General, [0.0; 4])
+    Kernel {
+        shape: Shape::General,
+        d,
+        c: [0.0; 4],
+    }
 }
 
 impl Kernels {
@@ -83,10 +105,9 @@ impl Kernels {
         let list = elements
             .iter()
             .map(|e| {
-                let (shape, c) = shape_of(&e.t);
                 let d = e.dofs.map(|d| d.map_or(n32, |k| k as u32));
                 assert!(d.iter().all(|&k| k <= n32), "DOF beyond the frame");
-                Kernel { shape, d, c }
+                kernel_of(&e.t, d, n32)
             })
             .collect();
         Self { n, list }
@@ -117,70 +138,38 @@ impl Kernels {
         {
             let d = ker.d;
             let c = ker.c;
-            let q = match ker.shape {
-                Shape::Vertical => {
-                    let (u0, u1, u2, u3, u4, u5) = (
-                        get(d[0]),
-                        get(d[1]),
-                        get(d[2]),
-                        get(d[3]),
-                        get(d[4]),
-                        get(d[5]),
-                    );
-                    [
-                        (0.0 - u1) + u4,
-                        ((0.0 + c[0] * u0) + u2) + c[1] * u3,
-                        ((0.0 + c[2] * u0) + c[3] * u3) + u5,
-                    ]
-                }
-                Shape::Horizontal => {
-                    let (u0, u1, u2, u3, u4, u5) = (
-                        get(d[0]),
-                        get(d[1]),
-                        get(d[2]),
-                        get(d[3]),
-                        get(d[4]),
-                        get(d[5]),
-                    );
-                    [
-                        (0.0 - u0) + u3,
-                        ((0.0 + c[0] * u1) + u2) + c[1] * u4,
-                        ((0.0 + c[2] * u1) + c[3] * u4) + u5,
-                    ]
-                }
-                Shape::General => {
-                    let ue = d.map(get);
-                    let mut q = [0.0; 3];
-                    for (k, uk) in ue.iter().enumerate() {
-                        for (r, qr) in q.iter_mut().enumerate() {
-                            *qr += e.t[r][k] * uk;
-                        }
+            let q = if ker.shape == Shape::General {
+                let ue = d.map(get);
+                let mut q = [0.0; 3];
+                for (k, uk) in ue.iter().enumerate() {
+                    for (r, qr) in q.iter_mut().enumerate() {
+                        *qr += e.t[r][k] * uk;
                     }
-                    q
                 }
+                q
+            } else {
+                // d in role order: axial, transverse, rotation at end a, then at end b
+                let (ax0, tr0, rot0) = (get(d[0]), get(d[1]), get(d[2]));
+                let (ax1, tr1, rot1) = (get(d[3]), get(d[4]), get(d[5]));
+                [
+                    (0.0 - ax0) + ax1,
+                    ((0.0 + c[0] * tr0) + rot0) + c[1] * tr1,
+                    ((0.0 + c[2] * tr0) + c[3] * tr1) + rot1,
+                ]
             };
             let hinge = e.hinge.trial([q[1], q[2]], o.hinge.theta_p);
             let p = [e.axial_stiffness * q[0], hinge.moment[0], hinge.moment[1]];
-            let adds = match ker.shape {
-                Shape::Vertical => [
-                    c[0] * p[1] + c[2] * p[2],
-                    -p[0],
-                    p[1],
-                    c[1] * p[1] + c[3] * p[2],
-                    p[0],
-                    p[2],
-                ],
-                Shape::Horizontal => [
+            let adds = if ker.shape == Shape::General {
+                std::array::from_fn(|k| e.t[0][k] * p[0] + e.t[1][k] * p[1] + e.t[2][k] * p[2])
+            } else {
+                [
                     -p[0],
                     c[0] * p[1] + c[2] * p[2],
                     p[1],
                     p[0],
                     c[1] * p[1] + c[3] * p[2],
                     p[2],
-                ],
-                Shape::General => {
-                    std::array::from_fn(|k| e.t[0][k] * p[0] + e.t[1][k] * p[1] + e.t[2][k] * p[2])
-                }
+                ]
             };
             for (&k, add) in d.iter().zip(adds) {
                 unsafe { *f.get_unchecked_mut(k as usize) += add };
@@ -232,9 +221,7 @@ mod tests {
         let frame = Frame::benchmark(Params::default());
         let n = frame.n_dofs();
         let k = Kernels::new(&frame.elements, n);
-        assert!(k.list.iter().all(|k| k.shape != Shape::General));
-        assert!(k.list.iter().any(|k| k.shape == Shape::Vertical));
-        assert!(k.list.iter().any(|k| k.shape == Shape::Horizontal));
+        assert!(k.list.iter().all(|k| k.shape == Shape::Aligned));
         let mut st = 0x9e37_79b9_7f4a_7c15u64;
         let mut rng = move || {
             st ^= st << 13;
