@@ -112,42 +112,50 @@ impl BandMatrix {
     /// The nonzero entries of the whole (symmetric) matrix by rows, for products.
     pub fn to_sparse(&self) -> SparseRows {
         let (n, b) = (self.n, self.b);
-        let mut start = Vec::with_capacity(n + 1);
-        let (mut cols, mut vals) = (Vec::new(), Vec::new());
-        start.push(0);
-        let mut row = Vec::new();
-        for i in 0..n {
-            row.clear();
-            row.extend(
+        let rows: Vec<Vec<(u32, f64)>> = (0..n)
+            .map(|i| {
                 (i.saturating_sub(b)..(i + b + 1).min(n))
                     .map(|j| (j as u32, self.get(i, j)))
-                    .filter(|&(_, a)| a != 0.0),
-            );
-            // leading zeros up to a multiple of four entries, on the row's first column
-            if let Some(&(j0, _)) = row.first() {
-                for _ in 0..(4 - row.len() % 4) % 4 {
-                    cols.push(j0);
-                    vals.push(0.0);
-                }
+                    .filter(|&(_, a)| a != 0.0)
+                    .collect()
+            })
+            .collect();
+        let nonzeros = rows.iter().map(Vec::len).sum();
+        // rows of about the same length side by side
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by_key(|&i| rows[i].len());
+        let (mut pairs, mut start, mut cols, mut vals) = (vec![], vec![0u32], vec![], vec![]);
+        for pair in order.chunks(2) {
+            let (ra, rb) = (pair[0], *pair.last().unwrap_or(&pair[0]));
+            let len = rows[ra].len().max(rows[rb].len());
+            // leading zeros on the row's first column (column 0 for an empty row)
+            let padded = |r: usize| {
+                let row = &rows[r];
+                let j0 = row.first().map_or(0, |e| e.0);
+                std::iter::repeat_n((j0, 0.0), len - row.len()).chain(row.iter().copied())
+            };
+            for ((ja, va), (jb, vb)) in padded(ra).zip(padded(rb)) {
+                cols.push([ja, jb]);
+                vals.push([va, vb]);
             }
-            for &(j, a) in &row {
-                cols.push(j);
-                vals.push(a);
-            }
-            start.push(cols.len());
+            pairs.push([ra as u32, rb as u32]);
+            start.push(cols.len() as u32);
         }
         SparseRows {
             n,
+            pairs,
             start,
             cols,
             vals,
+            nonzeros,
         }
     }
 }
 
-/// A matrix by rows of its nonzero entries in ascending column order (compressed rows),
-/// each row led by zero entries (on its first column) up to a multiple of four entries, so
-/// that the product runs over whole chunks of four.
+/// A matrix by rows of its nonzero entries in ascending column order, two rows side by
+/// side (rows of about the same length; the odd last row beside itself), the shorter one
+/// led by zero entries (on its first column) to the other's length, so that the product
+/// runs the two rows' sums in two lanes.
 ///
 /// [`Self::mul_vec`] gives the same bits as [`BandMatrix::mul_vec`] of the band it came
 /// from: that one also sums each `y_i` from +0 in ascending column order (the lower part
@@ -156,39 +164,45 @@ impl BandMatrix {
 /// (`s + ±0 = s` for `s ≠ 0`, and `+0 + ±0 = +0`); the leading zeros are such terms too.
 /// Only a non-finite `x_j` next to a zero entry would differ (NaN there); such an `x` makes
 /// every caller fail anyway. Cost: one multiply-add per stored entry (here 2361 nonzeros of
-/// the band's 14,841 entries for C, 2,860 with the padding).
+/// the band's 14,841 entries for C).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SparseRows {
     n: usize,
-    start: Vec<usize>,
-    cols: Vec<u32>,
-    vals: Vec<f64>,
+    /// The two rows of each pair (< n).
+    pairs: Vec<[u32; 2]>,
+    /// Pair p's entries are `start[p]..start[p + 1]` of `cols` and `vals`.
+    start: Vec<u32>,
+    /// Column (< n) and value of an entry of each row of the pair.
+    cols: Vec<[u32; 2]>,
+    vals: Vec<[f64; 2]>,
+    nonzeros: usize,
 }
 
 impl SparseRows {
     /// Number of nonzero entries.
     pub fn nonzeros(&self) -> usize {
-        self.vals.iter().filter(|&&a| a != 0.0).count()
+        self.nonzeros
     }
 
     /// `y = A x`.
     pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
         let n = self.n;
         let (x, y) = (&x[..n], &mut y[..n]);
-        for (yi, w) in y.iter_mut().zip(self.start.windows(2)) {
-            let (cols, vals) = (&self.cols[w[0]..w[1]], &self.vals[w[0]..w[1]]);
-            // SAFETY: every stored column is < n = x.len() (built so by `to_sparse`, the
-            // fields are private).
-            let xj = |j: u32| unsafe { *x.get_unchecked(j as usize) };
-            let mut acc = 0.0;
-            // rows are whole chunks of four (see the type's docs)
-            for (j, a) in cols.chunks_exact(4).zip(vals.chunks_exact(4)) {
-                acc += a[0] * xj(j[0]);
-                acc += a[1] * xj(j[1]);
-                acc += a[2] * xj(j[2]);
-                acc += a[3] * xj(j[3]);
+        // SAFETY: every stored row and column is < n = x.len() = y.len() (built so by
+        // `to_sparse`, the fields are private).
+        let xj = |j: u32| unsafe { *x.get_unchecked(j as usize) };
+        for (rows, w) in self.pairs.iter().zip(self.start.windows(2)) {
+            let (w0, w1) = (w[0] as usize, w[1] as usize);
+            let (cols, vals) = (&self.cols[w0..w1], &self.vals[w0..w1]);
+            let (mut s0, mut s1) = (0.0, 0.0);
+            for (j, a) in cols.iter().zip(vals) {
+                s0 += a[0] * xj(j[0]);
+                s1 += a[1] * xj(j[1]);
             }
-            *yi = acc;
+            unsafe {
+                *y.get_unchecked_mut(rows[0] as usize) = s0;
+                *y.get_unchecked_mut(rows[1] as usize) = s1;
+            }
         }
     }
 }
