@@ -18,7 +18,7 @@
 //! absolute acceleration histories and the final state (text, `{:e}` round trip) for a
 //! tolerance comparison when hashes differ. `--solve` times the banded Cholesky solve of the
 //! step's matrix `K_0 + (4/h²) M` alone (best of 5 × 20,000 solves), the part of a step whose
-//! time is set by the chain of divisions and dependent subtractions rather than by its
+//! time is set by the chains of dependent subtractions in its row sums rather than by its
 //! instruction count.
 
 use building::{FloorResponse, Frame, Params, Settings, Simulator};
