@@ -112,64 +112,97 @@ impl BandMatrix {
     /// The nonzero entries of the whole (symmetric) matrix by rows, for products.
     pub fn to_sparse(&self) -> SparseRows {
         let (n, b) = (self.n, self.b);
-        let mut start = Vec::with_capacity(n + 1);
-        let (mut cols, mut vals) = (Vec::new(), Vec::new());
-        start.push(0);
-        for i in 0..n {
-            for j in i.saturating_sub(b)..(i + b + 1).min(n) {
-                let a = self.get(i, j);
-                if a != 0.0 {
-                    cols.push(j as u32);
-                    vals.push(a);
-                }
+        let rows: Vec<Vec<(u32, f64)>> = (0..n)
+            .map(|i| {
+                (i.saturating_sub(b)..(i + b + 1).min(n))
+                    .map(|j| (j as u32, self.get(i, j)))
+                    .filter(|&(_, a)| a != 0.0)
+                    .collect()
+            })
+            .collect();
+        let nonzeros = rows.iter().map(Vec::len).sum();
+        // rows of about the same length side by side
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by_key(|&i| rows[i].len());
+        let (mut pairs, mut start, mut cols, mut vals) = (vec![], vec![0u32], vec![], vec![]);
+        for pair in order.chunks(2) {
+            let (ra, rb) = (pair[0], *pair.last().unwrap_or(&pair[0]));
+            let len = rows[ra].len().max(rows[rb].len());
+            // leading zeros on the row's first column (column 0 for an empty row)
+            let padded = |r: usize| {
+                let row = &rows[r];
+                let j0 = row.first().map_or(0, |e| e.0);
+                std::iter::repeat_n((j0, 0.0), len - row.len()).chain(row.iter().copied())
+            };
+            for ((ja, va), (jb, vb)) in padded(ra).zip(padded(rb)) {
+                cols.push([ja, jb]);
+                vals.push([va, vb]);
             }
-            start.push(cols.len());
+            pairs.push([ra as u32, rb as u32]);
+            start.push(cols.len() as u32);
         }
         SparseRows {
             n,
+            pairs,
             start,
             cols,
             vals,
+            nonzeros,
         }
     }
 }
 
-/// A matrix by rows of its nonzero entries in ascending column order (compressed rows).
+/// A matrix by rows of its nonzero entries in ascending column order, two rows side by
+/// side (rows of about the same length; the odd last row beside itself), the shorter one
+/// led by zero entries (on its first column) to the other's length, so that the product
+/// runs the two rows' sums in two lanes.
 ///
 /// [`Self::mul_vec`] gives the same bits as [`BandMatrix::mul_vec`] of the band it came
 /// from: that one also sums each `y_i` from +0 in ascending column order (the lower part
 /// of row i, the diagonal, then the upper part collected from the later rows), and a
 /// skipped term is `0 · x_j = ±0`, which leaves a sum that started at +0 unchanged
-/// (`s + ±0 = s` for `s ≠ 0`, and `+0 + ±0 = +0`). Only a non-finite `x_j` next to a
-/// zero entry would differ (NaN there); such an `x` makes every caller fail anyway.
-/// Cost: one multiply-add per nonzero (here 2361 of the band's 14,841 entries for C).
+/// (`s + ±0 = s` for `s ≠ 0`, and `+0 + ±0 = +0`); the leading zeros are such terms too.
+/// Only a non-finite `x_j` next to a zero entry would differ (NaN there); such an `x` makes
+/// every caller fail anyway. Cost: one multiply-add per stored entry (here 2361 nonzeros of
+/// the band's 14,841 entries for C).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SparseRows {
     n: usize,
-    start: Vec<usize>,
-    cols: Vec<u32>,
-    vals: Vec<f64>,
+    /// The two rows of each pair (< n).
+    pairs: Vec<[u32; 2]>,
+    /// Pair p's entries are `start[p]..start[p + 1]` of `cols` and `vals`.
+    start: Vec<u32>,
+    /// Column (< n) and value of an entry of each row of the pair.
+    cols: Vec<[u32; 2]>,
+    vals: Vec<[f64; 2]>,
+    nonzeros: usize,
 }
 
 impl SparseRows {
-    /// Number of stored (nonzero) entries.
+    /// Number of nonzero entries.
     pub fn nonzeros(&self) -> usize {
-        self.vals.len()
+        self.nonzeros
     }
 
     /// `y = A x`.
     pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
         let n = self.n;
         let (x, y) = (&x[..n], &mut y[..n]);
-        for (yi, w) in y.iter_mut().zip(self.start.windows(2)) {
-            let (cols, vals) = (&self.cols[w[0]..w[1]], &self.vals[w[0]..w[1]]);
-            let mut acc = 0.0;
-            for (&j, &a) in cols.iter().zip(vals) {
-                // SAFETY: every stored column is < n = x.len() (built so by `to_sparse`,
-                // the fields are private).
-                acc += a * unsafe { *x.get_unchecked(j as usize) };
+        // SAFETY: every stored row and column is < n = x.len() = y.len() (built so by
+        // `to_sparse`, the fields are private).
+        let xj = |j: u32| unsafe { *x.get_unchecked(j as usize) };
+        for (rows, w) in self.pairs.iter().zip(self.start.windows(2)) {
+            let (w0, w1) = (w[0] as usize, w[1] as usize);
+            let (cols, vals) = (&self.cols[w0..w1], &self.vals[w0..w1]);
+            let (mut s0, mut s1) = (0.0, 0.0);
+            for (j, a) in cols.iter().zip(vals) {
+                s0 += a[0] * xj(j[0]);
+                s1 += a[1] * xj(j[1]);
             }
-            *yi = acc;
+            unsafe {
+                *y.get_unchecked_mut(rows[0] as usize) = s0;
+                *y.get_unchecked_mut(rows[1] as usize) = s1;
+            }
         }
     }
 }
@@ -228,34 +261,62 @@ impl BandCholesky {
     pub fn solve_mut(&self, x: &mut [f64]) {
         let (n, b) = (self.l.n, self.l.b);
         let w = b + 1;
-        let d = &self.l.data;
+        let d = &self.l.data[..n * w];
         let x = &mut x[..n];
-        // row i of L: d[i w + b - i + k] = L[i][k], k = first..=i (slices: no bounds checks)
-        for (i, &lo) in self.first.iter().enumerate() {
-            let row = &d[i * w + b - (i - lo)..(i + 1) * w];
-            let (before, rest) = x.split_at_mut(i);
-            let mut s = rest[0];
-            // the same sequence of subtractions, four per loop trip (fewer loop overheads)
-            let (lc, xc) = (row[..i - lo].chunks_exact(4), before[lo..].chunks_exact(4));
-            let (lr, xr) = (lc.remainder(), xc.remainder());
-            for (l, xk) in lc.zip(xc) {
-                s -= l[0] * xk[0];
-                s -= l[1] * xk[1];
-                s -= l[2] * xk[2];
-                s -= l[3] * xk[3];
+        assert_eq!(self.first.len(), n);
+        // Row i of L: d[i w + b - i + k] = L[i][k] for k = first[i]..=i, first[i] ≤ i
+        // (built so in `new`; the fields are private). The loops below index d and x
+        // without bounds checks: every k is in first[i]..=i ⊂ 0..n, so the x index is < n
+        // and the d index is in i w + b - i + (i - b..=i) ⊂ i w..(i + 1) w ⊂ 0..n w.
+        let row = |i: usize| i * w + b - i;
+        for i in 0..n {
+            let lo = self.first[i];
+            debug_assert!(lo <= i && i - lo <= b);
+            let r = row(i);
+            // SAFETY: see above.
+            let (l, xk) = unsafe { (|k: usize| *d.get_unchecked(r + k), |k| *x.get_unchecked(k)) };
+            // the plain ascending sequence of subtractions, four per loop trip
+            let mut s = xk(i);
+            let mut k = lo;
+            while k + 4 <= i {
+                s -= l(k) * xk(k);
+                s -= l(k + 1) * xk(k + 1);
+                s -= l(k + 2) * xk(k + 2);
+                s -= l(k + 3) * xk(k + 3);
+                k += 4;
             }
-            for (l, xk) in lr.iter().zip(xr) {
-                s -= l * xk;
+            if k + 2 <= i {
+                s -= l(k) * xk(k);
+                s -= l(k + 1) * xk(k + 1);
+                k += 2;
             }
-            rest[0] = s / row[i - lo];
+            if k < i {
+                s -= l(k) * xk(k);
+            }
+            x[i] = s / l(i);
         }
-        for (i, &lo) in self.first.iter().enumerate().rev() {
-            let row = &d[i * w + b - (i - lo)..(i + 1) * w];
-            let (before, rest) = x.split_at_mut(i);
-            rest[0] /= row[i - lo];
-            let xi = rest[0];
-            for (l, xk) in row[..i - lo].iter().zip(&mut before[lo..]) {
-                *xk -= l * xi;
+        for i in (0..n).rev() {
+            let lo = self.first[i];
+            let r = row(i);
+            // SAFETY: as above (k in lo..=i).
+            unsafe {
+                let xi = *x.get_unchecked(i) / *d.get_unchecked(r + i);
+                *x.get_unchecked_mut(i) = xi;
+                let mut k = lo;
+                while k + 4 <= i {
+                    for j in k..k + 4 {
+                        *x.get_unchecked_mut(j) -= *d.get_unchecked(r + j) * xi;
+                    }
+                    k += 4;
+                }
+                if k + 2 <= i {
+                    *x.get_unchecked_mut(k) -= *d.get_unchecked(r + k) * xi;
+                    *x.get_unchecked_mut(k + 1) -= *d.get_unchecked(r + k + 1) * xi;
+                    k += 2;
+                }
+                if k < i {
+                    *x.get_unchecked_mut(k) -= *d.get_unchecked(r + k) * xi;
+                }
             }
         }
     }
