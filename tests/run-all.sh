@@ -6,7 +6,10 @@
 #                    root; a no-op when present): bindgen needs it to build `fmi-sys`, a
 #                    dependency of the rust-fmi host test (tests/rust-fmi-host)
 #   2. python venv   create .venv if missing, install tests/python/requirements.txt
-#   3. cargo build   cargo build --release --workspace
+#   3. cargo fetch   cargo fetch --locked   (every crate of Cargo.lock, for every platform:
+#                    the dependency-rule test reads `cargo metadata --offline`, which needs
+#                    them all, while a build downloads only the host's)
+#   3b. cargo build  cargo build --release --workspace
 #   4. pack          target/release/cosim pack --out dist   (packs and validates every FMU;
 #                    dist/ is emptied first, and the stage checks that mr_damper.fmu was written)
 #   5. fmt           cargo fmt --all --check   (rustfmt.toml)
@@ -16,7 +19,7 @@
 #   8. cargo test    cargo test --release --workspace --no-fail-fast
 #   9. pytest        cross-tool tests in tests/python (fmpy, libcosimpy, fmutool, pythonfmu)
 #
-# Stages 1-4 are prerequisites: if one fails the run stops. Stages 5-9 all run, and the
+# Stages 1-4 (with 3b) are prerequisites: if one fails the run stops. Stages 5-9 all run, and the
 # script exits non-zero if any failed. pytest's "no tests collected" (exit 5) is a failure,
 # and so is a skipped test (tests/python/conftest.py turns skips into failures).
 #
@@ -187,6 +190,7 @@ command -v cargo >/dev/null || { echo "error: cargo not found (install Rust)" >&
 
 required "libclang"     setup_libclang
 required "python venv" setup_venv
+required "cargo fetch"  cargo fetch --locked
 required "cargo build"  cargo build --release --workspace
 required "pack"         pack_fmus
 stage    "fmt"          cargo fmt --all --check || true
