@@ -8,6 +8,7 @@ pub mod benchmark;
 pub mod demo;
 pub mod evaluation;
 pub mod lqg_weights;
+pub mod monitoring;
 pub mod placement;
 pub mod plot;
 pub mod reference;

@@ -1,0 +1,88 @@
+//! The online modal identifier on the uncontrolled frame, against the tangent truth.
+//!
+//! Needs the records in `../shared/data/ground-motions` (fails, never skips, without them).
+//! Bounds from the measurements in docs/monitoring.md (controller accelerometers, floors
+//! 2, 4, …, 20, noise 0.0294 m/s² RMS, seed 1, 60 s ambient prelude):
+//! El Centro 0.5 (elastic throughout): f1 within ±5.5 %, f2 within ±1.4 % of elastic;
+//! Northridge 1.0: f1 down to −14.8 % at 4.4 s while hinges yield (3.5–10.9 s).
+
+use cosim_studies::monitoring::run::{elastic_frequencies, run, Run, Sensors};
+use cosim_studies::monitoring::Config;
+use ground_motion::{Record, Units};
+use std::path::Path;
+
+fn record_run(file: &str, scale: f64) -> Run {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/ground-motions");
+    let rec = Record::read(dir.join(file), Units::Auto)
+        .unwrap_or_else(|e| panic!("record {file} in {}: {e}", dir.display()));
+    let f0 = elastic_frequencies();
+    run(
+        &rec.resample(0.005, scale),
+        &Sensors::controller(),
+        Config::chosen(10, &f0),
+    )
+    .unwrap()
+}
+
+/// Elastic record: every estimate of f1, f2 from the record's start on stays in a band
+/// around the elastic frequencies (nothing is flagged), and f1, f2 are identified at most
+/// steps. The truth is elastic throughout (an independent check that no hinge yields).
+#[test]
+fn elcentro_half_stays_in_the_elastic_band() {
+    let r = record_run("elcentro_1940_ns.txt", 0.5);
+    let rows: Vec<_> = r.rows.iter().filter(|x| x.t >= 0.0).collect();
+    assert!(rows.len() > 500);
+    assert!(rows.iter().all(|x| x.active == 0 && x.truth == r.elastic));
+    for (k, band) in [(0, 0.08), (1, 0.03)] {
+        let ok: Vec<f64> = rows
+            .iter()
+            .map(|x| x.est[k])
+            .filter(|f| f.is_finite())
+            .collect();
+        assert!(
+            ok.len() as f64 > 0.85 * rows.len() as f64,
+            "f{} identified at {} of {} steps",
+            k + 1,
+            ok.len(),
+            rows.len()
+        );
+        for f in ok {
+            assert!(
+                (f / r.elastic[k] - 1.0).abs() < band,
+                "f{} = {f} outside ±{band} of {}",
+                k + 1,
+                r.elastic[k]
+            );
+        }
+    }
+}
+
+/// Strong yielding: the f1 estimate drops below 0.9 × elastic while hinges are active
+/// (not before the first active hinge, not later than 5 s after the last), and the f2
+/// estimate drops below 0.95 × elastic; the ambient prelude before stays in the band.
+#[test]
+fn northridge_full_shows_the_softening() {
+    let r = record_run("northridge_1994_sylmar_360.txt", 1.0);
+    let first = r.rows.iter().find(|x| x.active > 0).unwrap().t;
+    let last = r.rows.iter().rev().find(|x| x.active > 0).unwrap().t;
+    let low = |k: usize, q: f64| {
+        r.rows
+            .iter()
+            .filter(|x| x.est[k] < q * r.elastic[k])
+            .map(|x| x.t)
+            .collect::<Vec<_>>()
+    };
+    let f1_low = low(0, 0.9);
+    assert!(!f1_low.is_empty(), "f1 never below 0.9 × elastic");
+    assert!(
+        f1_low.iter().all(|&t| t >= first && t <= last + 5.0),
+        "f1 flagged at {f1_low:?}, hinges active {first}–{last} s"
+    );
+    assert!(!low(1, 0.95).is_empty(), "f2 never below 0.95 × elastic");
+    // the prelude (last 30 s of it, after convergence) is in the elastic band
+    for x in r.rows.iter().filter(|x| x.t > -30.0 && x.t < 0.0) {
+        if x.est[0].is_finite() {
+            assert!((x.est[0] / r.elastic[0] - 1.0).abs() < 0.08, "{x:?}");
+        }
+    }
+}
