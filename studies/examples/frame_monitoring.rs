@@ -5,8 +5,9 @@
 //! cargo run --release -p cosim-studies --example frame_monitoring -- --records DIR [--out DIR] [--sweep]
 //! ```
 
-use cosim_studies::monitoring::run::{csv, elastic_frequencies, run, Run, Sensors, K};
+use cosim_studies::monitoring::run::{baseline, csv, run, Row, Run, Sensors, K};
 use cosim_studies::monitoring::Config;
+use cosim_studies::plot::{loops_png, Series};
 use ground_motion::{Record, Units};
 use std::path::PathBuf;
 
@@ -93,6 +94,39 @@ fn summary(r: &Run, warm: f64) -> String {
     s
 }
 
+/// f/f_elastic of the tangent truth and of the estimates of f1, f2 over the record.
+fn plot(r: &Run, path: &std::path::Path, name: &str, scale: f64) -> Result<(), String> {
+    let rows: Vec<_> = r.rows.iter().filter(|x| x.t >= -5.0).collect();
+    let series = |label: &str, f: &dyn Fn(&Row) -> f64| Series {
+        label: label.into(),
+        points: rows
+            .iter()
+            .map(|x| (x.t, f(x)))
+            .filter(|p| p.1.is_finite())
+            .collect(),
+    };
+    let s = [
+        series("f1 tangent truth", &|x| x.truth[0] / r.elastic[0]),
+        series("f1 estimate", &|x| x.est[0] / r.elastic[0]),
+        series("f2 tangent truth", &|x| x.truth[1] / r.elastic[1]),
+        series("f2 estimate", &|x| x.est[1] / r.elastic[1]),
+        series("f1 truth, identifier window", &|x| {
+            x.truth_window[0] / r.elastic[0]
+        }),
+    ];
+    let note = loops_png(
+        path,
+        &format!("{name} x{scale}: frequency / elastic (sensors on floors 2,4,...,20)"),
+        "time from record start [s]",
+        "f / f_elastic",
+        &s,
+    )?;
+    if let Some(n) = note {
+        println!("  {n}");
+    }
+    Ok(())
+}
+
 fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
     let records = arg(&args, "--records")
@@ -101,7 +135,7 @@ fn main() -> Result<(), String> {
     let out = PathBuf::from(arg(&args, "--out").unwrap_or("results/monitoring".into()));
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let sweep = args.iter().any(|a| a == "--sweep");
-    let f0 = elastic_frequencies();
+    let f0 = baseline();
     for (name, file, scale) in CASES {
         let rec = Record::read(records.join(file), Units::Auto).map_err(|e| e.to_string())?;
         let ag = rec.resample(0.005, scale);
@@ -144,6 +178,14 @@ fn main() -> Result<(), String> {
                 if label == "chosen" {
                     let p = out.join(format!("monitoring_{name}_{scale:.1}_{sname}.csv"));
                     std::fs::write(&p, csv(&r)).map_err(|e| e.to_string())?;
+                    if sname == "even_floors" {
+                        plot(
+                            &r,
+                            &out.join(format!("monitoring_{name}_{scale:.1}.png")),
+                            name,
+                            scale,
+                        )?;
+                    }
                 }
             }
         }

@@ -3,10 +3,11 @@
 //! Needs the records in `../shared/data/ground-motions` (fails, never skips, without them).
 //! Bounds from the measurements in docs/monitoring.md (controller accelerometers, floors
 //! 2, 4, …, 20, noise 0.0294 m/s² RMS, seed 1, 60 s ambient prelude):
-//! El Centro 0.5 (elastic throughout): f1 within ±5.5 %, f2 within ±1.4 % of elastic;
-//! Northridge 1.0: f1 down to −14.8 % at 4.4 s while hinges yield (3.5–10.9 s).
+//! El Centro 0.5 (elastic throughout): f1 within ±3.3 %, f2 within ±1.4 % of elastic,
+//! identified at every step; Northridge 1.0: f1 down to −33.6 % at 5.7 s while hinges yield
+//! (3.6–10.8 s); the last 30 s of the ambient prelude: f1 within ±5.7 %, f2 within ±0.6 %.
 
-use cosim_studies::monitoring::run::{elastic_frequencies, run, Run, Sensors};
+use cosim_studies::monitoring::run::{baseline, run, Run, Sensors};
 use cosim_studies::monitoring::Config;
 use ground_motion::{Record, Units};
 use std::path::Path;
@@ -15,7 +16,7 @@ fn record_run(file: &str, scale: f64) -> Run {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/ground-motions");
     let rec = Record::read(dir.join(file), Units::Auto)
         .unwrap_or_else(|e| panic!("record {file} in {}: {e}", dir.display()));
-    let f0 = elastic_frequencies();
+    let f0 = baseline();
     run(
         &rec.resample(0.005, scale),
         &Sensors::controller(),
@@ -33,14 +34,14 @@ fn elcentro_half_stays_in_the_elastic_band() {
     let rows: Vec<_> = r.rows.iter().filter(|x| x.t >= 0.0).collect();
     assert!(rows.len() > 500);
     assert!(rows.iter().all(|x| x.active == 0 && x.truth == r.elastic));
-    for (k, band) in [(0, 0.08), (1, 0.03)] {
+    for (k, band) in [(0, 0.05), (1, 0.03)] {
         let ok: Vec<f64> = rows
             .iter()
             .map(|x| x.est[k])
             .filter(|f| f.is_finite())
             .collect();
         assert!(
-            ok.len() as f64 > 0.85 * rows.len() as f64,
+            ok.len() as f64 > 0.95 * rows.len() as f64,
             "f{} identified at {} of {} steps",
             k + 1,
             ok.len(),
@@ -79,10 +80,25 @@ fn northridge_full_shows_the_softening() {
         "f1 flagged at {f1_low:?}, hinges active {first}–{last} s"
     );
     assert!(!low(1, 0.95).is_empty(), "f2 never below 0.95 × elastic");
-    // the prelude (last 30 s of it, after convergence) is in the elastic band
-    for x in r.rows.iter().filter(|x| x.t > -30.0 && x.t < 0.0) {
-        if x.est[0].is_finite() {
-            assert!((x.est[0] / r.elastic[0] - 1.0).abs() < 0.08, "{x:?}");
-        }
+    // the last 30 s of the ambient prelude: elastic truth, f1 and f2 identified at most
+    // steps and in the elastic band
+    let pre: Vec<_> = r.rows.iter().filter(|x| x.t > -30.0 && x.t < 0.0).collect();
+    assert!(pre.iter().all(|x| x.active == 0));
+    for (k, band) in [(0, 0.08), (1, 0.03)] {
+        let ok: Vec<f64> = pre
+            .iter()
+            .map(|x| x.est[k])
+            .filter(|f| f.is_finite())
+            .collect();
+        assert!(
+            ok.len() as f64 > 0.9 * pre.len() as f64,
+            "f{} in prelude",
+            k + 1
+        );
+        assert!(
+            ok.iter().all(|f| (f / r.elastic[k] - 1.0).abs() < band),
+            "f{} in prelude",
+            k + 1
+        );
     }
 }

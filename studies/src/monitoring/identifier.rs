@@ -98,7 +98,7 @@ impl Identifier {
         };
         self.rls.update(&self.hist, u, &self.dec.y);
         self.hist.push(u, &self.dec.y);
-        if self.rls.updates % self.config.modes_every == 0 {
+        if self.rls.updates.is_multiple_of(self.config.modes_every) {
             self.modes = self.evaluate_modes();
         }
         true
@@ -114,11 +114,19 @@ impl Identifier {
 
     /// Frequency of the k-th physical mode (0-based) or NaN.
     pub fn frequency(&self, k: usize) -> f64 {
-        self.modes.get(k).copied().flatten().map_or(f64::NAN, |m| m.f)
+        self.modes
+            .get(k)
+            .copied()
+            .flatten()
+            .map_or(f64::NAN, |m| m.f)
     }
 
     /// Damping ratio of the k-th physical mode (0-based) or NaN.
     pub fn damping(&self, k: usize) -> f64 {
-        self.modes.get(k).copied().flatten().map_or(f64::NAN, |m| m.zeta)
+        self.modes
+            .get(k)
+            .copied()
+            .flatten()
+            .map_or(f64::NAN, |m| m.zeta)
     }
 }

@@ -17,8 +17,8 @@
 //!    Im z > 0, 0 < ζ < 0.25 and 0.05 ≤ f ≤ 2.5 Hz; mode k is the least-damped of them in
 //!    the band between the geometric means of the baseline (intact) frequencies
 //!    f_{k−1}, f_k, f_{k+1} ([`modes::track`]); none in the band → not identified this step.
-//! 4. The identifier runs continuously: the runs start with 60 s of ambient (white, 0.1 m/s²
-//!    RMS) ground vibration so that it has converged on the intact structure at the
+//! 4. The identifier runs continuously: the runs start with 60 s of ambient (white, 0.3 m/s²
+//!    RMS at 5 ms, ≈ 0.04 m/s² in the 0–2 Hz band) ground vibration so that it has converged on the intact structure at the
 //!    earthquake's start ([`run::Sensors`]).
 //!
 //! **What is identifiable.** From m floor accelerometers and the ground input: at most m modes

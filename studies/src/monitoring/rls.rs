@@ -36,6 +36,7 @@ pub struct Rls {
     p_mat: Vec<f64>,
     phi: Vec<f64>,
     pphi: Vec<f64>,
+    err: Vec<f64>,
     /// Decimated samples seen.
     pub updates: usize,
 }
@@ -46,7 +47,7 @@ impl Rls {
         if m == 0 || p == 0 {
             return Err("ARX model needs ≥ 1 output and order ≥ 1".into());
         }
-        if !(lambda > 0.0 && lambda <= 1.0) || !(delta > 0.0) {
+        if !(lambda > 0.0 && lambda <= 1.0 && delta > 0.0) {
             return Err(format!(
                 "forgetting factor {lambda} must lie in (0, 1], initial covariance {delta} > 0"
             ));
@@ -63,6 +64,7 @@ impl Rls {
             p_mat,
             phi: vec![0.0; n],
             pphi: vec![0.0; n],
+            err: vec![0.0; m],
             updates: 0,
         })
     }
@@ -93,7 +95,7 @@ impl Rls {
         }
         // prediction error and Θ update
         let mut e2 = 0.0;
-        let mut err = vec![0.0; m];
+        let err = &mut self.err;
         for (j, e) in err.iter_mut().enumerate() {
             let pred: f64 = (0..n).map(|r| self.phi[r] * self.theta[r * m + j]).sum();
             *e = y[j] - pred;
@@ -101,8 +103,8 @@ impl Rls {
         }
         for r in 0..n {
             let g = self.pphi[r] / s;
-            for j in 0..m {
-                self.theta[r * m + j] += g * err[j];
+            for (t, e) in self.theta[r * m..(r + 1) * m].iter_mut().zip(err.iter()) {
+                *t += g * e;
             }
         }
         // P ← (P − Pφ φᵀP / s) / λ, symmetric
@@ -179,7 +181,7 @@ mod tests {
     use super::*;
 
     /// A known 2-output, order-2 ARX system driven by a deterministic pseudo-random input,
-    /// noise-free: RLS (λ = 1) recovers Θ to round-off.
+    /// noise-free: RLS (λ = 1) recovers Θ up to the bias of the prior P₀⁻¹ = I/δ.
     #[test]
     fn recovers_a_known_arx_system() {
         let (m, p) = (2, 2);
@@ -205,8 +207,8 @@ mod tests {
         }
         let (e1, e2) = (rls.ar(1), rls.ar(2));
         for i in 0..4 {
-            assert!((e1[i] - a1[i]).abs() < 1e-6, "A1 {e1:?}");
-            assert!((e2[i] - a2[i]).abs() < 1e-6, "A2 {e2:?}");
+            assert!((e1[i] - a1[i]).abs() < 1e-4, "A1 {e1:?}");
+            assert!((e2[i] - a2[i]).abs() < 1e-4, "A2 {e2:?}");
         }
     }
 }

@@ -7,7 +7,7 @@
 
 use super::identifier::{Config, Identifier};
 use building::monitor_truth::{active_masks, Monitor, Truth};
-use building::{response, Frame, FloorResponse, Params, Settings, Simulator};
+use building::{response, FloorResponse, Frame, Params, Settings, Simulator};
 use rng::{NormalPairs, SplitMix64};
 use std::time::Instant;
 
@@ -39,7 +39,7 @@ impl Sensors {
             noise_rms: 0.03 * 9.80665 / 10.0,
             seed: 1,
             prelude_s: 60.0,
-            prelude_rms: 0.1,
+            prelude_rms: 0.3,
         }
     }
     /// All 20 floors, same noise.
@@ -90,6 +90,13 @@ pub fn elastic_frequencies() -> [f64; K] {
     let frame = Frame::benchmark(Params::default());
     let mon = Monitor::new(&frame);
     std::array::from_fn(|k| mon.elastic.frequencies[k])
+}
+
+/// All elastic lateral frequencies of the truth (5) \[Hz\]: the baseline for mode tracking
+/// (the bands of f_1…f_K need their upper neighbours).
+pub fn baseline() -> Vec<f64> {
+    let frame = Frame::benchmark(Params::default());
+    Monitor::new(&frame).elastic.frequencies.to_vec()
 }
 
 /// Run the uncontrolled frame over `ag` (sampled at the simulator's 5 ms).
@@ -149,8 +156,8 @@ pub fn run(ag: &[f64], sensors: &Sensors, config: Config) -> Result<Run, String>
         let t0 = Instant::now();
         let stepped = id.push(g_meas, &y);
         id_seconds += t0.elapsed().as_secs_f64();
-        for k in 0..K {
-            win[k] += a * (truth.frequencies[k] - win[k]) / id.config.ratio as f64;
+        for (w, f) in win.iter_mut().zip(truth.frequencies) {
+            *w += a * (f - *w) / id.config.ratio as f64;
         }
         if stepped {
             rows.push(Row {
