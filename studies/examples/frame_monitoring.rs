@@ -2,8 +2,10 @@
 //! the tangent truth: CSV per record and sensor set, summary lines, optional sweep.
 //!
 //! ```text
-//! cargo run --release -p cosim-studies --example frame_monitoring -- --records DIR [--out DIR] [--sweep]
+//! cargo run --release -p cosim-studies --example frame_monitoring -- --records DIR [--out DIR] [--sweep] [--only RECORD]
 //! ```
+//!
+//! `--only northridge|kobe|elcentro`: that record with the controller's sensors only.
 
 use cosim_studies::monitoring::run::{baseline, csv, run, Row, Run, Sensors, K};
 use cosim_studies::monitoring::Config;
@@ -136,7 +138,12 @@ fn main() -> Result<(), String> {
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let sweep = args.iter().any(|a| a == "--sweep");
     let f0 = baseline();
+    // `--only NAME`: one record, controller sensors only (for instruction counts)
+    let only = arg(&args, "--only");
     for (name, file, scale) in CASES {
+        if only.as_deref().is_some_and(|o| o != name) {
+            continue;
+        }
         let rec = Record::read(records.join(file), Units::Auto).map_err(|e| e.to_string())?;
         let ag = rec.resample(0.005, scale);
         let mut configs = vec![("chosen".to_string(), Config::chosen(10, &f0))];
@@ -163,7 +170,7 @@ fn main() -> Result<(), String> {
                 ("even_floors", Sensors::controller()),
                 ("all_floors", Sensors::all_floors()),
             ] {
-                if sweep && sname == "all_floors" {
+                if (sweep || only.is_some()) && sname == "all_floors" {
                     continue;
                 }
                 let r = run(&ag, &sensors, c.clone())?;

@@ -79,7 +79,7 @@ pub struct Run {
     pub rows: Vec<Row>,
     /// Elastic frequencies (truth, no hinge active) \[Hz\].
     pub elastic: [f64; K],
-    /// CPU seconds in identifier pushes, and their count (samples), and identifier steps.
+    /// Wall seconds spent in [`Identifier::push`] (all samples).
     pub id_seconds: f64,
     /// Identifier steps.
     pub id_steps: usize,
