@@ -102,16 +102,17 @@ impl Decimator {
 mod tests {
     use super::*;
 
-    /// Gain of the section for a steady sine: 1 at DC, 1/√2 at the cutoff, ≈ (fc/f)² well
-    /// above it (the analogue Butterworth magnitude, the bilinear map being prewarped).
+    /// Gain of the section for a steady sine against the prewarped analogue Butterworth
+    /// magnitude `1/√(1 + r⁴)`, `r = tan(π f Δt)/tan(π f_c Δt)`: 1/√2 at the cutoff.
     #[test]
     fn butterworth_gain() {
         let dt = 0.005;
         let fc = 4.0;
-        for (f, expect, tol) in [(1e-3, 1.0, 1e-3), (fc, 0.5f64.sqrt(), 1e-3)] {
+        for f in [1.0, fc, 12.0] {
+            let r = (std::f64::consts::PI * f * dt).tan() / (std::f64::consts::PI * fc * dt).tan();
+            let expect = 1.0 / (1.0 + r.powi(4)).sqrt();
             let mut b = Butterworth2::new(fc, dt).unwrap();
-            let n = (40.0 / (f * dt).max(0.01)) as usize;
-            let n = n.min(400_000);
+            let n = (60.0 / (f * dt)) as usize;
             let mut peak: f64 = 0.0;
             for k in 0..n {
                 let y = b.push((2.0 * std::f64::consts::PI * f * k as f64 * dt).sin());
@@ -119,9 +120,10 @@ mod tests {
                     peak = peak.max(y.abs());
                 }
             }
-            if f > 0.01 {
-                assert!((peak - expect).abs() < tol, "f {f}: gain {peak}");
-            }
+            assert!(
+                (peak - expect).abs() < 2e-3,
+                "f {f}: gain {peak}, expected {expect}"
+            );
         }
         let mut b = Butterworth2::new(fc, dt).unwrap();
         let y = (0..20_000).map(|_| b.push(1.0)).last().unwrap();
