@@ -7,7 +7,14 @@
 //! setup_experiment → [set parameters] → enter_initialization_mode → [set inputs] →
 //! exit_initialization_mode → loop { set inputs; do_step(t, h); get } → terminate → drop
 //! (fmi2FreeInstance).
+//!
+//! [`Fmu::load`] goes through the process-wide [`cache`]: loading an archive already loaded
+//! in this process (same canonical path, size, mtime and entry CRCs) returns the same
+//! `Arc<Fmu>`; FMUs with `canBeInstantiatedOnlyOncePerProcess` are never shared.
+//! `COSIM_FMU_CACHE=0` or [`cache::set_enabled`] switches it off; [`Fmu::load_uncached`]
+//! always unpacks and loads a fresh copy.
 
+pub mod cache;
 mod instance;
 pub mod library;
 mod logger;
@@ -37,8 +44,18 @@ pub struct Fmu {
 }
 
 impl Fmu {
-    /// Unpack `path` (an .fmu) into a temp folder and load it.
+    /// The loaded FMU of the archive `path`: the cached one if this process already loaded
+    /// this archive unchanged, else unpacked into a temp folder and loaded (see [`cache`]).
     pub fn load(path: &Path) -> Result<Arc<Fmu>> {
+        if cache::enabled() {
+            cache::load(path)
+        } else {
+            Self::load_uncached(path)
+        }
+    }
+
+    /// Unpack `path` (an .fmu) into a fresh temp folder and load it, bypassing the cache.
+    pub fn load_uncached(path: &Path) -> Result<Arc<Fmu>> {
         let tmp = unpack(path).map_err(|source| Error::Archive {
             archive: path.to_path_buf(),
             source,
