@@ -1,14 +1,18 @@
 //! The process-wide FMU cache ([`cosim_master::import::cache`]): a second load of an
 //! unchanged archive is the same `Arc<Fmu>` and runs bit-identically to a fresh, uncached
 //! copy; an archive rewritten on disk (even with its size and mtime kept) is loaded again and
-//! the old copy evicted; an FMU with `canBeInstantiatedOnlyOncePerProcess` is never shared;
+//! the old copy evicted; an FMU with `canBeInstantiatedOnlyOncePerProcess` is never shared
+//! (and one loaded copy refuses a second live instance);
 //! two threads loading one archive at once get one FMU. Release FMUs packed into a temporary
 //! folder (`cargo build --release` first).
 
+use cosim_master::algorithm::{Execution, RunConfig};
 use cosim_master::archive::TempDir;
-use cosim_master::import::{cache, Fmu};
+use cosim_master::import::{cache, Fmu, Instance};
+use cosim_master::observer::TimeSeries;
 use cosim_master::pack::{pack_one, PackOptions};
 use cosim_master::run::{RunOptions, Simulation};
+use cosim_master::system::{SystemSpec, Value};
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Barrier};
@@ -163,6 +167,44 @@ fn an_fmu_instantiable_only_once_per_process_is_never_shared() {
     assert!(!Arc::ptr_eq(&a, &b));
     assert_ne!(a.dir, b.dir, "two loads share one unpacked folder");
     assert_eq!(run(&a), run(&b));
+    // One live instance per loaded copy: a second is refused before fmi2Instantiate.
+    let first = Instance::new(&a, "first", false).unwrap();
+    let e = Instance::new(&a, "second", false).err().expect("refused");
+    let msg = e.to_string();
+    assert!(
+        msg.contains("second") && msg.contains("canBeInstantiatedOnlyOncePerProcess"),
+        "{msg}"
+    );
+    let other_copy = Instance::new(&b, "second", false).unwrap();
+    drop(first);
+    let again = Instance::new(&a, "third", false).unwrap();
+    drop((other_copy, again));
+    // A system with two components of it loads a copy for each, and they run like two
+    // components of the shared plain FMU.
+    let step = |source: &Path| {
+        let mut s = SystemSpec::new("once");
+        for inst in ["a", "b"] {
+            s.component(inst, source);
+            s.param(inst, "z0", Value::Real(0.001));
+            s.param(inst, "v", Value::Real(0.3));
+        }
+        s.experiment.stop = Some(0.05);
+        s.experiment.step = Some(0.005);
+        let mut ts = TimeSeries::default();
+        Execution::new(&s, RunConfig::from_spec(&s).unwrap())
+            .unwrap()
+            .run(&["a.force", "b.force"], &mut [&mut ts])
+            .unwrap();
+        ts
+    };
+    let (once, plain) = (step(&path), step(&packed));
+    assert_eq!(once.time.len(), 11);
+    assert_ne!(
+        once.values[0][1], once.values[0][10],
+        "the force does not move"
+    );
+    assert_eq!(once.time, plain.time);
+    assert_eq!(once.values, plain.values);
 }
 
 #[test]

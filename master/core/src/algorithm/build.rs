@@ -82,14 +82,15 @@ pub(super) struct Built {
     pub order: Vec<usize>,
 }
 
-/// Load every component's FMU (once per source file) and instantiate it.
+/// Load every component's FMU (once per source file, but a copy per component for an FMU
+/// with `canBeInstantiatedOnlyOncePerProcess`) and instantiate it.
 pub(super) fn load(spec: &SystemSpec, cfg: &RunConfig) -> Result<Vec<Box<dyn Slave>>> {
     spec.check()?;
     let mut fmus: HashMap<PathBuf, Arc<Fmu>> = HashMap::new();
     let mut slaves: Vec<Box<dyn Slave>> = Vec::new();
     for c in &spec.components {
         let key = std::path::absolute(&c.source).unwrap_or(c.source.clone());
-        let fmu = match fmus.get(&key) {
+        let fmu = match fmus.get(&key).filter(|f| !f.once_per_process()) {
             Some(f) => f.clone(),
             None => {
                 let f = Fmu::load(&c.source).map_err(|e| {

@@ -20,7 +20,9 @@
 //! # FMI 2.0 rules
 //! Several instances of one loaded binary are allowed by FMI 2.0 (§4.3.1) unless the
 //! modelDescription says `canBeInstantiatedOnlyOncePerProcess="true"`. Such an FMU is never
-//! cached: each load unpacks and loads its own copy, exactly as without the cache.
+//! cached: each load unpacks and loads its own copy (its own `dlopen` of its own file, so its
+//! own globals), exactly as without the cache, and [`super::Instance::new`] refuses a second
+//! live instance of one copy.
 //!
 //! # Threads
 //! The map is behind a `Mutex`, held only to find or create the slot of a path; each slot has
@@ -145,12 +147,7 @@ pub(super) fn load(path: &Path) -> Result<Arc<Fmu>> {
     // A miss or a changed archive: the old entry (if any) is evicted either way.
     *entry = None;
     let fmu = Fmu::load_uncached(path)?;
-    let once_only = fmu
-        .model_description
-        .co_simulation
-        .as_ref()
-        .is_some_and(|c| c.can_be_instantiated_only_once_per_process);
-    if !once_only {
+    if !fmu.once_per_process() {
         register_exit_handler();
         *entry = Some(Entry {
             fingerprint,

@@ -5,6 +5,7 @@ use super::Fmu;
 use crate::error::{Error, FmuError, Result};
 use fmi2_export::ffi::*;
 use std::ffi::CString;
+use std::sync::atomic::Ordering;
 use std::sync::Arc;
 
 /// One instance of an [`Fmu`]. Holds the Fmu alive; `fmi2FreeInstance` on drop.
@@ -22,7 +23,27 @@ pub struct Instance {
 
 impl Instance {
     /// `fmi2Instantiate` as Co-Simulation, with the resource location of `fmu`.
+    /// An FMU with `canBeInstantiatedOnlyOncePerProcess` allows one live instance per loaded
+    /// copy: a second one is refused (load the archive again for another copy).
     pub fn new(fmu: &Arc<Fmu>, name: &str, verbose: bool) -> Result<Instance> {
+        let live = fmu.live.fetch_add(1, Ordering::SeqCst);
+        if live > 0 && fmu.once_per_process() {
+            fmu.live.fetch_sub(1, Ordering::SeqCst);
+            return Err(Error::config(format!(
+                "instance {name}: {} can be instantiated only once per process \
+                 (canBeInstantiatedOnlyOncePerProcess) and already has a live instance; \
+                 load its archive again for another copy (Fmu::load never shares such an FMU)",
+                fmu.model_description.model_name
+            )));
+        }
+        let inst = Self::instantiate(fmu, name, verbose);
+        if inst.is_err() {
+            fmu.live.fetch_sub(1, Ordering::SeqCst);
+        }
+        inst
+    }
+
+    fn instantiate(fmu: &Arc<Fmu>, name: &str, verbose: bool) -> Result<Instance> {
         let f = fmu.binary.functions;
         let sink = Box::new(LogSink {
             verbose,
@@ -293,5 +314,6 @@ impl Drop for Instance {
         }
         // SAFETY: c is live and freed exactly once.
         unsafe { (self.f.free_instance)(self.c) };
+        self.fmu.live.fetch_sub(1, Ordering::SeqCst);
     }
 }

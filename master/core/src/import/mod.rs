@@ -38,8 +38,11 @@ pub struct Fmu {
     pub binary: Binary,
     /// `file:///…/resources/` of the unpacked folder.
     pub resource_uri: String,
-    /// The unpacked folder (removed when the Fmu is dropped, after the binary is unloaded).
+    /// The unpacked folder (removed when the Fmu is dropped, after the binary is unloaded;
+    /// a cached Fmu is dropped when evicted or at process exit).
     pub dir: PathBuf,
+    /// Live instances; at most one if `canBeInstantiatedOnlyOncePerProcess`.
+    live: std::sync::atomic::AtomicUsize,
     _tmp: Option<TempDir>,
 }
 
@@ -102,8 +105,20 @@ impl Fmu {
             binary,
             resource_uri,
             dir: dir.to_path_buf(),
+            live: Default::default(),
             _tmp: tmp,
         }))
+    }
+}
+
+impl Fmu {
+    /// Whether the modelDescription says `canBeInstantiatedOnlyOncePerProcess="true"`: such
+    /// an FMU is never cached and allows one live [`Instance`] per loaded copy.
+    pub fn once_per_process(&self) -> bool {
+        self.model_description
+            .co_simulation
+            .as_ref()
+            .is_some_and(|c| c.can_be_instantiated_only_once_per_process)
     }
 }
 
