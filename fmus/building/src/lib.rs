@@ -10,6 +10,7 @@
 //! - [`monitor_truth`]: tangent frequencies, tangent storey stiffness and hinge state per
 //!   storey (the truth for structural health monitoring);
 //! - [`banded`]: banded Cholesky;
+//! - [`cases`]: the benchmark's ten earthquake cases (records and scales);
 //! - [`newmark`]: Newmark average acceleration with Newton iterations (and a snapshot of the
 //!   committed state, to take a step again with other loads);
 //! - [`pushover`]: static displacement-controlled pushover (first yield, mechanism);
@@ -22,6 +23,7 @@
 //! ground; storey i carries the device force F_i as −F_i on floor i and +F_i on floor i−1.
 
 pub mod banded;
+pub mod cases;
 pub mod element;
 pub mod frame;
 pub mod geometry;

@@ -48,37 +48,15 @@ pub struct Case {
     pub scale: f64,
 }
 
-const RECORDS: [(&str, &str, &str, &[f64]); 4] = [
-    (
-        "elcentro",
-        "El Centro",
-        "elcentro_1940_ns.txt",
-        &[0.5, 1.0, 1.5],
-    ),
-    (
-        "hachinohe",
-        "Hachinohe",
-        "hachinohe_1968_ns.txt",
-        &[0.5, 1.0, 1.5],
-    ),
-    (
-        "northridge",
-        "Northridge",
-        "northridge_1994_sylmar_360.txt",
-        &[0.5, 1.0],
-    ),
-    ("kobe", "Kobe", "kobe_1995_jma_ns.txt", &[0.5, 1.0]),
-];
-
 /// The ten cases of the benchmark, in the column order of Table 4-1.
 pub fn ten_cases() -> Vec<Case> {
-    RECORDS
+    building::cases::BENCHMARK_RECORDS
         .iter()
-        .flat_map(|(id, name, file, scales)| {
-            scales.iter().map(move |&s| Case {
-                id: format!("{id}-{s:.1}"),
-                earthquake: name.to_string(),
-                file: file.to_string(),
+        .flat_map(|r| {
+            r.scales.iter().map(move |&s| Case {
+                id: format!("{}-{s:.1}", r.id),
+                earthquake: r.name.to_string(),
+                file: r.file.to_string(),
                 scale: s,
             })
         })

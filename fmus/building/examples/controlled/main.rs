@@ -130,18 +130,7 @@ fn main() -> Result<(), String> {
     let c = num(&args, "--c", 2e7)?;
     let fmax = num(&args, "--fmax", 1e6)?;
     let h = 0.005;
-    let cases = [
-        ("El Centro", "elcentro_1940_ns.txt", 0.5),
-        ("El Centro", "elcentro_1940_ns.txt", 1.0),
-        ("El Centro", "elcentro_1940_ns.txt", 1.5),
-        ("Hachinohe", "hachinohe_1968_ns.txt", 0.5),
-        ("Hachinohe", "hachinohe_1968_ns.txt", 1.0),
-        ("Hachinohe", "hachinohe_1968_ns.txt", 1.5),
-        ("Northridge", "northridge_1994_sylmar_360.txt", 0.5),
-        ("Northridge", "northridge_1994_sylmar_360.txt", 1.0),
-        ("Kobe", "kobe_1995_jma_ns.txt", 0.5),
-        ("Kobe", "kobe_1995_jma_ns.txt", 1.0),
-    ];
+    let cases = building::cases::ten_cases();
     let only_el_centro = args.iter().any(|a| a == "--el-centro");
     let repeat = num(&args, "--repeat", if only_el_centro { 3.0 } else { 1.0 })?.max(1.0) as usize;
     for (name, file, scale) in cases {

@@ -167,18 +167,7 @@ fn main() -> Result<(), String> {
         None => None,
     };
     let h = 0.005;
-    let cases = [
-        ("El Centro", "elcentro_1940_ns.txt", 0.5),
-        ("El Centro", "elcentro_1940_ns.txt", 1.0),
-        ("El Centro", "elcentro_1940_ns.txt", 1.5),
-        ("Hachinohe", "hachinohe_1968_ns.txt", 0.5),
-        ("Hachinohe", "hachinohe_1968_ns.txt", 1.0),
-        ("Hachinohe", "hachinohe_1968_ns.txt", 1.5),
-        ("Northridge", "northridge_1994_sylmar_360.txt", 0.5),
-        ("Northridge", "northridge_1994_sylmar_360.txt", 1.0),
-        ("Kobe", "kobe_1995_jma_ns.txt", 0.5),
-        ("Kobe", "kobe_1995_jma_ns.txt", 1.0),
-    ];
+    let cases = building::cases::ten_cases();
     let base = new_sim(h)?;
     let (mut total_steps, mut total_time) = (0u64, 0.0);
     for (name, file, scale) in cases {

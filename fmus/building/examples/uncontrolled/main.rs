@@ -20,19 +20,6 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-const CASES: [(&str, &str, f64); 10] = [
-    ("El Centro", "elcentro_1940_ns.txt", 0.5),
-    ("El Centro", "elcentro_1940_ns.txt", 1.0),
-    ("El Centro", "elcentro_1940_ns.txt", 1.5),
-    ("Hachinohe", "hachinohe_1968_ns.txt", 0.5),
-    ("Hachinohe", "hachinohe_1968_ns.txt", 1.0),
-    ("Hachinohe", "hachinohe_1968_ns.txt", 1.5),
-    ("Northridge", "northridge_1994_sylmar_360.txt", 0.5),
-    ("Northridge", "northridge_1994_sylmar_360.txt", 1.0),
-    ("Kobe", "kobe_1995_jma_ns.txt", 0.5),
-    ("Kobe", "kobe_1995_jma_ns.txt", 1.0),
-];
-
 struct Run {
     tracker: Tracker,
     sim: Simulator,
@@ -113,7 +100,7 @@ fn main() -> Result<(), String> {
     writeln!(csv, "case,record,scale,pga_m_s2,peak_drift_ratio,peak_accel_m_s2,peak_base_shear_N,peak_disp_m,peak_vel_m_s,rms_drift_ratio,rms_accel_m_s2,rms_base_shear_N,peak_ductility,rms_ductility,hysteretic_energy_J,energy_norm_m,plastic_connections,input_energy_J,energy_balance_error,wall_s").unwrap();
     let mut drift_series = Vec::new();
     let mut accel_series = Vec::new();
-    for (k, (name, file, scale)) in CASES.iter().enumerate() {
+    for (k, (name, file, scale)) in building::cases::ten_cases().iter().enumerate() {
         let rec = Record::read(records.join(file), Units::Auto).map_err(|e| e.to_string())?;
         let r = run(&rec, *scale, h)?;
         let t = &r.tracker;
