@@ -77,8 +77,24 @@ fn main() {
         kalman("SDOF Bouc–Wen", &bw, &x_bw, kind, n);
         kalman("2DOF linear", &sl, &x_sl, kind, n);
     }
+    // the 20-storey size (the benchmark building's storeys as a shear model): 2n states + n
+    // stiffnesses + n dampings = 80
+    let big = ShearLinear { m: vec![1.0; 20] };
+    let mut x_big = Vec::new();
+    for _ in 0..20 {
+        x_big.extend([0.01, 0.0]);
+    }
+    x_big.extend([10.0; 20]);
+    x_big.extend([0.5; 20]);
+    for kind in [0, 2] {
+        kalman("20-storey linear", &big, &x_big, kind, 1_000);
+    }
     // RLS family: regressors from the accelerations + update
-    for (nf, label) in [(2usize, "2DOF, 4 parameters"), (3, "3DOF, 6 parameters")] {
+    for (nf, label) in [
+        (2usize, "2DOF, 4 parameters"),
+        (3, "3DOF, 6 parameters"),
+        (20, "20 storeys, 40 parameters"),
+    ] {
         let d = data(n, nf + 1);
         let m = vec![1.0; nf];
         let th = DVector::from_element(2 * nf, 1.0);
