@@ -19,6 +19,10 @@ use ground_motion::{Record, Units};
 use std::path::PathBuf;
 use std::time::Instant;
 
+#[path = "../common/mod.rs"]
+mod common;
+use common::{arg, num};
+
 struct Run {
     sim: Simulator,
     wall: f64,
@@ -86,18 +90,6 @@ fn run(ag: &[f64], c: f64, fmax: f64, h: f64) -> Result<Run, String> {
         wall,
         hash,
         peak_drift: tracker.peak_drift_ratio,
-    })
-}
-
-fn arg(args: &[String], key: &str) -> Option<String> {
-    args.iter()
-        .position(|a| a == key)
-        .and_then(|i| args.get(i + 1).cloned())
-}
-
-fn num(args: &[String], key: &str, default: f64) -> Result<f64, String> {
-    arg(args, key).map_or(Ok(default), |s| {
-        s.parse().map_err(|e| format!("{key} {s:?}: {e}"))
     })
 }
 

@@ -27,6 +27,10 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
+#[path = "../common/mod.rs"]
+mod common;
+use common::{arg, num};
+
 /// FNV-1a over the bits of each value.
 fn fnv(h: &mut u64, xs: &[f64]) {
     for x in xs {
@@ -106,18 +110,6 @@ fn run(
         }
     }
     Ok(timed)
-}
-
-fn arg(args: &[String], key: &str) -> Option<String> {
-    args.iter()
-        .position(|a| a == key)
-        .and_then(|i| args.get(i + 1).cloned())
-}
-
-fn num(args: &[String], key: &str, default: f64) -> Result<f64, String> {
-    arg(args, key).map_or(Ok(default), |s| {
-        s.parse().map_err(|e| format!("{key} {s:?}: {e}"))
-    })
 }
 
 /// Best time of one solve of K_0 + (4/h²) M (a factor with the step's profile) [s].

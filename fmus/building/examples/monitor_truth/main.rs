@@ -22,17 +22,15 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::time::Instant;
 
+#[path = "../common/mod.rs"]
+mod common;
+use common::arg;
+
 const CASES: [(&str, &str, f64); 3] = [
     ("northridge", "northridge_1994_sylmar_360.txt", 1.0),
     ("kobe", "kobe_1995_jma_ns.txt", 1.0),
     ("elcentro", "elcentro_1940_ns.txt", 0.5),
 ];
-
-fn arg(args: &[String], key: &str) -> Option<String> {
-    args.iter()
-        .position(|a| a == key)
-        .and_then(|i| args.get(i + 1).cloned())
-}
 
 fn main() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();

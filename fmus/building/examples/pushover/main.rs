@@ -19,6 +19,10 @@ use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+#[path = "../common/mod.rs"]
+mod common;
+use common::arg;
+
 const ROOF_DRIFT: f64 = 0.03;
 const STEPS: usize = 300;
 
@@ -79,12 +83,6 @@ fn pattern_summary(po: &Pushover) -> String {
             col_text.join(", ")
         }
     )
-}
-
-fn arg(args: &[String], key: &str) -> Option<String> {
-    args.iter()
-        .position(|a| a == key)
-        .and_then(|i| args.get(i + 1).cloned())
 }
 
 fn main() -> Result<(), String> {

@@ -20,6 +20,10 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+#[path = "../common/mod.rs"]
+mod common;
+use common::arg;
+
 struct Run {
     tracker: Tracker,
     sim: Simulator,
@@ -51,12 +55,6 @@ fn run(rec: &Record, scale: f64, h: f64) -> Result<Run, String> {
         sim,
         wall: t0.elapsed().as_secs_f64(),
     })
-}
-
-fn arg(args: &[String], key: &str) -> Option<String> {
-    args.iter()
-        .position(|a| a == key)
-        .and_then(|i| args.get(i + 1).cloned())
 }
 
 fn commit() -> String {
