@@ -94,19 +94,31 @@ impl Running {
 
 /// The fixed parts of the monitoring truth by the parameters (load pattern, elastic truth).
 fn monitor_cached(frame: &Frame) -> Arc<Monitor> {
-    type Cache = Mutex<HashMap<String, Arc<Monitor>>>;
-    static CACHE: OnceLock<Cache> = OnceLock::new();
+    static CACHE: Memo<String, Arc<Monitor>> = OnceLock::new();
     // every parameter, exactly (Debug of f64 round-trips)
-    let key = format!("{:?}", frame.params);
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    if let Some(m) = cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
-        return m;
+    memoised(&CACHE, format!("{:?}", frame.params), || {
+        Arc::new(Monitor::new(frame))
+    })
+}
+
+/// A process-wide table of values derived from the parameters alone.
+type Memo<K, V> = OnceLock<Mutex<HashMap<K, V>>>;
+
+/// `cache[key]`, made by `make` on the first request (a poisoned lock only costs the reuse).
+fn memoised<K: std::hash::Hash + Eq, V: Clone>(
+    cache: &'static Memo<K, V>,
+    key: K,
+    make: impl FnOnce() -> V,
+) -> V {
+    let cache = cache.get_or_init(|| Mutex::new(HashMap::new()));
+    if let Some(v) = cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+        return v;
     }
-    let m = Arc::new(Monitor::new(frame));
+    let v = make();
     if let Ok(mut c) = cache.lock() {
-        c.insert(key, m.clone());
+        c.insert(key, v.clone());
     }
-    m
+    v
 }
 
 /// The FMU's model.
@@ -123,8 +135,7 @@ pub struct BuildingFmu {
 /// Rayleigh coefficients by the parameters that determine them (modes are the costly part
 /// of initialization; instances with the same parameters share them).
 fn rayleigh_cached(frame: &Frame) -> (f64, f64) {
-    type Cache = Mutex<HashMap<[u64; 6], (f64, f64)>>;
-    static CACHE: OnceLock<Cache> = OnceLock::new();
+    static CACHE: Memo<[u64; 6], (f64, f64)> = OnceLock::new();
     let p = &frame.params;
     let key = [
         p.e.to_bits(),
@@ -134,17 +145,11 @@ fn rayleigh_cached(frame: &Frame) -> (f64, f64) {
         p.p_delta as u64,
         p.gravity.to_bits(),
     ];
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    if let Some(r) = cache.lock().map(|c| c.get(&key).copied()).ok().flatten() {
-        return r;
-    }
-    let modes = building::modal::modes(frame);
-    let (i, j) = p.damping_modes;
-    let r = building::modal::rayleigh(p.damping_ratio, modes[i - 1].omega, modes[j - 1].omega);
-    if let Ok(mut c) = cache.lock() {
-        c.insert(key, r);
-    }
-    r
+    memoised(&CACHE, key, || {
+        let modes = building::modal::modes(frame);
+        let (i, j) = p.damping_modes;
+        building::modal::rayleigh(p.damping_ratio, modes[i - 1].omega, modes[j - 1].omega)
+    })
 }
 
 impl BuildingFmu {
