@@ -5,7 +5,7 @@
 //!   `fmus/` other than `fmi2-export`, `tsk-fuzzy`, `nsga2`, the studies, the CLI), no
 //!   `nalgebra`, no plotting (`plotters`) and no CLI parser (`clap`);
 //! - the physics crates (mr-damper, building, shear-building, ground-motion, controller,
-//!   identifier) depend on neither `fmi2-export`, the master, nor `clap`;
+//!   identifier, modal-identifier) depend on neither `fmi2-export`, the master, nor `clap`;
 //! - the studies (`cosim-studies`) depend on the master; the CLI (`cosim-cli`) on both.
 //!
 //! Only normal and build dependencies count (dev-dependencies are test tools). The rule is a
@@ -24,13 +24,14 @@ struct Graph {
 const MASTER: &str = "cosim-master";
 const STUDIES: &str = "cosim-studies";
 const CLI: &str = "cosim-cli";
-const PHYSICS: [&str; 6] = [
+const PHYSICS: [&str; 7] = [
     "mr-damper",
     "building",
     "shear-building",
     "ground-motion",
     "controller",
     "identifier",
+    "modal-identifier",
 ];
 
 impl Graph {

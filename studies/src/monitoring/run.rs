@@ -5,9 +5,9 @@
 //! ground acceleration, each plus Gaussian white noise of RMS σ (seeded [`rng`] normals,
 //! one stream for all channels).
 
-use super::identifier::{Config, Identifier};
 use building::monitor_truth::{active_masks, Monitor, Truth};
 use building::{response, FloorResponse, Frame, Params, Settings, Simulator};
+use modal_identifier::{Config, Identifier};
 use rng::{NormalPairs, SplitMix64};
 use std::time::Instant;
 

@@ -1,9 +1,9 @@
-//! The online identifier: prefilter + decimation ([`super::filter`]), recursive ARX
-//! ([`super::rls`]) and the modal map ([`super::modes`]) chained per simulation sample.
+//! The online identifier: prefilter + decimation ([`crate::filter`]), recursive ARX
+//! ([`crate::rls`]) and the modal map ([`crate::modes`]) chained per simulation sample.
 
-use super::filter::Decimator;
-use super::modes::{companion, physical, poles_to_modes, track, Mode, ModeFilter};
-use super::rls::{History, Rls};
+use crate::filter::Decimator;
+use crate::modes::{companion, physical, poles_to_modes, track, Mode, ModeFilter};
+use crate::rls::{History, Rls};
 
 /// Settings of the identifier.
 #[derive(Debug, Clone, PartialEq)]
