@@ -1,12 +1,15 @@
 //! Damage tracking when the excitation fades: the thesis's AMFF-RLS against the
 //! excitation-aware update on the 2DOF and 3DOF damage cases, seeds 1–N (default 20), noise
 //! 1, 3, 5 %; the four Kalman filters (thesis tuning) and their excitation-aware parameter
-//! noise on the 2DOF cases.
+//! noise on the 2DOF cases; the UKF with the excitation-aware update through the online
+//! identifier the FMU runs (its tuning, `studies::alarm::settings`) on all three cases.
 //! Writes `results/identification/robust/` (`runs.csv` per run, `summary.csv`/`.md`).
 //! `SEEDS=n` runs seeds 1–n.
 
 mod common;
 
+use identifier::online::Algorithm;
+use identifier::studies::alarm;
 use identifier::studies::kalman::{self, Kf, TWODOF_X0_NEAR};
 use identifier::studies::robust::{amff, coverage, score, Case, Score};
 
@@ -42,30 +45,38 @@ fn main() {
     for case in Case::ALL {
         let s = case.plant(Some(&rec)).expect("plant");
         let nk = case.masses().len();
-        let mut ests: Vec<(&str, Option<Kf>, bool)> = vec![
-            ("AMFF-RLS", None, false),
-            ("AMFF-RLS excitation-aware", None, true),
+        let s_online = alarm::plant(case, true, Some(&rec)).expect("plant");
+        let mut ests: Vec<(&str, Est)> = vec![
+            ("AMFF-RLS", Est::Amff(false)),
+            ("AMFF-RLS excitation-aware", Est::Amff(true)),
         ];
         if case != Case::ThreeDof {
             for kf in Kf::ALL {
-                ests.push((kf.name(), Some(kf), false));
-                ests.push((kf_robust_name(kf), Some(kf), true));
+                ests.push((kf.name(), Est::Kalman(kf, false)));
+                ests.push((kf_robust_name(kf), Est::Kalman(kf, true)));
             }
         }
+        ests.push(("UKF excitation-aware, online", Est::Online));
         for noise in [0.01, 0.03, 0.05] {
-            for (name, kf, robust) in &ests {
+            for (name, est) in &ests {
                 let mut sc: Vec<Score> = Vec::new();
                 let mut cov: Vec<f64> = Vec::new();
                 for seed in 1..=n_seeds {
-                    let h = match kf {
-                        None => amff(&s, case, *robust, noise, seed).expect("amff"),
-                        Some(k) => {
-                            kalman::twodof_robust(&s, *k, noise, &TWODOF_X0_NEAR, seed, *robust)
+                    let h = match *est {
+                        Est::Amff(robust) => amff(&s, case, robust, noise, seed).expect("amff"),
+                        Est::Kalman(k, robust) => {
+                            kalman::twodof_robust(&s, k, noise, &TWODOF_X0_NEAR, seed, robust)
                                 .expect("kf")
+                        }
+                        Est::Online => {
+                            let f = alarm::Fault::None;
+                            alarm::run(&s_online, case, Algorithm::Ukf, noise, seed, f)
+                                .expect("online")
+                                .h
                         }
                     };
                     let r = score(&h, nk);
-                    let c = if kf.is_none() {
+                    let c = if matches!(est, Est::Amff(_)) {
                         coverage(&h, nk, 2.0, 2.0)
                     } else {
                         f64::NAN
@@ -136,7 +147,7 @@ fn main() {
                     format!("{nofalse}/{n}"),
                     total.to_string(),
                     format!("{all}/{n}"),
-                    if kf.is_none() {
+                    if matches!(est, Est::Amff(_)) {
                         format!("{:.2}", median(&cov))
                     } else {
                         "–".into()
@@ -155,6 +166,17 @@ fn main() {
              larger than 10 %. Scores as defined in the `robust` study module."
         ),
     );
+}
+
+/// Which estimator a row runs.
+#[derive(Clone, Copy)]
+enum Est {
+    /// AMFF-RLS, excitation-aware or not.
+    Amff(bool),
+    /// A Kalman filter of the 2DOF study (thesis tuning), excitation-aware or not.
+    Kalman(Kf, bool),
+    /// The UKF with the excitation-aware update through the online identifier.
+    Online,
 }
 
 fn kf_robust_name(kf: Kf) -> &'static str {

@@ -23,6 +23,17 @@
 //! `K = P_xy P_yy⁻¹`, `x̂ = x̂⁻ + K(y − ŷ⁻)`, `P = P⁻ − K P_yy Kᵀ`, symmetrised; a failed
 //! Cholesky at the next sigma set is repaired with jitter ([`crate::linalg::sqrt_spd`]).
 //!
+//! # Lower bounds ([`Ukf::lower`], excitation-aware update only)
+//! Entries with a lower bound (the stiffnesses and dampings, `0.01·|θ₀|`) are clipped at it
+//! in every sigma point and in the updated mean: sigma-point clipping and estimate
+//! projection (Kandepu, Foss & Imsland 2008, "Applying the unscented Kalman filter for
+//! nonlinear state estimation", J. Process Control 18; Simon 2010, "Kalman filtering with
+//! state constraints: a survey", IET Control Theory Appl. 4). Without them a parameter
+//! whose spread `√(L+λ)·σ` exceeds its value yields sigma points with a negative stiffness,
+//! an unstable model whose propagated spread grows without bound: measured on the 3DOF
+//! case (σ_k = 2k₀ at the start), P reached 1e46 within 10 s and the Cholesky factorisation
+//! failed. Empty (the default, the thesis's filter): nothing is clipped.
+//!
 //! # IUKF (5-18 – 5-20)
 //! After the UKF update (`x̂_{k,1}, P_{k,1}`), with `g = 1`: for j = 2…N, sigma points from
 //! `(x̂_{k,j−1}, P_{k,j−1})` (5-18); `ŷ_{k,j}, P_yy, P_xy, K_j` as (5-19);
@@ -92,12 +103,21 @@ pub struct Ukf {
     /// IUKF: shrink P at every accepted iteration (the thesis's (5-19), default); `false`
     /// keeps the UKF-updated `P_{k,1}` and iterates the mean only.
     pub iukf_shrink: bool,
+    /// Lower bounds `(index, bound)` of some entries (excitation-aware update: parameter
+    /// positivity, module docs); empty: none (the thesis's filter).
+    #[serde(default)]
+    pub lower: Vec<(usize, f64)>,
     /// Propagated sigma points of the last prediction (Augmented mode).
     chi: Vec<DVector<f64>>,
     pub last_iter: usize,
 }
 
-fn sigma(x: &DVector<f64>, p: &mut DMatrix<f64>, s: &Scaling) -> Result<Vec<DVector<f64>>, String> {
+fn sigma(
+    x: &DVector<f64>,
+    p: &mut DMatrix<f64>,
+    s: &Scaling,
+    lower: &[(usize, f64)],
+) -> Result<Vec<DVector<f64>>, String> {
     let l = x.len();
     let (lam, ..) = s.weights(l);
     let sq = sqrt_spd(p)? * (l as f64 + lam).sqrt();
@@ -109,7 +129,19 @@ fn sigma(x: &DVector<f64>, p: &mut DMatrix<f64>, s: &Scaling) -> Result<Vec<DVec
     for i in 0..l {
         pts.push(x - sq.column(i));
     }
+    for pt in pts.iter_mut() {
+        clip(pt, lower);
+    }
     Ok(pts)
+}
+
+/// Entries below their lower bound set to it.
+fn clip(x: &mut DVector<f64>, lower: &[(usize, f64)]) {
+    for &(i, b) in lower {
+        if x[i] < b {
+            x[i] = b;
+        }
+    }
 }
 
 /// Weighted mean and covariance (`wm`, `wc` per point).
@@ -178,6 +210,7 @@ impl Ukf {
             max_iter: 1,
             eta: 0.5,
             iukf_shrink: true,
+            lower: Vec::new(),
             chi: Vec::new(),
             last_iter: 0,
         }
@@ -199,7 +232,7 @@ impl Ukf {
         dt: f64,
     ) -> Result<(), String> {
         let l = self.x.len();
-        let pts = sigma(&self.x, &mut self.p, &self.scaling)?;
+        let pts = sigma(&self.x, &mut self.p, &self.scaling, &self.lower)?;
         let prop: Vec<DVector<f64>> = pts
             .iter()
             .map(|p| DVector::from_vec(rk4(m, p.as_slice(), u, t, dt, self.substeps)))
@@ -224,7 +257,11 @@ impl Ukf {
         let (pts, wm, wc) = match self.mode {
             SigmaMode::Redraw => {
                 let (wm, wc) = weight_vecs(&self.scaling, l, 2 * l + 1);
-                (sigma(&self.x, &mut self.p, &self.scaling)?, wm, wc)
+                (
+                    sigma(&self.x, &mut self.p, &self.scaling, &self.lower)?,
+                    wm,
+                    wc,
+                )
             }
             SigmaMode::Augmented => {
                 let la = 2 * l;
@@ -260,7 +297,7 @@ impl Ukf {
             let mut c_prev = cost(&x);
             for _ in 1..self.max_iter {
                 let mut pj = p.clone();
-                let pts = sigma(&x, &mut pj, &self.scaling)?;
+                let pts = sigma(&x, &mut pj, &self.scaling, &self.lower)?;
                 let ms = measure(m, &pts, &x, &wm, &wc, &self.r, u);
                 let kj = &ms.pxy * inv_spd(&ms.pyy)?;
                 let xn = &x + &kj * (y - &ms.yhat) * g;
@@ -285,6 +322,7 @@ impl Ukf {
                 self.last_iter += 1;
             }
         }
+        clip(&mut x, &self.lower);
         self.x = x;
         self.p = p;
         Ok(())

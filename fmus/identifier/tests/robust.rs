@@ -171,3 +171,75 @@ fn every_algorithm_accepts_the_excitation_aware_update_online() {
         assert!(e.sd_k.iter().all(|v| *v > 0.0), "{a:?}: sd {:?}", e.sd_k);
     }
 }
+
+/// Longest time \[s\] any stiffness estimate of `h` stays more than 10 % below its truth,
+/// counted from 1 s and outside the 3 s after a step of that stiffness's own truth.
+fn longest_low(h: &Histories, nk: usize) -> f64 {
+    let mut worst: f64 = 0.0;
+    for j in 1..=nk {
+        let i = h.index(&format!("k{j}"));
+        let (est, tr, t) = (&h.est[i], &h.truth[i], &h.t);
+        let steps: Vec<f64> = (1..t.len())
+            .filter(|&k| ((tr[k] - tr[k - 1]) / tr[k - 1]).abs() > 0.01)
+            .map(|k| t[k])
+            .collect();
+        let mut since: Option<f64> = None;
+        for k in 0..t.len() {
+            let own = steps.iter().any(|&s| t[k] >= s && t[k] < s + 3.0);
+            let low = t[k] >= 1.0 && !own && est[k] < 0.9 * tr[k];
+            since = if low { since.or(Some(t[k])) } else { None };
+            if let Some(s) = since {
+                worst = worst.max(t[k] - s + h.t[1] - h.t[0]);
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn online_ukf_with_the_excitation_aware_update_meets_the_targets_on_the_2dof_cases() {
+    use identifier::studies::alarm::{plant, run, Fault};
+    for case in [Case::TwoDof1, Case::TwoDof2] {
+        let s = plant(case, true, Some(&record())).expect("plant");
+        for seed in [1, 2] {
+            let r = run(&s, case, Algorithm::Ukf, 0.03, seed, Fault::None).expect("run");
+            let sc = score(&r.h, 2);
+            assert!(
+                sc.track.is_some_and(|t| t <= 3.0) && sc.worst_after <= 0.10 && sc.false_drops == 0,
+                "{} seed {seed}: {sc:?}",
+                case.name()
+            );
+        }
+    }
+}
+
+#[test]
+fn online_ukf_with_the_excitation_aware_update_tracks_the_3dof_loss_without_diverging() {
+    // the 3DOF case (k1 −58 % at 5 s, harmonic roof load): without the positivity bounds
+    // and the velocity noise the estimates of k1, k2 went to 0 within 0.25 s and then
+    // negative; now the loss is tracked and every estimate stays within 10 % after it,
+    // except for dips of the other storeys shorter than a quarter second at the damage
+    // instant (the alarm's hold is 1 s)
+    use identifier::studies::alarm::{plant, run, Fault};
+    let case = Case::ThreeDof;
+    let s = plant(case, true, Some(&record())).expect("plant");
+    for noise in [0.01, 0.03] {
+        for seed in [1, 2] {
+            let r = run(&s, case, Algorithm::Ukf, noise, seed, Fault::None).expect("run");
+            let sc = score(&r.h, 3);
+            assert!(
+                sc.track.is_some_and(|t| t <= 3.0) && sc.worst_after <= 0.10,
+                "{noise} seed {seed}: {sc:?}"
+            );
+            let low = longest_low(&r.h, 3);
+            assert!(
+                low < 0.25,
+                "{noise} seed {seed}: below −10 % for {low:.3} s"
+            );
+            for j in 1..=3 {
+                let i = r.h.index(&format!("k{j}"));
+                assert!(r.h.est[i].iter().all(|v| v.is_finite() && *v > 0.0), "k{j}");
+            }
+        }
+    }
+}

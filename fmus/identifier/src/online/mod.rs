@@ -46,7 +46,7 @@
 
 mod step;
 
-use crate::excite_kf::ParamNoise;
+use crate::excite_kf::{self, ParamNoise};
 use crate::models::BoucWenSdof;
 use crate::monitor::{Monitor, Report, Watch};
 use crate::regress::{CorrectorSdof, ShearRegressor};
@@ -281,6 +281,9 @@ impl Online {
                 let mut q = vec![1e-12; 4 * n];
                 for i in 0..n {
                     q[2 * i + 1] = (s.sigma_ag * h).powi(2).max(1e-12);
+                    if s.excitation_aware {
+                        q[2 * i] = excite_kf::displacement_noise(q[2 * i + 1], h);
+                    }
                 }
                 for j in 2 * n..4 * n {
                     let v = sc(x0[j], 1.0);
@@ -303,7 +306,12 @@ impl Online {
                 };
                 let s2: Vec<f64> = idx.iter().map(|&j| p0[j]).collect();
                 let qb: Vec<f64> = idx.iter().map(|&j| q[j]).collect();
-                self.kf_gate = Some(ParamNoise::new(h, idx, s2, qb));
+                let vel: Vec<(usize, f64)> = if s.structure == Structure::BoucWen {
+                    vec![]
+                } else {
+                    (0..n).map(|i| (2 * i + 1, q[2 * i + 1])).collect()
+                };
+                self.kf_gate = Some(ParamNoise::new(h, idx, s2, qb).with_velocities(vel));
             }
             let x0 = DVector::from_vec(x0);
             return match s.algorithm {
@@ -311,8 +319,12 @@ impl Online {
                 Algorithm::Iekf => {
                     Engine::E(Ekf::new(x0, diag(&p0), diag(&q), diag(&r)).iterated(5, 1e-2))
                 }
-                Algorithm::Ukf => Engine::U(Ukf::new(x0, diag(&p0), diag(&q), diag(&r))),
-                _ => Engine::U(Ukf::new(x0, diag(&p0), diag(&q), diag(&r)).iterated(2, 0.5)),
+                Algorithm::Ukf => {
+                    Engine::U(self.bounded(Ukf::new(x0, diag(&p0), diag(&q), diag(&r))))
+                }
+                _ => Engine::U(
+                    self.bounded(Ukf::new(x0, diag(&p0), diag(&q), diag(&r)).iterated(2, 0.5)),
+                ),
             };
         }
         let est = match s.algorithm {
@@ -346,6 +358,17 @@ impl Online {
             d = d.excitation_aware(h);
         }
         Engine::Shear(reg, d)
+    }
+
+    /// Excitation-aware update, linear storeys: stiffnesses and dampings bounded below
+    /// ([`excite_kf::lower_bounds`]).
+    fn bounded(&self, mut f: Ukf) -> Ukf {
+        if self.s.excitation_aware && self.s.structure == Structure::Linear {
+            let n = self.s.m.len();
+            let idx: Vec<usize> = (2 * n..4 * n).collect();
+            f.lower = excite_kf::lower_bounds(f.x.as_slice(), &idx);
+        }
+        f
     }
 
     /// The responses set during initialisation (y_0 for `StepEnd`; ignored by `StepStart`).

@@ -9,7 +9,7 @@
 //! [`Tuning::default`], η = 0.5.
 
 use super::Histories;
-use crate::excite_kf::ParamNoise;
+use crate::excite_kf::{displacement_noise, lower_bounds, ParamNoise};
 use crate::models::{BoucWenSdof, ShearLinear};
 use crate::study::{el_centro, measure, simulate, Sampled};
 use crate::{Ekf, Model, Ukf};
@@ -80,7 +80,8 @@ pub fn run<M: Model>(
     run_gated(m, kf, tune, x0, p0, q, r, y, u, dt, None)
 }
 
-/// [`run`] with the excitation-aware parameter noise of [`crate::excite_kf`] (`None`: [`run`]).
+/// [`run`] with the excitation-aware process noise of [`crate::excite_kf`] (`None`: [`run`]);
+/// the UKF and IUKF then also bound the parameters below ([`crate::excite_kf::lower_bounds`]).
 #[allow(clippy::too_many_arguments)]
 pub fn run_gated<M: Model>(
     m: &M,
@@ -107,6 +108,9 @@ pub fn run_gated<M: Model>(
             Filter::U(u)
         }
     };
+    if let (Some(g), Filter::U(u)) = (gate.as_ref(), &mut f) {
+        u.lower = lower_bounds(u.x.as_slice(), g.parameters());
+    }
     let mut out = Vec::with_capacity(y.len());
     for k in 0..y.len() {
         let yk = DVector::from_column_slice(&y[k]);
@@ -119,7 +123,7 @@ pub fn run_gated<M: Model>(
             let mut yh = vec![0.0; y[k].len()];
             m.h(x.as_slice(), &u[k], &mut yh);
             let innov2: f64 = y[k].iter().zip(&yh).map(|(a, b)| (a - b).powi(2)).sum();
-            g.apply(innov2, yk.norm_squared(), q, p);
+            g.apply(innov2, y[k].len(), yk.norm_squared(), q, p);
         }
         match &mut f {
             Filter::E(e) => {
@@ -244,6 +248,10 @@ fn twodof_impl(
         .map(|k| vec![me.a[0][k], me.a[1][k]])
         .collect();
     let u: Vec<Vec<f64>> = me.ag.iter().map(|v| vec![*v, 0.0, 0.0]).collect();
+    if robust {
+        q[0] = displacement_noise(q[1], s.dt);
+        q[2] = displacement_noise(q[3], s.dt);
+    }
     let gate = robust.then(|| {
         let idx: Vec<usize> = (4..8).collect();
         let s2: Vec<f64> = idx.iter().map(|&j| sc[j] * sc[j]).collect();
@@ -253,6 +261,7 @@ fn twodof_impl(
             s2.clone(),
             s2.iter().map(|v| 1e-10 * v).collect(),
         )
+        .with_velocities(vec![(1, q[1]), (3, q[3])])
     });
     let xs = run_gated(&m, kf, tune, x0, &p0, &q, &r, &y, &u, s.dt, gate)?;
     let mut h = Histories::new(&["x1", "v1", "x2", "v2", "k1", "k2", "c1", "c2"]);
