@@ -58,6 +58,7 @@
 mod build;
 mod config;
 pub mod iterate;
+mod record;
 
 pub use config::{
     Algorithm, InitialExchange, Iteration, IterationOptions, IterationStats, Predictor, Relaxation,
@@ -65,11 +66,10 @@ pub use config::{
 };
 
 use crate::error::{Error, FmuError, Result};
-use crate::model_description::VarType;
 use crate::observer::{Observer, Progress};
 use crate::run::Grid;
 use crate::slave::Slave;
-use crate::system::{SystemSpec, VarRef};
+use crate::system::SystemSpec;
 use std::time::{Duration, Instant};
 
 /// A loaded, ready-to-run system.
@@ -82,12 +82,8 @@ pub struct Execution {
     cfg: RunConfig,
     in_fmu: Duration,
     coupling: iterate::Coupling,
-}
-
-/// A recorded column: a cached Real or a variable read separately.
-enum Column {
-    Cached(usize, usize),
-    Other(usize, VarType, u32),
+    /// Recorded names read only every N base steps ([`Execution::record_sparsely`]).
+    sparse: Vec<(String, u64)>,
 }
 
 /// A slave's failed call as an [`Error`]; a failed `fmi2DoStep` carries its time `t`.
@@ -146,6 +142,7 @@ impl Execution {
             order: b.order,
             cfg,
             in_fmu: Duration::ZERO,
+            sparse: Vec::new(),
         })
     }
 
@@ -171,27 +168,6 @@ impl Execution {
             it.check()?;
         }
         Ok(())
-    }
-
-    fn resolve(&mut self, name: &str) -> Result<Column> {
-        let r = VarRef::parse(name)?;
-        let s = self
-            .slaves
-            .iter()
-            .position(|s| s.name == r.instance)
-            .ok_or_else(|| {
-                Error::config(format!("record {name}: no instance \"{}\"", r.instance))
-            })?;
-        let v = self.slaves[s].variable(&r.variable)?;
-        Ok(match v.var_type.vr_space() {
-            VarType::Real => Column::Cached(s, self.slaves[s].cache_pos(v.value_reference)),
-            VarType::String => {
-                return Err(Error::config(format!(
-                    "record {name}: a String cannot be recorded"
-                )))
-            }
-            t => Column::Other(s, t, v.value_reference),
-        })
     }
 
     /// The exchanged input values of `s` into its `in_end`.
@@ -315,25 +291,6 @@ impl Execution {
         Ok(())
     }
 
-    fn row(&mut self, cols: &[Column], t: f64, row: &mut [f64]) -> Result<()> {
-        row[0] = t;
-        for (c, x) in cols.iter().zip(&mut row[1..]) {
-            *x = match *c {
-                Column::Cached(s, p) => self.caches[s][p],
-                Column::Other(s, ty, vr) => {
-                    let mut o = [0];
-                    let inst = &mut self.slaves[s].inst;
-                    match ty {
-                        VarType::Boolean => inst.get_boolean(&[vr], &mut o),
-                        _ => inst.get_integer(&[vr], &mut o),
-                    }?;
-                    f64::from(o[0])
-                }
-            };
-        }
-        Ok(())
-    }
-
     /// Run from t0 to the stop time, recording `record` (`instance.variable`) into every
     /// observer after initialisation and after every base step; terminates the instances
     /// (after a failure too: see the module docs).
@@ -421,7 +378,7 @@ impl Execution {
         self.initialize()
             .map_err(|e| e.context("initialisation: "))?;
         self.in_fmu = t.elapsed(); // initialisation counted as FMU time
-        self.row(&cols, t0, &mut row)?;
+        self.row(&cols, t0, 0, grid.steps() == 0, &mut row)?;
         for o in observers.iter_mut() {
             o.sample(0, &row, grid.steps() == 0)?;
         }
@@ -480,7 +437,7 @@ impl Execution {
             self.in_fmu += c.elapsed();
             zero = false;
             let t1 = t0 + (k + 1) as f64 * h;
-            self.row(&cols, t1, &mut row)?;
+            self.row(&cols, t1, k + 1, k + 1 == grid.steps(), &mut row)?;
             for o in observers.iter_mut() {
                 o.sample(k + 1, &row, k + 1 == grid.steps())?;
             }
@@ -515,7 +472,7 @@ impl Execution {
                 }
             }
             self.in_fmu += c.elapsed();
-            self.row(&cols, stop, &mut row)?;
+            self.row(&cols, stop, n + 1, true, &mut row)?;
             for o in observers.iter_mut() {
                 o.sample(n + 1, &row, true)?;
             }
