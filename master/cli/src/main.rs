@@ -15,7 +15,11 @@ const EXPORT_AFTER_HELP: &str =
     "Built-in systems (20-storey benchmark building, default layout of 25 MR dampers, \
 seeded synthetic ground motion, h = 0.005 s): uncontrolled, passive-off, passive-on, and the \
 controller FMU's laws ctrl-passive-off, ctrl-passive-on, coc, mcoc, maxmin, tskinv, lyapunov, \
-bang-bang, med, mhf, signum, active. Instances: gm, bldg, ctrl, damper_01 ... damper_20 \
+bang-bang, med, mhf, signum, active. Monitored variants add the modal_identifier FMU \
+(instance modal_id, listening only): NAME-monitored for a controlled system (it reads the \
+controller's measured accelerations ctrl.a_meas[2], [4], ..., [20]) and \
+NAME-monitored-all-floors for any system (the frame's 20 floor accelerations with the \
+identifier's own sensor noise). Instances: gm, bldg, ctrl, damper_01 ... damper_20, modal_id \
 (no name is a prefix of another).";
 
 #[derive(Parser)]

@@ -86,16 +86,19 @@ pub fn repo_root() -> PathBuf {
 /// The FMU files the built-in systems of `systems` need (plus the uncontrolled system's
 /// when `uncontrolled`), as file names in the FMU folder.
 fn fmu_files(systems: &[String], uncontrolled: bool, layout: &systems::Layout) -> Vec<String> {
-    let mut variants: Vec<systems::Variant> = systems
+    let mut variants: Vec<super::monitored::Builtin> = systems
         .iter()
-        .filter_map(|s| systems::Variant::parse(s))
+        .filter_map(|s| super::monitored::Builtin::parse(s))
         .collect();
     if uncontrolled {
-        variants.push(systems::Variant::Uncontrolled);
+        variants.extend(super::monitored::Builtin::parse("uncontrolled"));
     }
     let mut files: Vec<String> = Vec::new();
     for v in variants {
-        for c in systems::build(v, layout, Path::new(""), 0.005).components {
+        for c in v
+            .build(layout, Path::new(""), systems::Steps::same(0.005))
+            .components
+        {
             let f = c.source.display().to_string();
             if !files.contains(&f) {
                 files.push(f);
@@ -185,8 +188,8 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let norms = normalisers(&opts, uncontrolled.as_deref())?;
     let mut results = Vec::new();
     for (s, (spec, _keep)) in &loaded {
-        let name = match systems::Variant::parse(s) {
-            Some(v) => v.name().to_string(),
+        let name = match super::monitored::Builtin::parse(s) {
+            Some(v) => v.name(),
             None => spec.name.clone(),
         };
         results.push((name, run_cases(spec, &opts)?));

@@ -14,7 +14,8 @@
 //! `cosim run DIR` then runs exactly the built-in system (`tests/benchmark_ssp.rs` compares
 //! the two bit for bit); `cosim export DIR --out x.ssp` makes it self-contained.
 
-use super::systems::{self, Variant};
+use super::monitored::{self, Builtin};
+use super::systems;
 use cosim_master::ssp::fmu_model_description as model_description;
 use cosim_master::system::SystemSpec;
 use std::path::{Component, Path, PathBuf};
@@ -22,7 +23,8 @@ use std::path::{Component, Path, PathBuf};
 /// The base step of the exported systems \[s\].
 pub const STEP: f64 = 0.005;
 
-/// The built-in system `name` with its default experiment: FMUs from `fmu_dir`, the default
+/// The built-in system `name` ([`Builtin::parse`]: monitored ones too) with its default
+/// experiment: FMUs from `fmu_dir`, the default
 /// layout, h = [`STEP`], stop = the ground motion's `duration` start value, Gauss–Seidel
 /// exchange; every floor's
 /// `bldg.a[i]` and `bldg.d[i]` is exposed as a connector (what fmpy's `simulate_ssp` records).
@@ -39,15 +41,13 @@ pub fn builtin_spec_steps(
     steps: systems::Steps,
 ) -> Result<SystemSpec, String> {
     let steps = systems::Steps::new(steps.coupling, steps.control)?;
-    let v = Variant::parse(name).ok_or_else(|| {
-        let mut known = vec!["uncontrolled", "passive-off", "passive-on"];
-        known.extend(systems::LAWS.iter().map(|(n, _)| *n));
+    let b = Builtin::parse(name).ok_or_else(|| {
         format!(
             "unknown built-in system {name}; known: {}",
-            known.join(", ")
+            monitored::known_names()
         )
     })?;
-    let mut spec = systems::build_steps(v, &systems::DEFAULT_LAYOUT, fmu_dir, steps);
+    let mut spec = b.build(&systems::DEFAULT_LAYOUT, fmu_dir, steps);
     if let Some(b) = spec.find_mut("bldg") {
         for i in 1..=20 {
             for q in ["a", "d"] {
@@ -78,7 +78,7 @@ pub fn builtin_spec_steps(
 pub fn export_cli(name: &Path, fmus: Option<&Path>, out: &Path) -> Result<(), String> {
     let name = name
         .to_str()
-        .filter(|n| Variant::parse(n).is_some())
+        .filter(|n| Builtin::parse(n).is_some())
         .ok_or_else(|| {
             format!(
                 "--ssd-only needs a built-in system name, not {}",

@@ -20,6 +20,7 @@
 
 mod cli;
 pub mod export;
+pub mod monitored;
 mod plots;
 mod report;
 pub mod sources;
@@ -131,8 +132,8 @@ pub fn load_system(
     layout: &systems::Layout,
     steps: systems::Steps,
 ) -> Result<(SystemSpec, Option<cosim_master::ssp::Ssp>), String> {
-    match systems::Variant::parse(arg) {
-        Some(v) => Ok((systems::build_steps(v, layout, fmu_dir, steps), None)),
+    match monitored::Builtin::parse(arg) {
+        Some(b) => Ok((b.build(layout, fmu_dir, steps), None)),
         None => {
             let ssp = cosim_master::ssp::read(Path::new(arg)).map_err(|e| e.to_string())?;
             Ok((ssp.spec.clone(), Some(ssp)))

@@ -47,14 +47,14 @@ pub fn run(a: ExportArgs) -> Result<(), String> {
         .system
         .to_str()
         .filter(|_| !a.system.exists())
-        .and_then(cosim_studies::benchmark::systems::Variant::parse);
+        .and_then(cosim_studies::benchmark::monitored::Builtin::parse);
     let spec = match builtin {
         Some(v) => {
             let dist = cosim_master::io::locate::fmus(a.fmus.as_deref())?;
             eprintln!("FMUs: {dist}");
             let steps =
                 cosim_studies::benchmark::systems::Steps::new(a.coupling_step, a.control_step)?;
-            cosim_studies::benchmark::export::builtin_spec_steps(v.name(), &dist.path, steps)?
+            cosim_studies::benchmark::export::builtin_spec_steps(&v.name(), &dist.path, steps)?
         }
         None => cosim_master::ssp::read(&a.system)?.spec,
     };
