@@ -63,6 +63,12 @@ enum Command {
     /// The 20-storey benchmark: the ten earthquakes (or the synthetic motion) through SYSTEMs,
     /// J1-J17 as table.csv/table.md. Prints where its FMUs, records and normalisers come from.
     Benchmark(cmd::benchmark::BenchmarkArgs),
+    /// Structural monitoring in the control loop: one case through a monitored benchmark
+    /// system (ground motion, frame, MR dampers, controller and the modal identifier FMU,
+    /// which only listens) and through the same system without it; monitor.csv (f1-f3
+    /// estimates vs the frame's tangent truth), response.csv (peak drift and acceleration per
+    /// storey, both runs), summary.md (listen-only check, real-time factors) and plots.
+    Monitor(cmd::monitor::MonitorArgs),
     /// Compute the controller's LQG design (layout, sensors, weights) and write the JSON
     /// design file the controller FMU loads (`design` parameter).
     Design(cmd::design::DesignArgs),
@@ -100,6 +106,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         Command::Pack(a) => done(cmd::pack::run(a)),
         Command::Demo(a) => done(cmd::demo::run(a)),
         Command::Benchmark(a) => done(cmd::benchmark::run(a)),
+        Command::Monitor(a) => done(cmd::monitor::run(a)),
         Command::Design(a) => done(cmd::design::run(a)),
         Command::Tsk(a) => done(cmd::tsk::run(a)),
         Command::Place(a) => done(cmd::place::run(a)),

@@ -58,6 +58,9 @@ pub fn builtin_spec_steps(
             }
         }
     }
+    if let Some(m) = spec.find_mut(monitored::IDENTIFIER) {
+        m.exposed.extend(monitored::exposed_outputs());
+    }
     let gm = spec.find("gm").ok_or("the system has no instance \"gm\"")?;
     let md = model_description(&gm.source)?;
     let duration = md

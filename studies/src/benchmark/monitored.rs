@@ -121,6 +121,18 @@ impl Builtin {
     }
 }
 
+/// The identifier's outputs an exported system declares as connectors (what fmpy's
+/// `simulate_ssp` records): `f_est[k]`, `zeta_est[k]`, `identified[k]` (k = 1…3), `updates`,
+/// `rms_a`.
+pub fn exposed_outputs() -> Vec<String> {
+    let mut v = Vec::new();
+    for q in ["f_est", "zeta_est", "identified"] {
+        v.extend((1..=3).map(|k| format!("{q}[{k}]")));
+    }
+    v.extend(["updates".to_string(), "rms_a".to_string()]);
+    v
+}
+
 /// The names the built-in systems accept, for error messages.
 pub fn known_names() -> String {
     let mut known = vec!["uncontrolled", "passive-off", "passive-on"];

@@ -1,7 +1,12 @@
 //! Online structural health monitoring of the 20-storey frame: the modal identifier
 //! ([`modal_identifier`], its method and what is identifiable are in that crate's docs) run
-//! beside the frame simulator, with the tangent truth read from the same simulator.
+//! beside the frame simulator, with the tangent truth read from the same simulator
+//! ([`run`]), and the same identifier as an FMU listening to the co-simulated benchmark
+//! loop (`cosim monitor`: [`cli`], [`closed_loop`], [`loop_report`]).
 
+pub mod cli;
+pub mod closed_loop;
+pub mod loop_report;
 pub mod run;
 
 pub use modal_identifier::{filter, modes, rls, Config, Identifier};

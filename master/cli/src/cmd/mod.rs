@@ -7,6 +7,7 @@ pub mod demo;
 pub mod design;
 pub mod export;
 pub mod lqg_weights;
+pub mod monitor;
 pub mod pack;
 pub mod place;
 pub mod run;

@@ -1,0 +1,61 @@
+//! `cosim monitor`: one earthquake case through a monitored benchmark system (the modal
+//! identifier FMU listening to the control loop), estimates against the frame's truth, the
+//! control response with and without the identifier, plots.
+
+use clap::Args;
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct MonitorArgs {
+    /// The control system: coc, mcoc, maxmin, tskinv, active, … (any controlled built-in
+    /// system; uncontrolled, passive-off, passive-on with --all-floors).
+    #[arg(long, default_value = "coc")]
+    pub law: String,
+    /// The case, e.g. northridge-1.0 (default: elcentro-1.0 with records, synthetic-1.0
+    /// without).
+    #[arg(long)]
+    pub case: Option<String>,
+    /// Folder of the benchmark records, or `synthetic` for the ground_motion FMU's seeded
+    /// synthetic motion (default: the folder in COSIM_RECORDS, else synthetic).
+    #[arg(long, value_name = "DIR|synthetic")]
+    pub records: Option<String>,
+    /// Output folder.
+    #[arg(long, default_value = "out/monitor")]
+    pub out: PathBuf,
+    /// Folder of the packed FMUs (default: COSIM_FMUS, else ./dist, else dist/ beside the
+    /// executable or of the repository it was built in).
+    #[arg(long)]
+    pub fmus: Option<PathBuf>,
+    /// The identifier reads the frame's 20 floor accelerations (with its own sensor noise)
+    /// instead of the controller's measured accelerations of floors 2, 4, …, 20.
+    #[arg(long)]
+    pub all_floors: bool,
+    /// Stop before the record's end [s].
+    #[arg(long)]
+    pub stop_time: Option<f64>,
+    /// Do not run the system without the identifier (no listen-only check, no comparison).
+    #[arg(long)]
+    pub no_baseline: bool,
+    /// Run the monitored system and the one without the identifier on two threads.
+    #[arg(long)]
+    pub parallel: bool,
+}
+
+/// Run the case and print the files written.
+pub fn run(a: MonitorArgs) -> Result<(), String> {
+    let m = cosim_studies::monitoring::cli::MonitorArgs {
+        law: a.law,
+        case: a.case,
+        records: a.records,
+        out: a.out,
+        fmus: a.fmus,
+        all_floors: a.all_floors,
+        stop_time: a.stop_time,
+        no_baseline: a.no_baseline,
+        parallel: a.parallel,
+    };
+    for f in cosim_studies::monitoring::cli::monitor(&m)? {
+        super::say(format_args!("wrote {}", f.display()))?;
+    }
+    Ok(())
+}

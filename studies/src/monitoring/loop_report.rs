@@ -1,0 +1,226 @@
+//! The files of `cosim monitor` ([`super::closed_loop`]): `monitor.csv` (the identifier's
+//! estimates and the frame's truth at the identifier's rate), `response.csv` (peak drift
+//! ratio and acceleration per storey with and without the identifier), `summary.md`, and the
+//! plots `frequencies.png` (f1–f3 estimate vs tangent truth), `peak_drift.png`,
+//! `peak_accel.png` and, when the identifier has alarm outputs, `alarm.png`.
+
+use super::closed_loop::{differences, MonitorCase, Pair, RunResult, K};
+use crate::evaluation::STOREY_HEIGHTS;
+use crate::plot::{loops_png, Series};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+fn col<'a>(r: &'a RunResult, n: &str) -> Result<&'a [f64], String> {
+    r.series.get(n).ok_or(format!("not recorded: {n}"))
+}
+
+fn peak(x: &[f64]) -> f64 {
+    x.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+/// Peak drift ratio and peak absolute acceleration per storey.
+pub fn peaks(r: &RunResult) -> Result<Vec<(f64, f64)>, String> {
+    (1..=20)
+        .map(|i| {
+            let d = peak(col(r, &format!("bldg.d[{i}]"))?) / STOREY_HEIGHTS[i - 1];
+            Ok((d, peak(col(r, &format!("bldg.a[{i}]"))?)))
+        })
+        .collect()
+}
+
+/// The rows at the identifier's rate: indices k with k mod every = 0 (and the last).
+fn rate_rows(r: &RunResult, every: u64) -> Vec<usize> {
+    let n = r.series.time.len();
+    (0..n)
+        .filter(|&k| k as u64 % every == 0 || k + 1 == n)
+        .collect()
+}
+
+/// Write the files into `out`; returns them and the summary text.
+pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, String), String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut files = Vec::new();
+    let err = |f: &Path, e: std::io::Error| format!("writing {}: {e}", f.display());
+    let m = &p.monitored;
+    // monitor.csv
+    let rows = rate_rows(m, p.every);
+    let cols: Vec<&String> = p.identifier.iter().chain(&p.truth).collect();
+    let data: Vec<&[f64]> = cols
+        .iter()
+        .map(|n| col(m, n))
+        .collect::<Result<_, _>>()?;
+    let mut csv = String::from("time");
+    for n in &cols {
+        write!(csv, ",{n}").unwrap();
+    }
+    csv.push('\n');
+    for &k in &rows {
+        write!(csv, "{}", m.series.time[k]).unwrap();
+        for c in &data {
+            write!(csv, ",{}", c[k]).unwrap();
+        }
+        csv.push('\n');
+    }
+    let f = out.join("monitor.csv");
+    std::fs::write(&f, csv).map_err(|e| err(&f, e))?;
+    files.push(f);
+    // response.csv
+    let pm = peaks(m)?;
+    let pp = p.plain.as_ref().map(peaks).transpose()?;
+    let mut csv = String::from(
+        "storey,peak_drift_ratio_monitored,peak_accel_monitored_m_s2,peak_drift_ratio_without,peak_accel_without_m_s2\n",
+    );
+    for (i, &(d, a)) in pm.iter().enumerate() {
+        let (d0, a0) = pp.as_ref().map_or((f64::NAN, f64::NAN), |v| v[i]);
+        writeln!(csv, "{},{d},{a},{d0},{a0}", i + 1).unwrap();
+    }
+    let f = out.join("response.csv");
+    std::fs::write(&f, csv).map_err(|e| err(&f, e))?;
+    files.push(f);
+    // plots
+    let mut notes = Vec::new();
+    let t = |k: usize| m.series.time[k];
+    let mut fs = Vec::new();
+    for k in 1..=K {
+        let est = col(m, &format!("modal_id.f_est[{k}]"))?;
+        let ok = col(m, &format!("modal_id.identified[{k}]"))?;
+        let truth = col(m, &format!("bldg.f_tangent[{k}]"))?;
+        fs.push(Series {
+            label: format!("f{k} truth (tangent)"),
+            points: rows.iter().map(|&r| (t(r), truth[r])).collect(),
+        });
+        fs.push(Series {
+            label: format!("f{k} estimate"),
+            points: rows
+                .iter()
+                .filter(|&&r| ok[r] != 0.0)
+                .map(|&r| (t(r), est[r]))
+                .collect(),
+        });
+    }
+    let title = format!("{}: {} modal frequencies", mc.system.name(), mc.case.id);
+    let f = out.join("frequencies.png");
+    notes.extend(loops_png(&f, &title, "time [s]", "frequency [Hz]", &fs)?);
+    files.push(f);
+    for (name, what, unit, pick) in [
+        ("peak_drift.png", "peak drift ratio", "[%]", 0usize),
+        ("peak_accel.png", "peak absolute acceleration", "[m/s2]", 1),
+    ] {
+        let pts = |v: &[(f64, f64)]| -> Vec<(f64, f64)> {
+            v.iter()
+                .enumerate()
+                .map(|(i, x)| {
+                    let y = if pick == 0 { 100.0 * x.0 } else { x.1 };
+                    (y, (i + 1) as f64)
+                })
+                .collect()
+        };
+        let mut s = vec![Series {
+            label: "monitoring on".into(),
+            points: pts(&pm),
+        }];
+        if let Some(v) = &pp {
+            s.push(Series {
+                label: "without the identifier".into(),
+                points: pts(v),
+            });
+        }
+        let f = out.join(name);
+        let title = format!("{}: {} {what}", mc.system.name(), mc.case.id);
+        notes.extend(loops_png(&f, &title, &format!("{what} {unit}"), "storey", &s)?);
+        files.push(f);
+    }
+    let mut summary = format!(
+        "# Monitoring: {} on {}\n\nMade by `cosim monitor` ({} exchange, h = {} s); truth read every {} base steps.\n\n",
+        mc.system.name(),
+        mc.case.id,
+        "iterated Gauss–Seidel",
+        m.simulated / m.steps.max(1) as f64,
+        p.every
+    );
+    if p.alarms {
+        let f = out.join("alarm.png");
+        let a = col(m, "modal_id.alarm")?;
+        let c = col(m, "modal_id.alarm_confidence")?;
+        let s = [
+            Series {
+                label: "alarm (0/1)".into(),
+                points: rows.iter().map(|&r| (t(r), a[r])).collect(),
+            },
+            Series {
+                label: "alarm confidence".into(),
+                points: rows.iter().map(|&r| (t(r), c[r])).collect(),
+            },
+        ];
+        let title = format!("{}: {} damage alarm", mc.system.name(), mc.case.id);
+        notes.extend(loops_png(&f, &title, "time [s]", "", &s)?);
+        files.push(f);
+        let last = rows.last().copied().unwrap_or(0);
+        let g = |n: &str| col(m, &format!("modal_id.{n}")).map(|v| v[last]);
+        writeln!(
+            summary,
+            "Alarm at the end: {} (alarm_time {:.2} s, alarm_size {:.4}, alarm_confidence {:.3}, alarm_mode {}).\n",
+            g("alarm")?,
+            g("alarm_time")?,
+            g("alarm_size")?,
+            g("alarm_confidence")?,
+            g("alarm_mode")?
+        )
+        .unwrap();
+    } else {
+        let note = "the identifier has no alarm outputs (alarm, alarm_time, alarm_size, \
+                    alarm_confidence, alarm_mode): alarm timeline skipped";
+        eprintln!("note: {note}");
+        writeln!(summary, "Note: {note}.\n").unwrap();
+    }
+    for n in notes {
+        eprintln!("note: {n}");
+    }
+    // summary
+    let last = rows.last().copied().unwrap_or(0);
+    summary.push_str("| mode | estimate at the end [Hz] | truth at the end [Hz] | min truth [Hz] |\n|---|---|---|---|\n");
+    for k in 1..=K {
+        let est = col(m, &format!("modal_id.f_est[{k}]"))?[last];
+        let tr = col(m, &format!("bldg.f_tangent[{k}]"))?;
+        let min = rows.iter().map(|&r| tr[r]).fold(f64::INFINITY, f64::min);
+        writeln!(summary, "| f{k} | {est:.4} | {:.4} | {min:.4} |", tr[last]).unwrap();
+    }
+    let rt = |r: &RunResult| {
+        format!(
+            "{:.2} s CPU, {:.2} s wall for {:.2} s simulated: {:.1}× real time (CPU)",
+            r.cpu,
+            r.wall,
+            r.simulated,
+            r.real_time_factor()
+        )
+    };
+    writeln!(summary, "\nMonitored run: {}.", rt(m)).unwrap();
+    if let Some(b) = &p.plain {
+        writeln!(summary, "Without the identifier: {}.", rt(b)).unwrap();
+        let d = differences(&m.series, &b.series, &p.response);
+        let bad: Vec<_> = d.iter().filter(|x| x.1 > 0).collect();
+        if bad.is_empty() {
+            writeln!(
+                summary,
+                "\nListen-only: the control response ({} columns: drifts, accelerations, device forces, voltages) is bit-identical with and without the identifier.",
+                d.len()
+            )
+            .unwrap();
+        } else {
+            writeln!(
+                summary,
+                "\nListen-only FAILED: {} of {} response columns differ (first: {} at {} samples, largest |difference| {:e}).",
+                bad.len(),
+                d.len(),
+                bad[0].0,
+                bad[0].1,
+                bad[0].2
+            )
+            .unwrap();
+        }
+    }
+    let f = out.join("summary.md");
+    std::fs::write(&f, &summary).map_err(|e| err(&f, e))?;
+    files.push(f);
+    Ok((files, summary))
+}
