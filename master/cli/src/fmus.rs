@@ -36,4 +36,9 @@ pub const FMUS: &[Packable] = &[
         cdylib: "libidentifier_fmu.so",
         crate_dir: "fmus/identifier-fmu",
     },
+    Packable {
+        id: "modal_identifier",
+        cdylib: "libmodal_identifier_fmu.so",
+        crate_dir: "fmus/modal-identifier-fmu",
+    },
 ];

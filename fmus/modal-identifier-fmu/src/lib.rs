@@ -1,0 +1,395 @@
+//! The `modal_identifier` FMU: a thin FMI 2.0 Co-Simulation adapter over
+//! [`modal_identifier::Identifier`] (prefilter + decimation, multi-output ARX by RLS, modal
+//! frequencies and damping; see that crate's docs).
+//!
+//! The variable table is in [`variables`]; the contract is
+//! `model-descriptions/modal_identifier.xml`. Parameters are read and validated at
+//! `fmi2ExitInitializationMode`, where the identifier is built; a bad combination is an
+//! fmi2Error there with a message naming the parameter (no floor with `sensor[i]`, `lambda`
+//! outside (0, 1], `delta` ≤ 0, `cutoff` at or above the Nyquist frequency 1/(2
+//! `sample_period`), `baseline_f` not ascending and positive, `input_timing` not 0/1).
+//! `decimation`, `order` and the other bounds of the table are enforced when they are set.
+//!
+//! Discrete, sampled: the identifier samples at `t0 + n·sample_period` (t0 the experiment's
+//! start) and calls [`Identifier::push`] once per sample; `fmi2DoStep(t, h)` takes the
+//! samples in [t, t + h) with the inputs held (zero-order hold), so the intended use, `h` =
+//! `sample_period`, is one sample per step; a longer step repeats the held inputs (several
+//! samples), a shorter one takes a sample only in the steps that contain a sample time. The
+//! inputs of a step are, with `input_timing` = 0, those set before it (the measurements at
+//! t); with 1, those set one step earlier (at the first step those set during
+//! initialisation): a Gauss–Seidel master that sets the structure's values at t + h before
+//! stepping the identifier then feeds it the same sequence as the Jacobi exchange. Only the
+//! floors with `sensor[i]` are read, ascending; `noise_rms` (`ag_noise_rms`) adds white
+//! Gaussian noise of that RMS to each read floor
+//! channel (to `ag`), drawn from one Box–Muller stream of `seed`, floors first, then `ag`
+//! (no draw for a zero RMS). Inputs are finite: the export layer refuses a non-finite value
+//! at `fmi2SetReal` (fmi2Error, the input keeps its previous value).
+//!
+//! Outputs change only inside `fmi2DoStep`: after each identifier update (every
+//! `decimation` samples) `f_est[k]`, `zeta_est[k]`, `identified[k]` are the tracked modes
+//! k = 1…3 (0, 0, false when mode k has no physical pole in its band), `updates` the RLS
+//! steps so far, `rms_a` the RMS of the read floor channels over that update's samples.
+//!
+//! FMU state: get/set by `Clone` (the model holds its whole state by value);
+//! serialisation is not offered (`canSerializeFMUstate` false).
+
+pub mod variables;
+
+use fmi2_export::{
+    Experiment, Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start,
+    ValueRef, VariableSpec,
+};
+use modal_identifier::{Config, Identifier};
+use rng::{NormalPairs, SplitMix64};
+use variables::{self as vr, N_BASELINE, N_FLOORS, N_MODES};
+
+const N_REAL: usize = vr::LAST_REAL_PARAM as usize;
+
+/// One sample of the inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Sample {
+    ag: f64,
+    a: [f64; N_FLOORS],
+}
+
+/// The parameters, as set.
+#[derive(Debug, Clone, Copy)]
+struct Params {
+    /// Real parameters `sample_period` … `ag_noise_rms` (value references 1…6).
+    reals: [f64; N_REAL],
+    /// Integer parameters `decimation`, `order`, `seed`, `input_timing`.
+    ints: [i32; vr::N_INT_PARAMS],
+    sensor: [bool; N_FLOORS],
+    baseline: [f64; N_BASELINE],
+}
+
+impl Params {
+    fn real(&self, v: ValueRef) -> f64 {
+        self.reals[(v - vr::SAMPLE_PERIOD) as usize]
+    }
+    fn int(&self, v: ValueRef) -> i32 {
+        self.ints[v as usize]
+    }
+
+    /// The identifier's settings, validated.
+    fn config(&self) -> ModelResult<Config> {
+        let timing = self.int(vr::INPUT_TIMING);
+        if !(0..=1).contains(&timing) {
+            return Err(err(format!(
+                "input_timing = {timing} is not 0 (step start) or 1 (step end)"
+            )));
+        }
+        let outputs = self.sensor.iter().filter(|&&s| s).count();
+        if outputs == 0 {
+            return Err(err(
+                "no floor has sensor[i] = true: the identifier needs at least one accelerometer",
+            ));
+        }
+        let dt = self.real(vr::SAMPLE_PERIOD);
+        if dt <= 0.0 {
+            return Err(err(format!("sample_period = {dt} s must be > 0")));
+        }
+        let cutoff = self.real(vr::CUTOFF);
+        if !(cutoff > 0.0 && cutoff < 0.5 / dt) {
+            return Err(err(format!(
+                "cutoff = {cutoff} Hz must lie in (0, {}) Hz, below the Nyquist frequency of \
+                 sample_period = {dt} s",
+                0.5 / dt
+            )));
+        }
+        let lambda = self.real(vr::LAMBDA);
+        if !(lambda > 0.0 && lambda <= 1.0) {
+            return Err(err(format!("lambda = {lambda} must lie in (0, 1]")));
+        }
+        let delta = self.real(vr::DELTA);
+        if delta <= 0.0 {
+            return Err(err(format!("delta = {delta} must be > 0")));
+        }
+        let (ratio, order) = (self.int(vr::DECIMATION), self.int(vr::ORDER));
+        if ratio < 1 {
+            return Err(err(format!("decimation = {ratio} must be >= 1")));
+        }
+        if order < 1 {
+            return Err(err(format!("order = {order} must be >= 1")));
+        }
+        let b = &self.baseline;
+        if !(b[0] > 0.0 && b.windows(2).all(|w| w[0] < w[1])) {
+            return Err(err(format!(
+                "baseline_f = {b:?} Hz must be positive and strictly ascending"
+            )));
+        }
+        let mut c = Config::chosen(outputs, b);
+        c.dt_in = dt;
+        c.ratio = ratio as usize;
+        c.cutoff = cutoff;
+        c.order = order as usize;
+        c.lambda = lambda;
+        c.delta = delta;
+        Ok(c)
+    }
+}
+
+/// The running identifier and what the adapter adds around it.
+#[derive(Debug, Clone)]
+struct Running {
+    id: Identifier,
+    /// The floors read (0-based), ascending.
+    floors: Vec<usize>,
+    /// The read floor samples of this step (reused buffer).
+    y: Vec<f64>,
+    noise: NormalPairs<SplitMix64>,
+    /// Index n of the next sample time t0 + n·sample_period.
+    next: u64,
+    sumsq: f64,
+    count: usize,
+    rms_a: f64,
+}
+
+/// The FMU's model.
+#[derive(Debug, Clone)]
+pub struct ModalIdentifierFmu {
+    par: Params,
+    inputs: Sample,
+    /// `input_timing` = 1: the inputs set one step earlier.
+    held: Sample,
+    /// The experiment's start t0 (`fmi2SetupExperiment`).
+    start_time: f64,
+    run: Option<Running>,
+}
+
+fn err(m: impl Into<String>) -> ModelError {
+    ModelError::new(m)
+}
+
+/// The 0-based index of `v` in the family `base + 1 ..= base + n`.
+fn index(v: ValueRef, base: ValueRef, n: usize) -> Option<usize> {
+    (base + 1..=base + n as ValueRef)
+        .contains(&v)
+        .then(|| (v - base - 1) as usize)
+}
+
+impl ModalIdentifierFmu {
+    fn fixed_after_init(&self, v: ValueRef) -> ModelResult<()> {
+        if self.run.is_some() {
+            Err(err(format!(
+                "value reference {v} is a parameter fixed after initialisation"
+            )))
+        } else {
+            Ok(())
+        }
+    }
+
+    /// The tracked mode k (0-based) of the last update, if identified with finite values.
+    fn mode(&self, k: usize) -> Option<(f64, f64)> {
+        let r = self.run.as_ref()?;
+        let (f, z) = (r.id.frequency(k), r.id.damping(k));
+        (f.is_finite() && z.is_finite()).then_some((f, z))
+    }
+
+    fn real_param_mut(&mut self, v: ValueRef) -> Option<&mut f64> {
+        if (vr::SAMPLE_PERIOD..=vr::LAST_REAL_PARAM).contains(&v) {
+            return Some(&mut self.par.reals[(v - vr::SAMPLE_PERIOD) as usize]);
+        }
+        index(v, vr::BASELINE_F, N_BASELINE).map(|k| &mut self.par.baseline[k])
+    }
+
+    fn input_mut(&mut self, v: ValueRef) -> Option<&mut f64> {
+        if v == vr::AG {
+            return Some(&mut self.inputs.ag);
+        }
+        index(v, vr::A_MEAS, N_FLOORS).map(|i| &mut self.inputs.a[i])
+    }
+}
+
+impl Running {
+    /// One sample into the identifier: read the sensor floors, add the noise, push.
+    fn push(&mut self, s: &Sample, noise_rms: f64, ag_noise_rms: f64) {
+        for (y, &f) in self.y.iter_mut().zip(&self.floors) {
+            *y = s.a[f];
+            if noise_rms > 0.0 {
+                *y += noise_rms * self.noise.normal();
+            }
+            self.sumsq += *y * *y;
+        }
+        self.count += self.floors.len();
+        let mut ag = s.ag;
+        if ag_noise_rms > 0.0 {
+            ag += ag_noise_rms * self.noise.normal();
+        }
+        if self.id.push(ag, &self.y) {
+            self.rms_a = (self.sumsq / self.count.max(1) as f64).sqrt();
+            (self.sumsq, self.count) = (0.0, 0);
+        }
+    }
+}
+
+impl Fmi2Model for ModalIdentifierFmu {
+    const MODEL_IDENTIFIER: &'static str = "modal_identifier";
+    const GUID: &'static str = "{8e4b2c71-3d9a-4f05-b6e8-1a7c5d20f934}";
+    const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
+    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
+
+    fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
+        let zero = Sample {
+            ag: 0.0,
+            a: [0.0; N_FLOORS],
+        };
+        let mut m = Self {
+            par: Params {
+                reals: [0.0; N_REAL],
+                ints: [0; vr::N_INT_PARAMS],
+                sensor: [false; N_FLOORS],
+                baseline: [0.0; N_BASELINE],
+            },
+            inputs: zero,
+            held: zero,
+            start_time: 0.0,
+            run: None,
+        };
+        for s in vr::VARIABLES {
+            let v = s.value_reference;
+            match (s.scalar_type, s.start) {
+                (ScalarType::Real, Start::Real(x)) => {
+                    if let Some(slot) = m.real_param_mut(v) {
+                        *slot = x;
+                    }
+                }
+                (ScalarType::Integer, Start::Integer(x)) => m.par.ints[v as usize] = x,
+                (ScalarType::Boolean, Start::Boolean(b)) => {
+                    if let Some(i) = index(v, vr::SENSOR, N_FLOORS) {
+                        m.par.sensor[i] = b;
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(m)
+    }
+
+    fn exit_initialization(&mut self) -> ModelResult<()> {
+        let config = self.par.config()?;
+        let id = Identifier::new(config).map_err(|e| err(format!("modal identifier: {e}")))?;
+        let floors: Vec<usize> = (0..N_FLOORS).filter(|&i| self.par.sensor[i]).collect();
+        self.run = Some(Running {
+            id,
+            y: vec![0.0; floors.len()],
+            floors,
+            noise: NormalPairs::new(self.par.int(vr::SEED) as u32 as u64),
+            next: 0,
+            sumsq: 0.0,
+            count: 0,
+            rms_a: 0.0,
+        });
+        self.held = self.inputs;
+        Ok(())
+    }
+
+    fn setup_experiment(&mut self, e: &Experiment) -> ModelResult<()> {
+        self.start_time = e.start_time;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> ModelResult<()> {
+        let sample = if self.par.int(vr::INPUT_TIMING) == 1 {
+            std::mem::replace(&mut self.held, self.inputs)
+        } else {
+            self.inputs
+        };
+        let dt = self.par.real(vr::SAMPLE_PERIOD);
+        let (n, na) = (
+            self.par.real(vr::NOISE_RMS),
+            self.par.real(vr::AG_NOISE_RMS),
+        );
+        let end = t - self.start_time + h - 1e-9 * dt;
+        let r = self
+            .run
+            .as_mut()
+            .ok_or_else(|| err("fmi2DoStep before fmi2ExitInitializationMode"))?;
+        while (r.next as f64) * dt < end {
+            r.push(&sample, n, na);
+            r.next += 1;
+        }
+        Ok(())
+    }
+
+    fn get_real(&self, v: ValueRef) -> ModelResult<f64> {
+        if let Some(k) = index(v, vr::F_EST, N_MODES) {
+            return Ok(self.mode(k).map_or(0.0, |m| m.0));
+        }
+        if let Some(k) = index(v, vr::ZETA_EST, N_MODES) {
+            return Ok(self.mode(k).map_or(0.0, |m| m.1));
+        }
+        if v == vr::RMS_A {
+            return Ok(self.run.as_ref().map_or(0.0, |r| r.rms_a));
+        }
+        if v == vr::AG {
+            return Ok(self.inputs.ag);
+        }
+        if let Some(i) = index(v, vr::A_MEAS, N_FLOORS) {
+            return Ok(self.inputs.a[i]);
+        }
+        if (vr::SAMPLE_PERIOD..=vr::LAST_REAL_PARAM).contains(&v) {
+            return Ok(self.par.real(v));
+        }
+        if let Some(k) = index(v, vr::BASELINE_F, N_BASELINE) {
+            return Ok(self.par.baseline[k]);
+        }
+        Err(err(format!("no Real variable with value reference {v}")))
+    }
+
+    fn set_real(&mut self, v: ValueRef, value: f64) -> ModelResult<()> {
+        if let Some(x) = self.input_mut(v) {
+            *x = value;
+            return Ok(());
+        }
+        self.fixed_after_init(v)?;
+        let slot = self
+            .real_param_mut(v)
+            .ok_or_else(|| err(format!("value reference {v} is not a settable Real")))?;
+        *slot = value;
+        Ok(())
+    }
+
+    fn get_integer(&self, v: ValueRef) -> ModelResult<i32> {
+        if v == vr::UPDATES {
+            let n = self.run.as_ref().map_or(0, |r| r.id.rls.updates);
+            return Ok(i32::try_from(n).unwrap_or(i32::MAX));
+        }
+        self.par
+            .ints
+            .get(v as usize)
+            .copied()
+            .ok_or_else(|| err(format!("no Integer variable with value reference {v}")))
+    }
+
+    fn set_integer(&mut self, v: ValueRef, value: i32) -> ModelResult<()> {
+        self.fixed_after_init(v)?;
+        let slot = self
+            .par
+            .ints
+            .get_mut(v as usize)
+            .ok_or_else(|| err(format!("value reference {v} is not a settable Integer")))?;
+        *slot = value;
+        Ok(())
+    }
+
+    fn get_boolean(&self, v: ValueRef) -> ModelResult<bool> {
+        if let Some(k) = index(v, vr::IDENTIFIED, N_MODES) {
+            return Ok(self.mode(k).is_some());
+        }
+        index(v, vr::SENSOR, N_FLOORS)
+            .map(|i| self.par.sensor[i])
+            .ok_or_else(|| err(format!("no Boolean variable with value reference {v}")))
+    }
+
+    fn set_boolean(&mut self, v: ValueRef, value: bool) -> ModelResult<()> {
+        self.fixed_after_init(v)?;
+        let i = index(v, vr::SENSOR, N_FLOORS)
+            .ok_or_else(|| err(format!("value reference {v} is not a settable Boolean")))?;
+        self.par.sensor[i] = value;
+        Ok(())
+    }
+}
+
+fmi2_export::export_fmi2!(ModalIdentifierFmu);

@@ -1,0 +1,93 @@
+//! The variable table of the `modal_identifier` FMU, checked against
+//! `model-descriptions/modal_identifier.xml` by `tests/contract.rs`.
+//!
+//! Value references (per type, FMI 2.0 §2.2.7), floors i = 1…20, modes k:
+//! - Real: input `ag` 0; parameters `sample_period` 1, `cutoff` 2, `lambda` 3, `delta` 4,
+//!   `noise_rms` 5, `ag_noise_rms` 6; output `rms_a` 7; inputs `a_meas[i]` 100+i;
+//!   parameters `baseline_f[k]` 200+k (k = 1…5); outputs `f_est[k]` 300+k,
+//!   `zeta_est[k]` 400+k (k = 1…3).
+//! - Integer: parameters `decimation` 0, `order` 1, `seed` 2, `input_timing` 3; output
+//!   `updates` 4.
+//! - Boolean: parameters `sensor[i]` 100+i; outputs `identified[k]` 300+k (k = 1…3).
+//!
+//! No output depends directly on an input: the estimates change only in `fmi2DoStep`.
+
+use fmi2_export::{ScalarType, ValueRef, VariableSpec};
+
+/// Floors of the frame (inputs `a_meas[i]`, parameters `sensor[i]`).
+pub const N_FLOORS: usize = 20;
+/// Baseline frequencies used for mode tracking (`baseline_f[k]`).
+pub const N_BASELINE: usize = 5;
+/// Modes reported (`f_est[k]`, `zeta_est[k]`, `identified[k]`).
+pub const N_MODES: usize = 3;
+
+// Real
+pub const AG: ValueRef = 0;
+pub const SAMPLE_PERIOD: ValueRef = 1;
+pub const CUTOFF: ValueRef = 2;
+pub const LAMBDA: ValueRef = 3;
+pub const DELTA: ValueRef = 4;
+pub const NOISE_RMS: ValueRef = 5;
+pub const AG_NOISE_RMS: ValueRef = 6;
+pub const RMS_A: ValueRef = 7;
+pub const A_MEAS: ValueRef = 100;
+pub const BASELINE_F: ValueRef = 200;
+pub const F_EST: ValueRef = 300;
+pub const ZETA_EST: ValueRef = 400;
+/// Real parameters with scalar value references `SAMPLE_PERIOD..=LAST_REAL_PARAM`.
+pub const LAST_REAL_PARAM: ValueRef = AG_NOISE_RMS;
+
+// Integer
+pub const DECIMATION: ValueRef = 0;
+pub const ORDER: ValueRef = 1;
+pub const SEED: ValueRef = 2;
+pub const INPUT_TIMING: ValueRef = 3;
+pub const UPDATES: ValueRef = 4;
+/// Integer parameters have value references `0..N_INT_PARAMS`.
+pub const N_INT_PARAMS: usize = 4;
+
+// Boolean
+pub const SENSOR: ValueRef = 100;
+pub const IDENTIFIED: ValueRef = 300;
+
+/// The default accelerometer floors: 2, 4, …, 20 (the controller's).
+pub const fn default_sensor(floor: usize) -> bool {
+    floor.is_multiple_of(2)
+}
+
+/// The benchmark frame's elastic lateral frequencies f_1…f_5 \[Hz\] (the building crate's
+/// `monitor_truth` elastic modes; `tests/adapter.rs` checks that they agree).
+pub const BASELINE_DEFAULT: [f64; N_BASELINE] = [0.26173, 0.75543, 1.30581, 1.83849, 2.42011];
+
+macro_rules! table {
+    ([$($i:literal)*], [$($k:literal)*], [$($b:literal)*]) => {
+        &[
+            VariableSpec::real_input("ag", AG, "m/s2", "Measured ground acceleration (the identifier's input)"),
+            $(VariableSpec::real_input(concat!("a_meas[", $i, "]"), A_MEAS + $i, "m/s2", concat!("Measured absolute acceleration of floor ", $i, " (read only when sensor[", $i, "] is true)")),)*
+            $(VariableSpec::boolean_parameter(concat!("sensor[", $i, "]"), SENSOR + $i, default_sensor($i), concat!("Accelerometer on floor ", $i, ": a_meas[", $i, "] is an output channel of the identified model")),)*
+            VariableSpec::real_parameter("sample_period", SAMPLE_PERIOD, 0.005, "s", "Period of the identifier's samples, taken at t0 + n*sample_period; fmi2DoStep(t, h) takes those in [t, t + h) with the inputs held (intended: h = sample_period, one sample per step)").with_min(1e-9),
+            VariableSpec::integer_parameter("decimation", DECIMATION, 20, "Decimation ratio r: one identifier update every r samples (identifier step r * sample_period)").with_min(1.0).with_max(100000.0),
+            VariableSpec::real_parameter("cutoff", CUTOFF, 2.0, "Hz", "Cutoff of the 2nd-order Butterworth anti-alias low-pass on every channel; must lie below 1/(2 sample_period)").with_min(1e-9),
+            VariableSpec::integer_parameter("order", ORDER, 2, "AR order p of the multi-output ARX model").with_min(1.0).with_max(10.0),
+            VariableSpec::real_parameter("lambda", LAMBDA, 0.99, "", "RLS forgetting factor per identifier update, in (0, 1] (memory r * sample_period / (1 - lambda))").with_min(0.0).with_max(1.0),
+            VariableSpec::real_parameter("delta", DELTA, 1e3, "", "RLS initial covariance P0 = delta I (also the trace bound delta n)").with_min(0.0),
+            $(VariableSpec::real_parameter(concat!("baseline_f[", $b, "]"), BASELINE_F + $b, BASELINE_DEFAULT[$b - 1], "Hz", concat!("Intact lateral frequency ", $b, " for mode tracking (ascending; default the benchmark frame's elastic f", $b, ")")).with_min(0.0),)*
+            VariableSpec::real_parameter("noise_rms", NOISE_RMS, 0.0, "m/s2", "RMS of white Gaussian noise added inside to every read a_meas channel (0: none)").with_min(0.0),
+            VariableSpec::real_parameter("ag_noise_rms", AG_NOISE_RMS, 0.0, "m/s2", "RMS of white Gaussian noise added inside to ag (0: none)").with_min(0.0),
+            VariableSpec::integer_parameter("seed", SEED, 1, "Seed of the internal noise").with_min(0.0).with_max(2147483647.0),
+            VariableSpec::integer_parameter("input_timing", INPUT_TIMING, 0, "When the inputs set before fmi2DoStep(t, h) were sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later)").with_min(0.0).with_max(1.0),
+            $(VariableSpec::real_discrete_output(concat!("f_est[", $k, "]"), F_EST + $k, "Hz", concat!("Identified frequency of lateral mode ", $k, " (0 while not identified)")),)*
+            $(VariableSpec::real_discrete_output(concat!("zeta_est[", $k, "]"), ZETA_EST + $k, "", concat!("Identified damping ratio of lateral mode ", $k, " (0 while not identified)")),)*
+            $(VariableSpec::real_discrete_output(concat!("identified[", $k, "]"), IDENTIFIED + $k, "", concat!("True when the last identifier update found a physical pole in the tracking band of mode ", $k)).with_type(ScalarType::Boolean),)*
+            VariableSpec::real_discrete_output("updates", UPDATES, "", "Identifier updates (RLS steps) so far").with_type(ScalarType::Integer),
+            VariableSpec::real_discrete_output("rms_a", RMS_A, "m/s2", "RMS of the read floor channels (noise included) over the samples of the last identifier update (0 before the first)"),
+        ]
+    };
+}
+
+/// Every variable, in the order of `<ModelVariables>`.
+pub const VARIABLES: &[VariableSpec] = table!(
+    [1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20],
+    [1 2 3],
+    [1 2 3 4 5]
+);

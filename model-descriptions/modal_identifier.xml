@@ -1,0 +1,218 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  modal_identifier: online modal identification of the 20-storey frame (fmus/modal-identifier,
+  docs/monitoring.md): 2nd-order Butterworth prefilter and decimation, multi-output ARX by
+  recursive least squares with forgetting, modal frequencies and damping of the AR part,
+  tracked against the intact (baseline) frequencies. Inputs: measured ground acceleration ag,
+  measured absolute floor accelerations a_meas[i] (only floors with sensor[i] are read);
+  outputs: f_est[k], zeta_est[k], identified[k] (k = 1..3), updates, rms_a.
+  Discrete, sampled: samples at t0 + n*sample_period, fmi2DoStep(t, h) takes those in
+  [t, t + h) with the inputs held (intended: h = sample_period, one sample per step); one
+  identifier update every `decimation` samples. Outputs change only inside fmi2DoStep (no
+  direct feedthrough). Written as the contract (the per-floor families were expanded from the
+  variable table once); fmus/modal-identifier-fmu/tests/contract.rs checks it against
+  fmus/modal-identifier-fmu/src/variables.rs, both ways.
+-->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="modal_identifier"
+  guid="{8e4b2c71-3d9a-4f05-b6e8-1a7c5d20f934}"
+  description="Online modal identification (prefilter, recursive multi-output ARX, modal frequencies and damping) from floor and ground accelerations"
+  generationTool="hand-written"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="modal_identifier"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="false"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusError" description="Errors (always logged)"/>
+    <Category name="logStatusFatal" description="Fatal errors (always logged)"/>
+    <Category name="logAll" description="Trace of every fmi2 call"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.005"/>
+
+  <ModelVariables>
+    <!-- 1 --><ScalarVariable name="ag" valueReference="0" causality="input" variability="continuous" description="Measured ground acceleration (the identifier's input)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 2 --><ScalarVariable name="a_meas[1]" valueReference="101" causality="input" variability="continuous" description="Measured absolute acceleration of floor 1 (read only when sensor[1] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 3 --><ScalarVariable name="a_meas[2]" valueReference="102" causality="input" variability="continuous" description="Measured absolute acceleration of floor 2 (read only when sensor[2] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 4 --><ScalarVariable name="a_meas[3]" valueReference="103" causality="input" variability="continuous" description="Measured absolute acceleration of floor 3 (read only when sensor[3] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 5 --><ScalarVariable name="a_meas[4]" valueReference="104" causality="input" variability="continuous" description="Measured absolute acceleration of floor 4 (read only when sensor[4] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 6 --><ScalarVariable name="a_meas[5]" valueReference="105" causality="input" variability="continuous" description="Measured absolute acceleration of floor 5 (read only when sensor[5] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 7 --><ScalarVariable name="a_meas[6]" valueReference="106" causality="input" variability="continuous" description="Measured absolute acceleration of floor 6 (read only when sensor[6] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 8 --><ScalarVariable name="a_meas[7]" valueReference="107" causality="input" variability="continuous" description="Measured absolute acceleration of floor 7 (read only when sensor[7] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 9 --><ScalarVariable name="a_meas[8]" valueReference="108" causality="input" variability="continuous" description="Measured absolute acceleration of floor 8 (read only when sensor[8] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 10 --><ScalarVariable name="a_meas[9]" valueReference="109" causality="input" variability="continuous" description="Measured absolute acceleration of floor 9 (read only when sensor[9] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 11 --><ScalarVariable name="a_meas[10]" valueReference="110" causality="input" variability="continuous" description="Measured absolute acceleration of floor 10 (read only when sensor[10] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 12 --><ScalarVariable name="a_meas[11]" valueReference="111" causality="input" variability="continuous" description="Measured absolute acceleration of floor 11 (read only when sensor[11] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 13 --><ScalarVariable name="a_meas[12]" valueReference="112" causality="input" variability="continuous" description="Measured absolute acceleration of floor 12 (read only when sensor[12] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 14 --><ScalarVariable name="a_meas[13]" valueReference="113" causality="input" variability="continuous" description="Measured absolute acceleration of floor 13 (read only when sensor[13] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 15 --><ScalarVariable name="a_meas[14]" valueReference="114" causality="input" variability="continuous" description="Measured absolute acceleration of floor 14 (read only when sensor[14] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 16 --><ScalarVariable name="a_meas[15]" valueReference="115" causality="input" variability="continuous" description="Measured absolute acceleration of floor 15 (read only when sensor[15] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 17 --><ScalarVariable name="a_meas[16]" valueReference="116" causality="input" variability="continuous" description="Measured absolute acceleration of floor 16 (read only when sensor[16] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 18 --><ScalarVariable name="a_meas[17]" valueReference="117" causality="input" variability="continuous" description="Measured absolute acceleration of floor 17 (read only when sensor[17] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 19 --><ScalarVariable name="a_meas[18]" valueReference="118" causality="input" variability="continuous" description="Measured absolute acceleration of floor 18 (read only when sensor[18] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 20 --><ScalarVariable name="a_meas[19]" valueReference="119" causality="input" variability="continuous" description="Measured absolute acceleration of floor 19 (read only when sensor[19] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 21 --><ScalarVariable name="a_meas[20]" valueReference="120" causality="input" variability="continuous" description="Measured absolute acceleration of floor 20 (read only when sensor[20] is true)">
+      <Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 22 --><ScalarVariable name="sensor[1]" valueReference="101" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 1: a_meas[1] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 23 --><ScalarVariable name="sensor[2]" valueReference="102" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 2: a_meas[2] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 24 --><ScalarVariable name="sensor[3]" valueReference="103" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 3: a_meas[3] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 25 --><ScalarVariable name="sensor[4]" valueReference="104" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 4: a_meas[4] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 26 --><ScalarVariable name="sensor[5]" valueReference="105" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 5: a_meas[5] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 27 --><ScalarVariable name="sensor[6]" valueReference="106" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 6: a_meas[6] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 28 --><ScalarVariable name="sensor[7]" valueReference="107" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 7: a_meas[7] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 29 --><ScalarVariable name="sensor[8]" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 8: a_meas[8] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 30 --><ScalarVariable name="sensor[9]" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 9: a_meas[9] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 31 --><ScalarVariable name="sensor[10]" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 10: a_meas[10] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 32 --><ScalarVariable name="sensor[11]" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 11: a_meas[11] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 33 --><ScalarVariable name="sensor[12]" valueReference="112" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 12: a_meas[12] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 34 --><ScalarVariable name="sensor[13]" valueReference="113" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 13: a_meas[13] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 35 --><ScalarVariable name="sensor[14]" valueReference="114" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 14: a_meas[14] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="sensor[15]" valueReference="115" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 15: a_meas[15] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="sensor[16]" valueReference="116" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 16: a_meas[16] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="sensor[17]" valueReference="117" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 17: a_meas[17] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="sensor[18]" valueReference="118" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 18: a_meas[18] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="sensor[19]" valueReference="119" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 19: a_meas[19] is an output channel of the identified model">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="sensor[20]" valueReference="120" causality="parameter" variability="fixed" initial="exact" description="Accelerometer on floor 20: a_meas[20] is an output channel of the identified model">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="sample_period" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Period of the identifier's samples, taken at t0 + n*sample_period; fmi2DoStep(t, h) takes those in [t, t + h) with the inputs held (intended: h = sample_period, one sample per step)">
+      <Real unit="s" start="0.005" min="1e-9"/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="decimation" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Decimation ratio r: one identifier update every r samples (identifier step r * sample_period)">
+      <Integer start="20" min="1" max="100000"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="cutoff" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Cutoff of the 2nd-order Butterworth anti-alias low-pass on every channel; must lie below 1/(2 sample_period)">
+      <Real unit="Hz" start="2.0" min="1e-9"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="order" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="AR order p of the multi-output ARX model">
+      <Integer start="2" min="1" max="10"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="lambda" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="RLS forgetting factor per identifier update, in (0, 1] (memory r * sample_period / (1 - lambda))">
+      <Real start="0.99" min="0.0" max="1.0"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="delta" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="RLS initial covariance P0 = delta I (also the trace bound delta n)">
+      <Real start="1000.0" min="0.0"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="baseline_f[1]" valueReference="201" causality="parameter" variability="fixed" initial="exact" description="Intact lateral frequency 1 for mode tracking (ascending; default the benchmark frame's elastic f1)">
+      <Real unit="Hz" start="0.26173" min="0.0"/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="baseline_f[2]" valueReference="202" causality="parameter" variability="fixed" initial="exact" description="Intact lateral frequency 2 for mode tracking (ascending; default the benchmark frame's elastic f2)">
+      <Real unit="Hz" start="0.75543" min="0.0"/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="baseline_f[3]" valueReference="203" causality="parameter" variability="fixed" initial="exact" description="Intact lateral frequency 3 for mode tracking (ascending; default the benchmark frame's elastic f3)">
+      <Real unit="Hz" start="1.30581" min="0.0"/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="baseline_f[4]" valueReference="204" causality="parameter" variability="fixed" initial="exact" description="Intact lateral frequency 4 for mode tracking (ascending; default the benchmark frame's elastic f4)">
+      <Real unit="Hz" start="1.83849" min="0.0"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="baseline_f[5]" valueReference="205" causality="parameter" variability="fixed" initial="exact" description="Intact lateral frequency 5 for mode tracking (ascending; default the benchmark frame's elastic f5)">
+      <Real unit="Hz" start="2.42011" min="0.0"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="noise_rms" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="RMS of white Gaussian noise added inside to every read a_meas channel (0: none)">
+      <Real unit="m/s2" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="ag_noise_rms" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="RMS of white Gaussian noise added inside to ag (0: none)">
+      <Real unit="m/s2" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="seed" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Seed of the internal noise">
+      <Integer start="1" min="0" max="2147483647"/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="input_timing" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="When the inputs set before fmi2DoStep(t, h) were sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later)">
+      <Integer start="0" min="0" max="1"/></ScalarVariable>
+    <!-- 57 --><ScalarVariable name="f_est[1]" valueReference="301" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 1 (0 while not identified)">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 58 --><ScalarVariable name="f_est[2]" valueReference="302" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 2 (0 while not identified)">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 59 --><ScalarVariable name="f_est[3]" valueReference="303" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 3 (0 while not identified)">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 60 --><ScalarVariable name="zeta_est[1]" valueReference="401" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 1 (0 while not identified)">
+      <Real/></ScalarVariable>
+    <!-- 61 --><ScalarVariable name="zeta_est[2]" valueReference="402" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 2 (0 while not identified)">
+      <Real/></ScalarVariable>
+    <!-- 62 --><ScalarVariable name="zeta_est[3]" valueReference="403" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 3 (0 while not identified)">
+      <Real/></ScalarVariable>
+    <!-- 63 --><ScalarVariable name="identified[1]" valueReference="301" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 1">
+      <Boolean/></ScalarVariable>
+    <!-- 64 --><ScalarVariable name="identified[2]" valueReference="302" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 2">
+      <Boolean/></ScalarVariable>
+    <!-- 65 --><ScalarVariable name="identified[3]" valueReference="303" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 3">
+      <Boolean/></ScalarVariable>
+    <!-- 66 --><ScalarVariable name="updates" valueReference="4" causality="output" variability="discrete" initial="calculated" description="Identifier updates (RLS steps) so far">
+      <Integer/></ScalarVariable>
+    <!-- 67 --><ScalarVariable name="rms_a" valueReference="7" causality="output" variability="discrete" initial="calculated" description="RMS of the read floor channels (noise included) over the samples of the last identifier update (0 before the first)">
+      <Real unit="m/s2"/></ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
