@@ -15,7 +15,7 @@ import pytest
 import helpers
 
 DOC = helpers.REPO_ROOT / "docs" / "interface-contract.md"
-FMUS = ["mr_damper", "building", "shear_building", "ground_motion", "controller", "identifier"]
+FMUS = ["mr_damper", "building", "shear_building", "ground_motion", "controller", "identifier", "modal_identifier"]
 INDEX = re.compile(r"^(.*?)\[(\d+)\](.*)$")
 
 

@@ -10,7 +10,7 @@ Every packed FMU runs in a fresh interpreter (so that one FMU's allocations cann
 another's), WARM_UP cycles first (allocator and interpreter caches settle), then CYCLES cycles
 between two readings of the resident set (/proc/self/statm). Threshold: MAX_GROWTH_MB over
 CYCLES loads, i.e. 7.5 kB per load, a quarter of the leak that was found and about four times the largest
-growth measured without it (-0.5 to 0.4 MB per 200 loads, alike for all six FMUs). The child
+growth measured without it (-0.5 to 0.4 MB per 200 loads, alike for the first six FMUs). The child
 also checks that the binary really left the process (/proc/self/maps) after the warm-up cycles
 and after the last one, so that the test measures load/unload cycles and not a library that
 stayed loaded (not inside the measured cycles, which reading the maps would disturb).
@@ -26,7 +26,7 @@ from pathlib import Path
 
 import pytest
 
-FMUS = ["mr_damper", "building", "shear_building", "ground_motion", "controller", "identifier"]
+FMUS = ["mr_damper", "building", "shear_building", "ground_motion", "controller", "identifier", "modal_identifier"]
 WARM_UP, CYCLES = 20, 200
 MAX_GROWTH_MB = 1.5
 STEP, N_STEPS = 0.01, 5
