@@ -321,3 +321,8 @@ fn controller_matches_cosim() {
 fn identifier_matches_cosim() {
     compare("identifier");
 }
+
+#[test]
+fn modal_identifier_matches_cosim() {
+    compare("modal_identifier");
+}
