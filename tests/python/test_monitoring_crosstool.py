@@ -7,8 +7,8 @@ fmpy and libcosim do; the SSD names the iterated Gauss-Seidel, so `cosim run` ge
 jacobi`) with the matching first-step semantics (fmpy = `--initial zero`, libcosim = `--initial
 propagate`), h = 5 ms, the first 5 s of the seeded synthetic motion. Compared: every declared
 output connector (frame floors, identifier estimates f_est, zeta_est, identified, updates, rms_a),
-in libcosim also the damper forces and voltages. 5 s hold 50 identifier updates, so the
-estimates have moved from their start (checked), and the sensor noise is seeded inside the FMUs,
+in libcosim also the damper forces and voltages. 5 s hold 50 identifier updates, and f1
+is identified by then (checked: the comparison is not one of zeros), and the sensor noise is seeded inside the FMUs,
 so the three masters see the same noise."""
 
 from __future__ import annotations
@@ -66,6 +66,7 @@ def test_fmpy_equals_cosim_initial_zero(exported, work_dir, record_metric):
     # the identifier ran and its estimates left their start value
     assert ours["modal_id.updates"][-1] >= 49, ours["modal_id.updates"][-1]
     assert np.ptp(ours["modal_id.rms_a"]) > 0.0
+    assert np.max(ours["modal_id.f_est[1]"]) > 0.2, "f1 never identified in 5 s"
     theirs, _ = ssp_tools.fmpy_ssp(ssp, STOP, H)
     assert len(theirs) >= N
     np.testing.assert_allclose(theirs["time"][:N], ours["time"][:N], rtol=0, atol=1e-9)
@@ -79,7 +80,8 @@ def test_libcosim_equals_cosim_initial_propagate(exported, work_dir, record_metr
     name, ssp = exported
     cols = [c for c in outputs(ssp) if not c.startswith("gm.")]
     reals = [c for c in cols if "identified" not in c and "updates" not in c]
-    reals += ["damper_20.force", "damper_01.force", "ctrl.voltage[20]", "ctrl.voltage[1]"]
+    reals += [c for c in ["damper_20.force", "damper_01.force", "ctrl.voltage[20]", "ctrl.voltage[1]"]
+              if c not in reals]
     ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / "ours.csv", reals, "propagate",
                                      ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
     theirs = ssp_tools.libcosim_ssp_all(ssp, STOP, H, reals)
