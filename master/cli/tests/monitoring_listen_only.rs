@@ -53,7 +53,10 @@ fn the_identifier_changes_no_bit_of_the_control_response() {
         assert_eq!(order[..order.len() - 1], plain_order[..], "{name}");
         // the same sweeps
         assert_eq!(stats.iteration, plain_stats.iteration, "{name}");
-        assert!(stats.iteration.sweeps > stats.iteration.steps, "{name}: it iterates");
+        assert!(
+            stats.iteration.sweeps > stats.iteration.steps,
+            "{name}: it iterates"
+        );
         for n in &response {
             let (a, b) = (mon.get(n).unwrap(), plain.get(n).unwrap());
             assert_eq!(a.len(), b.len());
@@ -63,7 +66,10 @@ fn the_identifier_changes_no_bit_of_the_control_response() {
         // the identifier did run: an update every 0.1 s, on a signal it measured
         let updates = mon.get(&format!("{IDENTIFIER}.updates")).unwrap();
         let last = *updates.last().unwrap();
-        assert!((29.0..=30.0).contains(&last), "{name}: {last} updates in 3 s");
+        assert!(
+            (29.0..=30.0).contains(&last),
+            "{name}: {last} updates in 3 s"
+        );
         let rms = mon.get(&format!("{IDENTIFIER}.rms_a")).unwrap();
         assert!(rms.iter().any(|&r| r > 0.0), "{name}: rms_a stays 0");
     }
@@ -121,6 +127,46 @@ fn committed_examples_are_what_export_writes_and_run_as_the_builtin() {
             std::fs::read_to_string(&builtin).unwrap(),
         );
         assert_eq!(a.lines().count(), 202, "{name}: header + 201 rows");
-        assert!(a == b, "{name}: the SSP folder's result differs from the built-in");
+        assert!(
+            a == b,
+            "{name}: the SSP folder's result differs from the built-in"
+        );
     }
+}
+
+#[test]
+fn sparse_truth_rows_equal_the_truth_read_every_step() {
+    // `--record-sparse` reads the frame's truth only on the written rows (every 20 steps):
+    // those rows are the ones of reading it after every step and sweep
+    let tmp = TempDir::new("monitoring-sparse").unwrap();
+    let truth = "bldg.f_tangent[1],bldg.f_tangent[3]";
+    let run = |sparse: bool| {
+        let out = tmp.path().join(format!("{sparse}.csv"));
+        let mut c = Command::new(env!("CARGO_BIN_EXE_cosim"));
+        c.arg("run").arg(example("coc-monitored")).args([
+            "--stop-time",
+            "1",
+            "--quiet",
+            "--decimate",
+            "20",
+        ]);
+        if sparse {
+            c.args([
+                "--record",
+                "bldg.d[1]",
+                "--record-sparse",
+                truth,
+                "--sparse-every",
+                "20",
+            ]);
+        } else {
+            c.args(["--record", &format!("bldg.d[1],{truth}")]);
+        }
+        let o = c.arg("--output").arg(&out).output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::read_to_string(out).unwrap()
+    };
+    let (a, b) = (run(true), run(false));
+    assert_eq!(a.lines().count(), 12, "{a}");
+    assert_eq!(a, b);
 }

@@ -167,8 +167,11 @@ pub fn add_identifier(s: &mut SystemSpec, sensors: Sensors, fmu_dir: &Path, h: f
             s.param(IDENTIFIER, "noise_rms", Value::Real(sigma));
             for i in 1..=20 {
                 s.param(IDENTIFIER, &format!("sensor[{i}]"), Value::Boolean(true));
-                s.connect(&format!("bldg.a[{i}]"), &format!("{IDENTIFIER}.a_meas[{i}]"))
-                    .expect("instances exist");
+                s.connect(
+                    &format!("bldg.a[{i}]"),
+                    &format!("{IDENTIFIER}.a_meas[{i}]"),
+                )
+                .expect("instances exist");
             }
         }
     }
@@ -212,9 +215,9 @@ mod tests {
         assert!(into.contains(&"ctrl.a_meas[20]".to_string()));
         assert!(s.connections.iter().all(|c| c.from.instance != IDENTIFIER));
         // the rest of the system is the unmonitored one
-        let plain = b
-            .unmonitored()
-            .build(&systems::DEFAULT_LAYOUT, Path::new(""), Steps::default());
+        let plain =
+            b.unmonitored()
+                .build(&systems::DEFAULT_LAYOUT, Path::new(""), Steps::default());
         assert_eq!(s.connections.len(), plain.connections.len() + 11);
         assert_eq!(s.components.len(), plain.components.len() + 1);
         let all = Builtin::parse("coc-monitored-all-floors").unwrap().build(

@@ -42,13 +42,12 @@ pub fn monitor(a: &MonitorArgs) -> Result<Vec<PathBuf>, String> {
     } else {
         Sensors::Controller
     };
-    let system = Builtin::parse(&format!("{}{}", variant.name(), sensors.suffix())).ok_or(
-        format!(
+    let system =
+        Builtin::parse(&format!("{}{}", variant.name(), sensors.suffix())).ok_or(format!(
             "--law {}: without a controller there are no controller accelerometers to read; \
              add --all-floors",
             a.law
-        ),
-    )?;
+        ))?;
     let found = sources::records(a.records.as_deref())?;
     let (records, cases, default) = match &found {
         Records::Folder(d) => (Some(d.path.clone()), ten_cases(), "elcentro-1.0"),

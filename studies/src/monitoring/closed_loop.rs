@@ -127,7 +127,10 @@ pub fn identifier_names(s: &SystemSpec) -> Result<(Vec<String>, bool), String> {
 /// The frame's monitoring truth read at the identifier's rate.
 pub fn truth_names() -> Vec<String> {
     let mut v: Vec<String> = (1..=K).map(|k| format!("bldg.f_tangent[{k}]")).collect();
-    v.extend(["bldg.active_hinges_total".into(), "bldg.plastic_connections".into()]);
+    v.extend([
+        "bldg.active_hinges_total".into(),
+        "bldg.plastic_connections".into(),
+    ]);
     v
 }
 
@@ -137,11 +140,15 @@ pub fn identifier_every(s: &SystemSpec) -> Result<u64, String> {
     let c = s
         .find(IDENTIFIER)
         .ok_or(format!("the system has no instance {IDENTIFIER}"))?;
-    let own = c.params.iter().find(|(p, _)| p == "decimation").and_then(|(_, v)| match v {
-        Value::Integer(n) => Some(*n as i64),
-        Value::Text(t) | Value::String(t) => t.trim().parse().ok(),
-        _ => None,
-    });
+    let own = c
+        .params
+        .iter()
+        .find(|(p, _)| p == "decimation")
+        .and_then(|(_, v)| match v {
+            Value::Integer(n) => Some(*n as i64),
+            Value::Text(t) | Value::String(t) => t.trim().parse().ok(),
+            _ => None,
+        });
     let n = match own {
         Some(n) => n,
         None => cosim_master::ssp::fmu_model_description(&c.source)?

@@ -45,10 +45,7 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
     // monitor.csv
     let rows = rate_rows(m, p.every);
     let cols: Vec<&String> = p.identifier.iter().chain(&p.truth).collect();
-    let data: Vec<&[f64]> = cols
-        .iter()
-        .map(|n| col(m, n))
-        .collect::<Result<_, _>>()?;
+    let data: Vec<&[f64]> = cols.iter().map(|n| col(m, n)).collect::<Result<_, _>>()?;
     let mut csv = String::from("time");
     for n in &cols {
         write!(csv, ",{n}").unwrap();
@@ -102,6 +99,11 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
     let f = out.join("frequencies.png");
     notes.extend(loops_png(&f, &title, "time [s]", "frequency [Hz]", &fs)?);
     files.push(f);
+    let same = p.plain.as_ref().is_some_and(|b| {
+        differences(&m.series, &b.series, &p.response)
+            .iter()
+            .all(|d| d.1 == 0)
+    });
     for (name, what, unit, pick) in [
         ("peak_drift.png", "peak drift ratio", "[%]", 0usize),
         ("peak_accel.png", "peak absolute acceleration", "[m/s2]", 1),
@@ -126,8 +128,23 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
             });
         }
         let f = out.join(name);
-        let title = format!("{}: {} {what}", mc.system.name(), mc.case.id);
-        notes.extend(loops_png(&f, &title, &format!("{what} {unit}"), "storey", &s)?);
+        let title = format!(
+            "{}: {} {what}{}",
+            mc.system.name(),
+            mc.case.id,
+            if same {
+                " (the two runs are bit-identical)"
+            } else {
+                ""
+            }
+        );
+        notes.extend(loops_png(
+            &f,
+            &title,
+            &format!("{what} {unit}"),
+            "storey",
+            &s,
+        )?);
         files.push(f);
     }
     let mut summary = format!(
@@ -177,13 +194,24 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
         eprintln!("note: {n}");
     }
     // summary
-    let last = rows.last().copied().unwrap_or(0);
-    summary.push_str("| mode | estimate at the end [Hz] | truth at the end [Hz] | min truth [Hz] |\n|---|---|---|---|\n");
+    summary.push_str(
+        "| mode | identified (of the identifier's updates) | mean estimate while identified [Hz] | mean truth then [Hz] | min truth [Hz] |\n|---|---|---|---|---|\n",
+    );
     for k in 1..=K {
-        let est = col(m, &format!("modal_id.f_est[{k}]"))?[last];
+        let est = col(m, &format!("modal_id.f_est[{k}]"))?;
+        let ok = col(m, &format!("modal_id.identified[{k}]"))?;
         let tr = col(m, &format!("bldg.f_tangent[{k}]"))?;
+        let on: Vec<usize> = rows.iter().copied().filter(|&r| ok[r] != 0.0).collect();
+        let mean = |v: &[f64]| on.iter().map(|&r| v[r]).sum::<f64>() / on.len().max(1) as f64;
         let min = rows.iter().map(|&r| tr[r]).fold(f64::INFINITY, f64::min);
-        writeln!(summary, "| f{k} | {est:.4} | {:.4} | {min:.4} |", tr[last]).unwrap();
+        writeln!(
+            summary,
+            "| f{k} | {:.0} % | {:.4} | {:.4} | {min:.4} |",
+            100.0 * on.len() as f64 / rows.len().max(1) as f64,
+            mean(est),
+            mean(tr)
+        )
+        .unwrap();
     }
     let rt = |r: &RunResult| {
         format!(

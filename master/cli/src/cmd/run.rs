@@ -39,6 +39,16 @@ pub struct RunArgs {
     /// Systems: write every N-th row (and the last).
     #[arg(long, default_value_t = 1)]
     pub decimate: u64,
+    /// Systems: comma-separated INSTANCE.VARIABLE recorded as well, but read from their FMU
+    /// only every --sparse-every base steps (and at the last row), the value held in between:
+    /// for outputs that are costly to evaluate, e.g. bldg.f_tangent[1] (the building computes
+    /// its monitoring truth only when read).
+    #[arg(long, value_delimiter = ',')]
+    pub record_sparse: Vec<String>,
+    /// Systems: the read interval of --record-sparse in base steps (e.g. 20: every 0.1 s at
+    /// h = 5 ms).
+    #[arg(long, default_value_t = 1)]
+    pub sparse_every: u64,
     /// Systems: no progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -128,6 +138,8 @@ fn run_system(a: RunArgs, result: Option<ResultFile>) -> Result<(), String> {
         output: result.as_ref().map(|r| r.path().to_path_buf()),
         record: a.record,
         decimate: a.decimate,
+        sparse: a.record_sparse,
+        sparse_every: a.sparse_every,
         params: a.params,
         verbose: a.verbose,
         progress: !a.quiet,

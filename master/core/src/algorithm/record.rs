@@ -31,11 +31,8 @@ impl Execution {
     /// `every` base steps (≥ 1) and at the last row, holding the value in between (see the
     /// module docs). Names not recorded by the run are ignored.
     pub fn record_sparsely<S: AsRef<str>>(&mut self, names: &[S], every: u64) {
-        self.sparse.extend(
-            names
-                .iter()
-                .map(|n| (n.as_ref().to_string(), every.max(1))),
-        );
+        self.sparse
+            .extend(names.iter().map(|n| (n.as_ref().to_string(), every.max(1))));
     }
 
     pub(super) fn resolve(&mut self, name: &str) -> Result<Column> {

@@ -41,6 +41,11 @@ pub struct RunArgs {
     pub record: Option<Vec<String>>,
     /// Keep every N-th row.
     pub decimate: u64,
+    /// Variables recorded too, but read from their instance only every `sparse_every`
+    /// base steps and at the last row ([`Execution::record_sparsely`]).
+    pub sparse: Vec<String>,
+    /// The read interval of `sparse` in base steps.
+    pub sparse_every: u64,
     /// `instance.variable=value` overrides.
     pub params: Vec<String>,
     /// Print every FMU log line.
@@ -85,11 +90,17 @@ pub fn run(a: &RunArgs) -> Result<RunStats> {
         let r = VarRef::parse(k.trim()).map_err(|e| e.context(format!("--param {p}: ")))?;
         cfg.params.push((r, Value::Text(v.to_string())));
     }
-    let record: Vec<String> = match &a.record {
+    let mut record: Vec<String> = match &a.record {
         Some(r) => r.clone(),
         None => default_record(&spec)?,
     };
-    let ex = Execution::new(&spec, cfg)?;
+    for v in &a.sparse {
+        if !record.contains(v) {
+            record.push(v.clone());
+        }
+    }
+    let mut ex = Execution::new(&spec, cfg)?;
+    ex.record_sparsely(&a.sparse, a.sparse_every);
     let sink: Box<dyn std::io::Write + Send> = match &a.output {
         Some(p) => Box::new(std::io::BufWriter::new(
             std::fs::File::create(p).map_err(|e| Error::io("", p, e))?,
