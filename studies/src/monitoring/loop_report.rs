@@ -32,7 +32,7 @@ pub fn peaks(r: &RunResult) -> Result<Vec<(f64, f64)>, String> {
 fn rate_rows(r: &RunResult, every: u64) -> Vec<usize> {
     let n = r.series.time.len();
     (0..n)
-        .filter(|&k| k as u64 % every == 0 || k + 1 == n)
+        .filter(|&k| (k as u64).is_multiple_of(every) || k + 1 == n)
         .collect()
 }
 
