@@ -34,6 +34,10 @@ fn mutations_are_caught() {
                 r#"<Integer start="20" min="1""#,
                 r#"<Integer start="10" min="1""#,
             ),
+            (
+                r#"<Integer start="20" min="1""#,
+                r#"<Integer start="20" min="1.0""#,
+            ),
             (r#"<Boolean start="true"/>"#, r#"<Boolean start="false"/>"#),
             (
                 r#"canSerializeFMUstate="false""#,

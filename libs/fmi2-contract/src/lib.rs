@@ -11,7 +11,8 @@
 //! - every log category of the export layer is declared;
 //! - every `<ScalarVariable>`, in order: name, value reference (unique per type), causality,
 //!   variability, initial, description, type element, start, unit (declared in
-//!   `<UnitDefinitions>`), min and max; variables missing on either side;
+//!   `<UnitDefinitions>`), min and max (an Integer's as integer literals, as the schema's
+//!   xs:int wants); variables missing on either side;
 //! - `<ModelStructure>`: `<Outputs>` lists exactly the outputs with the code's dependencies
 //!   (no dependencies: `dependencies=""`), the feedthrough list covers exactly the outputs,
 //!   and `<InitialUnknowns>` lists exactly the outputs and calculated parameters whose
@@ -342,6 +343,13 @@ pub fn check(xml: &str, code: &Code) -> Vec<String> {
                 s.min,
                 s.max
             )));
+        }
+        if s.scalar_type == ScalarType::Integer {
+            for a in ["min", "max"] {
+                if let Some(v) = t.attr(a).filter(|v| v.trim().parse::<i32>().is_err()) {
+                    p.push(at(&format!("{a}={v:?} is not an integer (xs:int)")));
+                }
+            }
         }
     }
     // ModelStructure: Outputs (with dependencies) and InitialUnknowns.
