@@ -23,7 +23,9 @@
 //! Gaussian noise of that RMS to each read floor
 //! channel (to `ag`), drawn from one Box–Muller stream of `seed`, floors first, then `ag`
 //! (no draw for a zero RMS). Inputs are finite: the export layer refuses a non-finite value
-//! at `fmi2SetReal` (fmi2Error, the input keeps its previous value).
+//! at `fmi2SetReal` (fmi2Error, the input keeps its previous value). Finite inputs so large
+//! that the filters or the RLS overflow (beyond ≈ 1e150 m/s²) are not an error either: the
+//! modes are then reported not identified (0, 0, false), never NaN.
 //!
 //! Outputs change only inside `fmi2DoStep`: after each identifier update (every
 //! `decimation` samples) `f_est[k]`, `zeta_est[k]`, `identified[k]` are the tracked modes
