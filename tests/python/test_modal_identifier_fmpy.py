@@ -8,7 +8,8 @@ by two sensors (floors 10 and 20, shapes sin(pi i/41) and sin(3 pi i/41)), 120 s
 table is given at the communication points (h = sample_period = 5 ms), so fmpy's
 interpolation sets exactly the tabulated values.
 
-Checks: fmpy and cosim agree to the last bit on every output; the identified frequencies and
+Checks: fmpy and cosim agree to the last bit on every output (and fmpy and libcosimpy, on
+the Real outputs of a 30 s run with the default sensors, floors 2, 4, ..., 20); the identified frequencies and
 damping are those of the structure (f within 3 %, zeta within 0.02), the third mode is not
 identified (two sensors, order 2: four poles, two modes); `updates` counts one update per 20
 samples; and `input_timing` = 1 with the inputs one step later gives the outputs of
@@ -41,9 +42,9 @@ def modal_identifier_fmu(dist_dir) -> Path:
     return fmu
 
 
-def two_mode_series(n: int, seed: int = 17) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-    """ag and the absolute accelerations at the two sensor floors, samples 0..n-1 (the first
-    two at rest)."""
+def two_mode_series(n: int, seed: int = 17, sensors=SENSORS) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """ag and the absolute accelerations at the sensor floors, samples 0..n-1 (the first two
+    at rest)."""
     rng = np.random.default_rng(seed)
     ag = 0.3 * rng.standard_normal(n)
     ag[:2] = 0.0
@@ -61,7 +62,7 @@ def two_mode_series(n: int, seed: int = 17) -> tuple[np.ndarray, dict[str, np.nd
             acc[m, k] = -2 * z * w * x[1] - w * w * x[0]
             x = phi @ x + gam * ag[k]
     floors = {}
-    for i in SENSORS:
+    for i in sensors:
         s = math.pi * i / 41
         floors[f"a_meas[{i}]"] = math.sin(s) * acc[0] + math.sin(3 * s) * acc[1]
     return ag, floors
@@ -92,6 +93,34 @@ def runs(cosim, modal_identifier_fmu, tmp_path_factory):
         "cosim": helpers.cosim_run(fmu, table, work, STOP, H, OUTPUTS, params=cli(params(0))),
         "fmpy-timing1": helpers.fmpy_run(fmu, later, STOP, H, OUTPUTS, params=params(1)),
     }
+
+
+@pytest.fixture(scope="module")
+def default_sensor_runs(modal_identifier_fmu):
+    """The FMU with its default sensors (floors 2, 4, ..., 20) and Real outputs only, 30 s, in
+    fmpy and libcosimpy (which sets Real, Integer and String parameters only)."""
+    stop = 30.0
+    n = round(stop / H) + 1
+    ag, floors = two_mode_series(n, seed=23, sensors=range(2, 21, 2))
+    table = helpers.make_table({"ag": ag, **floors}, np.arange(n) * H)
+    outs = [o for o in OUTPUTS if not o.startswith(("identified", "updates"))]
+    p = {"noise_rms": 0.002}
+    return outs, {
+        "fmpy": helpers.fmpy_run(modal_identifier_fmu, table, stop, H, outs, params=p),
+        "libcosim": helpers.libcosim_run(modal_identifier_fmu, table, stop, H, outs, params=p),
+    }
+
+
+def test_fmpy_and_libcosim_agree_bit_for_bit(default_sensor_runs):
+    outs, r = default_sensor_runs
+    a, b = r["fmpy"], r["libcosim"]
+    # libcosim's rows start at t_1, fmpy's at t_0
+    assert len(a) == len(b) + 1
+    for out in outs:
+        ya, yb = np.asarray(a[out][1:], dtype=np.float64), np.asarray(b[out], dtype=np.float64)
+        k = np.flatnonzero(ya != yb)
+        assert k.size == 0, f"{out}: fmpy and libcosim differ first at row {k[0]}: {ya[k[0]]!r} vs {yb[k[0]]!r}"
+    assert float(np.max(a["f_est[1]"])) > 0.0, "nothing identified: the comparison is empty"
 
 
 def test_the_checkers_find_no_problem(cosim, modal_identifier_fmu):
