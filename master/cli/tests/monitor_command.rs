@@ -1,0 +1,90 @@
+//! `cosim monitor`: the files it writes, the identifier's rate of the truth rows, the
+//! listen-only check it reports. Needs the packed FMUs in dist/.
+
+use cosim_master::archive::TempDir;
+use std::process::Command;
+
+mod common;
+use common::dist;
+
+#[test]
+fn monitor_writes_the_estimates_the_truth_at_0_1_s_and_both_responses() {
+    let tmp = TempDir::new("monitor-cmd").unwrap();
+    let out = tmp.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args([
+            "monitor",
+            "--law",
+            "coc",
+            "--records",
+            "synthetic",
+            "--stop-time",
+            "3",
+        ])
+        .arg("--fmus")
+        .arg(dist())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(stderr.contains("100 %"), "progress on stderr: {stderr}");
+    for f in [
+        "monitor.csv",
+        "response.csv",
+        "summary.md",
+        "frequencies.png",
+        "peak_drift.png",
+        "peak_accel.png",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
+    }
+    let csv = std::fs::read_to_string(out.join("monitor.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |n: &str| {
+        header
+            .iter()
+            .position(|h| *h == n)
+            .unwrap_or_else(|| panic!("{n}: {header:?}"))
+    };
+    let (t, f1, up) = (
+        col("time"),
+        col("bldg.f_tangent[1]"),
+        col("modal_id.updates"),
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    // one row per identifier update: t = 0, 0.1, …, 3.0
+    assert_eq!(rows.len(), 31);
+    for (k, r) in rows.iter().enumerate() {
+        assert!(
+            (r[t] - 0.1 * k as f64).abs() < 1e-9,
+            "row {k}: t = {}",
+            r[t]
+        );
+        assert_eq!(r[up], k as f64, "row {k}: one update per row");
+    }
+    // the truth is read: the frame's elastic first frequency (docs/building.md: 0.2617 Hz)
+    assert!((rows[0][f1] - 0.2617).abs() < 1e-4, "{}", rows[0][f1]);
+    // both runs, the same peaks
+    let resp = std::fs::read_to_string(out.join("response.csv")).unwrap();
+    let peaks: Vec<Vec<f64>> = resp
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(peaks.len(), 20);
+    for p in &peaks {
+        assert!(p[1] > 0.0 && p[2] > 0.0, "{p:?}");
+        assert_eq!(
+            (p[1], p[2]),
+            (p[3], p[4]),
+            "with and without the identifier"
+        );
+    }
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(summary.contains("bit-identical"), "{summary}");
+}
