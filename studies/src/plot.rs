@@ -44,7 +44,10 @@ pub struct Series {
 }
 
 fn bounds(series: &[Series]) -> (f64, f64, f64, f64) {
-    let pts = series.iter().flat_map(|s| s.points.iter());
+    let pts = series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .filter(|p| p.0.is_finite() && p.1.is_finite());
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     for &(x, y) in pts {
         x0 = x0.min(x);
@@ -57,13 +60,26 @@ fn bounds(series: &[Series]) -> (f64, f64, f64, f64) {
     (x0 - px, x1 + px, y0 - py, y1 + py)
 }
 
-/// Draw `series` as lines into a 1000×750 PNG; returns a note when drawn without text.
+/// Draw `series` as lines into a 1000×750 PNG, legend upper left; returns a note when drawn
+/// without text. A point with a non-finite coordinate breaks its line (a gap).
 pub fn loops_png(
     path: &Path,
     title: &str,
     x_label: &str,
     y_label: &str,
     series: &[Series],
+) -> Result<Option<String>, String> {
+    lines_png(path, title, x_label, y_label, series, SeriesLabelPosition::UpperLeft)
+}
+
+/// [`loops_png`] with the legend at `legend`.
+pub fn lines_png(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    legend: SeriesLabelPosition,
 ) -> Result<Option<String>, String> {
     let text = register_font();
     let root = BitMapBackend::new(path, (1000, 750)).into_drawing_area();
@@ -97,11 +113,19 @@ pub fn loops_png(
     }
     for (i, s) in series.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
+        let pieces: Vec<&[(f64, f64)]> = s
+            .points
+            .split(|p| !(p.0.is_finite() && p.1.is_finite()))
+            .filter(|p| !p.is_empty())
+            .collect();
+        for piece in pieces.iter().skip(1) {
+            chart
+                .draw_series(LineSeries::new(piece.iter().copied(), color.stroke_width(2)))
+                .map_err(|x| e(&x))?;
+        }
+        let first = pieces.first().copied().unwrap_or(&[]);
         let drawn = chart
-            .draw_series(LineSeries::new(
-                s.points.iter().copied(),
-                color.stroke_width(2),
-            ))
+            .draw_series(LineSeries::new(first.iter().copied(), color.stroke_width(2)))
             .map_err(|x| e(&x))?;
         if text {
             drawn.label(s.label.clone()).legend(move |(x, y)| {
@@ -112,7 +136,7 @@ pub fn loops_png(
     if text {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
+            .position(legend)
             .label_font(("sans-serif", 18))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)

@@ -6,7 +6,8 @@
 
 use super::closed_loop::{differences, MonitorCase, Pair, RunResult, K};
 use crate::evaluation::STOREY_HEIGHTS;
-use crate::plot::{loops_png, Series};
+use crate::plot::{lines_png, loops_png, Series};
+use plotters::prelude::SeriesLabelPosition;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -88,16 +89,17 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
         });
         fs.push(Series {
             label: format!("f{k} estimate"),
+            // not identified: a gap
             points: rows
                 .iter()
-                .filter(|&&r| ok[r] != 0.0)
-                .map(|&r| (t(r), est[r]))
+                .map(|&r| (t(r), if ok[r] != 0.0 { est[r] } else { f64::NAN }))
                 .collect(),
         });
     }
     let title = format!("{}: {} modal frequencies", mc.system.name(), mc.case.id);
     let f = out.join("frequencies.png");
-    notes.extend(loops_png(&f, &title, "time [s]", "frequency [Hz]", &fs)?);
+    let mid = SeriesLabelPosition::MiddleRight;
+    notes.extend(lines_png(&f, &title, "time [s]", "frequency [Hz]", &fs, mid)?);
     files.push(f);
     let same = p.plain.as_ref().is_some_and(|b| {
         differences(&m.series, &b.series, &p.response)
