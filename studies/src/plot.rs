@@ -69,7 +69,14 @@ pub fn loops_png(
     y_label: &str,
     series: &[Series],
 ) -> Result<Option<String>, String> {
-    lines_png(path, title, x_label, y_label, series, SeriesLabelPosition::UpperLeft)
+    lines_png(
+        path,
+        title,
+        x_label,
+        y_label,
+        series,
+        SeriesLabelPosition::UpperLeft,
+    )
 }
 
 /// [`loops_png`] with the legend at `legend`.
@@ -120,12 +127,18 @@ pub fn lines_png(
             .collect();
         for piece in pieces.iter().skip(1) {
             chart
-                .draw_series(LineSeries::new(piece.iter().copied(), color.stroke_width(2)))
+                .draw_series(LineSeries::new(
+                    piece.iter().copied(),
+                    color.stroke_width(2),
+                ))
                 .map_err(|x| e(&x))?;
         }
         let first = pieces.first().copied().unwrap_or(&[]);
         let drawn = chart
-            .draw_series(LineSeries::new(first.iter().copied(), color.stroke_width(2)))
+            .draw_series(LineSeries::new(
+                first.iter().copied(),
+                color.stroke_width(2),
+            ))
             .map_err(|x| e(&x))?;
         if text {
             drawn.label(s.label.clone()).legend(move |(x, y)| {

@@ -5,6 +5,7 @@
 //! `peak_accel.png` and, when the identifier has alarm outputs, `alarm.png`.
 
 use super::closed_loop::{differences, MonitorCase, Pair, RunResult, K};
+use crate::benchmark::monitored::Sensors;
 use crate::evaluation::STOREY_HEIGHTS;
 use crate::plot::{lines_png, loops_png, Series};
 use plotters::prelude::SeriesLabelPosition;
@@ -99,7 +100,14 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
     let title = format!("{}: {} modal frequencies", mc.system.name(), mc.case.id);
     let f = out.join("frequencies.png");
     let mid = SeriesLabelPosition::MiddleRight;
-    notes.extend(lines_png(&f, &title, "time [s]", "frequency [Hz]", &fs, mid)?);
+    notes.extend(lines_png(
+        &f,
+        &title,
+        "time [s]",
+        "frequency [Hz]",
+        &fs,
+        mid,
+    )?);
     files.push(f);
     let same = p.plain.as_ref().is_some_and(|b| {
         differences(&m.series, &b.series, &p.response)
@@ -149,12 +157,29 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
         )?);
         files.push(f);
     }
+    let command = format!(
+        "cosim monitor --law {}{} --records {} --case {}{}",
+        mc.system.variant.name(),
+        if mc.system.monitor == Some(Sensors::AllFloors) {
+            " --all-floors"
+        } else {
+            ""
+        },
+        if mc.records.is_some() {
+            "DIR"
+        } else {
+            "synthetic"
+        },
+        mc.case.id,
+        mc.stop_time
+            .map(|t| format!(" --stop-time {t}"))
+            .unwrap_or_default()
+    );
     let mut summary = format!(
-        "# Monitoring: {} on {}\n\nMade by `cosim monitor` ({} exchange, h = {} s); truth read every {} base steps.\n\n",
+        "# Monitoring: {} on {}\n\nMade by `{command}` (iterated Gauss–Seidel exchange, h = {} s); the frame's truth read every {} base steps (the identifier's rate).\n\n",
         mc.system.name(),
         mc.case.id,
-        "iterated Gauss–Seidel",
-        m.simulated / m.steps.max(1) as f64,
+        crate::benchmark::systems::DEFAULT_COUPLING_STEP,
         p.every
     );
     if p.alarms {
