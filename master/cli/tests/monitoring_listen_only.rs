@@ -4,11 +4,11 @@
 //! frame–damper sweeps (its outputs feed nothing, so it holds no coupling variable), and the
 //! control response — every drift and acceleration of the frame, the damper forces and the
 //! controller's voltages — is bit for bit that of the system without it, with the same
-//! sweeps. The committed examples under examples/monitoring/ are what `cosim export
+//! sweeps; under plain Gauss–Seidel and Jacobi too. The committed examples under examples/monitoring/ are what `cosim export
 //! --ssd-only` writes and run as the built-in systems. Needs the packed FMUs in dist/
 //! (`target/release/cosim pack --out dist`).
 
-use cosim_master::algorithm::{Execution, RunConfig, RunStats};
+use cosim_master::algorithm::{Algorithm, Execution, RunConfig, RunStats};
 use cosim_master::archive::TempDir;
 use cosim_master::observer::{CsvObserver, TimeSeries};
 use cosim_studies::benchmark::export::{builtin_spec, export_builtin};
@@ -23,9 +23,17 @@ use common::{dist, root};
 /// The committed monitored examples.
 const EXAMPLES: [&str; 2] = ["coc-monitored", "coc-monitored-all-floors"];
 
-fn run(name: &str, stop: f64, record: &[String]) -> (TimeSeries, RunStats, Vec<String>) {
+fn run(
+    name: &str,
+    stop: f64,
+    record: &[String],
+    algorithm: Option<Algorithm>,
+) -> (TimeSeries, RunStats, Vec<String>) {
     let spec = builtin_spec(name, &dist()).unwrap();
     let mut cfg = RunConfig::from_spec(&spec).unwrap();
+    if let Some(a) = algorithm {
+        cfg = cfg.algorithm(a);
+    }
     cfg.stop = stop;
     let ex = Execution::new(&spec, cfg).unwrap();
     let order = ex.order().iter().map(|s| s.to_string()).collect();
@@ -39,25 +47,37 @@ fn the_identifier_changes_no_bit_of_the_control_response() {
     let plain_spec = builtin_spec("coc", &dist()).unwrap();
     let response = response_names(&plain_spec);
     assert!(response.len() > 60, "{response:?}");
-    let (plain, plain_stats, plain_order) = run("coc", 3.0, &response);
+    // the systems' exchange (iterated Gauss–Seidel), then plain Gauss–Seidel and Jacobi
+    for algorithm in [None, Some(Algorithm::GaussSeidel), Some(Algorithm::Jacobi)] {
+        listen_only(&response, algorithm);
+    }
+}
+
+fn listen_only(response: &[String], algorithm: Option<Algorithm>) {
+    let (plain, plain_stats, plain_order) = run("coc", 3.0, response, algorithm);
     for name in EXAMPLES {
-        let mut record = response.clone();
+        let mut record = response.to_vec();
         record.extend(
             ["updates", "f_est[1]", "rms_a"]
                 .iter()
                 .map(|v| format!("{IDENTIFIER}.{v}")),
         );
-        let (mon, stats, order) = run(name, 3.0, &record);
-        // stepped last, the others in the same order
-        assert_eq!(order.last().map(String::as_str), Some(IDENTIFIER), "{name}");
-        assert_eq!(order[..order.len() - 1], plain_order[..], "{name}");
+        let (mon, stats, order) = run(name, 3.0, &record, algorithm);
+        let name = format!("{name} ({algorithm:?})");
+        if algorithm != Some(Algorithm::Jacobi) {
+            // stepped last, the others in the same order
+            assert_eq!(order.last().map(String::as_str), Some(IDENTIFIER), "{name}");
+            assert_eq!(order[..order.len() - 1], plain_order[..], "{name}");
+        }
         // the same sweeps
         assert_eq!(stats.iteration, plain_stats.iteration, "{name}");
-        assert!(
-            stats.iteration.sweeps > stats.iteration.steps,
-            "{name}: it iterates"
-        );
-        for n in &response {
+        if algorithm.is_none() {
+            assert!(
+                stats.iteration.sweeps > stats.iteration.steps,
+                "{name}: it iterates"
+            );
+        }
+        for n in response {
             let (a, b) = (mon.get(n).unwrap(), plain.get(n).unwrap());
             assert_eq!(a.len(), b.len());
             let same = a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
