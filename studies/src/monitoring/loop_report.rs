@@ -138,23 +138,13 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
             });
         }
         let f = out.join(name);
-        let title = format!(
-            "{}: {} {what}{}",
-            mc.system.name(),
-            mc.case.id,
-            if same {
-                " (the two runs are bit-identical)"
-            } else {
-                ""
-            }
-        );
-        notes.extend(loops_png(
-            &f,
-            &title,
-            &format!("{what} {unit}"),
-            "storey",
-            &s,
-        )?);
+        let title = format!("{}: {} {what}", mc.system.name(), mc.case.id);
+        if same {
+            // the curves coincide: the legend says so
+            s[1].label = "without the identifier (bit-identical)".into();
+        }
+        let (x, right) = (format!("{what} {unit}"), SeriesLabelPosition::UpperRight);
+        notes.extend(lines_png(&f, &title, &x, "storey", &s, right)?);
         files.push(f);
     }
     let command = format!(
