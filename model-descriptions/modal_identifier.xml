@@ -155,43 +155,46 @@
       <Real unit="Hz" start="1.83849" min="0.0"/></ScalarVariable>
     <!-- 52 --><ScalarVariable name="baseline_f[5]" valueReference="205" causality="parameter" variability="fixed" initial="exact" description="Intact lateral frequency 5 for mode tracking (ascending; default the benchmark frame's elastic f5)">
       <Real unit="Hz" start="2.42011" min="0.0"/></ScalarVariable>
-    <!-- 53 --><ScalarVariable name="noise_rms" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="RMS of white Gaussian noise added inside to every read a_meas channel (0: none)">
+    <!-- 53 --><ScalarVariable name="f_min" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Physical-mode filter: lowest frequency kept (also the lower edge of mode 1's tracking band)">
+      <Real unit="Hz" start="0.05" min="0.0"/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="f_max" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="Physical-mode filter: highest frequency kept (also the upper edge of the last baseline_f's band); above baseline_f[5]">
+      <Real unit="Hz" start="2.5" min="0.0"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="zeta_max" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Physical-mode filter: poles with damping ratio at or above this are not modes">
+      <Real start="0.25" min="0.0" max="1.0"/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="noise_rms" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="RMS of white Gaussian noise added inside to every read a_meas channel (0: none)">
       <Real unit="m/s2" start="0.0" min="0.0"/></ScalarVariable>
-    <!-- 54 --><ScalarVariable name="ag_noise_rms" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="RMS of white Gaussian noise added inside to ag (0: none)">
+    <!-- 57 --><ScalarVariable name="ag_noise_rms" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="RMS of white Gaussian noise added inside to ag (0: none)">
       <Real unit="m/s2" start="0.0" min="0.0"/></ScalarVariable>
-    <!-- 55 --><ScalarVariable name="seed" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Seed of the internal noise">
+    <!-- 58 --><ScalarVariable name="seed" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Seed of the internal noise">
       <Integer start="1" min="0" max="2147483647"/></ScalarVariable>
-    <!-- 56 --><ScalarVariable name="input_timing" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="When the inputs set before fmi2DoStep(t, h) were sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later)">
+    <!-- 59 --><ScalarVariable name="input_timing" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="When the inputs set before fmi2DoStep(t, h) were sampled: 0 at t (Jacobi exchange), 1 at t + h (Gauss-Seidel with the identifier after the structure; used one step later)">
       <Integer start="0" min="0" max="1"/></ScalarVariable>
-    <!-- 57 --><ScalarVariable name="f_est[1]" valueReference="301" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 1 (0 while not identified)">
+    <!-- 60 --><ScalarVariable name="f_est[1]" valueReference="301" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 1 (0 while not identified)">
       <Real unit="Hz"/></ScalarVariable>
-    <!-- 58 --><ScalarVariable name="f_est[2]" valueReference="302" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 2 (0 while not identified)">
+    <!-- 61 --><ScalarVariable name="f_est[2]" valueReference="302" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 2 (0 while not identified)">
       <Real unit="Hz"/></ScalarVariable>
-    <!-- 59 --><ScalarVariable name="f_est[3]" valueReference="303" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 3 (0 while not identified)">
+    <!-- 62 --><ScalarVariable name="f_est[3]" valueReference="303" causality="output" variability="discrete" initial="calculated" description="Identified frequency of lateral mode 3 (0 while not identified)">
       <Real unit="Hz"/></ScalarVariable>
-    <!-- 60 --><ScalarVariable name="zeta_est[1]" valueReference="401" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 1 (0 while not identified)">
+    <!-- 63 --><ScalarVariable name="zeta_est[1]" valueReference="401" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 1 (0 while not identified)">
       <Real/></ScalarVariable>
-    <!-- 61 --><ScalarVariable name="zeta_est[2]" valueReference="402" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 2 (0 while not identified)">
+    <!-- 64 --><ScalarVariable name="zeta_est[2]" valueReference="402" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 2 (0 while not identified)">
       <Real/></ScalarVariable>
-    <!-- 62 --><ScalarVariable name="zeta_est[3]" valueReference="403" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 3 (0 while not identified)">
+    <!-- 65 --><ScalarVariable name="zeta_est[3]" valueReference="403" causality="output" variability="discrete" initial="calculated" description="Identified damping ratio of lateral mode 3 (0 while not identified)">
       <Real/></ScalarVariable>
-    <!-- 63 --><ScalarVariable name="identified[1]" valueReference="301" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 1">
+    <!-- 66 --><ScalarVariable name="identified[1]" valueReference="301" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 1">
       <Boolean/></ScalarVariable>
-    <!-- 64 --><ScalarVariable name="identified[2]" valueReference="302" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 2">
+    <!-- 67 --><ScalarVariable name="identified[2]" valueReference="302" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 2">
       <Boolean/></ScalarVariable>
-    <!-- 65 --><ScalarVariable name="identified[3]" valueReference="303" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 3">
+    <!-- 68 --><ScalarVariable name="identified[3]" valueReference="303" causality="output" variability="discrete" initial="calculated" description="True when the last identifier update found a physical pole in the tracking band of mode 3">
       <Boolean/></ScalarVariable>
-    <!-- 66 --><ScalarVariable name="updates" valueReference="4" causality="output" variability="discrete" initial="calculated" description="Identifier updates (RLS steps) so far">
+    <!-- 69 --><ScalarVariable name="updates" valueReference="4" causality="output" variability="discrete" initial="calculated" description="Identifier updates (RLS steps) so far">
       <Integer/></ScalarVariable>
-    <!-- 67 --><ScalarVariable name="rms_a" valueReference="7" causality="output" variability="discrete" initial="calculated" description="RMS of the read floor channels (noise included) over the samples of the last identifier update (0 before the first)">
+    <!-- 70 --><ScalarVariable name="rms_a" valueReference="7" causality="output" variability="discrete" initial="calculated" description="RMS of the read floor channels (noise included) over the samples of the last identifier update (0 before the first)">
       <Real unit="m/s2"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
@@ -200,11 +203,11 @@
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
@@ -213,6 +216,9 @@
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

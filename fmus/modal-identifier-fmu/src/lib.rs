@@ -7,7 +7,8 @@
 //! `fmi2ExitInitializationMode`, where the identifier is built; a bad combination is an
 //! fmi2Error there with a message naming the parameter (no floor with `sensor[i]`, `lambda`
 //! outside (0, 1], `delta` ≤ 0, `cutoff` at or above the Nyquist frequency 1/(2
-//! `sample_period`), `baseline_f` not ascending and positive, `input_timing` not 0/1).
+//! `sample_period`), `baseline_f` not ascending and positive or not strictly inside
+//! (`f_min`, `f_max`), `zeta_max` ≤ 0, `input_timing` not 0/1).
 //! `decimation`, `order` and the other bounds of the table are enforced when they are set.
 //!
 //! Discrete, sampled: the identifier samples at `t0 + n·sample_period` (t0 the experiment's
@@ -57,7 +58,7 @@ struct Sample {
 /// The parameters, as set.
 #[derive(Debug, Clone, Copy)]
 struct Params {
-    /// Real parameters `sample_period` … `ag_noise_rms` (value references 1…6).
+    /// Real parameters with value references 1…10 (slot 7, the output `rms_a`, unused).
     reals: [f64; N_REAL],
     /// Integer parameters `decimation`, `order`, `seed`, `input_timing`.
     ints: [i32; vr::N_INT_PARAMS],
@@ -120,7 +121,21 @@ impl Params {
                 "baseline_f = {b:?} Hz must be positive and strictly ascending"
             )));
         }
+        let (f_min, f_max) = (self.real(vr::F_MIN), self.real(vr::F_MAX));
+        if !(f_min < b[0] && b[N_BASELINE - 1] < f_max) {
+            return Err(err(format!(
+                "the mode filter's band f_min = {f_min} Hz … f_max = {f_max} Hz must hold \
+                 baseline_f = {b:?} Hz inside"
+            )));
+        }
+        let zeta_max = self.real(vr::ZETA_MAX);
+        if zeta_max <= 0.0 {
+            return Err(err(format!("zeta_max = {zeta_max} must be > 0")));
+        }
         let mut c = Config::chosen(outputs, b);
+        c.filter.f_min = f_min;
+        c.filter.f_max = f_max;
+        c.filter.zeta_max = zeta_max;
         c.dt_in = dt;
         c.ratio = ratio as usize;
         c.cutoff = cutoff;
@@ -189,7 +204,7 @@ impl ModalIdentifierFmu {
     }
 
     fn real_param_mut(&mut self, v: ValueRef) -> Option<&mut f64> {
-        if (vr::SAMPLE_PERIOD..=vr::LAST_REAL_PARAM).contains(&v) {
+        if (vr::SAMPLE_PERIOD..=vr::LAST_REAL_PARAM).contains(&v) && v != vr::RMS_A {
             return Some(&mut self.par.reals[(v - vr::SAMPLE_PERIOD) as usize]);
         }
         index(v, vr::BASELINE_F, N_BASELINE).map(|k| &mut self.par.baseline[k])

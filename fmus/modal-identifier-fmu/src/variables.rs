@@ -3,7 +3,8 @@
 //!
 //! Value references (per type, FMI 2.0 §2.2.7), floors i = 1…20, modes k:
 //! - Real: input `ag` 0; parameters `sample_period` 1, `cutoff` 2, `lambda` 3, `delta` 4,
-//!   `noise_rms` 5, `ag_noise_rms` 6; output `rms_a` 7; inputs `a_meas[i]` 100+i;
+//!   `noise_rms` 5, `ag_noise_rms` 6; output `rms_a` 7; parameters `f_min` 8, `f_max` 9,
+//!   `zeta_max` 10 (the physical-mode filter); inputs `a_meas[i]` 100+i;
 //!   parameters `baseline_f[k]` 200+k (k = 1…5); outputs `f_est[k]` 300+k,
 //!   `zeta_est[k]` 400+k (k = 1…3).
 //! - Integer: parameters `decimation` 0, `order` 1, `seed` 2, `input_timing` 3; output
@@ -30,12 +31,16 @@ pub const DELTA: ValueRef = 4;
 pub const NOISE_RMS: ValueRef = 5;
 pub const AG_NOISE_RMS: ValueRef = 6;
 pub const RMS_A: ValueRef = 7;
+pub const F_MIN: ValueRef = 8;
+pub const F_MAX: ValueRef = 9;
+pub const ZETA_MAX: ValueRef = 10;
 pub const A_MEAS: ValueRef = 100;
 pub const BASELINE_F: ValueRef = 200;
 pub const F_EST: ValueRef = 300;
 pub const ZETA_EST: ValueRef = 400;
-/// Real parameters with scalar value references `SAMPLE_PERIOD..=LAST_REAL_PARAM`.
-pub const LAST_REAL_PARAM: ValueRef = AG_NOISE_RMS;
+/// Real parameters with scalar value references `SAMPLE_PERIOD..=LAST_REAL_PARAM` (but the
+/// output `RMS_A`).
+pub const LAST_REAL_PARAM: ValueRef = ZETA_MAX;
 
 // Integer
 pub const DECIMATION: ValueRef = 0;
@@ -72,6 +77,9 @@ macro_rules! table {
             VariableSpec::real_parameter("lambda", LAMBDA, 0.99, "", "RLS forgetting factor per identifier update, in (0, 1] (memory r * sample_period / (1 - lambda))").with_min(0.0).with_max(1.0),
             VariableSpec::real_parameter("delta", DELTA, 1e3, "", "RLS initial covariance P0 = delta I (also the trace bound delta n)").with_min(0.0),
             $(VariableSpec::real_parameter(concat!("baseline_f[", $b, "]"), BASELINE_F + $b, BASELINE_DEFAULT[$b - 1], "Hz", concat!("Intact lateral frequency ", $b, " for mode tracking (ascending; default the benchmark frame's elastic f", $b, ")")).with_min(0.0),)*
+            VariableSpec::real_parameter("f_min", F_MIN, 0.05, "Hz", "Physical-mode filter: lowest frequency kept (also the lower edge of mode 1's tracking band)").with_min(0.0),
+            VariableSpec::real_parameter("f_max", F_MAX, 2.5, "Hz", "Physical-mode filter: highest frequency kept (also the upper edge of the last baseline_f's band); above baseline_f[5]").with_min(0.0),
+            VariableSpec::real_parameter("zeta_max", ZETA_MAX, 0.25, "", "Physical-mode filter: poles with damping ratio at or above this are not modes").with_min(0.0).with_max(1.0),
             VariableSpec::real_parameter("noise_rms", NOISE_RMS, 0.0, "m/s2", "RMS of white Gaussian noise added inside to every read a_meas channel (0: none)").with_min(0.0),
             VariableSpec::real_parameter("ag_noise_rms", AG_NOISE_RMS, 0.0, "m/s2", "RMS of white Gaussian noise added inside to ag (0: none)").with_min(0.0),
             VariableSpec::integer_parameter("seed", SEED, 1, "Seed of the internal noise").with_min(0.0).with_max(2147483647.0),

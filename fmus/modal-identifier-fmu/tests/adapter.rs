@@ -302,3 +302,41 @@ fn absurd_inputs_neither_fail_nor_give_non_finite_modes() {
     }
     assert_eq!(m.get_integer(vr::UPDATES).unwrap(), 100);
 }
+
+#[test]
+fn the_mode_filter_parameters_reach_the_identifier() {
+    let samples = two_mode_samples(4000, 19);
+    let mut m = new_fmu(&[("f_min", 0.1), ("f_max", 3.0), ("zeta_max", 0.1)]);
+    m.exit_initialization().unwrap();
+    let mut c = Config::chosen(10, &vr::BASELINE_DEFAULT);
+    (c.filter.f_min, c.filter.f_max, c.filter.zeta_max) = (0.1, 3.0, 0.1);
+    let mut id = Identifier::new(c).unwrap();
+    let mut y = [0.0; 10];
+    let mut found = 0;
+    for (k, s) in samples.iter().enumerate() {
+        set_sample(&mut m, s);
+        m.do_step(k as f64 * DT, DT).unwrap();
+        for (j, v) in y.iter_mut().enumerate() {
+            *v = s.a[2 * j + 1];
+        }
+        id.push(s.ag, &y);
+        for j in 0..3u32 {
+            let f = id.frequency(j as usize);
+            let want = if f.is_nan() { 0.0 } else { f };
+            assert_eq!(m.get_real(vr::F_EST + j + 1).unwrap(), want, "sample {k}");
+            found += usize::from(!f.is_nan());
+        }
+    }
+    assert!(found > 100);
+    // a damping bound below the structure's ζ leaves nothing identified
+    let mut m = new_fmu(&[("zeta_max", 0.001)]);
+    m.exit_initialization().unwrap();
+    for (k, s) in samples.iter().enumerate() {
+        set_sample(&mut m, s);
+        m.do_step(k as f64 * DT, DT).unwrap();
+        assert!(
+            !m.get_boolean(vr::IDENTIFIED + 1).unwrap()
+                && !m.get_boolean(vr::IDENTIFIED + 2).unwrap()
+        );
+    }
+}

@@ -72,6 +72,9 @@ fn bad_parameters_fail_at_initialisation_with_a_message() {
             vec![(Real, vr::BASELINE_F + 3, Value::Real(0.5))],
             "strictly ascending",
         ),
+        (vec![(Real, vr::F_MAX, Value::Real(2.0))], "must hold"),
+        (vec![(Real, vr::F_MIN, Value::Real(0.3))], "must hold"),
+        (vec![(Real, vr::ZETA_MAX, Value::Real(0.0))], "zeta_max = 0"),
         (
             vec![
                 (Integer, vr::INPUT_TIMING, Value::Integer(1)),
