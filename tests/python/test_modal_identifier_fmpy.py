@@ -14,7 +14,8 @@ damping are those of the structure (f within 3 %, zeta within 0.02), the third m
 identified (two sensors, order 2: four poles, two modes); `updates` counts one update per 20
 samples; and `input_timing` = 1 with the inputs one step later gives the outputs of
 `input_timing` = 0 (the series starts at rest, so the first sample, which input_timing 1 takes
-from initialisation, is the same).
+from initialisation, is the same); a rollback by fmpy's FMU-state bindings is bit-identical,
+and serialisation (not declared) is refused.
 """
 
 from __future__ import annotations
@@ -164,3 +165,52 @@ def test_the_structures_modes_are_identified(runs):
     # one update per decimation (20) samples; rms_a moves with the response
     assert int(r["updates"][-1]) == round(STOP / H) // 20
     assert float(np.max(r["rms_a"])) > 0.0
+
+
+def test_rollback_through_fmpy_is_bit_identical_and_serialisation_is_refused(modal_identifier_fmu, tmp_path):
+    """fmpy's own bindings of fmi2GetFMUstate/fmi2SetFMUstate: a state taken after 1000 steps,
+    then 1000 steps recorded, the state set and the same steps again give the same bits; the
+    FMU declares no serialisation and refuses it with fmi2Error."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(modal_identifier_fmu))
+    assert md.coSimulation.canGetAndSetFMUstate and not md.coSimulation.canSerializeFMUstate
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    ag, floors = two_mode_series(2001, seed=29, sensors=range(2, 21, 2))
+    slave = FMU2Slave(
+        guid=md.guid,
+        unzipDirectory=extract(str(modal_identifier_fmu), unzipdir=str(tmp_path / "fmu")),
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="rollback",
+    )
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    in_vrs = [vr["ag"]] + [vr[n] for n in floors]
+    reals = [vr[f"f_est[{k}]"] for k in (1, 2, 3)] + [vr[f"zeta_est[{k}]"] for k in (1, 2, 3)] + [vr["rms_a"]]
+
+    def steps(k0, n):
+        rows = []
+        for k in range(k0, k0 + n):
+            slave.setReal(in_vrs, [float(ag[k])] + [float(v[k]) for v in floors.values()])
+            slave.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+            rows.append(slave.getReal(reals) + [float(slave.getInteger([vr["updates"]])[0])])
+        return np.array(rows, dtype=np.float64)
+
+    steps(0, 1000)
+    state = slave.getFMUstate()
+    first = steps(1000, 1000)
+    assert np.ptp(first, axis=0).max() > 0, "the run after the state does not move"
+    slave.setFMUstate(state)
+    again = steps(1000, 1000)
+    diff = np.flatnonzero(first.view(np.uint64) != again.view(np.uint64))
+    assert diff.size == 0, f"rollback: {diff.size} values differ"
+    with pytest.raises(FMICallException) as refused:
+        slave.serializeFMUstate(state)
+    assert refused.value.status == 3, refused.value
+    slave.freeFMUstate(state)
+    slave.terminate()
+    slave.freeInstance()
