@@ -269,3 +269,171 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
     files.push(f);
     Ok((files, summary))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::benchmark::monitored::Builtin;
+    use crate::benchmark::Case;
+    use cosim_master::archive::TempDir;
+    use cosim_master::observer::TimeSeries;
+
+    /// A run of `n` base steps with the given columns: column j at step k is `f(j, k)`.
+    fn run(names: &[String], n: usize, f: impl Fn(&str, usize) -> f64) -> RunResult {
+        RunResult {
+            series: TimeSeries {
+                names: names.to_vec(),
+                time: (0..n).map(|k| 0.005 * k as f64).collect(),
+                values: names
+                    .iter()
+                    .map(|c| (0..n).map(|k| f(c, k)).collect())
+                    .collect(),
+            },
+            simulated: 0.005 * (n - 1) as f64,
+            wall: 1.0,
+            cpu: 0.5,
+            steps: n as u64 - 1,
+        }
+    }
+
+    fn pair(alarms: bool, differ: bool) -> (MonitorCase, Pair) {
+        let response: Vec<String> = ["d", "a"]
+            .iter()
+            .flat_map(|q| (1..=20).map(move |i| format!("bldg.{q}[{i}]")))
+            .collect();
+        let mut identifier: Vec<String> = Vec::new();
+        for k in 1..=K {
+            for v in ["f_est", "zeta_est", "identified"] {
+                identifier.push(format!("modal_id.{v}[{k}]"));
+            }
+        }
+        identifier.extend(["modal_id.updates".into(), "modal_id.rms_a".into()]);
+        if alarms {
+            identifier
+                .extend(super::super::closed_loop::ALARM_OUTPUTS.map(|a| format!("modal_id.{a}")));
+        }
+        let truth = super::super::closed_loop::truth_names();
+        let all: Vec<String> = response
+            .iter()
+            .chain(&identifier)
+            .chain(&truth)
+            .cloned()
+            .collect();
+        // drift of storey i peaks at i mm, acceleration at i m/s2; f_est[k] = k/4 Hz from
+        // step 40 on; the alarm rises at step 60
+        let value = |c: &str, k: usize| -> f64 {
+            let idx = |p: &str| {
+                c.strip_prefix(p)
+                    .and_then(|r| r.trim_end_matches(']').parse::<f64>().ok())
+            };
+            let s = (k as f64 * 0.3).sin();
+            if let Some(i) = idx("bldg.d[") {
+                1e-3 * i * s
+            } else if let Some(i) = idx("bldg.a[") {
+                i * s
+            } else if let Some(j) = idx("modal_id.f_est[") {
+                if k >= 40 {
+                    j / 4.0
+                } else {
+                    0.0
+                }
+            } else if c.starts_with("modal_id.identified") {
+                f64::from(u8::from(k >= 40))
+            } else if let Some(j) = idx("bldg.f_tangent[") {
+                j / 4.0 + 0.01
+            } else if c == "modal_id.alarm" {
+                f64::from(u8::from(k >= 60))
+            } else if c == "modal_id.alarm_time" {
+                if k >= 60 {
+                    0.3
+                } else {
+                    0.0
+                }
+            } else {
+                0.5
+            }
+        };
+        let mon = run(&all, 101, value);
+        let plain = run(&response, 101, |c, k| {
+            value(c, k) + if differ && k == 7 { 1e-9 } else { 0.0 }
+        });
+        let mc = MonitorCase {
+            system: Builtin::parse("coc-monitored").unwrap(),
+            case: Case {
+                id: "test-1.0".into(),
+                earthquake: "Test".into(),
+                file: String::new(),
+                scale: 1.0,
+            },
+            records: None,
+            stop_time: None,
+            progress: false,
+        };
+        let p = Pair {
+            monitored: mon,
+            plain: Some(plain),
+            response,
+            identifier,
+            alarms,
+            truth,
+            every: 20,
+        };
+        (mc, p)
+    }
+
+    #[test]
+    fn files_rows_at_the_identifiers_rate_and_the_alarm_panel_when_the_outputs_exist() {
+        let dir = TempDir::new("loop-report").unwrap();
+        for alarms in [false, true] {
+            let out = dir.path().join(format!("alarms-{alarms}"));
+            let (mc, p) = pair(alarms, false);
+            let (files, summary) = write(&mc, &p, &out).unwrap();
+            assert_eq!(out.join("alarm.png").is_file(), alarms);
+            assert_eq!(files.len(), 6 + usize::from(alarms));
+            let csv = std::fs::read_to_string(out.join("monitor.csv")).unwrap();
+            // steps 0, 20, …, 100
+            assert_eq!(csv.lines().count(), 1 + 6, "{csv}");
+            assert_eq!(
+                csv.lines().next().unwrap().contains("modal_id.alarm_mode"),
+                alarms
+            );
+            let resp = std::fs::read_to_string(out.join("response.csv")).unwrap();
+            let row20: Vec<f64> = resp
+                .lines()
+                .nth(20)
+                .unwrap()
+                .split(',')
+                .map(|x| x.parse().unwrap())
+                .collect();
+            // storey 20: peak drift 20 mm over its height, peak |a| 20·max|sin|
+            let peak = (0..101)
+                .map(|k| (k as f64 * 0.3).sin().abs())
+                .fold(0.0, f64::max);
+            assert!(
+                (row20[1] - 0.02 * peak / STOREY_HEIGHTS[19]).abs() < 1e-12,
+                "{row20:?}"
+            );
+            assert!((row20[2] - 20.0 * peak).abs() < 1e-12, "{row20:?}");
+            assert_eq!(row20[1..3], row20[3..5]);
+            assert!(summary.contains("bit-identical"), "{summary}");
+            // identified from step 40 on: 4 of the 6 rows; mean estimate 1/4 Hz for f1
+            assert!(
+                summary.contains("| f1 | 67 % | 0.2500 | 0.2600 |"),
+                "{summary}"
+            );
+            assert_eq!(summary.contains("Alarm at the end: 1"), alarms, "{summary}");
+            assert_eq!(
+                summary.contains("alarm timeline skipped"),
+                !alarms,
+                "{summary}"
+            );
+        }
+        // one sample off in the run without the identifier: reported
+        let (mc, p) = pair(false, true);
+        let (_, summary) = write(&mc, &p, &dir.path().join("differ")).unwrap();
+        assert!(
+            summary.contains("Listen-only FAILED: 40 of 40"),
+            "{summary}"
+        );
+    }
+}
