@@ -46,11 +46,11 @@
   <DefaultExperiment startTime="0" stopTime="20" stepSize="0.005"/>
 
   <ModelVariables>
-    <!-- 1 --><ScalarVariable name="ag" valueReference="0" causality="output" variability="continuous" initial="calculated" description="Ground acceleration scale*a(t) at the current communication point (linear between samples, 0 outside the record)">
+    <!-- 1 --><ScalarVariable name="ag" valueReference="0" causality="output" variability="continuous" initial="calculated" description="Ground acceleration scale*a(t - prelude) at the current communication point (linear between samples, 0 outside the record; the ambient noise before t = prelude)">
       <Real unit="m/s2"/></ScalarVariable>
     <!-- 2 --><ScalarVariable name="pga" valueReference="1" causality="calculatedParameter" variability="fixed" initial="calculated" description="Peak |ag| over the samples of the scaled record">
       <Real unit="m/s2"/></ScalarVariable>
-    <!-- 3 --><ScalarVariable name="record_end" valueReference="2" causality="calculatedParameter" variability="fixed" initial="calculated" description="Time of the last sample; ag = 0 after it">
+    <!-- 3 --><ScalarVariable name="record_end" valueReference="2" causality="calculatedParameter" variability="fixed" initial="calculated" description="Time of the record's last sample (prelude + its end); ag = 0 after it">
       <Real unit="s"/></ScalarVariable>
     <!-- 4 --><ScalarVariable name="record" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Path of a two-column 'time accel' text file or a PEER NGA .AT2 file; empty: the synthetic record">
       <String start=""/></ScalarVariable>
@@ -75,6 +75,14 @@
     <!-- 14 --><ScalarVariable name="synth_dt" valueReference="108" causality="parameter" variability="fixed" initial="exact" description="Synthetic: sample interval">
       <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
     <!-- 15 --><ScalarVariable name="seed" valueReference="0" causality="parameter" variability="fixed" initial="exact" description="Synthetic: seed of the white noise (same seed, same record)">
+      <Integer start="1" min="0"/></ScalarVariable>
+    <!-- 16 --><ScalarVariable name="prelude" valueReference="109" causality="parameter" variability="fixed" initial="exact" description="Seconds of ambient white ground noise before the record (the record starts at t = prelude; 0: none)">
+      <Real unit="s" start="0" min="0"/></ScalarVariable>
+    <!-- 17 --><ScalarVariable name="prelude_rms" valueReference="110" causality="parameter" variability="fixed" initial="exact" description="RMS of the prelude's white ground noise (not scaled by scale)">
+      <Real unit="m/s2" start="0.3" min="0"/></ScalarVariable>
+    <!-- 18 --><ScalarVariable name="prelude_dt" valueReference="111" causality="parameter" variability="fixed" initial="exact" description="Sample interval of the prelude's white noise">
+      <Real unit="s" start="0.005" min="1e-6"/></ScalarVariable>
+    <!-- 19 --><ScalarVariable name="prelude_seed" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Seed of the prelude's white noise">
       <Integer start="1" min="0"/></ScalarVariable>
   </ModelVariables>
 

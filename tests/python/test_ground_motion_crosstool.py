@@ -225,3 +225,36 @@ CHECKERS = {
 def test_checkers_find_no_problem(checker, ground_motion_fmu, cosim):
     problems = CHECKERS[checker](ground_motion_fmu)
     assert problems == [], f"{checker} on {ground_motion_fmu}:\n" + "\n".join(problems)
+
+
+def test_prelude_then_the_record(ground_motion_fmu, cosim, tmp_path, record_metric):
+    """`prelude` = 3 s of white noise (RMS 0.2 m/s2 at 5 ms), then the seeded synthetic record:
+    in every tool the rows from t = 3 s on equal the record without prelude 3 s earlier (to
+    1e-12 of its peak), the prelude's sample RMS is 0.2 within 10 % (600 samples: ±6 % at 2 sd),
+    record_end moves by 3 s, and the pga (of the record alone) stays."""
+    h, stop, prelude = 0.005, 8.0, 3.0
+    plain = {"seed": SEED}
+    params = {"seed": SEED, "prelude": prelude, "prelude_rms": 0.2, "prelude_seed": 4}
+    ref = helpers.fmpy_run(ground_motion_fmu, None, stop, h, OUTPUTS, params=plain)
+    runs = {
+        "cosim": helpers.cosim_run(ground_motion_fmu, None, tmp_path, stop + prelude, h, OUTPUTS, params=params),
+        "fmpy": helpers.fmpy_run(ground_motion_fmu, None, stop + prelude, h, OUTPUTS, params=params),
+        "libcosim": helpers.libcosim_run(
+            ground_motion_fmu, None, stop + prelude, h, OUTPUTS, params=params, integer_params={"seed", "prelude_seed"}
+        ),
+    }
+    peak = float(np.max(np.abs(ref["ag"])))
+    for tool, res in runs.items():
+        t, ag = res["time"], res["ag"]
+        after = t >= prelude - 1e-9
+        want = np.interp(t[after] - prelude, ref["time"], ref["ag"])
+        d = float(np.max(np.abs(ag[after] - want))) / peak
+        record_metric(f"prelude: {tool} record part vs the plain record", d)
+        assert d <= 1e-12, f"{tool}: after the prelude ag is not the record shifted by {prelude} s ({d:.3e} of the peak)"
+        noise = ag[t < prelude - 1e-9]
+        rms = float(np.sqrt(np.mean(noise**2)))
+        record_metric(f"prelude: {tool} noise RMS / 0.2", rms / 0.2)
+        assert len(noise) >= 590 and abs(rms / 0.2 - 1.0) < 0.10, f"{tool}: prelude RMS {rms:.4f} m/s2, expected 0.2"
+        assert abs(float(res["record_end"][-1]) - (20.0 + prelude)) < 1e-9, f"{tool}: record_end = {res['record_end'][-1]!r}"
+        assert abs(float(res["pga"][-1]) - TARGET_PGA) <= 1e-12 * TARGET_PGA, f"{tool}: pga = {res['pga'][-1]!r}"
+    np.testing.assert_array_equal(runs["cosim"]["ag"], runs["fmpy"]["ag"])

@@ -5,7 +5,8 @@
 //! The output `ag` at a communication point t is `scale · a(t)` (see the `ground-motion`
 //! crate docs: the value at the FMU's current time, i.e. at the end t_{k+1} of the step just
 //! taken, which the master then holds over the next step). A relative `record` path is
-//! relative to the importer's working directory.
+//! relative to the importer's working directory. With `prelude` = P > 0 the record starts at
+//! t = P after P seconds of seeded ambient white noise (`ground_motion::prelude`).
 
 pub mod variables;
 
@@ -18,12 +19,18 @@ use variables as vr;
 /// Parameters as set by the importer, the current time and the loaded motion.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct GroundMotionFmu {
-    reals: [f64; 9],
+    reals: [f64; 12],
     seed: i32,
+    #[serde(default = "one")]
+    prelude_seed: i32,
     record: String,
     units: String,
     t: f64,
     motion: Option<GroundMotion>,
+}
+
+fn one() -> i32 {
+    1
 }
 
 fn no(kind: &str, r: ValueRef) -> ModelError {
@@ -56,7 +63,16 @@ impl GroundMotionFmu {
                 self.units
             ))
         })?;
+        let prelude = ground_motion::Prelude {
+            seconds: self.p(vr::PRELUDE),
+            rms: self.p(vr::PRELUDE_RMS),
+            dt: self.p(vr::PRELUDE_DT),
+            seed: u64::try_from(self.prelude_seed).map_err(|_| {
+                ModelError::new(format!("prelude_seed = {} must be >= 0", self.prelude_seed))
+            })?,
+        };
         GroundMotion::load(&self.record, units, self.p(vr::SCALE), &self.synthetic())
+            .and_then(|m| m.with_prelude(&prelude))
             .map_err(ModelError::new)
     }
 
@@ -69,7 +85,7 @@ impl GroundMotionFmu {
     }
 
     fn param_index(r: ValueRef) -> Option<usize> {
-        (vr::SCALE..=vr::SYNTH_DT)
+        (vr::SCALE..=vr::PRELUDE_DT)
             .contains(&r)
             .then(|| (r - vr::SCALE) as usize)
     }
@@ -92,7 +108,7 @@ impl Fmi2Model for GroundMotionFmu {
     const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::SERDE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
-        let mut reals = [0.0; 9];
+        let mut reals = [0.0; 12];
         for s in vr::VARIABLES {
             if let (Some(i), fmi2_export::Start::Real(v), fmi2_export::ScalarType::Real) =
                 (Self::param_index(s.value_reference), s.start, s.scalar_type)
@@ -103,6 +119,7 @@ impl Fmi2Model for GroundMotionFmu {
         Ok(Self {
             reals,
             seed: 1,
+            prelude_seed: 1,
             record: String::new(),
             units: "auto".into(),
             t: 0.0,
@@ -129,7 +146,7 @@ impl Fmi2Model for GroundMotionFmu {
         match r {
             vr::AG => self.with_motion(|m| m.at(self.t)),
             vr::PGA => self.with_motion(GroundMotion::pga),
-            vr::END_TIME => self.with_motion(|m| m.record.end_time()),
+            vr::END_TIME => self.with_motion(GroundMotion::end_time),
             _ => Self::param_index(r)
                 .map(|i| self.reals[i])
                 .ok_or_else(|| no("Real", r)),
@@ -146,16 +163,21 @@ impl Fmi2Model for GroundMotionFmu {
     fn get_integer(&self, r: ValueRef) -> ModelResult<i32> {
         match r {
             vr::SEED => Ok(self.seed),
+            vr::PRELUDE_SEED => Ok(self.prelude_seed),
             _ => Err(no("Integer", r)),
         }
     }
 
     fn set_integer(&mut self, r: ValueRef, value: i32) -> ModelResult<()> {
-        if r != vr::SEED {
+        if r != vr::SEED && r != vr::PRELUDE_SEED {
             return Err(no("Integer", r));
         }
         self.fixed()?;
-        self.seed = value;
+        if r == vr::SEED {
+            self.seed = value;
+        } else {
+            self.prelude_seed = value;
+        }
         Ok(())
     }
 

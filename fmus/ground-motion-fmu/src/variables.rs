@@ -1,8 +1,8 @@
 //! The variable table of the `ground_motion` FMU, checked against
 //! `model-descriptions/ground_motion.xml` by `tests/contract.rs`.
 //!
-//! Numbering (per type): Real output 0, calculated parameters 1–2, parameters 100–108;
-//! Integer parameter 0; String parameters 0–1.
+//! Numbering (per type): Real output 0, calculated parameters 1–2, parameters 100–111;
+//! Integer parameters 0–1; String parameters 0–1.
 
 use fmi2_export::{Causality as C, Initial as I, Start, ValueRef, Variability as V, VariableSpec};
 
@@ -19,9 +19,13 @@ pub const ENV_T2: ValueRef = 105;
 pub const ENV_DECAY: ValueRef = 106;
 pub const TARGET_PGA: ValueRef = 107;
 pub const SYNTH_DT: ValueRef = 108;
+pub const PRELUDE: ValueRef = 109;
+pub const PRELUDE_RMS: ValueRef = 110;
+pub const PRELUDE_DT: ValueRef = 111;
 
-/// Integer.
+/// Integers.
 pub const SEED: ValueRef = 0;
+pub const PRELUDE_SEED: ValueRef = 1;
 /// Strings.
 pub const RECORD: ValueRef = 0;
 pub const UNITS: ValueRef = 1;
@@ -53,10 +57,10 @@ pub const VARIABLES: &[VariableSpec] = &[
         "ag",
         AG,
         "m/s2",
-        "Ground acceleration scale*a(t) at the current communication point (linear between samples, 0 outside the record)",
+        "Ground acceleration scale*a(t - prelude) at the current communication point (linear between samples, 0 outside the record; the ambient noise before t = prelude)",
     ),
     calc("pga", PGA, "m/s2", "Peak |ag| over the samples of the scaled record"),
-    calc("record_end", END_TIME, "s", "Time of the last sample; ag = 0 after it"),
+    calc("record_end", END_TIME, "s", "Time of the record's last sample (prelude + its end); ag = 0 after it"),
     VariableSpec::string_parameter("record", RECORD, "", "Path of a two-column 'time accel' text file or a PEER NGA .AT2 file; empty: the synthetic record"),
     VariableSpec::string_parameter("units", UNITS, "auto", "Unit of the file's values: auto (m/s2 for text, the header's for .AT2), m/s2, g (9.81 m/s2), cm/s2 or gal"),
     VariableSpec::real_parameter("scale", SCALE, 1.0, "", "Scale factor (intensity) applied to the record"),
@@ -79,4 +83,12 @@ pub const VARIABLES: &[VariableSpec] = &[
         "Synthetic: seed of the white noise (same seed, same record)",
     )
     .with_min(0.0),
+    VariableSpec::real_parameter("prelude", PRELUDE, 0.0, "s", "Seconds of ambient white ground noise before the record (the record starts at t = prelude; 0: none)")
+        .with_min(0.0),
+    VariableSpec::real_parameter("prelude_rms", PRELUDE_RMS, 0.3, "m/s2", "RMS of the prelude's white ground noise (not scaled by scale)")
+        .with_min(0.0),
+    VariableSpec::real_parameter("prelude_dt", PRELUDE_DT, 0.005, "s", "Sample interval of the prelude's white noise")
+        .with_min(1e-6),
+    VariableSpec::integer_parameter("prelude_seed", PRELUDE_SEED, 1, "Seed of the prelude's white noise")
+        .with_min(0.0),
 ];

@@ -4,7 +4,9 @@
 //! PGA). Plain Rust; the FMU is a thin adapter.
 //!
 //! - [`record`]: file formats, units (g = [`G`] = 9.81 m/s²), linear interpolation;
-//! - [`synthetic`]: the generator and its PRNG.
+//! - [`synthetic`]: the generator and its PRNG;
+//! - [`prelude`]: seeded ambient white noise played before the record (for monitoring runs,
+//!   whose identifier must have settled on the intact structure when the earthquake starts).
 //!
 //! # Output over a communication step
 //! The FMU's output `ag` at a communication point t is `scale · a(t)`, the record's value at
@@ -18,17 +20,24 @@
 // Index loops mirror the matrix formulas.
 #![allow(clippy::needless_range_loop)]
 
+pub mod prelude;
 pub mod record;
 pub mod synthetic;
 
+pub use prelude::Prelude;
 pub use record::{Record, RecordError, Units, G};
 pub use synthetic::{Rng, Synthetic};
 
-/// A ground motion: a record (from a file or generated) times a scale factor.
+/// A ground motion: a record (from a file or generated) times a scale factor, optionally
+/// after an ambient prelude ([`prelude`]).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GroundMotion {
     pub record: Record,
     pub scale: f64,
+    /// The prelude's noise on [0, P] (already in m/s², not scaled); `None`: the record
+    /// starts at t = 0.
+    #[serde(default)]
+    pub prelude: Option<Record>,
 }
 
 impl GroundMotion {
@@ -42,16 +51,47 @@ impl GroundMotion {
         } else {
             Record::read(path.trim(), units).map_err(|e| e.to_string())?
         };
-        Ok(Self { record, scale })
+        Ok(Self {
+            record,
+            scale,
+            prelude: None,
+        })
     }
 
-    /// `scale · a(t)`.
+    /// The same motion after the ambient prelude `p` (none when `p.seconds` = 0).
+    pub fn with_prelude(mut self, p: &Prelude) -> Result<Self, String> {
+        let r = p.record()?;
+        self.prelude = (!r.times.is_empty()).then_some(r);
+        Ok(self)
+    }
+
+    /// Length P of the prelude \[s\] (0 without one): the record's t = 0 is at t = P.
+    pub fn offset(&self) -> f64 {
+        self.prelude.as_ref().map_or(0.0, Record::end_time)
+    }
+
+    /// `prelude(t)` for t < P, else `scale · a(t − P)`.
     pub fn at(&self, t: f64) -> f64 {
-        self.scale * self.record.at(t)
+        match &self.prelude {
+            Some(p) if t < p.end_time() => p.at(t),
+            Some(p) => {
+                // t − P rounds: a point within 1e-9 s past the record's end is its end
+                let end = self.record.end_time();
+                let tr = t - p.end_time();
+                let tr = if tr > end && tr - end < 1e-9 { end } else { tr };
+                self.scale * self.record.at(tr)
+            }
+            None => self.scale * self.record.at(t),
+        }
     }
 
-    /// Peak |ag| over the samples, after scaling.
+    /// Peak |ag| over the samples of the scaled record (the prelude not counted).
     pub fn pga(&self) -> f64 {
         self.scale.abs() * self.record.pga()
+    }
+
+    /// Time of the record's last sample on the motion's clock (P + the record's end).
+    pub fn end_time(&self) -> f64 {
+        self.offset() + self.record.end_time()
     }
 }

@@ -151,6 +151,7 @@ fn benchmark_pgas_of_the_shared_records() {
         let found = GroundMotion {
             record: r,
             scale: 1.0,
+            prelude: None,
         }
         .pga();
         println!("{file}: N = {n}, dt = {dt}, PGA = {found:.5} m/s²");
@@ -165,6 +166,7 @@ fn benchmark_pgas_of_the_shared_records() {
     let pga = GroundMotion {
         record: kobe,
         scale: 0.99976,
+        prelude: None,
     }
     .pga();
     assert_eq!(format!("{pga:.3}"), "8.178");
@@ -188,4 +190,49 @@ fn resample_to_analysis_times() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("unsorted.txt") && e.contains("line 4"), "{e}");
+}
+
+#[test]
+fn a_prelude_shifts_the_record_and_keeps_its_values() {
+    // the record 0, 1, −2, 4 at 0, 0.02, 0.04, 0.06 s, scale 2, after a 1 s prelude
+    let rec = Record {
+        times: vec![0.0, 0.02, 0.04, 0.06],
+        values: vec![0.0, 1.0, -2.0, 4.0],
+    };
+    let plain = GroundMotion {
+        record: rec,
+        scale: 2.0,
+        prelude: None,
+    };
+    let p = ground_motion::Prelude {
+        seconds: 1.0,
+        rms: 0.25,
+        dt: 0.005,
+        seed: 9,
+    };
+    let gm = plain.clone().with_prelude(&p).unwrap();
+    assert_eq!(gm.offset(), 1.0);
+    assert_eq!(gm.end_time(), 1.06);
+    assert_eq!(gm.pga(), plain.pga());
+    for t in [0.0, 0.01, 0.02, 0.03, 0.05, 0.06, 0.07] {
+        // (1 + t) − 1 differs from t in the last bits: linear interpolation keeps that small
+        assert!((gm.at(1.0 + t) - plain.at(t)).abs() < 1e-12, "t = {t}");
+    }
+    // the noise: nonzero, bounded by a generous 6 σ, the seed reproduces it, another changes it
+    let noise: Vec<f64> = (0..200).map(|k| gm.at(k as f64 * 0.005)).collect();
+    assert!(noise.iter().any(|v| *v != 0.0));
+    assert!(noise.iter().all(|v| v.abs() < 6.0 * 0.25));
+    let again = plain.clone().with_prelude(&p).unwrap();
+    assert_eq!(again, gm);
+    let other = plain
+        .clone()
+        .with_prelude(&ground_motion::Prelude { seed: 10, ..p })
+        .unwrap();
+    assert_ne!(other.at(0.0), gm.at(0.0));
+    // no prelude: the motion itself
+    let none = plain
+        .clone()
+        .with_prelude(&ground_motion::Prelude { seconds: 0.0, ..p })
+        .unwrap();
+    assert_eq!(none, plain);
 }

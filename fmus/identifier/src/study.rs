@@ -26,7 +26,11 @@ pub fn el_centro(record: &std::path::Path, scale: f64) -> Result<GroundMotion, S
     let record = Record::read(text, Units::MPerS2).map_err(|e| {
         format!("El Centro record ({EL_CENTRO_FILE}, two columns `time accel` in m/s²): {e}")
     })?;
-    Ok(GroundMotion { record, scale })
+    Ok(GroundMotion {
+        record,
+        scale,
+        prelude: None,
+    })
 }
 
 /// Sampled response of a building.

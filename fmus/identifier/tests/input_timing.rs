@@ -16,7 +16,11 @@ const DT: f64 = 0.01;
 
 fn response(id: i32, scale: f64) -> Sampled {
     let record = Synthetic::default().generate().unwrap();
-    let gm = GroundMotion { record, scale };
+    let gm = GroundMotion {
+        record,
+        scale,
+        prelude: None,
+    };
     simulate((preset(id).unwrap().build)(), Some(&gm), DT, 15.0).unwrap()
 }
 
