@@ -88,3 +88,45 @@ fn monitor_writes_the_estimates_the_truth_at_0_1_s_and_both_responses() {
     let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
     assert!(summary.contains("bit-identical"), "{summary}");
 }
+
+#[test]
+fn with_a_prelude_the_times_are_from_the_records_start() {
+    let tmp = TempDir::new("monitor-prelude").unwrap();
+    let out = tmp.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args([
+            "monitor",
+            "--law",
+            "coc",
+            "--records",
+            "synthetic",
+            "--stop-time",
+            "1",
+        ])
+        .args(["--prelude", "1.5", "--no-baseline"])
+        .arg("--fmus")
+        .arg(dist())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("monitor.csv")).unwrap();
+    let times: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert!(csv.starts_with("time_from_record_start,"));
+    // 1.5 s of prelude and 1 s of the record at 0.1 s
+    assert_eq!(times.len(), 26);
+    assert!(
+        (times[0] + 1.5).abs() < 1e-9 && (times[25] - 1.0).abs() < 1e-9,
+        "{times:?}"
+    );
+    let summary = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(
+        summary.contains("--prelude 1.5") && !summary.contains("Listen-only"),
+        "{summary}"
+    );
+}

@@ -22,8 +22,10 @@ pub struct MonitorArgs {
     pub fmus: Option<PathBuf>,
     /// The identifier reads all 20 floors of the frame instead of the controller's sensors.
     pub all_floors: bool,
-    /// Stop before the record's end \[s\].
+    /// Stop before the record's end \[s\] (time of the record).
     pub stop_time: Option<f64>,
+    /// Seconds of ambient ground noise before the record (0: none).
+    pub prelude: f64,
     /// Skip the run without the identifier.
     pub no_baseline: bool,
     /// Run the two systems on two threads.
@@ -63,6 +65,7 @@ pub fn monitor(a: &MonitorArgs) -> Result<Vec<PathBuf>, String> {
         case,
         records,
         stop_time: a.stop_time,
+        prelude: a.prelude,
         progress: true,
     };
     let pair = run_pair(&mc, &dist.path, !a.no_baseline, a.parallel)?;

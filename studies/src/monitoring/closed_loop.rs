@@ -44,8 +44,11 @@ pub struct MonitorCase {
     pub case: Case,
     /// Records folder (None: the synthetic motion).
     pub records: Option<PathBuf>,
-    /// Stop earlier than the record's end \[s\].
+    /// Stop earlier than the record's end \[s\] (time of the record, after the prelude).
     pub stop_time: Option<f64>,
+    /// Seconds of ambient ground noise before the record (the ground motion's `prelude`;
+    /// 0: none), so that the identifier has settled when the record starts.
+    pub prelude: f64,
     /// Progress lines on stderr.
     pub progress: bool,
 }
@@ -163,7 +166,8 @@ pub fn identifier_every(s: &SystemSpec) -> Result<u64, String> {
         .ok_or(format!("decimation {n} must be ≥ 1"))
 }
 
-/// The case's record, scale and stop time set on `s`; returns the stop time.
+/// The case's record, scale, prelude and stop time set on `s`; returns the stop time
+/// (prelude + the record's end, or + `stop_time`).
 pub fn set_case(s: &mut SystemSpec, mc: &MonitorCase) -> Result<f64, String> {
     let end = match &mc.records {
         Some(dir) => {
@@ -182,7 +186,13 @@ pub fn set_case(s: &mut SystemSpec, mc: &MonitorCase) -> Result<f64, String> {
         }
     };
     s.param("gm", "scale", Value::Real(mc.case.scale));
-    let stop = mc.stop_time.map_or(end, |t| t.min(end));
+    if !(mc.prelude.is_finite() && mc.prelude >= 0.0) {
+        return Err(format!("the prelude {} s must be ≥ 0", mc.prelude));
+    }
+    if mc.prelude > 0.0 {
+        s.param("gm", "prelude", Value::Real(mc.prelude));
+    }
+    let stop = mc.prelude + mc.stop_time.map_or(end, |t| t.min(end));
     s.experiment.start = 0.0;
     s.experiment.stop = Some(stop);
     Ok(stop)

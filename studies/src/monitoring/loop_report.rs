@@ -48,13 +48,17 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
     let rows = rate_rows(m, p.every);
     let cols: Vec<&String> = p.identifier.iter().chain(&p.truth).collect();
     let data: Vec<&[f64]> = cols.iter().map(|n| col(m, n)).collect::<Result<_, _>>()?;
-    let mut csv = String::from("time");
+    let mut csv = String::from(if mc.prelude > 0.0 {
+        "time_from_record_start"
+    } else {
+        "time"
+    });
     for n in &cols {
         write!(csv, ",{n}").unwrap();
     }
     csv.push('\n');
     for &k in &rows {
-        write!(csv, "{}", m.series.time[k]).unwrap();
+        write!(csv, "{}", m.series.time[k] - mc.prelude).unwrap();
         for c in &data {
             write!(csv, ",{}", c[k]).unwrap();
         }
@@ -78,7 +82,8 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
     files.push(f);
     // plots
     let mut notes = Vec::new();
-    let t = |k: usize| m.series.time[k];
+    // time from the record's start (negative in the prelude)
+    let t = |k: usize| m.series.time[k] - mc.prelude;
     let mut fs = Vec::new();
     for k in 1..=K {
         let est = col(m, &format!("modal_id.f_est[{k}]"))?;
@@ -164,6 +169,11 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
         mc.stop_time
             .map(|t| format!(" --stop-time {t}"))
             .unwrap_or_default()
+            + &if mc.prelude > 0.0 {
+                format!(" --prelude {}", mc.prelude)
+            } else {
+                String::new()
+            }
     );
     let mut summary = format!(
         "# Monitoring: {} on {}\n\nMade by `{command}` (iterated Gauss–Seidel exchange, h = {} s); the frame's truth read every {} base steps (the identifier's rate).\n\n",
@@ -172,6 +182,14 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
         crate::benchmark::systems::DEFAULT_COUPLING_STEP,
         p.every
     );
+    if mc.prelude > 0.0 {
+        writeln!(
+            summary,
+            "{} s of ambient ground noise before the record (times from the record's start; the table below over the record only).\n",
+            mc.prelude
+        )
+        .unwrap();
+    }
     if p.alarms {
         let f = out.join("alarm.png");
         let a = col(m, "modal_id.alarm")?;
@@ -210,7 +228,8 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
     for n in notes {
         eprintln!("note: {n}");
     }
-    // summary
+    // summary: the record's rows (not the prelude)
+    let rows: Vec<usize> = rows.iter().copied().filter(|&r| t(r) >= -1e-9).collect();
     summary.push_str(
         "| mode | identified (of the identifier's updates) | mean estimate while identified [Hz] | mean truth then [Hz] | min truth [Hz] |\n|---|---|---|---|---|\n",
     );
@@ -367,6 +386,7 @@ mod tests {
             },
             records: None,
             stop_time: None,
+            prelude: 0.0,
             progress: false,
         };
         let p = Pair {

@@ -30,9 +30,15 @@ pub struct MonitorArgs {
     /// instead of the controller's measured accelerations of floors 2, 4, …, 20.
     #[arg(long)]
     pub all_floors: bool,
-    /// Stop before the record's end [s].
+    /// Stop before the record's end [s] (time of the record, after the prelude).
     #[arg(long)]
     pub stop_time: Option<f64>,
+    /// Seconds of ambient white ground noise before the record (the ground motion's
+    /// prelude, RMS 0.3 m/s2), so that the identifier has settled on the intact structure
+    /// when the record starts; times in the files are then from the record's start
+    /// (negative in the prelude). 0: the identifier starts cold with the record.
+    #[arg(long, default_value_t = 0.0)]
+    pub prelude: f64,
     /// Do not run the system without the identifier (no listen-only check, no comparison).
     #[arg(long)]
     pub no_baseline: bool,
@@ -51,6 +57,7 @@ pub fn run(a: MonitorArgs) -> Result<(), String> {
         fmus: a.fmus,
         all_floors: a.all_floors,
         stop_time: a.stop_time,
+        prelude: a.prelude,
         no_baseline: a.no_baseline,
         parallel: a.parallel,
     };
