@@ -33,9 +33,11 @@
 //! return to the elastic values after yielding; permanent damage (yielded hinges, residual
 //! drift) does not show in the frequencies.
 
+pub mod alarm;
 pub mod filter;
 pub mod identifier;
 pub mod modes;
 pub mod rls;
 
+pub use alarm::{AlarmConfig, AlarmState, FrequencyAlarm};
 pub use identifier::{Config, Identifier};

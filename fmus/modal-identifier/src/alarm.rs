@@ -1,0 +1,353 @@
+//! Damage alarm from the identified modal frequencies: a global stiffness-loss alarm with a
+//! hold rule, called once per identifier step.
+//!
+//! # Size and confidence
+//! For each monitored mode k (default: mode 2 only, docs/monitoring.md) with baseline
+//! frequency `f_ref,k`, the equivalent stiffness loss and its significance are
+//!
+//! ```text
+//! d_k = 1 − (f̂_k / f_ref,k)²          (f ∝ √k: the loss of the mode's modal stiffness)
+//! z_k = d_k / s_k                      s_k = max(s_min, sd of d_k over the baseline window)
+//! ```
+//!
+//! # Excitation gate
+//! The data *excite* while the running RMS of the measured floor accelerations,
+//! `a = √ms`, `ms ← ms + α (a_step² − ms)`, `α = min(1, Δt/T_g)`, is at least `a_min`:
+//! below it the estimates are driven by sensor noise. `a_step` is the RMS of the measured
+//! floor accelerations over the identifier step (the caller's `rms_a`).
+//!
+//! # Baseline
+//! The first `settle` seconds of excited steps with the mode identified let the identifier
+//! converge; the next `window` seconds of such steps are the baseline window: `f_ref,k` is
+//! the given baseline when > 0, else the mean of f̂_k over the window, and
+//! `s_k = √var(f̂_k²) / f_ref,k²`. Until the window is complete the mode cannot alarm. The
+//! structure must be intact during it (a loss before becomes the baseline).
+//!
+//! # Rule
+//! `C_k = d_k > d_min ∧ z_k > z_min`. A timer τ_k runs while `C_k` holds and the data
+//! excite; it is reset when `C_k` fails (or the mode is not identified) while the data
+//! excite, and held (neither runs nor resets) while they do not, so an unexcited stretch
+//! can never raise the alarm. When `τ_k ≥ T_hold` the alarm is raised and latched (until
+//! [`FrequencyAlarm::reset`]): `time` = the step it was raised, `mode` = k (1-based),
+//! `size` = the peak of `d_k` while `C_k` held from then on, `confidence` = `z_k` at that
+//! peak. The detection delay after a loss at t_d is `time − t_d`, the hold included.
+//!
+//! # Region
+//! A modal frequency is a property of the whole structure: the alarm is global
+//! (`region` = 0). Localising from the mode shapes at the sensor floors was not attempted
+//! (docs/monitoring.md says why).
+
+use crate::identifier::Identifier;
+
+/// Settings of the alarm (the FMU's parameters).
+#[derive(Debug, Clone, PartialEq)]
+pub struct AlarmConfig {
+    /// Monitored modes, 0-based indices of the identifier's tracked modes (1 = f2).
+    pub modes: Vec<usize>,
+    /// Size threshold `d_min` (equivalent stiffness loss) \[-\].
+    pub threshold: f64,
+    /// Significance `z_min` in baseline standard deviations.
+    pub z_min: f64,
+    /// Hold time `T_hold` \[s\].
+    pub hold: f64,
+    /// Excitation gate `a_min` on the running RMS of the measured floor accelerations
+    /// \[m/s²\].
+    pub a_min: f64,
+    /// Time constant `T_g` of the running RMS \[s\].
+    pub gate_time: f64,
+    /// Excited, identified time before the baseline window \[s\].
+    pub settle: f64,
+    /// Length of the baseline window \[s\].
+    pub window: f64,
+    /// Floor `s_min` on the baseline standard deviation of the size \[-\].
+    pub sd_min: f64,
+}
+
+impl Default for AlarmConfig {
+    /// The values chosen by measurement (docs/monitoring.md).
+    fn default() -> Self {
+        Self {
+            modes: vec![1],
+            threshold: 0.10,
+            z_min: 3.0,
+            hold: 1.0,
+            a_min: 0.05,
+            gate_time: 1.0,
+            settle: 20.0,
+            window: 30.0,
+            sd_min: 0.002,
+        }
+    }
+}
+
+impl AlarmConfig {
+    /// Checks the settings; an error names the bad one.
+    pub fn validate(&self) -> Result<(), String> {
+        if self.modes.is_empty() {
+            return Err("the alarm needs at least one monitored mode".into());
+        }
+        for (i, m) in self.modes.iter().enumerate() {
+            if self.modes[..i].contains(m) {
+                return Err(format!("monitored mode {} listed twice", m + 1));
+            }
+        }
+        let pos = |v: f64, name: &str| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("alarm {name} must be finite and > 0, got {v}"))
+            }
+        };
+        let nonneg = |v: f64, name: &str| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(format!("alarm {name} must be finite and ≥ 0, got {v}"))
+            }
+        };
+        if !(self.threshold > 0.0 && self.threshold < 1.0) {
+            return Err(format!(
+                "alarm threshold must lie in (0, 1), got {}",
+                self.threshold
+            ));
+        }
+        nonneg(self.z_min, "z_min")?;
+        nonneg(self.hold, "hold time")?;
+        nonneg(self.a_min, "excitation gate")?;
+        pos(self.gate_time, "gate time constant")?;
+        nonneg(self.settle, "settling time")?;
+        pos(self.window, "baseline window")?;
+        pos(self.sd_min, "sd floor")
+    }
+}
+
+/// The outputs after a step; every field is finite.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AlarmState {
+    /// Latched alarm.
+    pub alarm: bool,
+    /// Time the alarm was raised \[s\] (−1 before).
+    pub time: f64,
+    /// Peak equivalent stiffness loss of the alarming mode while its condition held after
+    /// the alarm (0 before).
+    pub size: f64,
+    /// `z` at that peak (0 before).
+    pub confidence: f64,
+    /// The mode that raised the alarm, 1-based (0 before).
+    pub mode: usize,
+    /// Region: 0 = global (always; a frequency alarm does not localise).
+    pub region: usize,
+    /// The largest current size over the monitored modes (0 until the baselines exist).
+    pub current_size: f64,
+    /// `z` of that mode now.
+    pub current_confidence: f64,
+    /// The condition `C_k` holds for some mode now, with the data exciting.
+    pub active: bool,
+    /// The data excite now.
+    pub excited: bool,
+    /// Every monitored mode has its baseline.
+    pub ready: bool,
+}
+
+impl AlarmState {
+    fn quiet() -> Self {
+        Self {
+            alarm: false,
+            time: -1.0,
+            size: 0.0,
+            confidence: 0.0,
+            mode: 0,
+            region: 0,
+            current_size: 0.0,
+            current_confidence: 0.0,
+            active: false,
+            excited: false,
+            ready: false,
+        }
+    }
+}
+
+/// Baseline accumulation and timer of one monitored mode.
+#[derive(Debug, Clone, PartialEq)]
+struct Track {
+    given: Option<f64>,
+    f_ref: f64,
+    sd: f64,
+    ready: bool,
+    settled: f64,
+    n: f64,
+    s1: f64,
+    s2: f64,
+    s4: f64,
+    timer: f64,
+}
+
+/// The alarm's state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyAlarm {
+    /// Its settings.
+    pub config: AlarmConfig,
+    tracks: Vec<Track>,
+    ms: Option<f64>,
+    state: AlarmState,
+}
+
+impl FrequencyAlarm {
+    /// A fresh alarm. `baseline`: `f_ref` per monitored mode \[Hz\], in the order of
+    /// `config.modes` (0 = learn it in the baseline window); empty: learn all.
+    pub fn new(config: AlarmConfig, baseline: &[f64]) -> Result<Self, String> {
+        config.validate()?;
+        if !baseline.is_empty() && baseline.len() != config.modes.len() {
+            return Err(format!(
+                "alarm baseline has {} frequencies for {} monitored modes",
+                baseline.len(),
+                config.modes.len()
+            ));
+        }
+        if let Some(b) = baseline.iter().find(|b| !(b.is_finite() && **b >= 0.0)) {
+            return Err(format!(
+                "alarm baseline frequency must be finite and ≥ 0 (0 = learn), got {b}"
+            ));
+        }
+        let tracks = (0..config.modes.len())
+            .map(|j| {
+                let b = baseline.get(j).copied().unwrap_or(0.0);
+                Track {
+                    given: (b > 0.0).then_some(b),
+                    f_ref: 0.0,
+                    sd: 0.0,
+                    ready: false,
+                    settled: 0.0,
+                    n: 0.0,
+                    s1: 0.0,
+                    s2: 0.0,
+                    s4: 0.0,
+                    timer: 0.0,
+                }
+            })
+            .collect();
+        Ok(Self {
+            config,
+            tracks,
+            ms: None,
+            state: AlarmState::quiet(),
+        })
+    }
+
+    /// Back to the fresh state (baselines forgotten, alarm cleared).
+    pub fn reset(&mut self) {
+        let given: Vec<f64> = self.tracks.iter().map(|t| t.given.unwrap_or(0.0)).collect();
+        *self = Self::new(self.config.clone(), &given).expect("settings checked in new");
+    }
+
+    /// One identifier step at time `t`: reads the tracked frequencies of the monitored modes
+    /// from `id` (a mode index beyond the identifier's tracked modes is never identified,
+    /// so it never alarms) with `rms_a` the RMS of the measured floor accelerations over
+    /// the step \[m/s²\].
+    pub fn update(&mut self, t: f64, id: &Identifier, rms_a: f64) -> &AlarmState {
+        let f: Vec<f64> = self.config.modes.iter().map(|&k| id.frequency(k)).collect();
+        self.step(t, id.config.dt(), &f, rms_a)
+    }
+
+    /// The same from the frequencies `f` of the monitored modes (order of `config.modes`,
+    /// NaN = not identified) and the step `dt` \[s\].
+    pub fn step(&mut self, t: f64, dt: f64, f: &[f64], rms_a: f64) -> &AlarmState {
+        let c = &self.config;
+        let a2 = if rms_a.is_finite() {
+            rms_a * rms_a
+        } else {
+            0.0
+        };
+        let ms = match self.ms {
+            None => a2,
+            Some(ms) => ms + (dt / c.gate_time).min(1.0) * (a2 - ms),
+        };
+        self.ms = Some(ms);
+        let excited = ms.sqrt() >= c.a_min;
+        let st = &mut self.state;
+        st.excited = excited;
+        st.active = false;
+        let (mut cur_d, mut cur_z) = (f64::NEG_INFINITY, 0.0);
+        for (j, tr) in self.tracks.iter_mut().enumerate() {
+            let fj = f.get(j).copied().unwrap_or(f64::NAN);
+            let valid = fj.is_finite() && fj > 0.0;
+            if !tr.ready {
+                if excited && valid {
+                    tr.settled += dt;
+                    if tr.settled > c.settle + 0.5 * dt {
+                        let f2 = fj * fj;
+                        tr.n += 1.0;
+                        tr.s1 += fj;
+                        tr.s2 += f2;
+                        tr.s4 += f2 * f2;
+                        if tr.n * dt >= c.window - 0.5 * dt {
+                            tr.f_ref = tr.given.unwrap_or(tr.s1 / tr.n);
+                            let var = (tr.s4 / tr.n - (tr.s2 / tr.n).powi(2)).max(0.0);
+                            tr.sd = (var.sqrt() / (tr.f_ref * tr.f_ref)).max(c.sd_min);
+                            tr.ready = true;
+                        }
+                    }
+                }
+                continue;
+            }
+            let d = if valid {
+                1.0 - (fj / tr.f_ref).powi(2)
+            } else {
+                0.0
+            };
+            let z = d / tr.sd;
+            if d > cur_d {
+                (cur_d, cur_z) = (d, z);
+            }
+            if !excited {
+                continue;
+            }
+            if valid && d > c.threshold && z > c.z_min {
+                tr.timer += dt;
+                st.active = true;
+                if !st.alarm && tr.timer >= c.hold - 0.5 * dt {
+                    st.alarm = true;
+                    st.time = t;
+                    st.mode = c.modes[j] + 1;
+                    st.size = d;
+                    st.confidence = z;
+                } else if st.alarm && st.mode == c.modes[j] + 1 && d > st.size {
+                    st.size = d;
+                    st.confidence = z;
+                }
+            } else {
+                tr.timer = 0.0;
+            }
+        }
+        st.ready = self.tracks.iter().all(|t| t.ready);
+        if cur_d.is_finite() {
+            st.current_size = cur_d;
+            st.current_confidence = cur_z;
+        }
+        &self.state
+    }
+
+    /// The outputs of the last step.
+    pub fn state(&self) -> &AlarmState {
+        &self.state
+    }
+
+    /// Baseline `f_ref` per monitored mode \[Hz\] (NaN until learnt).
+    pub fn baseline(&self) -> Vec<f64> {
+        self.tracks
+            .iter()
+            .map(|t| if t.ready { t.f_ref } else { f64::NAN })
+            .collect()
+    }
+
+    /// Baseline standard deviation `s_k` of the size per monitored mode (NaN until learnt).
+    pub fn baseline_sd(&self) -> Vec<f64> {
+        self.tracks
+            .iter()
+            .map(|t| if t.ready { t.sd } else { f64::NAN })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests;
