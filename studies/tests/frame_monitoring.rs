@@ -7,22 +7,30 @@
 //! identified at every step; Northridge 1.0: f1 down to −33.6 % at 5.7 s while hinges yield
 //! (3.6–10.8 s); the last 30 s of the ambient prelude: f1 within ±5.7 %, f2 within ±0.6 %.
 
+use cosim_studies::monitoring::alarm::{replay, score, truth, Class, Outcome};
 use cosim_studies::monitoring::run::{baseline, run, Run, Sensors};
-use cosim_studies::monitoring::Config;
+use cosim_studies::monitoring::{AlarmConfig, Config};
 use ground_motion::{Record, Units};
 use std::path::Path;
 
-fn record_run(file: &str, scale: f64) -> Run {
+fn seeded_run(file: &str, scale: f64, seed: u64) -> Run {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/ground-motions");
     let rec = Record::read(dir.join(file), Units::Auto)
         .unwrap_or_else(|e| panic!("record {file} in {}: {e}", dir.display()));
     let f0 = baseline();
     run(
         &rec.resample(0.005, scale),
-        &Sensors::controller(),
+        &Sensors {
+            seed,
+            ..Sensors::controller()
+        },
         Config::chosen(10, &f0),
     )
     .unwrap()
+}
+
+fn record_run(file: &str, scale: f64) -> Run {
+    seeded_run(file, scale, 1)
 }
 
 /// Elastic record: every estimate of f1, f2 from the record's start on stays in a band
@@ -100,5 +108,48 @@ fn northridge_full_shows_the_softening() {
             "f{} in prelude",
             k + 1
         );
+    }
+}
+
+/// The damage alarm (default settings) on the elastic record, two noise seeds: the truth
+/// never loses stiffness, the alarm has learnt its baseline in the ambient prelude, the
+/// data excite during the record, and nothing is flagged.
+#[test]
+fn elcentro_half_raises_no_damage_alarm() {
+    for seed in [3, 4] {
+        let r = seeded_run("elcentro_1940_ns.txt", 0.5, seed);
+        let t = truth(&r);
+        assert_eq!(
+            (t.peak, t.first_hinge, t.class()),
+            (0.0, None, Class::Intact)
+        );
+        let a = replay(&r, &AlarmConfig::default()).unwrap();
+        assert!(a.ready && a.excited, "seed {seed}: {a:?}");
+        assert!(!a.alarm && a.time == -1.0, "seed {seed}: {a:?}");
+        assert_eq!(score(&t, &a), Outcome::Quiet);
+    }
+}
+
+/// Northridge 1.0 (the largest windowed-truth loss with Kobe 1.0, ≈ 0.095): detected on two
+/// seeds, after the first active hinge and within DELAY_MAX s of it, by mode 2, global,
+/// with a size above the threshold and a confidence above z_min.
+#[test]
+fn northridge_full_raises_the_damage_alarm_in_time() {
+    const DELAY_MAX: f64 = 6.0;
+    let cfg = AlarmConfig::default();
+    for seed in [3, 4] {
+        let r = seeded_run("northridge_1994_sylmar_360.txt", 1.0, seed);
+        let t = truth(&r);
+        assert_eq!(t.class(), Class::Event, "seed {seed}: {t:?}");
+        let a = replay(&r, &cfg).unwrap();
+        let Outcome::Detected(delay) = score(&t, &a) else {
+            panic!("seed {seed}: not detected, {a:?}, truth {t:?}");
+        };
+        assert!(
+            (0.0..DELAY_MAX).contains(&delay),
+            "seed {seed}: delay {delay}"
+        );
+        assert!(a.mode == 2 && a.region == 0, "{a:?}");
+        assert!(a.size > cfg.threshold && a.confidence > cfg.z_min, "{a:?}");
     }
 }

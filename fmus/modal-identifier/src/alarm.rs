@@ -7,8 +7,13 @@
 //!
 //! ```text
 //! d_k = 1 − (f̂_k / f_ref,k)²          (f ∝ √k: the loss of the mode's modal stiffness)
-//! z_k = d_k / s_k                      s_k = max(s_min, sd of d_k over the baseline window)
+//! D_k = median of the last n_med values of d_k    (running median, robust to one-step outliers)
+//! z_k = D_k / s_k                      s_k = max(s_min, sd of d_k over the baseline window)
 //! ```
+//!
+//! The running median (n_med steps, default 9 = 0.9 s) removes the single-step jumps of the
+//! tracked pole (one step to a neighbouring or spurious pole) that would otherwise both
+//! reset the hold inside a real drop and, with a short hold, raise an alarm on their own.
 //!
 //! # Excitation gate
 //! The data *excite* while the running RMS of the measured floor accelerations,
@@ -24,12 +29,12 @@
 //! structure must be intact during it (a loss before becomes the baseline).
 //!
 //! # Rule
-//! `C_k = d_k > d_min ∧ z_k > z_min`. A timer τ_k runs while `C_k` holds and the data
+//! `C_k = D_k > d_min ∧ z_k > z_min`. A timer τ_k runs while `C_k` holds and the data
 //! excite; it is reset when `C_k` fails (or the mode is not identified) while the data
 //! excite, and held (neither runs nor resets) while they do not, so an unexcited stretch
 //! can never raise the alarm. When `τ_k ≥ T_hold` the alarm is raised and latched (until
 //! [`FrequencyAlarm::reset`]): `time` = the step it was raised, `mode` = k (1-based),
-//! `size` = the peak of `d_k` while `C_k` held from then on, `confidence` = `z_k` at that
+//! `size` = the peak of `D_k` while `C_k` held from then on, `confidence` = `z_k` at that
 //! peak. The detection delay after a loss at t_d is `time − t_d`, the hold included.
 //!
 //! # Region
@@ -61,6 +66,8 @@ pub struct AlarmConfig {
     pub window: f64,
     /// Floor `s_min` on the baseline standard deviation of the size \[-\].
     pub sd_min: f64,
+    /// Length `n_med` of the running median of the size, in identifier steps (1 = none).
+    pub median: usize,
 }
 
 impl Default for AlarmConfig {
@@ -68,14 +75,15 @@ impl Default for AlarmConfig {
     fn default() -> Self {
         Self {
             modes: vec![1],
-            threshold: 0.10,
+            threshold: 0.06,
             z_min: 3.0,
-            hold: 1.0,
+            hold: 1.5,
             a_min: 0.05,
             gate_time: 1.0,
             settle: 20.0,
             window: 30.0,
             sd_min: 0.002,
+            median: 9,
         }
     }
 }
@@ -117,7 +125,14 @@ impl AlarmConfig {
         pos(self.gate_time, "gate time constant")?;
         nonneg(self.settle, "settling time")?;
         pos(self.window, "baseline window")?;
-        pos(self.sd_min, "sd floor")
+        pos(self.sd_min, "sd floor")?;
+        if self.median == 0 || self.median > 1000 {
+            return Err(format!(
+                "alarm median length must lie in 1…1000 steps, got {}",
+                self.median
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -180,6 +195,9 @@ struct Track {
     s2: f64,
     s4: f64,
     timer: f64,
+    /// The last `n_med` sizes (ring), and the next slot.
+    recent: Vec<f64>,
+    next: usize,
 }
 
 /// The alarm's state.
@@ -223,6 +241,8 @@ impl FrequencyAlarm {
                     s2: 0.0,
                     s4: 0.0,
                     timer: 0.0,
+                    recent: Vec::with_capacity(config.median),
+                    next: 0,
                 }
             })
             .collect();
@@ -290,11 +310,16 @@ impl FrequencyAlarm {
                 }
                 continue;
             }
-            let d = if valid {
-                1.0 - (fj / tr.f_ref).powi(2)
-            } else {
-                0.0
-            };
+            if valid {
+                let d = 1.0 - (fj / tr.f_ref).powi(2);
+                if tr.recent.len() < c.median {
+                    tr.recent.push(d);
+                } else {
+                    tr.recent[tr.next] = d;
+                }
+                tr.next = (tr.next + 1) % c.median;
+            }
+            let d = median(&tr.recent);
             let z = d / tr.sd;
             if d > cur_d {
                 (cur_d, cur_z) = (d, z);
@@ -346,6 +371,21 @@ impl FrequencyAlarm {
             .iter()
             .map(|t| if t.ready { t.sd } else { f64::NAN })
             .collect()
+    }
+}
+
+/// The median of `v` (0 when empty).
+fn median(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let mut w = v.to_vec();
+    w.sort_by(f64::total_cmp);
+    let n = w.len();
+    if n % 2 == 1 {
+        w[n / 2]
+    } else {
+        0.5 * (w[n / 2 - 1] + w[n / 2])
     }
 }
 

@@ -32,6 +32,7 @@ fn f2_cfg() -> AlarmConfig {
         threshold: 0.10,
         z_min: 3.0,
         hold: 2.0,
+        median: 5,
         ..AlarmConfig::default()
     }
 }
@@ -50,7 +51,8 @@ fn all_finite(s: &AlarmState) -> bool {
 
 /// A step to 0.9 f_ref (size 1 − 0.81 = 0.19) at 80 s: the learnt baseline is the intact
 /// frequency, its sd the scatter's (2 σ_f / f linearised), and the alarm is raised exactly
-/// one hold after the first step of the drop, with the size of the drop.
+/// one hold after the running median (5 steps) has crossed — at the drop's 3rd step, 80.2 s —
+/// with the size of the drop.
 #[test]
 fn a_step_drop_is_latched_after_the_hold_with_its_size() {
     let f0 = 0.75;
@@ -67,14 +69,14 @@ fn a_step_drop_is_latched_after_the_hold_with_its_size() {
     assert!((sd / (2.0 * 0.002 / f0) - 1.0).abs() < 0.2, "sd {sd}");
     let s = a.state();
     assert!(s.alarm && s.ready && s.mode == 2 && s.region == 0);
-    // timer ≥ hold at the step 80 + hold − Δt (the first dropped step counts Δt)
-    assert!((s.time - (80.0 + 2.0 - DT)).abs() < 1e-9, "time {}", s.time);
+    // timer ≥ hold at the step 80.2 + hold − Δt (the first step over counts Δt)
+    assert!((s.time - (80.2 + 2.0 - DT)).abs() < 1e-9, "time {}", s.time);
     assert!((s.size - 0.19).abs() < 0.02, "size {}", s.size);
     assert!(s.confidence > 3.0 && (s.confidence - s.size / sd).abs() < 1e-9);
     // nothing before
     assert!(out
         .iter()
-        .filter(|(t, _)| *t < 81.85)
+        .filter(|(t, _)| *t < 82.05)
         .all(|(_, s)| !s.alarm));
     assert!(out.iter().all(|(_, s)| all_finite(s)));
 }
@@ -105,6 +107,29 @@ fn a_spike_shorter_than_the_hold_is_not_latched() {
     assert!(!dip(DT), "one-step spike latched");
     assert!(!dip(1.8), "1.8 s dip latched with a 2 s hold");
     assert!(dip(2.2), "2.2 s dip not latched");
+}
+
+/// One-step outliers back to the intact value inside the drop (the tracked pole jumping for
+/// a step) do not reset the hold with the running median; without it (n_med = 1) each one
+/// restarts the hold.
+#[test]
+fn the_running_median_keeps_the_hold_through_one_step_outliers() {
+    let f = |t: f64| {
+        let outlier = [81.0, 81.5].iter().any(|o| (t - o).abs() < 1e-9);
+        if t >= 80.0 && !outlier {
+            0.6
+        } else {
+            0.75
+        }
+    };
+    let time = |median: usize| {
+        let cfg = AlarmConfig { median, ..f2_cfg() };
+        let (a, _) = replay(cfg, &[], 0.0, 120.0, &f, &|_| 0.2);
+        a.state().time
+    };
+    assert!((time(5) - 82.1).abs() < 1e-9, "{}", time(5));
+    // n_med = 1: the last outlier at 81.5 restarts the hold: 81.6 + 1.9
+    assert!((time(1) - 83.5).abs() < 1e-9, "{}", time(1));
 }
 
 /// The same step drop while the floors are quiet (RMS below the gate from 75 s; the running
