@@ -32,6 +32,16 @@
 //! periods of the mode. Since hinges unload elastically, the tangent (and the estimate)
 //! return to the elastic values after yielding; permanent damage (yielded hinges, residual
 //! drift) does not show in the frequencies.
+//!
+//! **Damage alarm** ([`alarm`]): a global stiffness-loss alarm on the identified f2 (f1 added
+//! only false alarms, measured): size `d = 1 − (f̂2/f2_ref)²` (the equivalent loss of the
+//! mode's stiffness) as a running median over 0.9 s, baseline f2_ref and the scatter of d
+//! learnt from excited intact data (20 s settle + 30 s window), confidence z = size / that
+//! scatter, an excitation gate on the RMS of the measured floor accelerations, and a hold
+//! (1.5 s above d > 0.06, z > 3) before it latches with its time, size and confidence. It
+//! flags the *episode* of softening while hinges yield (the frequencies return after it) and
+//! does not localise: region 0 = global. Call [`FrequencyAlarm::update`] once per
+//! identifier step.
 
 pub mod alarm;
 pub mod filter;
