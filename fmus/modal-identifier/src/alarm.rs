@@ -270,8 +270,12 @@ impl FrequencyAlarm {
     }
 
     /// The same from the frequencies `f` of the monitored modes (order of `config.modes`,
-    /// NaN = not identified) and the step `dt` \[s\].
+    /// NaN = not identified) and the step `dt` \[s\]. A non-finite `t` or a `dt` that is
+    /// not finite and > 0 leaves the state as it was.
     pub fn step(&mut self, t: f64, dt: f64, f: &[f64], rms_a: f64) -> &AlarmState {
+        if !(t.is_finite() && dt.is_finite() && dt > 0.0) {
+            return &self.state;
+        }
         let c = &self.config;
         let a2 = if rms_a.is_finite() {
             rms_a * rms_a

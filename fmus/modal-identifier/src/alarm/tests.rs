@@ -209,11 +209,16 @@ fn bad_settings_are_refused() {
     assert!(FrequencyAlarm::new(d, &[-1.0]).is_err());
 }
 
-/// NaN estimates and a NaN RMS keep every output finite and never alarm.
+/// NaN estimates and a NaN RMS keep every output finite and never alarm; a NaN time or a
+/// zero step change nothing.
 #[test]
 fn missing_estimates_keep_the_outputs_finite() {
-    let (a, out) = replay(f2_cfg(), &[], 0.0, 100.0, &|_| f64::NAN, &|_| f64::NAN);
+    let (mut a, out) = replay(f2_cfg(), &[], 0.0, 100.0, &|_| f64::NAN, &|_| f64::NAN);
     assert!(!a.state().alarm && out.iter().all(|(_, s)| all_finite(s)));
+    // a bad time or step is ignored
+    let before = *a.state();
+    assert_eq!(*a.step(f64::NAN, DT, &[0.5], 1.0), before);
+    assert_eq!(*a.step(101.0, 0.0, &[0.5], 1.0), before);
 }
 
 /// End to end through [`FrequencyAlarm::update`]: a damped oscillator (0.75 Hz, ζ 2 %) under
