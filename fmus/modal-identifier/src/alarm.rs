@@ -39,8 +39,9 @@
 //!
 //! # Region
 //! A modal frequency is a property of the whole structure: the alarm is global
-//! (`region` = 0). Localising from the mode shapes at the sensor floors was not attempted
-//! (docs/monitoring.md says why).
+//! (`region` = 0). Localising from the mode shapes at the sensor floors was not attempted:
+//! on the benchmark frame the windowed truth loses stiffness in every storey at once
+//! (docs/monitoring.md).
 
 use crate::identifier::Identifier;
 
