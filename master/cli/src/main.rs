@@ -15,7 +15,11 @@ const EXPORT_AFTER_HELP: &str =
     "Built-in systems (20-storey benchmark building, default layout of 25 MR dampers, \
 seeded synthetic ground motion, h = 0.005 s): uncontrolled, passive-off, passive-on, and the \
 controller FMU's laws ctrl-passive-off, ctrl-passive-on, coc, mcoc, maxmin, tskinv, lyapunov, \
-bang-bang, med, mhf, signum, active. Instances: gm, bldg, ctrl, damper_01 ... damper_20 \
+bang-bang, med, mhf, signum, active. Monitored variants add the modal_identifier FMU \
+(instance modal_id, listening only): NAME-monitored for a controlled system (it reads the \
+controller's measured accelerations ctrl.a_meas[2], [4], ..., [20]) and \
+NAME-monitored-all-floors for any system (the frame's 20 floor accelerations with the \
+identifier's own sensor noise). Instances: gm, bldg, ctrl, damper_01 ... damper_20, modal_id \
 (no name is a prefix of another).";
 
 #[derive(Parser)]
@@ -59,6 +63,12 @@ enum Command {
     /// The 20-storey benchmark: the ten earthquakes (or the synthetic motion) through SYSTEMs,
     /// J1-J17 as table.csv/table.md. Prints where its FMUs, records and normalisers come from.
     Benchmark(cmd::benchmark::BenchmarkArgs),
+    /// Structural monitoring in the control loop: one case through a monitored benchmark
+    /// system (ground motion, frame, MR dampers, controller and the modal identifier FMU,
+    /// which only listens) and through the same system without it; monitor.csv (f1-f3
+    /// estimates vs the frame's tangent truth), response.csv (peak drift and acceleration per
+    /// storey, both runs), summary.md (listen-only check, real-time factors) and plots.
+    Monitor(cmd::monitor::MonitorArgs),
     /// Compute the controller's LQG design (layout, sensors, weights) and write the JSON
     /// design file the controller FMU loads (`design` parameter).
     Design(cmd::design::DesignArgs),
@@ -96,6 +106,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         Command::Pack(a) => done(cmd::pack::run(a)),
         Command::Demo(a) => done(cmd::demo::run(a)),
         Command::Benchmark(a) => done(cmd::benchmark::run(a)),
+        Command::Monitor(a) => done(cmd::monitor::run(a)),
         Command::Design(a) => done(cmd::design::run(a)),
         Command::Tsk(a) => done(cmd::tsk::run(a)),
         Command::Place(a) => done(cmd::place::run(a)),
