@@ -2,7 +2,9 @@
 //! excitation-aware update on the 2DOF and 3DOF damage cases, seeds 1–N (default 20), noise
 //! 1, 3, 5 %; the four Kalman filters (thesis tuning) and their excitation-aware parameter
 //! noise on the 2DOF cases; the UKF with the excitation-aware update through the online
-//! identifier the FMU runs (its tuning, `studies::alarm::settings`) on all three cases.
+//! identifier the FMU runs (its tuning, `studies::alarm::settings`) on all three cases, also
+//! with every damage event moved 5 s and 10 s later (the update must not depend on when the
+//! damage falls).
 //! Writes `results/identification/robust/` (`runs.csv` per run, `summary.csv`/`.md`).
 //! `SEEDS=n` runs seeds 1–n.
 
@@ -46,6 +48,10 @@ fn main() {
         let s = case.plant(Some(&rec)).expect("plant");
         let nk = case.masses().len();
         let s_online = alarm::plant(case, true, Some(&rec)).expect("plant");
+        let shifted: Vec<_> = SHIFTS
+            .iter()
+            .map(|&d| alarm::plant_shifted(case, d, Some(&rec)).expect("plant"))
+            .collect();
         let mut ests: Vec<(&str, Est)> = vec![
             ("AMFF-RLS", Est::Amff(false)),
             ("AMFF-RLS excitation-aware", Est::Amff(true)),
@@ -56,7 +62,15 @@ fn main() {
                 ests.push((kf_robust_name(kf), Est::Kalman(kf, true)));
             }
         }
-        ests.push(("UKF excitation-aware, online", Est::Online));
+        ests.push(("UKF excitation-aware, online", Est::Online(0)));
+        ests.push((
+            "UKF excitation-aware, online, damage 5 s later",
+            Est::Online(1),
+        ));
+        ests.push((
+            "UKF excitation-aware, online, damage 10 s later",
+            Est::Online(2),
+        ));
         for noise in [0.01, 0.03, 0.05] {
             for (name, est) in &ests {
                 let mut sc: Vec<Score> = Vec::new();
@@ -68,9 +82,10 @@ fn main() {
                             kalman::twodof_robust(&s, k, noise, &TWODOF_X0_NEAR, seed, robust)
                                 .expect("kf")
                         }
-                        Est::Online => {
+                        Est::Online(j) => {
                             let f = alarm::Fault::None;
-                            alarm::run(&s_online, case, Algorithm::Ukf, noise, seed, f)
+                            let pl = if j == 0 { &s_online } else { &shifted[j - 1] };
+                            alarm::run(pl, case, Algorithm::Ukf, noise, seed, f)
                                 .expect("online")
                                 .h
                         }
@@ -175,9 +190,13 @@ enum Est {
     Amff(bool),
     /// A Kalman filter of the 2DOF study (thesis tuning), excitation-aware or not.
     Kalman(Kf, bool),
-    /// The UKF with the excitation-aware update through the online identifier.
-    Online,
+    /// The UKF with the excitation-aware update through the online identifier: the
+    /// chapter-5 damage times (0) or all damage events moved by `SHIFTS[j − 1]`.
+    Online(usize),
 }
+
+/// Damage-time shifts of the extra online rows \[s\].
+const SHIFTS: [f64; 2] = [5.0, 10.0];
 
 fn kf_robust_name(kf: Kf) -> &'static str {
     match kf {

@@ -74,6 +74,12 @@ pub struct Excitation {
     rho: f64,
     bar: Vec<f64>,
     peak: Vec<f64>,
+    /// Debias the residual means (divide by `1 − (1 − w)ⁿ` after n samples): no start-up
+    /// window ([`crate::excite_kf`]); `false`: both means start at 0.
+    #[serde(default)]
+    pub debias: bool,
+    #[serde(default)]
+    n: f64,
 }
 
 impl Excitation {
@@ -95,18 +101,39 @@ impl Excitation {
             rho,
             bar: vec![0.0; n],
             peak: vec![0.0; n],
+            debias: false,
+            n: 0.0,
         }
     }
 
     /// Change evidence `c_k ∈ [0, 1]` from the prior residual power `‖e_k‖²` (module docs).
     pub fn change(&mut self, e2: f64) -> f64 {
+        self.n += 1.0;
         self.e_short += self.w_short * (e2 - self.e_short);
         self.e_long += self.w_long * (e2 - self.e_long);
         if self.e_long <= 0.0 {
             return 1.0;
         }
-        let z = self.e_short / self.e_long;
+        let z = self.ratio();
         ((z - 1.0) / (self.z_full - 1.0)).clamp(self.c_min, 1.0)
+    }
+
+    /// Short over long residual power (debiased if [`Excitation::debias`]).
+    pub fn ratio(&self) -> f64 {
+        if !self.debias {
+            return self.e_short / self.e_long;
+        }
+        let b = |w: f64| 1.0 - (1.0 - w).powf(self.n);
+        (self.e_short / b(self.w_short)) / (self.e_long / b(self.w_long))
+    }
+
+    /// Long residual power (debiased if [`Excitation::debias`]).
+    pub fn long(&self) -> f64 {
+        if self.debias && self.n > 0.0 {
+            self.e_long / (1.0 - (1.0 - self.w_long).powf(self.n))
+        } else {
+            self.e_long
+        }
     }
 
     /// A sample without data: the short residual power relaxes to the long one (ratio → 1).

@@ -11,15 +11,19 @@
 //!
 //! ```text
 //! g_y  = min(1, π_y / (ρ π̄_y))                       excitation of the measurements (y power)
-//! z_k  = ⟨‖ν‖²⟩_short / ⟨‖ν‖²⟩_long                    innovation-power ratio
+//! z_k  = ⟨‖ν‖²⟩_short / ⟨‖ν‖²⟩_long                    innovation-power ratio (debiased means)
 //! c_k  = clamp((z_k − 1)/(z_full − 1), 0, 1)           evidence of a change
-//! Q_θθ = q_θ + R_θ s_θ² Δt · g_y · c_k                  per parameter, R_θ = [`RATE`]
-//! Q_vv = q_v + T_u (‖ν_k‖²/n_y) Δt · c_k               per velocity state, T_u = [`T_U`]
+//! S_k  = max(0, S_{k−1} + ‖ν_k‖²/⟨‖ν‖²⟩_long,k−1 − 1 − κ)   CUSUM; S_k > h: a change, S_k = 0
+//! Q_θθ = q_θ + R_θ s_θ² Δt · g_y · c_k + P_θθ Δt/T_f · g_y      per parameter
+//! Q_vv = q_v + T_u (‖ν_k‖²/n_y) Δt · c_k               per velocity state
+//! on a detected change: P_θθ ← max(P_θθ, (r θ̂)²)
 //! P_θθ ≤ s_θ²                                          (rows and columns scaled down)
 //! ```
 //!
-//! with the innovation `ν_k = y_k − h(x̂⁻_k, u_k)` and `s_θ` the parameter's scale (the
-//! initial uncertainty). Without evidence of a change `Q = q`, the thesis's filter.
+//! `R_θ` = [`RATE`], `T_u` = [`T_U`], `T_f` = [`T_FADE`], `κ`, `h` = [`CUSUM_K`],
+//! [`CUSUM_H`], `r` = [`RESET_SD`]; the innovation `ν_k = y_k − h(x̂⁻_k, u_k)`, `s_θ` the
+//! parameter's scale (the initial uncertainty). When the data do not excite (g_y = 0) and
+//! show no change, `Q = q`: the thesis's random walk, the estimates hold.
 //!
 //! # Why the velocities too
 //! After a sudden loss the model's predicted motion leaves the true one within a fraction of
@@ -33,18 +37,37 @@
 //! "Approaches to adaptive filtering", IEEE TAC 17; Mohamed & Schwarz 1999, "Adaptive Kalman
 //! filtering for INS/GPS", J. Geodesy 73).
 //!
-//! # The start-up window
-//! Both powers are exponential means started from 0; the short one fills within T_short,
-//! the long one only within T_long, so z ≫ 1 during the first T_long (measured: c = 1 for
-//! the first 4–5 s) and the gate is fully open while the filter converges from its initial
-//! guess. Debiasing both means (dividing by `1 − (1 − w)ⁿ`) removes that window; measured
-//! over seeds 1–20 (UKF, online identifier): 3DOF 20/20/19 runs meeting the targets at
-//! 1/3/5 % instead of 0/0/1, but 2DOF case 1 13/5/1 instead of 20/18/11 and case 2 0/7/13
-//! instead of 13/11/13 — with the window the 2DOF filters enter their 5 s damage with a
-//! fresh covariance (σ_k ≈ 2.5 % instead of 0.3 %) and track it without the cross-storey
-//! dip; the 3DOF filter, with far less information per second, wanders instead. The window
-//! is kept; the 5 s damage of the chapter-5 cases falls at its end, so the 2DOF scores
-//! measure a damage met with a fresh covariance (a later damage meets a collapsed one).
+//! # Three time scales of change
+//! - *Sudden* (a storey lost in one sample): the CUSUM on the innovation-power ratio (Page
+//!   1954, "Continuous inspection schemes", Biometrika 41; the innovation-based detection of
+//!   Willsky & Jones 1976, "A generalized likelihood ratio approach to the detection and
+//!   estimation of jumps in linear systems", IEEE TAC 21) reports it within a few samples,
+//!   and every parameter's variance is raised to at least `(r θ̂)²`: a covariance reset on a
+//!   detected change (Fortescue, Kershenbaum & Ydstie 1981; Salgado, Goodwin & Middleton
+//!   1988), added to the diagonal only (a scaling of the rows and columns, tried first, kept
+//!   the correlations and made P numerically singular on the 3DOF case: Cholesky failures).
+//!   The filter then meets the change with a fresh covariance and sorts out *which*
+//!   parameter changed from the data of the next periods.
+//! - *Over a second* (a real drop seen through noise): the ratio `c_k` of the short and the
+//!   long innovation power opens `Q_θθ` and `Q_vv` as before.
+//! - *Gradual* (a ramp, 2DOF case 2: k₂ 9 → 7 over 5 s): neither detector sees it, and a
+//!   covariance collapsed to 0.5 % lagged the ramp by up to 19 %. The fading term
+//!   `P_θθ Δt/T_f` (exponential forgetting of the parameter covariance, the fading-memory
+//!   filter of Sorenson & Sacks 1971, "Recursive fading memory filtering", Information
+//!   Sciences 3) bounds the memory to about `T_f` while the data excite (g_y), and only then:
+//!   it scales with the information, so the same `T_f` suits the 2DOF (100 samples/s) and
+//!   the 3DOF case (1000 samples/s), which a fixed variance rate did not (measured: a
+//!   relative rate of 1e-4/s that let the 2DOF filters follow the ramp drove the 3DOF top
+//!   storeys 14 % off).
+//!
+//! # No start-up window
+//! Both innovation means are exponential means started at 0; without debiasing (dividing
+//! by `1 − (1 − w)ⁿ`) `z ≫ 1` for the first `T_long` = 5 s and the parameter noise was fully
+//! open until then. The chapter-5 damages fall at 5 s, the end of that window: the first
+//! version of this update met them with a fresh covariance by accident (moved to 10 s, the
+//! 2DOF case 1 runs meeting the targets fell from 10/10 to 0–3/10). The means are debiased
+//! and the fresh covariance comes from the detector instead; `results/identification/robust`
+//! scores the chapter-5 damages and the same damages 5 s and 10 s later.
 //!
 //! # Displacement noise and bounds (set by the identifier, [`displacement_noise`],
 //! [`lower_bounds`])
@@ -52,12 +75,19 @@
 //! at `0.01·|θ₀|` ([`crate::ukf`]).
 
 use crate::excite::{Excitation, RHO, T_POWER};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 
 /// Relative variance rate of a parameter on full evidence \[1/s\].
 pub const RATE: f64 = 0.02;
 /// Time over which an unexplained acceleration enters the velocities on full evidence \[s\].
 pub const T_U: f64 = 0.1;
+/// Fading memory of the parameters while the data excite \[s\].
+pub const T_FADE: f64 = 2.0;
+/// CUSUM drift and threshold of the change detector (innovation-power ratio).
+pub const CUSUM_K: f64 = 1.0;
+pub const CUSUM_H: f64 = 50.0;
+/// On a detected change every parameter's sd is raised to at least this fraction of |θ̂|.
+pub const RESET_SD: f64 = 0.1;
 
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ParamNoise {
@@ -70,12 +100,19 @@ pub struct ParamNoise {
     /// Velocity state indices and their base noise (empty: velocities untouched).
     #[serde(default)]
     vel: Vec<(usize, f64)>,
+    /// CUSUM statistic of the change detector.
+    #[serde(default)]
+    cusum: f64,
+    /// Changes detected so far.
+    #[serde(default)]
+    detections: usize,
 }
 
 impl ParamNoise {
     pub fn new(dt: f64, idx: Vec<usize>, s2: Vec<f64>, q_base: Vec<f64>) -> Self {
         let mut x = Excitation::with(1, dt, T_POWER, RHO);
         x.c_min = 0.0;
+        x.debias = true;
         Self {
             x,
             dt,
@@ -83,6 +120,8 @@ impl ParamNoise {
             s2,
             q_base,
             vel: Vec::new(),
+            cusum: 0.0,
+            detections: 0,
         }
     }
 
@@ -100,29 +139,53 @@ impl ParamNoise {
     /// Before the measurement update: set the parameter and velocity rows of `q` from the
     /// innovation power `innov2` over `ny` rows and the measurement power `y2`, and bound
     /// `p`.
+    /// Changes the detector has reported so far.
+    pub fn detections(&self) -> usize {
+        self.detections
+    }
+
+    /// Before the measurement update: set the parameter and velocity rows of `q` from the
+    /// innovation power `innov2` over `ny` rows and the measurement power `y2`, and bound
+    /// `p` (module docs); `x` the prior state.
     pub fn apply(
         &mut self,
         innov2: f64,
         ny: usize,
         y2: f64,
+        x: &DVector<f64>,
         q: &mut DMatrix<f64>,
         p: &mut DMatrix<f64>,
     ) {
+        let reference = self.x.long();
         let c = self.x.change(innov2);
         let g = self.x.gates(&[y2])[0];
+        let mut detected = false;
+        if reference > 0.0 {
+            self.cusum = (self.cusum + innov2 / reference - 1.0 - CUSUM_K).max(0.0);
+            if self.cusum > CUSUM_H {
+                self.cusum = 0.0;
+                self.detections += 1;
+                detected = true;
+            }
+        }
         let n = p.nrows();
         let per_row = innov2 / ny.max(1) as f64;
         for &(i, b) in &self.vel {
             q[(i, i)] = b + T_U * per_row * self.dt * c;
         }
         for (j, &i) in self.idx.iter().enumerate() {
-            q[(i, i)] = self.q_base[j] + RATE * self.s2[j] * self.dt * g * c;
+            q[(i, i)] = self.q_base[j]
+                + RATE * self.s2[j] * self.dt * g * c
+                + p[(i, i)] * self.dt / T_FADE * g;
             if p[(i, i)] > self.s2[j] {
                 let f = (self.s2[j] / p[(i, i)]).sqrt();
                 for k in 0..n {
                     p[(i, k)] *= f;
                     p[(k, i)] *= f;
                 }
+            } else if detected {
+                let lo = (RESET_SD * x[i]).powi(2).min(self.s2[j]);
+                p[(i, i)] = p[(i, i)].max(lo);
             }
         }
     }

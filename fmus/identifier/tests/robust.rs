@@ -172,74 +172,66 @@ fn every_algorithm_accepts_the_excitation_aware_update_online() {
     }
 }
 
-/// Longest time \[s\] any stiffness estimate of `h` stays more than 10 % below its truth,
-/// counted from 1 s and outside the 3 s after a step of that stiffness's own truth.
-fn longest_low(h: &Histories, nk: usize) -> f64 {
-    let mut worst: f64 = 0.0;
+/// The three targets on one run: every real drop tracked within 10 % in ≤ 3 s, every
+/// stiffness within 10 % after that to the end, no false drop of more than 10 %.
+fn meets_targets(case: Case, shift: f64, noise: f64, seed: u64) -> Result<(), String> {
+    use identifier::studies::alarm::{plant_shifted, run, Fault};
+    let s = plant_shifted(case, shift, Some(&record()))?;
+    let nk = case.masses().len();
+    let r = run(&s, case, Algorithm::Ukf, noise, seed, Fault::None)?;
+    let sc = score(&r.h, nk);
     for j in 1..=nk {
-        let i = h.index(&format!("k{j}"));
-        let (est, tr, t) = (&h.est[i], &h.truth[i], &h.t);
-        let steps: Vec<f64> = (1..t.len())
-            .filter(|&k| ((tr[k] - tr[k - 1]) / tr[k - 1]).abs() > 0.01)
-            .map(|k| t[k])
-            .collect();
-        let mut since: Option<f64> = None;
-        for k in 0..t.len() {
-            let own = steps.iter().any(|&s| t[k] >= s && t[k] < s + 3.0);
-            let low = t[k] >= 1.0 && !own && est[k] < 0.9 * tr[k];
-            since = if low { since.or(Some(t[k])) } else { None };
-            if let Some(s) = since {
-                worst = worst.max(t[k] - s + h.t[1] - h.t[0]);
-            }
+        let i = r.h.index(&format!("k{j}"));
+        if !r.h.est[i].iter().all(|v| v.is_finite() && *v > 0.0) {
+            return Err(format!("k{j} not finite and positive"));
         }
     }
-    worst
+    let ok = sc.track.is_some_and(|t| t <= 3.0) && sc.worst_after <= 0.10 && sc.false_drops == 0;
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} damage +{shift} s, noise {noise}, seed {seed}: {sc:?}",
+            case.name()
+        ))
+    }
 }
 
 #[test]
-fn online_ukf_with_the_excitation_aware_update_meets_the_targets_on_the_2dof_cases() {
-    use identifier::studies::alarm::{plant, run, Fault};
-    for case in [Case::TwoDof1, Case::TwoDof2] {
-        let s = plant(case, true, Some(&record())).expect("plant");
-        for seed in [1, 2] {
-            let r = run(&s, case, Algorithm::Ukf, 0.03, seed, Fault::None).expect("run");
-            let sc = score(&r.h, 2);
-            assert!(
-                sc.track.is_some_and(|t| t <= 3.0) && sc.worst_after <= 0.10 && sc.false_drops == 0,
-                "{} seed {seed}: {sc:?}",
-                case.name()
-            );
+fn online_ukf_with_the_excitation_aware_update_meets_all_targets_on_every_case() {
+    // 2DOF case 1 (k2 −50 % at 5 s), case 2 (k2 −10 %, ramp, −14 %; k1 −17 % at 10 s),
+    // 3DOF (k1 −58 % at 5 s): the loss of one storey must not pull the others down
+    // (before the change detector the 3DOF runs had 1–4 such false drops each)
+    for case in Case::ALL {
+        for noise in [0.03, 0.05] {
+            for seed in [1, 2] {
+                meets_targets(case, 0.0, noise, seed).unwrap();
+            }
         }
     }
 }
 
 #[test]
-fn online_ukf_with_the_excitation_aware_update_tracks_the_3dof_loss_without_diverging() {
-    // the 3DOF case (k1 −58 % at 5 s, harmonic roof load): without the positivity bounds
-    // and the velocity noise the estimates of k1, k2 went to 0 within 0.25 s and then
-    // negative; now the loss is tracked and every estimate stays within 10 % after it,
-    // except for dips of the other storeys shorter than a quarter second at the damage
-    // instant (the alarm's hold is 1 s)
-    use identifier::studies::alarm::{plant, run, Fault};
-    let case = Case::ThreeDof;
-    let s = plant(case, true, Some(&record())).expect("plant");
-    for noise in [0.01, 0.03] {
+fn online_ukf_meets_the_targets_when_the_damage_comes_later() {
+    // the same damages 5 s later: no start-up window can explain the tracking (the first
+    // version of the update met 0–3 of 10 such 2DOF case 1 runs)
+    for case in Case::ALL {
         for seed in [1, 2] {
-            let r = run(&s, case, Algorithm::Ukf, noise, seed, Fault::None).expect("run");
-            let sc = score(&r.h, 3);
-            assert!(
-                sc.track.is_some_and(|t| t <= 3.0) && sc.worst_after <= 0.10,
-                "{noise} seed {seed}: {sc:?}"
-            );
-            let low = longest_low(&r.h, 3);
-            assert!(
-                low < 0.25,
-                "{noise} seed {seed}: below −10 % for {low:.3} s"
-            );
-            for j in 1..=3 {
-                let i = r.h.index(&format!("k{j}"));
-                assert!(r.h.est[i].iter().all(|v| v.is_finite() && *v > 0.0), "k{j}");
-            }
+            meets_targets(case, 5.0, 0.03, seed).unwrap();
         }
+    }
+}
+
+#[test]
+fn online_ukf_without_damage_reports_no_false_drop() {
+    use identifier::studies::alarm::{plant, run, Fault};
+    for case in Case::ALL {
+        let s = plant(case, false, Some(&record())).expect("plant");
+        let nk = case.masses().len();
+        let r = run(&s, case, Algorithm::Ukf, 0.03, 1, Fault::None).expect("run");
+        let sc = score(&r.h, nk);
+        assert_eq!(sc.false_drops, 0, "{}: {sc:?}", case.name());
+        let w = worst_from(&r.h, nk, 5.0);
+        assert!(w <= 0.10, "{}: off by {w:.3} after 5 s", case.name());
     }
 }

@@ -171,7 +171,7 @@ impl Online {
                     model.h(x.as_slice(), &u, &mut yh);
                     let innov2: f64 = rows.iter().map(|&r| (y[r] - yh[r]).powi(2)).sum();
                     let y2: f64 = rows.iter().map(|&r| y[r] * y[r]).sum();
-                    g.apply(innov2, rows.len(), y2, q, pm);
+                    g.apply(innov2, rows.len(), y2, x, q, pm);
                 }
                 let (x, pd) = match self.eng.as_mut().expect("built") {
                     Engine::E(f) => {

@@ -47,11 +47,36 @@ pub fn plant(
     damaged: bool,
     record: Option<&std::path::Path>,
 ) -> Result<Sampled, String> {
+    if damaged {
+        plant_shifted(case, 0.0, record)
+    } else {
+        plant_with(case, record, |cfg| cfg.damage.clear())
+    }
+}
+
+/// The case's plant with every damage event moved `shift` seconds later (the chapter-5
+/// damages start at 5 s; a shift tests that a tracking result does not depend on that time).
+pub fn plant_shifted(
+    case: Case,
+    shift: f64,
+    record: Option<&std::path::Path>,
+) -> Result<Sampled, String> {
+    plant_with(case, record, |cfg| {
+        for e in cfg.damage.iter_mut() {
+            e.t0 += shift;
+            e.t1 += shift;
+        }
+    })
+}
+
+fn plant_with(
+    case: Case,
+    record: Option<&std::path::Path>,
+    edit: impl FnOnce(&mut shear_building::config::Config),
+) -> Result<Sampled, String> {
     let p = preset(case.preset()).ok_or("preset")?;
     let mut cfg = (p.build)();
-    if !damaged {
-        cfg.damage.clear();
-    }
+    edit(&mut cfg);
     let gm = if p.el_centro_scale > 0.0 {
         let r = record.ok_or("this case is driven by El Centro: give the record file")?;
         Some(el_centro(r, p.el_centro_scale)?)

@@ -123,7 +123,7 @@ pub fn run_gated<M: Model>(
             let mut yh = vec![0.0; y[k].len()];
             m.h(x.as_slice(), &u[k], &mut yh);
             let innov2: f64 = y[k].iter().zip(&yh).map(|(a, b)| (a - b).powi(2)).sum();
-            g.apply(innov2, y[k].len(), yk.norm_squared(), q, p);
+            g.apply(innov2, y[k].len(), yk.norm_squared(), x, q, p);
         }
         match &mut f {
             Filter::E(e) => {
