@@ -93,3 +93,49 @@ fn matching_timing_gives_the_same_estimates_under_both_exchanges() {
         assert!(d > 1e-3, "{alg:?}: the timing makes no difference ({d:e})");
     }
 }
+
+/// Largest relative error of k̂ and ĉ at the end against the structure's own parameters.
+fn final_error(s: &Sampled, e: &(Vec<f64>, Vec<f64>)) -> (f64, f64) {
+    let last = s.t.len() - 1;
+    let rel = |v: &[f64], tr: &[Vec<f64>]| {
+        v.iter()
+            .zip(tr)
+            .fold(0.0_f64, |m, (a, t)| m.max((a / t[last] - 1.0).abs()))
+    };
+    (rel(&e.0, &s.k), rel(&e.1, &s.c))
+}
+
+#[test]
+fn under_gauss_seidel_the_excitation_is_the_one_held_over_the_step_not_a_sample_to_delay() {
+    // `input_timing` = 1 delays a_meas only. The other reading — every input set before
+    // the step is a sample of t_k + h, so delay ag and p as well — pairs the prediction over
+    // [t_k, t_k + h] with the excitation the structure held over the step before. On the
+    // noise-free linear 2DOF (preset 2, no damage) the Kalman filters with a_meas delayed
+    // find k and c exactly; with ag delayed too, ĉ₁ is ~10 % off.
+    let s = response(2, 0.5);
+    let n = s.a.len();
+    for alg in [Algorithm::Ekf, Algorithm::Ukf] {
+        let mut set = settings(alg, n, InputTiming::StepEnd);
+        set.noise_ratio = 0.0;
+        let gs = run(&s, set.clone(), true);
+        let (ek, ec) = final_error(&s, gs.last().unwrap());
+        assert!(
+            ek < 1e-3 && ec < 1e-2,
+            "{alg:?} a_meas delayed: k {ek:.2e}, c {ec:.2e}"
+        );
+        // every input delayed by one step: step k processes (a(t_k), ag of the step before)
+        set.input_timing = InputTiming::StepStart;
+        let mut o = Online::new(set).unwrap();
+        let p = vec![0.0; n];
+        for k in 1..s.t.len() - 1 {
+            let a: Vec<f64> = (0..n).map(|i| s.a[i][k]).collect();
+            o.step(s.t[k], DT, &a, s.ag[k - 1], &p).unwrap();
+        }
+        let e = o.estimates();
+        let (_, ec_all) = final_error(&s, &(e.k.clone(), e.c.clone()));
+        assert!(
+            ec_all > 0.05,
+            "{alg:?} all delayed: c off by only {ec_all:.2e}"
+        );
+    }
+}
