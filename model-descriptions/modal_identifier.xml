@@ -5,7 +5,10 @@
   recursive least squares with forgetting, modal frequencies and damping of the AR part,
   tracked against the intact (baseline) frequencies. Inputs: measured ground acceleration ag,
   measured absolute floor accelerations a_meas[i] (only floors with sensor[i] are read);
-  outputs: f_est[k], zeta_est[k], identified[k] (k = 1..3), updates, rms_a.
+  outputs: f_est[k], zeta_est[k], identified[k] (k = 1..3), updates, rms_a, and the damage
+  alarm on the monitored mode's frequency (alarm, alarm_time, alarm_size, alarm_confidence,
+  alarm_mode, alarm_region, alarm_ready, alarm_excited, alarm_active, alarm_current_*; its
+  settings the alarm_* parameters, alarm_baseline_f = 0: learn the baseline).
   Discrete, sampled: samples at t0 + n*sample_period, fmi2DoStep(t, h) takes those in
   [t, t + h) with the inputs held (intended: h = sample_period, one sample per step); one
   identifier update every `decimation` samples. Outputs change only inside fmi2DoStep (no
@@ -32,7 +35,7 @@
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
-    canSerializeFMUstate="false"
+    canSerializeFMUstate="true"
     providesDirectionalDerivative="false"/>
 
   <UnitDefinitions>
@@ -191,6 +194,50 @@
       <Integer/></ScalarVariable>
     <!-- 70 --><ScalarVariable name="rms_a" valueReference="7" causality="output" variability="discrete" initial="calculated" description="RMS of the read floor channels (noise included) over the samples of the last identifier update (0 before the first)">
       <Real unit="m/s2"/></ScalarVariable>
+    <!-- 71 --><ScalarVariable name="alarm_monitored_mode" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: the tracked mode k whose frequency it watches (default f2)">
+      <Integer start="2" min="1" max="3"/></ScalarVariable>
+    <!-- 72 --><ScalarVariable name="alarm_baseline_f" valueReference="509" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: intact frequency f_ref of the monitored mode; 0 = learn it from the baseline window (use 0 when devices act on the structure)">
+      <Real unit="Hz" start="0.0" min="0.0"/></ScalarVariable>
+    <!-- 73 --><ScalarVariable name="alarm_threshold" valueReference="501" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: size threshold d_min on the equivalent stiffness loss 1 - (f/f_ref)^2, in (0, 1)">
+      <Real start="0.06" min="0.0" max="1.0"/></ScalarVariable>
+    <!-- 74 --><ScalarVariable name="alarm_z_min" valueReference="502" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: significance z_min, the size over its baseline standard deviation">
+      <Real start="3.0" min="0.0"/></ScalarVariable>
+    <!-- 75 --><ScalarVariable name="alarm_hold" valueReference="503" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: hold time the condition size > alarm_threshold and z > alarm_z_min must last (excited) before the alarm latches">
+      <Real unit="s" start="1.5" min="0.0"/></ScalarVariable>
+    <!-- 76 --><ScalarVariable name="alarm_a_min" valueReference="504" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: excitation gate on the running RMS of the read floor accelerations (below it the timer is held and the baseline does not accumulate)">
+      <Real unit="m/s2" start="0.05" min="0.0"/></ScalarVariable>
+    <!-- 77 --><ScalarVariable name="alarm_gate_time" valueReference="505" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: time constant of the running RMS of the excitation gate">
+      <Real unit="s" start="1.0" min="0.0"/></ScalarVariable>
+    <!-- 78 --><ScalarVariable name="alarm_settle" valueReference="506" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: excited time with the mode identified before the baseline window (identifier convergence)">
+      <Real unit="s" start="20.0" min="0.0"/></ScalarVariable>
+    <!-- 79 --><ScalarVariable name="alarm_window" valueReference="507" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: length of the baseline window of excited, identified, intact data (f_ref when learnt, and the scatter of the size)">
+      <Real unit="s" start="30.0" min="0.0"/></ScalarVariable>
+    <!-- 80 --><ScalarVariable name="alarm_sd_min" valueReference="508" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: floor on the baseline standard deviation of the size">
+      <Real start="0.002" min="0.0"/></ScalarVariable>
+    <!-- 81 --><ScalarVariable name="alarm_median" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: length of the running median of the size, in identifier steps (1 = none)">
+      <Integer start="9" min="1" max="1000"/></ScalarVariable>
+    <!-- 82 --><ScalarVariable name="alarm" valueReference="400" causality="output" variability="discrete" initial="calculated" description="Damage alarm: latched stiffness-loss alarm">
+      <Boolean/></ScalarVariable>
+    <!-- 83 --><ScalarVariable name="alarm_time" valueReference="601" causality="output" variability="discrete" initial="calculated" description="Damage alarm: time it was raised (-1 before)">
+      <Real unit="s"/></ScalarVariable>
+    <!-- 84 --><ScalarVariable name="alarm_size" valueReference="602" causality="output" variability="discrete" initial="calculated" description="Damage alarm: peak equivalent stiffness loss 1 - (f/f_ref)^2 of the monitored mode while its condition held since the alarm (0 before)">
+      <Real/></ScalarVariable>
+    <!-- 85 --><ScalarVariable name="alarm_confidence" valueReference="603" causality="output" variability="discrete" initial="calculated" description="Damage alarm: z (size over its baseline standard deviation) at that peak (0 before)">
+      <Real/></ScalarVariable>
+    <!-- 86 --><ScalarVariable name="alarm_mode" valueReference="20" causality="output" variability="discrete" initial="calculated" description="Damage alarm: the mode k that raised it (0 before)">
+      <Integer/></ScalarVariable>
+    <!-- 87 --><ScalarVariable name="alarm_region" valueReference="21" causality="output" variability="discrete" initial="calculated" description="Damage alarm: region of the loss, 0 = global (always: a frequency alarm does not localise)">
+      <Integer/></ScalarVariable>
+    <!-- 88 --><ScalarVariable name="alarm_ready" valueReference="401" causality="output" variability="discrete" initial="calculated" description="Damage alarm: the baseline is complete (before, the alarm cannot be raised)">
+      <Boolean/></ScalarVariable>
+    <!-- 89 --><ScalarVariable name="alarm_excited" valueReference="402" causality="output" variability="discrete" initial="calculated" description="Damage alarm: the running RMS of the read floor accelerations is at least alarm_a_min">
+      <Boolean/></ScalarVariable>
+    <!-- 90 --><ScalarVariable name="alarm_active" valueReference="403" causality="output" variability="discrete" initial="calculated" description="Damage alarm: its condition holds now, with the data exciting (the hold timer runs)">
+      <Boolean/></ScalarVariable>
+    <!-- 91 --><ScalarVariable name="alarm_current_size" valueReference="604" causality="output" variability="discrete" initial="calculated" description="Damage alarm: current running-median size of the monitored mode (0 until the baseline is complete)">
+      <Real/></ScalarVariable>
+    <!-- 92 --><ScalarVariable name="alarm_current_confidence" valueReference="605" causality="output" variability="discrete" initial="calculated" description="Damage alarm: z of the current size (0 until the baseline is complete)">
+      <Real/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -206,6 +253,17 @@
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="60"/>
@@ -219,6 +277,17 @@
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -33,123 +33,46 @@
 //! k = 1…3 (0, 0, false when mode k has no physical pole in its band), `updates` the RLS
 //! steps so far, `rms_a` the RMS of the read floor channels over that update's samples.
 //!
-//! FMU state: get/set by `Clone` (the model holds its whole state by value);
-//! serialisation is not offered (`canSerializeFMUstate` false).
+//! Damage alarm: after each identifier update the adapter calls
+//! [`FrequencyAlarm::update`]`(t, identifier, rms_a)` once, with `t = t0 + n·sample_period`
+//! the time of the sample that completed the update; the `alarm*` outputs are its
+//! [`modal_identifier::AlarmState`] (size `d = 1 − (f̂/f_ref)²`, confidence `z = d / s`,
+//! hold, excitation gate and baseline window as documented there). The `alarm_*`
+//! parameters are the fields of [`AlarmConfig`] (one monitored mode, `alarm_monitored_mode`,
+//! 1-based) and `alarm_baseline_f` its `f_ref` (0: learnt from the first `alarm_settle` +
+//! `alarm_window` seconds of excited data with the mode identified — the structure must be
+//! intact then; with devices acting on it learn it, do not give the bare frame's value).
+//! A bad alarm setting is an fmi2Error at `fmi2ExitInitializationMode` naming it.
+//!
+//! FMU state: get/set by `Clone` (the model holds its whole state by value), serialisation
+//! by serde (`canSerializeFMUstate` true; postcard, every f64 bit for bit).
 
+mod params;
 pub mod variables;
 
 use fmi2_export::{
     Experiment, Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start,
     ValueRef, VariableSpec,
 };
-use modal_identifier::{Config, Identifier};
+use modal_identifier::{FrequencyAlarm, Identifier};
+use params::Params;
 use rng::{NormalPairs, SplitMix64};
+use params::N_REAL;
 use variables::{self as vr, N_BASELINE, N_FLOORS, N_MODES};
 
-const N_REAL: usize = vr::LAST_REAL_PARAM as usize;
 
 /// One sample of the inputs.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Sample {
     ag: f64,
     a: [f64; N_FLOORS],
 }
 
-/// The parameters, as set.
-#[derive(Debug, Clone, Copy)]
-struct Params {
-    /// Real parameters with value references 1…10 (slot 7, the output `rms_a`, unused).
-    reals: [f64; N_REAL],
-    /// Integer parameters `decimation`, `order`, `seed`, `input_timing`.
-    ints: [i32; vr::N_INT_PARAMS],
-    sensor: [bool; N_FLOORS],
-    baseline: [f64; N_BASELINE],
-}
-
-impl Params {
-    fn real(&self, v: ValueRef) -> f64 {
-        self.reals[(v - vr::SAMPLE_PERIOD) as usize]
-    }
-    fn int(&self, v: ValueRef) -> i32 {
-        self.ints[v as usize]
-    }
-
-    /// The identifier's settings, validated.
-    fn config(&self) -> ModelResult<Config> {
-        let timing = self.int(vr::INPUT_TIMING);
-        if !(0..=1).contains(&timing) {
-            return Err(err(format!(
-                "input_timing = {timing} is not 0 (step start) or 1 (step end)"
-            )));
-        }
-        let outputs = self.sensor.iter().filter(|&&s| s).count();
-        if outputs == 0 {
-            return Err(err(
-                "no floor has sensor[i] = true: the identifier needs at least one accelerometer",
-            ));
-        }
-        let dt = self.real(vr::SAMPLE_PERIOD);
-        if dt <= 0.0 {
-            return Err(err(format!("sample_period = {dt} s must be > 0")));
-        }
-        let cutoff = self.real(vr::CUTOFF);
-        if !(cutoff > 0.0 && cutoff < 0.5 / dt) {
-            return Err(err(format!(
-                "cutoff = {cutoff} Hz must lie in (0, {}) Hz, below the Nyquist frequency of \
-                 sample_period = {dt} s",
-                0.5 / dt
-            )));
-        }
-        let lambda = self.real(vr::LAMBDA);
-        if !(lambda > 0.0 && lambda <= 1.0) {
-            return Err(err(format!("lambda = {lambda} must lie in (0, 1]")));
-        }
-        let delta = self.real(vr::DELTA);
-        if delta <= 0.0 {
-            return Err(err(format!("delta = {delta} must be > 0")));
-        }
-        let (ratio, order) = (self.int(vr::DECIMATION), self.int(vr::ORDER));
-        if ratio < 1 {
-            return Err(err(format!("decimation = {ratio} must be >= 1")));
-        }
-        if order < 1 {
-            return Err(err(format!("order = {order} must be >= 1")));
-        }
-        let b = &self.baseline;
-        if !(b[0] > 0.0 && b.windows(2).all(|w| w[0] < w[1])) {
-            return Err(err(format!(
-                "baseline_f = {b:?} Hz must be positive and strictly ascending"
-            )));
-        }
-        let (f_min, f_max) = (self.real(vr::F_MIN), self.real(vr::F_MAX));
-        if !(f_min < b[0] && b[N_BASELINE - 1] < f_max) {
-            return Err(err(format!(
-                "the mode filter's band f_min = {f_min} Hz … f_max = {f_max} Hz must hold \
-                 baseline_f = {b:?} Hz inside"
-            )));
-        }
-        let zeta_max = self.real(vr::ZETA_MAX);
-        if zeta_max <= 0.0 {
-            return Err(err(format!("zeta_max = {zeta_max} must be > 0")));
-        }
-        let mut c = Config::chosen(outputs, b);
-        c.filter.f_min = f_min;
-        c.filter.f_max = f_max;
-        c.filter.zeta_max = zeta_max;
-        c.dt_in = dt;
-        c.ratio = ratio as usize;
-        c.cutoff = cutoff;
-        c.order = order as usize;
-        c.lambda = lambda;
-        c.delta = delta;
-        Ok(c)
-    }
-}
-
 /// The running identifier and what the adapter adds around it.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 struct Running {
     id: Identifier,
+    alarm: FrequencyAlarm,
     /// The floors read (0-based), ascending.
     floors: Vec<usize>,
     /// The read floor samples of this step (reused buffer).
@@ -163,7 +86,7 @@ struct Running {
 }
 
 /// The FMU's model.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ModalIdentifierFmu {
     par: Params,
     inputs: Sample,
@@ -174,7 +97,7 @@ pub struct ModalIdentifierFmu {
     run: Option<Running>,
 }
 
-fn err(m: impl Into<String>) -> ModelError {
+pub(crate) fn err(m: impl Into<String>) -> ModelError {
     ModelError::new(m)
 }
 
@@ -207,7 +130,22 @@ impl ModalIdentifierFmu {
         if (vr::SAMPLE_PERIOD..=vr::LAST_REAL_PARAM).contains(&v) && v != vr::RMS_A {
             return Some(&mut self.par.reals[(v - vr::SAMPLE_PERIOD) as usize]);
         }
+        if (vr::ALARM_THRESHOLD..=vr::ALARM_BASELINE_F).contains(&v) {
+            return Some(&mut self.par.alarm_reals[(v - vr::ALARM_THRESHOLD) as usize]);
+        }
         index(v, vr::BASELINE_F, N_BASELINE).map(|k| &mut self.par.baseline[k])
+    }
+
+    fn int_param_mut(&mut self, v: ValueRef) -> Option<&mut i32> {
+        if (vr::ALARM_MONITORED_MODE..=vr::ALARM_MEDIAN).contains(&v) {
+            return Some(&mut self.par.alarm_ints[(v - vr::ALARM_MONITORED_MODE) as usize]);
+        }
+        self.par.ints.get_mut(v as usize)
+    }
+
+    /// The alarm's outputs of the last update.
+    fn alarm_state(&self) -> Option<&modal_identifier::AlarmState> {
+        self.run.as_ref().map(|r| r.alarm.state())
     }
 
     fn input_mut(&mut self, v: ValueRef) -> Option<&mut f64> {
@@ -219,8 +157,9 @@ impl ModalIdentifierFmu {
 }
 
 impl Running {
-    /// One sample into the identifier: read the sensor floors, add the noise, push.
-    fn push(&mut self, s: &Sample, noise_rms: f64, ag_noise_rms: f64) {
+    /// One sample (at time `t`) into the identifier: read the sensor floors, add the noise,
+    /// push; after an identifier update, one alarm step.
+    fn push(&mut self, t: f64, s: &Sample, noise_rms: f64, ag_noise_rms: f64) {
         for (y, &f) in self.y.iter_mut().zip(&self.floors) {
             *y = s.a[f];
             if noise_rms > 0.0 {
@@ -236,6 +175,7 @@ impl Running {
         if self.id.push(ag, &self.y) {
             self.rms_a = (self.sumsq / self.count.max(1) as f64).sqrt();
             (self.sumsq, self.count) = (0.0, 0);
+            self.alarm.update(t, &self.id, self.rms_a);
         }
     }
 }
@@ -244,8 +184,9 @@ impl Fmi2Model for ModalIdentifierFmu {
     const MODEL_IDENTIFIER: &'static str = "modal_identifier";
     const GUID: &'static str = "{8e4b2c71-3d9a-4f05-b6e8-1a7c5d20f934}";
     const VARIABLES: &'static [VariableSpec] = vr::VARIABLES;
-    /// Get/set by `Clone`: the model holds its whole dynamic state by value.
-    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::CLONE);
+    /// Get/set by `Clone`, serialisation by serde: the model holds its whole dynamic state
+    /// by value.
+    const FMU_STATE: Option<fmi2_export::FmuStateOps<Self>> = Some(fmi2_export::FmuStateOps::SERDE);
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let zero = Sample {
@@ -258,6 +199,8 @@ impl Fmi2Model for ModalIdentifierFmu {
                 ints: [0; vr::N_INT_PARAMS],
                 sensor: [false; N_FLOORS],
                 baseline: [0.0; N_BASELINE],
+                alarm_reals: [0.0; vr::N_ALARM_REAL],
+                alarm_ints: [0; 2],
             },
             inputs: zero,
             held: zero,
@@ -272,7 +215,11 @@ impl Fmi2Model for ModalIdentifierFmu {
                         *slot = x;
                     }
                 }
-                (ScalarType::Integer, Start::Integer(x)) => m.par.ints[v as usize] = x,
+                (ScalarType::Integer, Start::Integer(x)) => {
+                    if let Some(slot) = m.int_param_mut(v) {
+                        *slot = x;
+                    }
+                }
                 (ScalarType::Boolean, Start::Boolean(b)) => {
                     if let Some(i) = index(v, vr::SENSOR, N_FLOORS) {
                         m.par.sensor[i] = b;
@@ -286,10 +233,13 @@ impl Fmi2Model for ModalIdentifierFmu {
 
     fn exit_initialization(&mut self) -> ModelResult<()> {
         let config = self.par.config()?;
+        let (alarm, baseline) = self.par.alarm()?;
         let id = Identifier::new(config).map_err(|e| err(format!("modal identifier: {e}")))?;
+        let alarm = FrequencyAlarm::new(alarm, &[baseline]).map_err(err)?;
         let floors: Vec<usize> = (0..N_FLOORS).filter(|&i| self.par.sensor[i]).collect();
         self.run = Some(Running {
             id,
+            alarm,
             y: vec![0.0; floors.len()],
             floors,
             noise: NormalPairs::new(self.par.int(vr::SEED) as u32 as u64),
@@ -324,7 +274,8 @@ impl Fmi2Model for ModalIdentifierFmu {
             .as_mut()
             .ok_or_else(|| err("fmi2DoStep before fmi2ExitInitializationMode"))?;
         while (r.next as f64) * dt < end {
-            r.push(&sample, n, na);
+            let ts = self.start_time + r.next as f64 * dt;
+            r.push(ts, &sample, n, na);
             r.next += 1;
         }
         Ok(())
@@ -339,6 +290,21 @@ impl Fmi2Model for ModalIdentifierFmu {
         }
         if v == vr::RMS_A {
             return Ok(self.run.as_ref().map_or(0.0, |r| r.rms_a));
+        }
+        if (vr::ALARM_TIME..=vr::ALARM_CURRENT_CONFIDENCE).contains(&v) {
+            let Some(a) = self.alarm_state() else {
+                return Ok(if v == vr::ALARM_TIME { -1.0 } else { 0.0 });
+            };
+            return Ok(match v {
+                vr::ALARM_TIME => a.time,
+                vr::ALARM_SIZE => a.size,
+                vr::ALARM_CONFIDENCE => a.confidence,
+                vr::ALARM_CURRENT_SIZE => a.current_size,
+                _ => a.current_confidence,
+            });
+        }
+        if (vr::ALARM_THRESHOLD..=vr::ALARM_BASELINE_F).contains(&v) {
+            return Ok(self.par.alarm_reals[(v - vr::ALARM_THRESHOLD) as usize]);
         }
         if v == vr::AG {
             return Ok(self.inputs.ag);
@@ -373,6 +339,14 @@ impl Fmi2Model for ModalIdentifierFmu {
             let n = self.run.as_ref().map_or(0, |r| r.id.rls.updates);
             return Ok(i32::try_from(n).unwrap_or(i32::MAX));
         }
+        if v == vr::ALARM_MODE || v == vr::ALARM_REGION {
+            let a = self.alarm_state();
+            let x = a.map_or(0, |a| if v == vr::ALARM_MODE { a.mode } else { a.region });
+            return Ok(i32::try_from(x).unwrap_or(i32::MAX));
+        }
+        if (vr::ALARM_MONITORED_MODE..=vr::ALARM_MEDIAN).contains(&v) {
+            return Ok(self.par.alarm_ints[(v - vr::ALARM_MONITORED_MODE) as usize]);
+        }
         self.par
             .ints
             .get(v as usize)
@@ -383,9 +357,7 @@ impl Fmi2Model for ModalIdentifierFmu {
     fn set_integer(&mut self, v: ValueRef, value: i32) -> ModelResult<()> {
         self.fixed_after_init(v)?;
         let slot = self
-            .par
-            .ints
-            .get_mut(v as usize)
+            .int_param_mut(v)
             .ok_or_else(|| err(format!("value reference {v} is not a settable Integer")))?;
         *slot = value;
         Ok(())
@@ -394,6 +366,15 @@ impl Fmi2Model for ModalIdentifierFmu {
     fn get_boolean(&self, v: ValueRef) -> ModelResult<bool> {
         if let Some(k) = index(v, vr::IDENTIFIED, N_MODES) {
             return Ok(self.mode(k).is_some());
+        }
+        if (vr::ALARM..=vr::ALARM_ACTIVE).contains(&v) {
+            let a = self.alarm_state();
+            return Ok(a.is_some_and(|a| match v {
+                vr::ALARM => a.alarm,
+                vr::ALARM_READY => a.ready,
+                vr::ALARM_EXCITED => a.excited,
+                _ => a.active,
+            }));
         }
         index(v, vr::SENSOR, N_FLOORS)
             .map(|i| self.par.sensor[i])

@@ -10,6 +10,14 @@
 //! - Integer: parameters `decimation` 0, `order` 1, `seed` 2, `input_timing` 3; output
 //!   `updates` 4.
 //! - Boolean: parameters `sensor[i]` 100+i; outputs `identified[k]` 300+k (k = 1…3).
+//! - The damage alarm ([`modal_identifier::alarm`]): Real parameters `alarm_threshold` 501,
+//!   `alarm_z_min` 502, `alarm_hold` 503, `alarm_a_min` 504, `alarm_gate_time` 505,
+//!   `alarm_settle` 506, `alarm_window` 507, `alarm_sd_min` 508, `alarm_baseline_f` 509;
+//!   Real outputs `alarm_time` 601, `alarm_size` 602, `alarm_confidence` 603,
+//!   `alarm_current_size` 604, `alarm_current_confidence` 605; Integer parameters
+//!   `alarm_monitored_mode` 10, `alarm_median` 11; Integer outputs `alarm_mode` 20,
+//!   `alarm_region` 21; Boolean outputs `alarm` 400, `alarm_ready` 401, `alarm_excited` 402,
+//!   `alarm_active` 403.
 //!
 //! No output depends directly on an input: the estimates change only in `fmi2DoStep`.
 
@@ -51,6 +59,35 @@ pub const UPDATES: ValueRef = 4;
 /// Integer parameters have value references `0..N_INT_PARAMS`.
 pub const N_INT_PARAMS: usize = 4;
 
+// The alarm's Real parameters, value references `ALARM_THRESHOLD..=ALARM_BASELINE_F`.
+pub const ALARM_THRESHOLD: ValueRef = 501;
+pub const ALARM_Z_MIN: ValueRef = 502;
+pub const ALARM_HOLD: ValueRef = 503;
+pub const ALARM_A_MIN: ValueRef = 504;
+pub const ALARM_GATE_TIME: ValueRef = 505;
+pub const ALARM_SETTLE: ValueRef = 506;
+pub const ALARM_WINDOW: ValueRef = 507;
+pub const ALARM_SD_MIN: ValueRef = 508;
+pub const ALARM_BASELINE_F: ValueRef = 509;
+/// Number of the alarm's Real parameters.
+pub const N_ALARM_REAL: usize = 9;
+// The alarm's Real outputs
+pub const ALARM_TIME: ValueRef = 601;
+pub const ALARM_SIZE: ValueRef = 602;
+pub const ALARM_CONFIDENCE: ValueRef = 603;
+pub const ALARM_CURRENT_SIZE: ValueRef = 604;
+pub const ALARM_CURRENT_CONFIDENCE: ValueRef = 605;
+// The alarm's Integer parameters (`ALARM_MONITORED_MODE..=ALARM_MEDIAN`) and outputs
+pub const ALARM_MONITORED_MODE: ValueRef = 10;
+pub const ALARM_MEDIAN: ValueRef = 11;
+pub const ALARM_MODE: ValueRef = 20;
+pub const ALARM_REGION: ValueRef = 21;
+// The alarm's Boolean outputs
+pub const ALARM: ValueRef = 400;
+pub const ALARM_READY: ValueRef = 401;
+pub const ALARM_EXCITED: ValueRef = 402;
+pub const ALARM_ACTIVE: ValueRef = 403;
+
 // Boolean
 pub const SENSOR: ValueRef = 100;
 pub const IDENTIFIED: ValueRef = 300;
@@ -89,6 +126,28 @@ macro_rules! table {
             $(VariableSpec::real_discrete_output(concat!("identified[", $k, "]"), IDENTIFIED + $k, "", concat!("True when the last identifier update found a physical pole in the tracking band of mode ", $k)).with_type(ScalarType::Boolean),)*
             VariableSpec::real_discrete_output("updates", UPDATES, "", "Identifier updates (RLS steps) so far").with_type(ScalarType::Integer),
             VariableSpec::real_discrete_output("rms_a", RMS_A, "m/s2", "RMS of the read floor channels (noise included) over the samples of the last identifier update (0 before the first)"),
+            VariableSpec::integer_parameter("alarm_monitored_mode", ALARM_MONITORED_MODE, 2, "Damage alarm: the tracked mode k whose frequency it watches (default f2)").with_min(1.0).with_max(3.0),
+            VariableSpec::real_parameter("alarm_baseline_f", ALARM_BASELINE_F, 0.0, "Hz", "Damage alarm: intact frequency f_ref of the monitored mode; 0 = learn it from the baseline window (use 0 when devices act on the structure)").with_min(0.0),
+            VariableSpec::real_parameter("alarm_threshold", ALARM_THRESHOLD, 0.06, "", "Damage alarm: size threshold d_min on the equivalent stiffness loss 1 - (f/f_ref)^2, in (0, 1)").with_min(0.0).with_max(1.0),
+            VariableSpec::real_parameter("alarm_z_min", ALARM_Z_MIN, 3.0, "", "Damage alarm: significance z_min, the size over its baseline standard deviation").with_min(0.0),
+            VariableSpec::real_parameter("alarm_hold", ALARM_HOLD, 1.5, "s", "Damage alarm: hold time the condition size > alarm_threshold and z > alarm_z_min must last (excited) before the alarm latches").with_min(0.0),
+            VariableSpec::real_parameter("alarm_a_min", ALARM_A_MIN, 0.05, "m/s2", "Damage alarm: excitation gate on the running RMS of the read floor accelerations (below it the timer is held and the baseline does not accumulate)").with_min(0.0),
+            VariableSpec::real_parameter("alarm_gate_time", ALARM_GATE_TIME, 1.0, "s", "Damage alarm: time constant of the running RMS of the excitation gate").with_min(0.0),
+            VariableSpec::real_parameter("alarm_settle", ALARM_SETTLE, 20.0, "s", "Damage alarm: excited time with the mode identified before the baseline window (identifier convergence)").with_min(0.0),
+            VariableSpec::real_parameter("alarm_window", ALARM_WINDOW, 30.0, "s", "Damage alarm: length of the baseline window of excited, identified, intact data (f_ref when learnt, and the scatter of the size)").with_min(0.0),
+            VariableSpec::real_parameter("alarm_sd_min", ALARM_SD_MIN, 0.002, "", "Damage alarm: floor on the baseline standard deviation of the size").with_min(0.0),
+            VariableSpec::integer_parameter("alarm_median", ALARM_MEDIAN, 9, "Damage alarm: length of the running median of the size, in identifier steps (1 = none)").with_min(1.0).with_max(1000.0),
+            VariableSpec::real_discrete_output("alarm", ALARM, "", "Damage alarm: latched stiffness-loss alarm").with_type(ScalarType::Boolean),
+            VariableSpec::real_discrete_output("alarm_time", ALARM_TIME, "s", "Damage alarm: time it was raised (-1 before)"),
+            VariableSpec::real_discrete_output("alarm_size", ALARM_SIZE, "", "Damage alarm: peak equivalent stiffness loss 1 - (f/f_ref)^2 of the monitored mode while its condition held since the alarm (0 before)"),
+            VariableSpec::real_discrete_output("alarm_confidence", ALARM_CONFIDENCE, "", "Damage alarm: z (size over its baseline standard deviation) at that peak (0 before)"),
+            VariableSpec::real_discrete_output("alarm_mode", ALARM_MODE, "", "Damage alarm: the mode k that raised it (0 before)").with_type(ScalarType::Integer),
+            VariableSpec::real_discrete_output("alarm_region", ALARM_REGION, "", "Damage alarm: region of the loss, 0 = global (always: a frequency alarm does not localise)").with_type(ScalarType::Integer),
+            VariableSpec::real_discrete_output("alarm_ready", ALARM_READY, "", "Damage alarm: the baseline is complete (before, the alarm cannot be raised)").with_type(ScalarType::Boolean),
+            VariableSpec::real_discrete_output("alarm_excited", ALARM_EXCITED, "", "Damage alarm: the running RMS of the read floor accelerations is at least alarm_a_min").with_type(ScalarType::Boolean),
+            VariableSpec::real_discrete_output("alarm_active", ALARM_ACTIVE, "", "Damage alarm: its condition holds now, with the data exciting (the hold timer runs)").with_type(ScalarType::Boolean),
+            VariableSpec::real_discrete_output("alarm_current_size", ALARM_CURRENT_SIZE, "", "Damage alarm: current running-median size of the monitored mode (0 until the baseline is complete)"),
+            VariableSpec::real_discrete_output("alarm_current_confidence", ALARM_CURRENT_CONFIDENCE, "", "Damage alarm: z of the current size (0 until the baseline is complete)"),
         ]
     };
 }

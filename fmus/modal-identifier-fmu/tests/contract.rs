@@ -40,10 +40,13 @@ fn mutations_are_caught() {
             ),
             (r#"<Boolean start="true"/>"#, r#"<Boolean start="false"/>"#),
             (
-                r#"canSerializeFMUstate="false""#,
                 r#"canSerializeFMUstate="true""#,
+                r#"canSerializeFMUstate="false""#,
             ),
             (r#"<Real unit="Hz"/>"#, r#"<Real unit="s"/>"#),
+            (r#"name="alarm_size""#, r#"name="alarm_loss""#),
+            (r#"valueReference="601""#, r#"valueReference="606""#),
+            (r#"<Real start="0.06""#, r#"<Real start="0.05""#),
         ],
     );
     assert_code_mutations_caught(&text, &code(), &[|v| v[45].start = Start::Real(0.01)]);

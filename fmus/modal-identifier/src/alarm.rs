@@ -46,7 +46,7 @@
 use crate::identifier::Identifier;
 
 /// Settings of the alarm (the FMU's parameters).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct AlarmConfig {
     /// Monitored modes, 0-based indices of the identifier's tracked modes (1 = f2).
     pub modes: Vec<usize>,
@@ -138,7 +138,7 @@ impl AlarmConfig {
 }
 
 /// The outputs after a step; every field is finite.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct AlarmState {
     /// Latched alarm.
     pub alarm: bool,
@@ -184,7 +184,7 @@ impl AlarmState {
 }
 
 /// Baseline accumulation and timer of one monitored mode.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Track {
     given: Option<f64>,
     f_ref: f64,
@@ -202,7 +202,7 @@ struct Track {
 }
 
 /// The alarm's state.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FrequencyAlarm {
     /// Its settings.
     pub config: AlarmConfig,

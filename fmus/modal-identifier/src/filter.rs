@@ -15,7 +15,7 @@
 //! the structure, not of the filter; only the equation error is coloured.
 
 /// A second-order Butterworth low-pass section.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Butterworth2 {
     b0: f64,
     a1: f64,
@@ -56,7 +56,7 @@ impl Butterworth2 {
 }
 
 /// Low-pass filters for one input and `m` outputs, and the decimation counter.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Decimator {
     input: Butterworth2,
     outputs: Vec<Butterworth2>,

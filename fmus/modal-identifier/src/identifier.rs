@@ -6,7 +6,7 @@ use crate::modes::{companion, physical, poles_to_modes, track, Mode, ModeFilter}
 use crate::rls::{History, Rls};
 
 /// Settings of the identifier.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Config {
     /// Number of measured floors m.
     pub outputs: usize,
@@ -65,7 +65,7 @@ impl Config {
 }
 
 /// The identifier's state.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Identifier {
     /// Its settings.
     pub config: Config,

@@ -24,7 +24,7 @@
 use nalgebra::DMatrix;
 
 /// One identified mode.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Mode {
     /// Frequency \[Hz\].
     pub f: f64,
@@ -33,7 +33,7 @@ pub struct Mode {
 }
 
 /// The filter that picks the physical modes.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ModeFilter {
     /// Lowest frequency kept \[Hz\].
     pub f_min: f64,

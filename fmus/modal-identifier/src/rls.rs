@@ -21,7 +21,7 @@
 //! each update. Cost per update: O(n² + n m) flops.
 
 /// The recursive ARX estimator.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Rls {
     /// Outputs m.
     pub m: usize,
@@ -140,7 +140,7 @@ impl Rls {
 }
 
 /// The last p outputs and inputs (most recent first).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct History {
     m: usize,
     p: usize,
