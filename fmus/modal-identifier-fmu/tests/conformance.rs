@@ -82,6 +82,18 @@ fn bad_parameters_fail_at_initialisation_with_a_message() {
             ],
             "must be positive",
         ),
+        (
+            vec![(Real, vr::ALARM_THRESHOLD, Value::Real(0.0))],
+            "alarm threshold must lie in (0, 1)",
+        ),
+        (
+            vec![(Real, vr::ALARM_GATE_TIME, Value::Real(0.0))],
+            "alarm_gate_time",
+        ),
+        (
+            vec![(Real, vr::ALARM_WINDOW, Value::Real(0.0))],
+            "baseline window",
+        ),
     ];
     for (params, want) in cases {
         let (s, log) = init_with(&params);

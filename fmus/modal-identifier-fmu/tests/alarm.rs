@@ -1,0 +1,261 @@
+//! The damage alarm through the adapter: its outputs are, bit for bit, those of the physics
+//! crate's `FrequencyAlarm` fed the same identifier steps; on a synthetic two-mode structure
+//! whose second mode loses stiffness (0.75 → 0.60 Hz at t = 80 s, a modal stiffness loss of
+//! 0.36) it latches after the loss and never before `alarm_ready`; the defaults are the
+//! crate's chosen settings; the state survives serialisation bit for bit.
+//!
+//! Measured here: the identifier follows an abrupt permanent frequency drop slowly (f̂2
+//! 0.7364 Hz 30 s after the loss, 0.6715 Hz after 115 s), far slower than its nominal 10 s
+//! memory, so the alarm comes ≈ 35 s after the loss and its size lags the true loss.
+
+use fmi2_export::state_codec::ModelCodec;
+use fmi2_export::{Experiment, Fmi2Model, InstantiateContext, ScalarType};
+use modal_identifier::{AlarmConfig, Config, FrequencyAlarm, Identifier};
+use modal_identifier_fmu::{variables as vr, ModalIdentifierFmu};
+use rng::{NormalPairs, SplitMix64};
+
+const DT: f64 = 0.005;
+/// The loss: mode 2 from F2 to F2_DAMAGED at T_LOSS.
+const F2: f64 = 0.75;
+const F2_DAMAGED: f64 = 0.6;
+const T_LOSS: f64 = 80.0;
+
+fn new_fmu(params: &[(&str, f64)]) -> ModalIdentifierFmu {
+    let ctx = InstantiateContext {
+        instance_name: "mi".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
+    for (name, x) in params {
+        let s = vr::VARIABLES
+            .iter()
+            .find(|s| s.name == *name)
+            .unwrap_or_else(|| panic!("{name}"));
+        match s.scalar_type {
+            ScalarType::Real => m.set_real(s.value_reference, *x).unwrap(),
+            ScalarType::Integer => m.set_integer(s.value_reference, *x as i32).unwrap(),
+            _ => m.set_boolean(s.value_reference, *x != 0.0).unwrap(),
+        }
+    }
+    m.setup_experiment(&Experiment {
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+    })
+    .unwrap();
+    m.enter_initialization().unwrap();
+    m.exit_initialization().unwrap();
+    m
+}
+
+/// (ground, floors 1…20) per 5 ms sample: modal oscillators `q̈ + 2ζω q̇ + ω² q = −ẍ_g`
+/// (0.26 Hz ζ 0.02; mode 2 ζ 0.03 at F2, F2_DAMAGED from T_LOSS) by RK4 under white ground
+/// acceleration of 0.3 m/s² RMS; floor i reads `Σ_k φ_k(i) (q̈_k + ẍ_g)`,
+/// `φ_1 = sin(π i/41)`, `φ_2 = sin(3π i/41)`.
+fn samples(n: usize, seed: u64) -> Vec<(f64, [f64; 20])> {
+    let mut rng: NormalPairs<SplitMix64> = NormalPairs::new(seed);
+    let mut q = [[0.0f64; 2]; 2];
+    (0..n)
+        .map(|j| {
+            let t = j as f64 * DT;
+            let modes = [(0.26, 0.02), (if t < T_LOSS { F2 } else { F2_DAMAGED }, 0.03)];
+            let g = 0.3 * rng.normal();
+            let mut abs = [0.0; 2];
+            for (k, st) in q.iter_mut().enumerate() {
+                let w = std::f64::consts::TAU * modes[k].0;
+                let acc = |x: f64, v: f64| -g - 2.0 * modes[k].1 * w * v - w * w * x;
+                abs[k] = acc(st[0], st[1]) + g;
+                let [x, v] = *st;
+                let k1 = (v, acc(x, v));
+                let k2 = (v + 0.5 * DT * k1.1, acc(x + 0.5 * DT * k1.0, v + 0.5 * DT * k1.1));
+                let k3 = (v + 0.5 * DT * k2.1, acc(x + 0.5 * DT * k2.0, v + 0.5 * DT * k2.1));
+                let k4 = (v + DT * k3.1, acc(x + DT * k3.0, v + DT * k3.1));
+                st[0] = x + DT / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+                st[1] = v + DT / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+            }
+            let a = std::array::from_fn(|i| {
+                let s = std::f64::consts::PI * (i + 1) as f64 / 41.0;
+                s.sin() * abs[0] + (3.0 * s).sin() * abs[1]
+            });
+            (g, a)
+        })
+        .collect()
+}
+
+fn step(m: &mut ModalIdentifierFmu, k: usize, s: &(f64, [f64; 20])) {
+    m.set_real(vr::AG, s.0).unwrap();
+    for (i, a) in s.1.iter().enumerate() {
+        m.set_real(vr::A_MEAS + 1 + i as u32, *a).unwrap();
+    }
+    m.do_step(k as f64 * DT, DT).unwrap();
+}
+
+/// The alarm outputs: alarm, time, size, confidence, mode, region, ready, excited, active,
+/// current size, current confidence.
+fn alarm_outputs(m: &ModalIdentifierFmu) -> [f64; 11] {
+    let b = |v| f64::from(u8::from(m.get_boolean(v).unwrap()));
+    let i = |v| f64::from(m.get_integer(v).unwrap());
+    let r = |v| m.get_real(v).unwrap();
+    [
+        b(vr::ALARM),
+        r(vr::ALARM_TIME),
+        r(vr::ALARM_SIZE),
+        r(vr::ALARM_CONFIDENCE),
+        i(vr::ALARM_MODE),
+        i(vr::ALARM_REGION),
+        b(vr::ALARM_READY),
+        b(vr::ALARM_EXCITED),
+        b(vr::ALARM_ACTIVE),
+        r(vr::ALARM_CURRENT_SIZE),
+        r(vr::ALARM_CURRENT_CONFIDENCE),
+    ]
+}
+
+#[test]
+fn the_alarm_is_the_physics_crates_bit_for_bit_and_latches_on_a_stiffness_loss() {
+    let data = samples(40_000, 21);
+    let mut m = new_fmu(&[]);
+    let mut id = Identifier::new(Config::chosen(10, &vr::BASELINE_DEFAULT)).unwrap();
+    let mut alarm = FrequencyAlarm::new(AlarmConfig::default(), &[]).unwrap();
+    let (mut y, mut sumsq) = ([0.0; 10], 0.0);
+    let mut ready_at = None;
+    for (k, s) in data.iter().enumerate() {
+        step(&mut m, k, s);
+        for (j, v) in y.iter_mut().enumerate() {
+            *v = s.1[2 * j + 1];
+            sumsq += *v * *v;
+        }
+        if id.push(s.0, &y) {
+            alarm.update(k as f64 * DT, &id, (sumsq / 200.0).sqrt());
+            sumsq = 0.0;
+        }
+        let a = alarm.state();
+        let want = [
+            f64::from(u8::from(a.alarm)),
+            a.time,
+            a.size,
+            a.confidence,
+            a.mode as f64,
+            a.region as f64,
+            f64::from(u8::from(a.ready)),
+            f64::from(u8::from(a.excited)),
+            f64::from(u8::from(a.active)),
+            a.current_size,
+            a.current_confidence,
+        ];
+        let got = alarm_outputs(&m);
+        assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "sample {k}");
+        // never an alarm without a baseline
+        assert!(got[6] == 1.0 || got[0] == 0.0, "sample {k}: alarm before ready");
+        if got[6] == 1.0 && ready_at.is_none() {
+            ready_at = Some(k as f64 * DT);
+        }
+    }
+    // the baseline: 20 s settle + 30 s window of excited, identified steps
+    let ready = ready_at.expect("the baseline completes");
+    assert!((50.0..60.0).contains(&ready), "ready at {ready} s");
+    let learnt = alarm.baseline()[0];
+    assert!((learnt - F2).abs() < 0.03 * F2, "learnt f2 {learnt}");
+    let o = alarm_outputs(&m);
+    assert_eq!((o[0], o[4], o[5]), (1.0, 2.0, 0.0), "alarm, mode 2, global");
+    // raised after the loss (the identifier's slow tracking of a step: see the module docs)
+    assert!(o[1] > T_LOSS && o[1] < T_LOSS + 60.0, "alarm_time {}", o[1]);
+    // size: above the threshold, not above the modal stiffness loss 1 − (0.60/0.75)² = 0.36
+    let loss = 1.0 - (F2_DAMAGED / F2).powi(2);
+    assert!(o[2] > 0.1 && o[2] < loss + 0.02, "alarm_size {} vs {loss}", o[2]);
+    assert!(o[3] > 3.0, "alarm_confidence {}", o[3]);
+}
+
+#[test]
+fn no_alarm_on_the_intact_structure_and_none_before_ready() {
+    // the same structure without the loss (stopped before it): quiet, ready after 50 s
+    let data = samples(15_000, 23);
+    let mut m = new_fmu(&[]);
+    for (k, s) in data.iter().enumerate() {
+        step(&mut m, k, s);
+        let o = alarm_outputs(&m);
+        assert_eq!(o[0], 0.0, "sample {k}: false alarm");
+        if (k as f64) * DT < 49.0 {
+            assert_eq!(o[6], 0.0, "sample {k}: ready before 50 s of data");
+        }
+    }
+    assert_eq!(alarm_outputs(&m)[6], 1.0);
+    // a short baseline and a loose threshold on the intact data still need `ready`: with a
+    // given f_ref far above the true f2 the size is large at once, but nothing fires before
+    // settle + window
+    let p = [
+        ("alarm_baseline_f", 0.9),
+        ("alarm_settle", 5.0),
+        ("alarm_window", 10.0),
+    ];
+    let mut m = new_fmu(&p);
+    let mut first = None;
+    for (k, s) in data.iter().enumerate().take(6000) {
+        step(&mut m, k, s);
+        let o = alarm_outputs(&m);
+        if o[0] == 1.0 && first.is_none() {
+            first = Some((k as f64 * DT, o[2]));
+        }
+        if o[6] == 0.0 {
+            assert_eq!(o[0], 0.0, "sample {k}");
+        }
+    }
+    // f_ref = 0.9 Hz for a 0.75 Hz mode: size 1 − (0.75/0.9)² = 0.306, raised after ready
+    let (t, size) = first.expect("the given baseline makes it alarm");
+    assert!(t >= 15.0 && t < 25.0, "alarm at {t} s");
+    assert!((size - 0.306).abs() < 0.05, "size {size}");
+}
+
+#[test]
+fn the_defaults_are_the_crates_chosen_settings() {
+    let start = |n: &str| {
+        let s = vr::VARIABLES.iter().find(|s| s.name == n).unwrap();
+        match s.start {
+            fmi2_export::Start::Real(x) => x,
+            fmi2_export::Start::Integer(i) => f64::from(i),
+            _ => panic!("{n}"),
+        }
+    };
+    let c = AlarmConfig::default();
+    assert_eq!(c.modes, vec![(start("alarm_monitored_mode") - 1.0) as usize]);
+    for (n, v) in [
+        ("alarm_threshold", c.threshold),
+        ("alarm_z_min", c.z_min),
+        ("alarm_hold", c.hold),
+        ("alarm_a_min", c.a_min),
+        ("alarm_gate_time", c.gate_time),
+        ("alarm_settle", c.settle),
+        ("alarm_window", c.window),
+        ("alarm_sd_min", c.sd_min),
+        ("alarm_median", c.median as f64),
+        ("alarm_baseline_f", 0.0),
+    ] {
+        assert_eq!(start(n), v, "{n}");
+    }
+}
+
+#[test]
+fn the_state_survives_serialisation_bit_for_bit() {
+    let data = samples(40_000, 29);
+    let mut m = new_fmu(&[]);
+    for (k, s) in data.iter().enumerate().take(17_000) {
+        step(&mut m, k, s);
+    }
+    let codec = ModelCodec::<ModalIdentifierFmu>::SERDE;
+    let mut bytes = Vec::new();
+    (codec.encode)(&m, &mut bytes).unwrap();
+    let mut copy = (codec.decode)(&bytes).unwrap();
+    for (k, s) in data.iter().enumerate().skip(17_000) {
+        step(&mut m, k, s);
+        step(&mut copy, k, s);
+        assert_eq!(
+            alarm_outputs(&m).map(f64::to_bits),
+            alarm_outputs(&copy).map(f64::to_bits),
+            "sample {k}"
+        );
+        assert_eq!(m.get_real(vr::F_EST + 2), copy.get_real(vr::F_EST + 2));
+    }
+    // the run alarmed after the loss, so the comparison covered a latched alarm
+    assert!(m.get_boolean(vr::ALARM).unwrap());
+}
