@@ -56,10 +56,9 @@ use fmi2_export::{
 };
 use modal_identifier::{FrequencyAlarm, Identifier};
 use params::Params;
-use rng::{NormalPairs, SplitMix64};
 use params::N_REAL;
+use rng::{NormalPairs, SplitMix64};
 use variables::{self as vr, N_BASELINE, N_FLOORS, N_MODES};
-
 
 /// One sample of the inputs.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -341,7 +340,13 @@ impl Fmi2Model for ModalIdentifierFmu {
         }
         if v == vr::ALARM_MODE || v == vr::ALARM_REGION {
             let a = self.alarm_state();
-            let x = a.map_or(0, |a| if v == vr::ALARM_MODE { a.mode } else { a.region });
+            let x = a.map_or(0, |a| {
+                if v == vr::ALARM_MODE {
+                    a.mode
+                } else {
+                    a.region
+                }
+            });
             return Ok(i32::try_from(x).unwrap_or(i32::MAX));
         }
         if (vr::ALARM_MONITORED_MODE..=vr::ALARM_MEDIAN).contains(&v) {

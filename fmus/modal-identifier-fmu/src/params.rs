@@ -141,4 +141,3 @@ impl Params {
         Ok((c, f))
     }
 }
-

@@ -59,7 +59,10 @@ fn samples(n: usize, seed: u64) -> Vec<(f64, [f64; 20])> {
     (0..n)
         .map(|j| {
             let t = j as f64 * DT;
-            let modes = [(0.26, 0.02), (if t < T_LOSS { F2 } else { F2_DAMAGED }, 0.03)];
+            let modes = [
+                (0.26, 0.02),
+                (if t < T_LOSS { F2 } else { F2_DAMAGED }, 0.03),
+            ];
             let g = 0.3 * rng.normal();
             let mut abs = [0.0; 2];
             for (k, st) in q.iter_mut().enumerate() {
@@ -68,8 +71,14 @@ fn samples(n: usize, seed: u64) -> Vec<(f64, [f64; 20])> {
                 abs[k] = acc(st[0], st[1]) + g;
                 let [x, v] = *st;
                 let k1 = (v, acc(x, v));
-                let k2 = (v + 0.5 * DT * k1.1, acc(x + 0.5 * DT * k1.0, v + 0.5 * DT * k1.1));
-                let k3 = (v + 0.5 * DT * k2.1, acc(x + 0.5 * DT * k2.0, v + 0.5 * DT * k2.1));
+                let k2 = (
+                    v + 0.5 * DT * k1.1,
+                    acc(x + 0.5 * DT * k1.0, v + 0.5 * DT * k1.1),
+                );
+                let k3 = (
+                    v + 0.5 * DT * k2.1,
+                    acc(x + 0.5 * DT * k2.0, v + 0.5 * DT * k2.1),
+                );
                 let k4 = (v + DT * k3.1, acc(x + DT * k3.0, v + DT * k3.1));
                 st[0] = x + DT / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
                 st[1] = v + DT / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
@@ -147,7 +156,10 @@ fn the_alarm_is_the_physics_crates_bit_for_bit_and_latches_on_a_stiffness_loss()
         let got = alarm_outputs(&m);
         assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "sample {k}");
         // never an alarm without a baseline
-        assert!(got[6] == 1.0 || got[0] == 0.0, "sample {k}: alarm before ready");
+        assert!(
+            got[6] == 1.0 || got[0] == 0.0,
+            "sample {k}: alarm before ready"
+        );
         if got[6] == 1.0 && ready_at.is_none() {
             ready_at = Some(k as f64 * DT);
         }
@@ -163,7 +175,11 @@ fn the_alarm_is_the_physics_crates_bit_for_bit_and_latches_on_a_stiffness_loss()
     assert!(o[1] > T_LOSS && o[1] < T_LOSS + 60.0, "alarm_time {}", o[1]);
     // size: above the threshold, not above the modal stiffness loss 1 − (0.60/0.75)² = 0.36
     let loss = 1.0 - (F2_DAMAGED / F2).powi(2);
-    assert!(o[2] > 0.1 && o[2] < loss + 0.02, "alarm_size {} vs {loss}", o[2]);
+    assert!(
+        o[2] > 0.1 && o[2] < loss + 0.02,
+        "alarm_size {} vs {loss}",
+        o[2]
+    );
     assert!(o[3] > 3.0, "alarm_confidence {}", o[3]);
 }
 
@@ -203,7 +219,7 @@ fn no_alarm_on_the_intact_structure_and_none_before_ready() {
     }
     // f_ref = 0.9 Hz for a 0.75 Hz mode: size 1 − (0.75/0.9)² = 0.306, raised after ready
     let (t, size) = first.expect("the given baseline makes it alarm");
-    assert!(t >= 15.0 && t < 25.0, "alarm at {t} s");
+    assert!((15.0..25.0).contains(&t), "alarm at {t} s");
     assert!((size - 0.306).abs() < 0.05, "size {size}");
 }
 
@@ -218,7 +234,10 @@ fn the_defaults_are_the_crates_chosen_settings() {
         }
     };
     let c = AlarmConfig::default();
-    assert_eq!(c.modes, vec![(start("alarm_monitored_mode") - 1.0) as usize]);
+    assert_eq!(
+        c.modes,
+        vec![(start("alarm_monitored_mode") - 1.0) as usize]
+    );
     for (n, v) in [
         ("alarm_threshold", c.threshold),
         ("alarm_z_min", c.z_min),

@@ -20,6 +20,8 @@ fn monitor_writes_the_estimates_the_truth_at_0_1_s_and_both_responses() {
             "synthetic",
             "--stop-time",
             "3",
+            "--prelude",
+            "0",
         ])
         .arg("--fmus")
         .arg(dist())

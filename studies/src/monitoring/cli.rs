@@ -7,6 +7,11 @@ use crate::benchmark::sources::{self, Records};
 use crate::benchmark::{select, synthetic_cases, systems, ten_cases};
 use std::path::PathBuf;
 
+/// The default prelude of `cosim monitor` \[s\]: the damage alarm learns its baseline from
+/// 20 s settle + 30 s window of excited data, so 60 s of ambient noise give it a baseline
+/// (and 10 s to spare) before the record starts (measured: results/monitoring/README.md).
+pub const DEFAULT_PRELUDE: f64 = 60.0;
+
 /// The command line of `cosim monitor`.
 #[derive(Debug, Clone)]
 pub struct MonitorArgs {
@@ -24,8 +29,12 @@ pub struct MonitorArgs {
     pub all_floors: bool,
     /// Stop before the record's end \[s\] (time of the record).
     pub stop_time: Option<f64>,
-    /// Seconds of ambient ground noise before the record (0: none).
+    /// Seconds of ambient ground noise before the record (0: none; the command's default
+    /// [`DEFAULT_PRELUDE`]).
     pub prelude: f64,
+    /// Seed of the prelude, of the controller's and the identifier's sensor noise (None: the
+    /// FMUs' defaults).
+    pub seed: Option<u32>,
     /// Skip the run without the identifier.
     pub no_baseline: bool,
     /// Run the two systems on two threads.
@@ -66,6 +75,7 @@ pub fn monitor(a: &MonitorArgs) -> Result<Vec<PathBuf>, String> {
         records,
         stop_time: a.stop_time,
         prelude: a.prelude,
+        seed: a.seed,
         progress: true,
     };
     let pair = run_pair(&mc, &dist.path, !a.no_baseline, a.parallel)?;

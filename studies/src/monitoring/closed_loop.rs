@@ -27,12 +27,15 @@ use std::time::Instant;
 pub const K: usize = 3;
 
 /// The identifier's alarm outputs (read when its FMU declares them).
-pub const ALARM_OUTPUTS: [&str; 5] = [
+pub const ALARM_OUTPUTS: [&str; 8] = [
     "alarm",
     "alarm_time",
     "alarm_size",
     "alarm_confidence",
     "alarm_mode",
+    "alarm_ready",
+    "alarm_excited",
+    "alarm_current_size",
 ];
 
 /// What to run.
@@ -49,6 +52,10 @@ pub struct MonitorCase {
     /// Seconds of ambient ground noise before the record (the ground motion's `prelude`;
     /// 0: none), so that the identifier has settled when the record starts.
     pub prelude: f64,
+    /// Seed of the ambient prelude (the ground motion's `prelude_seed`), of the controller's
+    /// accelerometer noise and of the identifier's internal sensor noise (their `seed`);
+    /// None: the FMUs' defaults.
+    pub seed: Option<u32>,
     /// Progress lines on stderr.
     pub progress: bool,
 }
@@ -189,8 +196,17 @@ pub fn set_case(s: &mut SystemSpec, mc: &MonitorCase) -> Result<f64, String> {
     if !(mc.prelude.is_finite() && mc.prelude >= 0.0) {
         return Err(format!("the prelude {} s must be ≥ 0", mc.prelude));
     }
-    if mc.prelude > 0.0 {
-        s.param("gm", "prelude", Value::Real(mc.prelude));
+    // always set: a monitored system may carry its own prelude
+    s.param("gm", "prelude", Value::Real(mc.prelude));
+    if let Some(seed) = mc.seed {
+        let seed = i32::try_from(seed).map_err(|_| format!("seed {seed} must be < 2^31"))?;
+        s.param("gm", "prelude_seed", Value::Integer(seed));
+        // the controller's accelerometer noise is what the identifier reads by default
+        for c in [IDENTIFIER, systems::CONTROLLER] {
+            if s.find(c).is_some() {
+                s.param(c, "seed", Value::Integer(seed));
+            }
+        }
     }
     let stop = mc.prelude + mc.stop_time.map_or(end, |t| t.min(end));
     s.experiment.start = 0.0;

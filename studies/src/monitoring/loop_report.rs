@@ -169,11 +169,8 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
         mc.stop_time
             .map(|t| format!(" --stop-time {t}"))
             .unwrap_or_default()
-            + &if mc.prelude > 0.0 {
-                format!(" --prelude {}", mc.prelude)
-            } else {
-                String::new()
-            }
+            + &format!(" --prelude {}", mc.prelude)
+            + &mc.seed.map(|s| format!(" --seed {s}")).unwrap_or_default()
     );
     let mut summary = format!(
         "# Monitoring: {} on {}\n\nMade by `{command}` (iterated Gauss–Seidel exchange, h = {} s); the frame's truth read every {} base steps (the identifier's rate).\n\n",
@@ -207,18 +204,34 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
         let title = format!("{}: {} damage alarm", mc.system.name(), mc.case.id);
         notes.extend(loops_png(&f, &title, "time [s]", "", &s)?);
         files.push(f);
-        let last = rows.last().copied().unwrap_or(0);
-        let g = |n: &str| col(m, &format!("modal_id.{n}")).map(|v| v[last]);
+        let (line, tr, a, o, ready0) =
+            super::loop_score::row(m, &rows, mc.prelude, &mc.case.id, mc.seed)?;
         writeln!(
             summary,
-            "Alarm at the end: {} (alarm_time {:.2} s, alarm_size {:.4}, alarm_confidence {:.3}, alarm_mode {}).\n",
-            g("alarm")?,
-            g("alarm_time")?,
-            g("alarm_size")?,
-            g("alarm_confidence")?,
-            g("alarm_mode")?
+            "Alarm at the end: {} (alarm_time {:.2} s from the record's start, alarm_size {:.4}, alarm_confidence {:.3}, alarm_mode {}); baseline ready at the record's start: {}.\n",
+            u8::from(a.alarm),
+            a.time,
+            a.size,
+            a.confidence,
+            a.mode,
+            if ready0 { "yes" } else { "no (the alarm learnt its baseline during the record or not at all)" }
         )
         .unwrap();
+        let (name, delay) = super::loop_score::outcome_name(o);
+        writeln!(
+            summary,
+            "Truth (the bare frame's windowed tangent f2 loss): peak {:.4} at {:.2} s, first hinge {}, {}; the alarm: {name}{}.\n",
+            tr.peak,
+            tr.t_peak,
+            tr.first_hinge.map_or("none".into(), |h| format!("at {h:.2} s")),
+            super::loop_score::class_name(tr.class()),
+            if delay.is_nan() { String::new() } else { format!(", delay {delay:.2} s after the first hinge") }
+        )
+        .unwrap();
+        let f = out.join("alarm_score.csv");
+        std::fs::write(&f, format!("{}\n{line}\n", super::loop_score::HEADER))
+            .map_err(|e| err(&f, e))?;
+        files.push(f);
     } else {
         let note = "the identifier has no alarm outputs (alarm, alarm_time, alarm_size, \
                     alarm_confidence, alarm_mode): alarm timeline skipped";
@@ -387,6 +400,7 @@ mod tests {
             records: None,
             stop_time: None,
             prelude: 0.0,
+            seed: None,
             progress: false,
         };
         let p = Pair {
@@ -409,7 +423,23 @@ mod tests {
             let (mc, p) = pair(alarms, false);
             let (files, summary) = write(&mc, &p, &out).unwrap();
             assert_eq!(out.join("alarm.png").is_file(), alarms);
-            assert_eq!(files.len(), 6 + usize::from(alarms));
+            assert_eq!(files.len(), 6 + 2 * usize::from(alarms));
+            assert_eq!(out.join("alarm_score.csv").is_file(), alarms);
+            if alarms {
+                // a constant truth (intact) with hinge counts > 0 from the first row on and
+                // an alarm at 0.3 s: scored false; one row under the header
+                let score = std::fs::read_to_string(out.join("alarm_score.csv")).unwrap();
+                let lines: Vec<&str> = score.lines().collect();
+                assert_eq!(lines.len(), 2, "{score}");
+                assert_eq!(lines[0], super::super::loop_score::HEADER);
+                assert!(
+                    lines[1].starts_with("test-1.0,default,0,0.0000,"),
+                    "{score}"
+                );
+                assert!(lines[1].contains(",intact,1,1,0.30,"), "{score}");
+                assert!(lines[1].ends_with(",false_alarm,"), "{score}");
+                assert!(summary.contains("the alarm: false_alarm."), "{summary}");
+            }
             let csv = std::fs::read_to_string(out.join("monitor.csv")).unwrap();
             // steps 0, 20, …, 100
             assert_eq!(csv.lines().count(), 1 + 6, "{csv}");

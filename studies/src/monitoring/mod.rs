@@ -10,6 +10,7 @@ pub mod campaign;
 pub mod cli;
 pub mod closed_loop;
 pub mod loop_report;
+pub mod loop_score;
 pub mod run;
 
 pub use modal_identifier::{filter, modes, rls, AlarmConfig, AlarmState, Config, Identifier};

@@ -36,9 +36,17 @@ pub struct MonitorArgs {
     /// Seconds of ambient white ground noise before the record (the ground motion's
     /// prelude, RMS 0.3 m/s2), so that the identifier has settled on the intact structure
     /// when the record starts; times in the files are then from the record's start
-    /// (negative in the prelude). 0: the identifier starts cold with the record.
-    #[arg(long, default_value_t = 0.0)]
+    /// (negative in the prelude). The default 60 s lets the damage alarm learn its baseline
+    /// (20 s settle + 30 s window) on the intact, controlled structure first; 0: the
+    /// identifier starts cold with the record (the alarm then learns during the record, or
+    /// never: not a valid alarm run).
+    #[arg(long, default_value_t = cosim_studies::monitoring::cli::DEFAULT_PRELUDE)]
     pub prelude: f64,
+    /// Seed of the ambient prelude (the ground motion's prelude_seed), of the controller's
+    /// accelerometer noise and of the identifier's own sensor noise (their seed); default:
+    /// the FMUs' defaults.
+    #[arg(long)]
+    pub seed: Option<u32>,
     /// Do not run the system without the identifier (no listen-only check, no comparison).
     #[arg(long)]
     pub no_baseline: bool,
@@ -58,6 +66,7 @@ pub fn run(a: MonitorArgs) -> Result<(), String> {
         all_floors: a.all_floors,
         stop_time: a.stop_time,
         prelude: a.prelude,
+        seed: a.seed,
         no_baseline: a.no_baseline,
         parallel: a.parallel,
     };
