@@ -67,7 +67,9 @@ enum Command {
     /// system (ground motion, frame, MR dampers, controller and the modal identifier FMU,
     /// which only listens) and through the same system without it; monitor.csv (f1-f3
     /// estimates vs the frame's tangent truth), response.csv (peak drift and acceleration per
-    /// storey, both runs), summary.md (listen-only check, real-time factors) and plots.
+    /// storey, both runs), summary.md (listen-only check, real-time factors, the damage
+    /// alarm scored against the truth), alarm_score.csv and plots. With --cases all --seeds
+    /// N: the damage alarm's table over the cases × seeds (runs.csv, table.md).
     Monitor(cmd::monitor::MonitorArgs),
     /// Compute the controller's LQG design (layout, sensors, weights) and write the JSON
     /// design file the controller FMU loads (`design` parameter).

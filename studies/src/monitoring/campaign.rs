@@ -160,13 +160,23 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
 /// detected n/N, delay median / max, missed, false alarms, marginal runs alarmed; and a
 /// total row.
 pub fn table_md(cases: &[CaseRuns], scored: &[Scored]) -> String {
+    let ids: Vec<String> = cases.iter().map(|c| c.case.id.clone()).collect();
+    table_of(&ids, scored)
+}
+
+/// [`table_md`] over the case ids `ids` (`Scored::case` indexes them); cases without runs
+/// are left out, the first active hinge is the one of the case's first run.
+pub fn table_of(ids: &[String], scored: &[Scored]) -> String {
     let mut s = format!(
         "| case | truth: loss event (D_peak ≥ {D_EVENT}) | D_peak (range over seeds) | first active hinge [s] | \
          detected | delay median / max [s] | missed | false alarms | marginal runs alarmed | alarm size (range) | confidence z (range) |\n\
          |---|---|---|---|---|---|---|---|---|---|---|\n"
     );
-    for (i, c) in cases.iter().enumerate() {
+    for (i, id) in ids.iter().enumerate() {
         let rows: Vec<&Scored> = scored.iter().filter(|x| x.case == i).collect();
+        if rows.is_empty() {
+            continue;
+        }
         let t = tally(rows.iter().copied());
         let (lo, hi) = range(rows.iter().map(|x| x.truth.peak));
         let classes: Vec<Class> = rows.iter().map(|x| x.truth.class()).collect();
@@ -216,7 +226,7 @@ pub fn table_md(cases: &[CaseRuns], scored: &[Scored]) -> String {
         writeln!(
             s,
             "| {} | {class} | {lo:.3}–{hi:.3} | {hinge} | {} | {delay} | {} | {}/{n} | {marg} | {size} |",
-            c.case.id,
+            id,
             ev(t.delays.len()),
             ev(t.missed),
             t.false_alarms
@@ -225,9 +235,14 @@ pub fn table_md(cases: &[CaseRuns], scored: &[Scored]) -> String {
     }
     let t = tally(scored.iter());
     let (med, max) = t.delay_median_max();
+    let delay = if t.delays.is_empty() {
+        "—".into()
+    } else {
+        format!("{med:.1} / {max:.1}")
+    };
     writeln!(
         s,
-        "| **all** | {} event runs | | | {}/{} | {med:.1} / {max:.1} | {}/{} | {}/{} | {}/{} | | |",
+        "| **all** | {} event runs | | | {}/{} | {delay} | {}/{} | {}/{} | {}/{} | | |",
         t.events,
         t.delays.len(),
         t.events,

@@ -2,6 +2,7 @@
 //! ([`super::closed_loop`], [`super::loop_report`]).
 
 use super::closed_loop::{run_pair, MonitorCase};
+use super::loop_table::TableSpec;
 use crate::benchmark::monitored::{Builtin, Sensors};
 use crate::benchmark::sources::{self, Records};
 use crate::benchmark::{select, synthetic_cases, systems, ten_cases};
@@ -39,7 +40,16 @@ pub struct MonitorArgs {
     pub no_baseline: bool,
     /// Run the two systems on two threads.
     pub parallel: bool,
+    /// The alarm table over these cases (`all` or a comma list) instead of one case.
+    pub cases: Option<String>,
+    /// The table's seeds 1…N.
+    pub seeds: u32,
+    /// The table's worker threads.
+    pub jobs: usize,
 }
+
+/// The default number of seeds of the alarm table.
+pub const DEFAULT_SEEDS: u32 = 10;
 
 /// Run the command; returns the files written (the summary is printed).
 pub fn monitor(a: &MonitorArgs) -> Result<Vec<PathBuf>, String> {
@@ -64,11 +74,14 @@ pub fn monitor(a: &MonitorArgs) -> Result<Vec<PathBuf>, String> {
         Records::Folder(d) => (Some(d.path.clone()), ten_cases(), "elcentro-1.0"),
         Records::Synthetic { .. } => (None, synthetic_cases(), "synthetic-1.0"),
     };
-    let id = a.case.as_deref().unwrap_or(default);
-    let case = select(cases, id)?.remove(0);
     let dist = cosim_master::io::locate::fmus(a.fmus.as_deref())?;
     eprintln!("FMUs: {dist}");
     eprintln!("records: {found}");
+    if let Some(which) = &a.cases {
+        return table(a, system, select(cases, which)?, records, &dist.path);
+    }
+    let id = a.case.as_deref().unwrap_or(default);
+    let case = select(cases, id)?.remove(0);
     let mc = MonitorCase {
         system,
         case,
@@ -81,5 +94,49 @@ pub fn monitor(a: &MonitorArgs) -> Result<Vec<PathBuf>, String> {
     let pair = run_pair(&mc, &dist.path, !a.no_baseline, a.parallel)?;
     let (files, summary) = super::loop_report::write(&mc, &pair, &a.out)?;
     println!("{summary}");
+    Ok(files)
+}
+
+/// The alarm table ([`super::loop_table`]): `runs.csv` and `table.md` in `a.out`; the
+/// table is printed.
+fn table(
+    a: &MonitorArgs,
+    system: Builtin,
+    cases: Vec<crate::benchmark::Case>,
+    records: Option<PathBuf>,
+    fmus: &std::path::Path,
+) -> Result<Vec<PathBuf>, String> {
+    if a.seeds == 0 || a.jobs == 0 {
+        return Err("--seeds and --jobs must be ≥ 1".into());
+    }
+    let spec = TableSpec {
+        system,
+        cases,
+        records: records.clone(),
+        seeds: (1..=a.seeds).collect(),
+        prelude: a.prelude,
+        stop_time: a.stop_time,
+        jobs: a.jobs,
+        progress: true,
+    };
+    let command = format!(
+        "cosim monitor --law {}{} --records {} --cases {} --seeds {} --prelude {}{} --jobs {}",
+        a.law,
+        if a.all_floors { " --all-floors" } else { "" },
+        if records.is_some() {
+            "DIR"
+        } else {
+            "synthetic"
+        },
+        a.cases.as_deref().unwrap_or("all"),
+        a.seeds,
+        a.prelude,
+        a.stop_time
+            .map(|t| format!(" --stop-time {t}"))
+            .unwrap_or_default(),
+        a.jobs
+    );
+    let (files, md) = super::loop_table::write(&spec, fmus, &a.out, &command)?;
+    println!("{md}");
     Ok(files)
 }

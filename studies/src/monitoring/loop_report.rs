@@ -31,7 +31,7 @@ pub fn peaks(r: &RunResult) -> Result<Vec<(f64, f64)>, String> {
 }
 
 /// The rows at the identifier's rate: indices k with k mod every = 0 (and the last).
-fn rate_rows(r: &RunResult, every: u64) -> Vec<usize> {
+pub fn rate_rows(r: &RunResult, every: u64) -> Vec<usize> {
     let n = r.series.time.len();
     (0..n)
         .filter(|&k| (k as u64).is_multiple_of(every) || k + 1 == n)

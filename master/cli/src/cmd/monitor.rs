@@ -13,8 +13,21 @@ pub struct MonitorArgs {
     pub law: String,
     /// The case, e.g. northridge-1.0 (default: elcentro-1.0 with records, synthetic-1.0
     /// without).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "cases")]
     pub case: Option<String>,
+    /// The loop's alarm table instead of one case: these cases (`all`: the ten benchmark
+    /// cases with records, or a comma list) × seeds 1…N (--seeds), the monitored system only;
+    /// writes runs.csv (the columns of alarm_score.csv, one row per run) and table.md
+    /// (detections, delay median / max from the first active hinge, missed and false
+    /// alarms per case); progress on stderr.
+    #[arg(long, value_name = "all|ID,ID,...")]
+    pub cases: Option<String>,
+    /// The table's seeds 1…N (with --cases).
+    #[arg(long, requires = "cases", default_value_t = cosim_studies::monitoring::cli::DEFAULT_SEEDS)]
+    pub seeds: u32,
+    /// The table's runs on this many threads (with --cases).
+    #[arg(long, requires = "cases", default_value_t = 2)]
+    pub jobs: usize,
     /// Folder of the benchmark records, or `synthetic` for the ground_motion FMU's seeded
     /// synthetic motion (default: the folder in COSIM_RECORDS, else synthetic).
     #[arg(long, value_name = "DIR|synthetic")]
@@ -45,13 +58,13 @@ pub struct MonitorArgs {
     /// Seed of the ambient prelude (the ground motion's prelude_seed), of the controller's
     /// accelerometer noise and of the identifier's own sensor noise (their seed); default:
     /// the FMUs' defaults.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "cases")]
     pub seed: Option<u32>,
     /// Do not run the system without the identifier (no listen-only check, no comparison).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "cases")]
     pub no_baseline: bool,
     /// Run the monitored system and the one without the identifier on two threads.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "cases")]
     pub parallel: bool,
 }
 
@@ -69,6 +82,9 @@ pub fn run(a: MonitorArgs) -> Result<(), String> {
         seed: a.seed,
         no_baseline: a.no_baseline,
         parallel: a.parallel,
+        cases: a.cases,
+        seeds: a.seeds,
+        jobs: a.jobs,
     };
     for f in cosim_studies::monitoring::cli::monitor(&m)? {
         super::say(format_args!("wrote {}", f.display()))?;
