@@ -132,3 +132,47 @@ fn with_a_prelude_the_times_are_from_the_records_start() {
         "{summary}"
     );
 }
+
+#[test]
+fn the_alarm_table_writes_one_row_per_case_and_seed_and_a_row_per_case() {
+    let tmp = TempDir::new("monitor-table").unwrap();
+    let out = tmp.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(["monitor", "--law", "coc", "--records", "synthetic"])
+        .args(["--cases", "synthetic-0.5,synthetic-1.0", "--seeds", "2"])
+        .args(["--stop-time", "1", "--prelude", "2", "--jobs", "2"])
+        .arg("--fmus")
+        .arg(dist())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    // progress: one line per finished run
+    assert_eq!(stderr.matches("/4] synthetic-").count(), 4, "{stderr}");
+    let csv = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 5, "{csv}");
+    assert!(lines[0].starts_with("case,seed,prelude_s,"), "{csv}");
+    // in the order of the cases, then of the seeds
+    for (l, (case, seed)) in lines[1..].iter().zip([
+        ("synthetic-0.5", 1),
+        ("synthetic-0.5", 2),
+        ("synthetic-1.0", 1),
+        ("synthetic-1.0", 2),
+    ]) {
+        assert!(l.starts_with(&format!("{case},{seed},2,")), "{l}");
+        // 2 s of prelude: the baseline (20 s + 30 s) is not complete, no alarm
+        assert!(l.contains(",0,0,-1.00,"), "{l}");
+    }
+    let md = std::fs::read_to_string(out.join("table.md")).unwrap();
+    assert!(
+        md.contains("| synthetic-0.5 |") && md.contains("| synthetic-1.0 |"),
+        "{md}"
+    );
+    assert!(
+        md.contains("not complete at the record's start: 4 of 4 runs"),
+        "{md}"
+    );
+}

@@ -193,7 +193,8 @@ pub fn table_md(spec: &TableSpec, runs: &[TableRun], command: &str) -> String {
     format!(
         "# The damage alarm in the control loop: {} over {} cases × seeds {}\n\n\
          Made by `{command}`. Each seed sets the ambient prelude's noise, the controller's \
-         accelerometer noise and the identifier's own sensor noise; {} s of prelude; the \
+         accelerometer noise (when there is a controller) and the identifier's own sensor \
+         noise; {} s of prelude; the \
          truth is the bare frame's windowed tangent f2 loss (docs/monitoring.md, \"Damage \
          alarm\"), the alarm is the FMU's own (its default settings).\n\n{}\n\
          Alarm baseline not complete at the record's start: {cold} of {} runs. False alarms \
