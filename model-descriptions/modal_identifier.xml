@@ -238,6 +238,96 @@
       <Real/></ScalarVariable>
     <!-- 92 --><ScalarVariable name="alarm_current_confidence" valueReference="605" causality="output" variability="discrete" initial="calculated" description="Damage alarm: z of the current size (0 until the baseline is complete)">
       <Real/></ScalarVariable>
+    <!-- 93 --><ScalarVariable name="sensor_check" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Bad sensors: check every read channel for stuck (silent) and saturated (clipped) values; non-finite values are caught either way. A bad floor channel is excluded for the rest of the run and the identifier restarted on the others">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- 94 --><ScalarVariable name="sensor_stuck_window" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Bad sensors: a channel holding one value this long is reported stuck (sensor_status 1); it is excluded already after 0.1 s">
+      <Real unit="s" start="0.5" min="0.0"/></ScalarVariable>
+    <!-- 95 --><ScalarVariable name="sensor_resettle" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Bad sensors: after a channel is excluded and the identifier restarted, the modes are reported not identified for this long (the fresh fit converges; the damage alarm sees no data)">
+      <Real unit="s" start="20.0" min="0.0"/></ScalarVariable>
+    <!-- 96 --><ScalarVariable name="sensor_status[1]" valueReference="101" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[1] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 97 --><ScalarVariable name="sensor_status[2]" valueReference="102" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[2] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 98 --><ScalarVariable name="sensor_status[3]" valueReference="103" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[3] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 99 --><ScalarVariable name="sensor_status[4]" valueReference="104" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[4] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 100 --><ScalarVariable name="sensor_status[5]" valueReference="105" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[5] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 101 --><ScalarVariable name="sensor_status[6]" valueReference="106" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[6] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 102 --><ScalarVariable name="sensor_status[7]" valueReference="107" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[7] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 103 --><ScalarVariable name="sensor_status[8]" valueReference="108" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[8] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 104 --><ScalarVariable name="sensor_status[9]" valueReference="109" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[9] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 105 --><ScalarVariable name="sensor_status[10]" valueReference="110" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[10] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 106 --><ScalarVariable name="sensor_status[11]" valueReference="111" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[11] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 107 --><ScalarVariable name="sensor_status[12]" valueReference="112" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[12] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 108 --><ScalarVariable name="sensor_status[13]" valueReference="113" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[13] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 109 --><ScalarVariable name="sensor_status[14]" valueReference="114" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[14] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 110 --><ScalarVariable name="sensor_status[15]" valueReference="115" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[15] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 111 --><ScalarVariable name="sensor_status[16]" valueReference="116" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[16] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 112 --><ScalarVariable name="sensor_status[17]" valueReference="117" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[17] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 113 --><ScalarVariable name="sensor_status[18]" valueReference="118" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[18] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 114 --><ScalarVariable name="sensor_status[19]" valueReference="119" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[19] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 115 --><ScalarVariable name="sensor_status[20]" valueReference="120" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[20] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
+      <Integer/></ScalarVariable>
+    <!-- 116 --><ScalarVariable name="sensor_excluded[1]" valueReference="501" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[1] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 117 --><ScalarVariable name="sensor_excluded[2]" valueReference="502" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[2] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 118 --><ScalarVariable name="sensor_excluded[3]" valueReference="503" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[3] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 119 --><ScalarVariable name="sensor_excluded[4]" valueReference="504" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[4] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 120 --><ScalarVariable name="sensor_excluded[5]" valueReference="505" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[5] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 121 --><ScalarVariable name="sensor_excluded[6]" valueReference="506" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[6] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 122 --><ScalarVariable name="sensor_excluded[7]" valueReference="507" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[7] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 123 --><ScalarVariable name="sensor_excluded[8]" valueReference="508" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[8] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 124 --><ScalarVariable name="sensor_excluded[9]" valueReference="509" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[9] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 125 --><ScalarVariable name="sensor_excluded[10]" valueReference="510" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[10] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 126 --><ScalarVariable name="sensor_excluded[11]" valueReference="511" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[11] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 127 --><ScalarVariable name="sensor_excluded[12]" valueReference="512" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[12] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 128 --><ScalarVariable name="sensor_excluded[13]" valueReference="513" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[13] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 129 --><ScalarVariable name="sensor_excluded[14]" valueReference="514" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[14] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 130 --><ScalarVariable name="sensor_excluded[15]" valueReference="515" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[15] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 131 --><ScalarVariable name="sensor_excluded[16]" valueReference="516" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[16] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 132 --><ScalarVariable name="sensor_excluded[17]" valueReference="517" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[17] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 133 --><ScalarVariable name="sensor_excluded[18]" valueReference="518" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[18] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 134 --><ScalarVariable name="sensor_excluded[19]" valueReference="519" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[19] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 135 --><ScalarVariable name="sensor_excluded[20]" valueReference="520" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[20] is excluded from the identification (latched)">
+      <Boolean/></ScalarVariable>
+    <!-- 136 --><ScalarVariable name="ag_status" valueReference="30" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of ag now (0 ok, 1 stuck, 2 saturated, 3 non-finite); once ag is excluded the identification stops">
+      <Integer/></ScalarVariable>
+    <!-- 137 --><ScalarVariable name="sensors_excluded" valueReference="31" causality="output" variability="discrete" initial="calculated" description="Bad sensors: channels excluded so far (floors and ag)">
+      <Integer/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -264,6 +354,48 @@
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="60"/>
@@ -288,6 +420,48 @@
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -18,7 +18,7 @@ fn seeded_run(file: &str, scale: f64, seed: u64) -> Run {
     let rec = Record::read(dir.join(file), Units::Auto)
         .unwrap_or_else(|e| panic!("record {file} in {}: {e}", dir.display()));
     let f0 = baseline();
-    run(
+    let r = run(
         &rec.resample(0.005, scale),
         &Sensors {
             seed,
@@ -26,7 +26,11 @@ fn seeded_run(file: &str, scale: f64, seed: u64) -> Run {
         },
         Config::chosen(10, &f0),
     )
-    .unwrap()
+    .unwrap();
+    // sound sensors: the bad-sensor check excludes none (the estimates are then the plain
+    // identifier's bit for bit)
+    assert_eq!(r.excluded, [], "{file} × {scale}, seed {seed}");
+    r
 }
 
 fn record_run(file: &str, scale: f64) -> Run {

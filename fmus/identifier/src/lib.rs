@@ -35,7 +35,8 @@ pub mod monitor;
 pub mod online;
 pub mod regress;
 pub mod rls;
-pub mod sensors;
+/// The bad-sensor detector, shared with the frame's modal identifier ([`sensor_health`]).
+pub use sensor_health as sensors;
 pub mod studies;
 pub mod study;
 pub mod ukf;

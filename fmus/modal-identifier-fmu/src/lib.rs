@@ -54,7 +54,7 @@ use fmi2_export::{
     Experiment, Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start,
     ValueRef, VariableSpec,
 };
-use modal_identifier::{FrequencyAlarm, Identifier};
+use modal_identifier::{FrequencyAlarm, Guarded, Identifier};
 use params::Params;
 use params::N_REAL;
 use rng::{NormalPairs, SplitMix64};
@@ -70,7 +70,8 @@ struct Sample {
 /// The running identifier and what the adapter adds around it.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 struct Running {
-    id: Identifier,
+    /// The identifier behind the bad-sensor check.
+    guard: Guarded,
     alarm: FrequencyAlarm,
     /// The floors read (0-based), ascending.
     floors: Vec<usize>,
@@ -79,8 +80,6 @@ struct Running {
     noise: NormalPairs<SplitMix64>,
     /// Index n of the next sample time t0 + n·sample_period.
     next: u64,
-    sumsq: f64,
-    count: usize,
     rms_a: f64,
 }
 
@@ -121,7 +120,7 @@ impl ModalIdentifierFmu {
     /// The tracked mode k (0-based) of the last update, if identified with finite values.
     fn mode(&self, k: usize) -> Option<(f64, f64)> {
         let r = self.run.as_ref()?;
-        let (f, z) = (r.id.frequency(k), r.id.damping(k));
+        let (f, z) = (r.guard.frequency(k), r.guard.damping(k));
         (f.is_finite() && z.is_finite()).then_some((f, z))
     }
 
@@ -156,26 +155,38 @@ impl ModalIdentifierFmu {
 }
 
 impl Running {
-    /// One sample (at time `t`) into the identifier: read the sensor floors, add the noise,
-    /// push; after an identifier update, one alarm step.
+    /// One sample (at time `t`) into the identifier: read the sensor floors, check the
+    /// channels as received, add the noise, push; after an identifier update, one alarm
+    /// step with the guarded frequencies (not identified while the identifier resettles
+    /// after a sensor was excluded).
     fn push(&mut self, t: f64, s: &Sample, noise_rms: f64, ag_noise_rms: f64) {
         for (y, &f) in self.y.iter_mut().zip(&self.floors) {
             *y = s.a[f];
-            if noise_rms > 0.0 {
+        }
+        self.guard.check(s.ag, &self.y);
+        if noise_rms > 0.0 {
+            // one draw per read floor, excluded or not: the stream does not depend on them
+            for y in self.y.iter_mut() {
                 *y += noise_rms * self.noise.normal();
             }
-            self.sumsq += *y * *y;
         }
-        self.count += self.floors.len();
         let mut ag = s.ag;
         if ag_noise_rms > 0.0 {
             ag += ag_noise_rms * self.noise.normal();
         }
-        if self.id.push(ag, &self.y) {
-            self.rms_a = (self.sumsq / self.count.max(1) as f64).sqrt();
-            (self.sumsq, self.count) = (0.0, 0);
-            self.alarm.update(t, &self.id, self.rms_a);
+        if self.guard.push(ag, &self.y) {
+            self.rms_a = self.guard.rms();
+            let f: Vec<f64> = (self.alarm.config.modes.iter())
+                .map(|&k| self.guard.frequency(k))
+                .collect();
+            let dt = self.guard.identifier().map_or(1.0, |id| id.config.dt());
+            self.alarm.step(t, dt, &f, self.rms_a);
         }
+    }
+
+    /// The guard's channel of floor `i` (0-based), if read.
+    fn channel(&self, i: usize) -> Option<usize> {
+        self.floors.iter().position(|&f| f == i)
     }
 }
 
@@ -200,6 +211,7 @@ impl Fmi2Model for ModalIdentifierFmu {
                 baseline: [0.0; N_BASELINE],
                 alarm_reals: [0.0; vr::N_ALARM_REAL],
                 alarm_ints: [0; 2],
+                sensor_check: true,
             },
             inputs: zero,
             held: zero,
@@ -223,6 +235,9 @@ impl Fmi2Model for ModalIdentifierFmu {
                     if let Some(i) = index(v, vr::SENSOR, N_FLOORS) {
                         m.par.sensor[i] = b;
                     }
+                    if v == vr::SENSOR_CHECK {
+                        m.par.sensor_check = b;
+                    }
                 }
                 _ => {}
             }
@@ -233,18 +248,18 @@ impl Fmi2Model for ModalIdentifierFmu {
     fn exit_initialization(&mut self) -> ModelResult<()> {
         let config = self.par.config()?;
         let (alarm, baseline) = self.par.alarm()?;
+        let guard = self.par.guard()?;
         let id = Identifier::new(config).map_err(|e| err(format!("modal identifier: {e}")))?;
+        let guard = Guarded::new(id, guard).map_err(err)?;
         let alarm = FrequencyAlarm::new(alarm, &[baseline]).map_err(err)?;
         let floors: Vec<usize> = (0..N_FLOORS).filter(|&i| self.par.sensor[i]).collect();
         self.run = Some(Running {
-            id,
+            guard,
             alarm,
             y: vec![0.0; floors.len()],
             floors,
             noise: NormalPairs::new(self.par.int(vr::SEED) as u32 as u64),
             next: 0,
-            sumsq: 0.0,
-            count: 0,
             rms_a: 0.0,
         });
         self.held = self.inputs;
@@ -335,7 +350,19 @@ impl Fmi2Model for ModalIdentifierFmu {
 
     fn get_integer(&self, v: ValueRef) -> ModelResult<i32> {
         if v == vr::UPDATES {
-            let n = self.run.as_ref().map_or(0, |r| r.id.rls.updates);
+            let n = self.run.as_ref().map_or(0, |r| r.guard.steps());
+            return Ok(i32::try_from(n).unwrap_or(i32::MAX));
+        }
+        if let Some(i) = index(v, vr::SENSOR_STATUS, N_FLOORS) {
+            let r = self.run.as_ref();
+            let s = r.and_then(|r| r.channel(i).map(|j| r.guard.status(j)));
+            return Ok(s.map_or(0, |s| s as i32));
+        }
+        if v == vr::AG_STATUS {
+            return Ok(self.run.as_ref().map_or(0, |r| r.guard.ag_status() as i32));
+        }
+        if v == vr::SENSORS_EXCLUDED {
+            let n = self.run.as_ref().map_or(0, |r| r.guard.n_excluded());
             return Ok(i32::try_from(n).unwrap_or(i32::MAX));
         }
         if v == vr::ALARM_MODE || v == vr::ALARM_REGION {
@@ -381,6 +408,15 @@ impl Fmi2Model for ModalIdentifierFmu {
                 _ => a.active,
             }));
         }
+        if v == vr::SENSOR_CHECK {
+            return Ok(self.par.sensor_check);
+        }
+        if let Some(i) = index(v, vr::SENSOR_EXCLUDED, N_FLOORS) {
+            let r = self.run.as_ref();
+            return Ok(
+                r.is_some_and(|r| r.channel(i).is_some_and(|j| r.guard.excluded(j).is_some()))
+            );
+        }
         index(v, vr::SENSOR, N_FLOORS)
             .map(|i| self.par.sensor[i])
             .ok_or_else(|| err(format!("no Boolean variable with value reference {v}")))
@@ -388,6 +424,10 @@ impl Fmi2Model for ModalIdentifierFmu {
 
     fn set_boolean(&mut self, v: ValueRef, value: bool) -> ModelResult<()> {
         self.fixed_after_init(v)?;
+        if v == vr::SENSOR_CHECK {
+            self.par.sensor_check = value;
+            return Ok(());
+        }
         let i = index(v, vr::SENSOR, N_FLOORS)
             .ok_or_else(|| err(format!("value reference {v} is not a settable Boolean")))?;
         self.par.sensor[i] = value;

@@ -5,15 +5,15 @@
 use crate::err;
 use crate::variables::{self as vr, N_BASELINE, N_FLOORS, N_MODES};
 use fmi2_export::{ModelResult, ValueRef};
-use modal_identifier::{AlarmConfig, Config};
+use modal_identifier::{AlarmConfig, Config, GuardConfig};
 
-/// Real parameters with value references 1…10 (slot 7, the output `rms_a`, unused).
+/// Real parameters with value references 1…12 (slot 7, the output `rms_a`, unused).
 pub(crate) const N_REAL: usize = vr::LAST_REAL_PARAM as usize;
 
 /// The parameters, as set.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Params {
-    /// Real parameters with value references 1…10 (slot 7, the output `rms_a`, unused).
+    /// Real parameters with value references 1…12 (slot 7, the output `rms_a`, unused).
     pub reals: [f64; N_REAL],
     /// Integer parameters `decimation`, `order`, `seed`, `input_timing`.
     pub ints: [i32; vr::N_INT_PARAMS],
@@ -23,6 +23,8 @@ pub(crate) struct Params {
     pub alarm_reals: [f64; vr::N_ALARM_REAL],
     /// `alarm_monitored_mode`, `alarm_median`.
     pub alarm_ints: [i32; 2],
+    /// `sensor_check`.
+    pub sensor_check: bool,
 }
 
 impl Params {
@@ -102,6 +104,21 @@ impl Params {
         c.lambda = lambda;
         c.delta = delta;
         Ok(c)
+    }
+
+    /// The bad-sensor check's settings, validated.
+    pub fn guard(&self) -> ModelResult<GuardConfig> {
+        let g = GuardConfig {
+            check: self.sensor_check,
+            stuck_window: self.real(vr::SENSOR_STUCK_WINDOW),
+            resettle: self.real(vr::SENSOR_RESETTLE),
+        };
+        g.validate().map_err(|e| {
+            err(format!(
+                "{e} (parameters sensor_stuck_window, sensor_resettle)"
+            ))
+        })?;
+        Ok(g)
     }
 
     /// The alarm's settings and baseline, validated.

@@ -18,6 +18,10 @@
 //!   `alarm_monitored_mode` 10, `alarm_median` 11; Integer outputs `alarm_mode` 20,
 //!   `alarm_region` 21; Boolean outputs `alarm` 400, `alarm_ready` 401, `alarm_excited` 402,
 //!   `alarm_active` 403.
+//! - Bad sensors ([`modal_identifier::guard`]): Boolean parameter `sensor_check` 1; Real
+//!   parameters `sensor_stuck_window` 11, `sensor_resettle` 12; Integer outputs
+//!   `sensor_status[i]` 100+i, `ag_status` 30, `sensors_excluded` 31; Boolean outputs
+//!   `sensor_excluded[i]` 500+i.
 //!
 //! No output depends directly on an input: the estimates change only in `fmi2DoStep`.
 
@@ -42,13 +46,15 @@ pub const RMS_A: ValueRef = 7;
 pub const F_MIN: ValueRef = 8;
 pub const F_MAX: ValueRef = 9;
 pub const ZETA_MAX: ValueRef = 10;
+pub const SENSOR_STUCK_WINDOW: ValueRef = 11;
+pub const SENSOR_RESETTLE: ValueRef = 12;
 pub const A_MEAS: ValueRef = 100;
 pub const BASELINE_F: ValueRef = 200;
 pub const F_EST: ValueRef = 300;
 pub const ZETA_EST: ValueRef = 400;
 /// Real parameters with scalar value references `SAMPLE_PERIOD..=LAST_REAL_PARAM` (but the
 /// output `RMS_A`).
-pub const LAST_REAL_PARAM: ValueRef = ZETA_MAX;
+pub const LAST_REAL_PARAM: ValueRef = SENSOR_RESETTLE;
 
 // Integer
 pub const DECIMATION: ValueRef = 0;
@@ -91,6 +97,13 @@ pub const ALARM_ACTIVE: ValueRef = 403;
 // Boolean
 pub const SENSOR: ValueRef = 100;
 pub const IDENTIFIED: ValueRef = 300;
+
+// Bad sensors
+pub const SENSOR_CHECK: ValueRef = 1;
+pub const SENSOR_EXCLUDED: ValueRef = 500;
+pub const SENSOR_STATUS: ValueRef = 100;
+pub const AG_STATUS: ValueRef = 30;
+pub const SENSORS_EXCLUDED: ValueRef = 31;
 
 /// The default accelerometer floors: 2, 4, …, 20 (the controller's).
 pub const fn default_sensor(floor: usize) -> bool {
@@ -148,6 +161,13 @@ macro_rules! table {
             VariableSpec::real_discrete_output("alarm_active", ALARM_ACTIVE, "", "Damage alarm: its condition holds now, with the data exciting (the hold timer runs)").with_type(ScalarType::Boolean),
             VariableSpec::real_discrete_output("alarm_current_size", ALARM_CURRENT_SIZE, "", "Damage alarm: current running-median size of the monitored mode (0 until the baseline is complete)"),
             VariableSpec::real_discrete_output("alarm_current_confidence", ALARM_CURRENT_CONFIDENCE, "", "Damage alarm: z of the current size (0 until the baseline is complete)"),
+            VariableSpec::boolean_parameter("sensor_check", SENSOR_CHECK, true, "Bad sensors: check every read channel for stuck (silent) and saturated (clipped) values; non-finite values are caught either way. A bad floor channel is excluded for the rest of the run and the identifier restarted on the others"),
+            VariableSpec::real_parameter("sensor_stuck_window", SENSOR_STUCK_WINDOW, 0.5, "s", "Bad sensors: a channel holding one value this long is reported stuck (sensor_status 1); it is excluded already after 0.1 s").with_min(0.0),
+            VariableSpec::real_parameter("sensor_resettle", SENSOR_RESETTLE, 20.0, "s", "Bad sensors: after a channel is excluded and the identifier restarted, the modes are reported not identified for this long (the fresh fit converges; the damage alarm sees no data)").with_min(0.0),
+            $(VariableSpec::real_discrete_output(concat!("sensor_status[", $i, "]"), SENSOR_STATUS + $i, "", concat!("Bad sensors: status of a_meas[", $i, "] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite")).with_type(ScalarType::Integer),)*
+            $(VariableSpec::real_discrete_output(concat!("sensor_excluded[", $i, "]"), SENSOR_EXCLUDED + $i, "", concat!("Bad sensors: a_meas[", $i, "] is excluded from the identification (latched)")).with_type(ScalarType::Boolean),)*
+            VariableSpec::real_discrete_output("ag_status", AG_STATUS, "", "Bad sensors: status of ag now (0 ok, 1 stuck, 2 saturated, 3 non-finite); once ag is excluded the identification stops").with_type(ScalarType::Integer),
+            VariableSpec::real_discrete_output("sensors_excluded", SENSORS_EXCLUDED, "", "Bad sensors: channels excluded so far (floors and ag)").with_type(ScalarType::Integer),
         ]
     };
 }

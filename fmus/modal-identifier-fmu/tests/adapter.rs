@@ -281,26 +281,44 @@ fn the_default_baseline_is_the_frames_elastic_frequencies() {
 #[test]
 fn absurd_inputs_neither_fail_nor_give_non_finite_modes() {
     // ±1e300 m/s² overflows the filters and the RLS (inf − inf = NaN inside): the steps still
-    // succeed, and the modal outputs report "not identified" instead of NaN
-    let mut m = new_fmu(&[]);
-    m.exit_initialization().unwrap();
-    for k in 0..2000 {
-        let x = if k % 3 == 0 { 1e300 } else { -1e300 };
-        set_sample(
-            &mut m,
-            &Sample {
-                ag: x,
-                a: std::array::from_fn(|i| x * (i + 1) as f64),
-            },
-        );
-        m.do_step(k as f64 * DT, DT).unwrap();
+    // succeed, and the modal outputs report "not identified" instead of NaN. With the
+    // bad-sensor check on, the repeated ±1e300 plateaus are clipping: every channel is
+    // excluded and the identification stops (no update after the exclusion); with it off
+    // the identifier runs on them.
+    for check in [false, true] {
+        let mut m = new_fmu(&[("sensor_check", f64::from(u8::from(check)))]);
+        m.exit_initialization().unwrap();
+        for k in 0..2000 {
+            let x = if k % 3 == 0 { 1e300 } else { -1e300 };
+            set_sample(
+                &mut m,
+                &Sample {
+                    ag: x,
+                    a: std::array::from_fn(|i| x * (i + 1) as f64),
+                },
+            );
+            m.do_step(k as f64 * DT, DT).unwrap();
+        }
+        for k in 1..=3 {
+            assert_eq!(m.get_real(vr::F_EST + k).unwrap(), 0.0);
+            assert_eq!(m.get_real(vr::ZETA_EST + k).unwrap(), 0.0);
+            assert!(!m.get_boolean(vr::IDENTIFIED + k).unwrap());
+        }
+        let excluded = m.get_integer(vr::SENSORS_EXCLUDED).unwrap();
+        if check {
+            // the ten default floors and ag, saturated
+            assert_eq!(excluded, 11);
+            assert_eq!(m.get_integer(vr::AG_STATUS).unwrap(), 2);
+            assert_eq!(m.get_integer(vr::SENSOR_STATUS + 2).unwrap(), 2);
+            assert!(m.get_boolean(vr::SENSOR_EXCLUDED + 2).unwrap());
+            assert_eq!(m.get_integer(vr::SENSOR_STATUS + 1).unwrap(), 0, "not read");
+            assert!(!m.get_boolean(vr::SENSOR_EXCLUDED + 1).unwrap());
+            assert_eq!(m.get_integer(vr::UPDATES).unwrap(), 0);
+        } else {
+            assert_eq!(excluded, 0);
+            assert_eq!(m.get_integer(vr::UPDATES).unwrap(), 100);
+        }
     }
-    for k in 1..=3 {
-        assert_eq!(m.get_real(vr::F_EST + k).unwrap(), 0.0);
-        assert_eq!(m.get_real(vr::ZETA_EST + k).unwrap(), 0.0);
-        assert!(!m.get_boolean(vr::IDENTIFIED + k).unwrap());
-    }
-    assert_eq!(m.get_integer(vr::UPDATES).unwrap(), 100);
 }
 
 #[test]

@@ -278,3 +278,59 @@ fn the_state_survives_serialisation_bit_for_bit() {
     // the run alarmed after the loss, so the comparison covered a latched alarm
     assert!(m.get_boolean(vr::ALARM).unwrap());
 }
+
+/// A bad accelerometer on floor 4 (one of the default floors) of the intact structure:
+/// stuck at its value from 55 s on (after the alarm's baseline is complete), or saturating
+/// at a range ±L of 70 % of the channel's peak (clipped from the first excursion beyond it).
+/// Reported (`sensor_status`, `sensor_excluded`, `sensors_excluded`), excluded, no alarm;
+/// the identifier goes on stepping and, after resettling on the nine others, identifies f2
+/// again.
+#[test]
+fn a_stuck_or_saturated_floor_sensor_is_reported_excluded_and_raises_no_alarm() {
+    let data = samples(16_000, 23);
+    let peak = data.iter().map(|s| s.1[3].abs()).fold(0.0, f64::max);
+    let l = 0.7 * peak;
+    for stuck in [true, false] {
+        let mut m = new_fmu(&[]);
+        let (mut held, mut status_seen, mut excluded_at) = (None, 0, None);
+        for (k, s) in data.iter().enumerate() {
+            let t = k as f64 * DT;
+            let mut s = *s;
+            if stuck && t >= 55.0 {
+                s.1[3] = *held.get_or_insert(s.1[3]);
+            }
+            if !stuck {
+                s.1[3] = s.1[3].clamp(-l, l);
+            }
+            step(&mut m, k, &s);
+            let o = alarm_outputs(&m);
+            assert_eq!(o[0], 0.0, "stuck {stuck}, sample {k}: false alarm");
+            status_seen = status_seen.max(m.get_integer(vr::SENSOR_STATUS + 4).unwrap());
+            if excluded_at.is_none() && m.get_boolean(vr::SENSOR_EXCLUDED + 4).unwrap() {
+                excluded_at = Some(t);
+            }
+            // one update per 20 samples throughout
+            assert_eq!(m.get_integer(vr::UPDATES).unwrap() as usize, (k + 1) / 20);
+        }
+        let t = excluded_at.expect("floor 4 excluded");
+        if stuck {
+            assert!((55.0..55.15).contains(&t), "excluded at {t} s");
+            assert_eq!(status_seen, 1, "reported stuck");
+        } else {
+            assert_eq!(status_seen, 2, "reported saturated");
+        }
+        assert_eq!(m.get_integer(vr::SENSORS_EXCLUDED).unwrap(), 1);
+        for i in (2..=20).step_by(2).filter(|&i| i != 4) {
+            assert!(
+                !m.get_boolean(vr::SENSOR_EXCLUDED + i).unwrap(),
+                "floor {i}"
+            );
+        }
+        assert!(
+            m.get_boolean(vr::IDENTIFIED + 2).unwrap(),
+            "stuck {stuck}: f2 identified at the end (excluded at {t} s)"
+        );
+        let f2 = m.get_real(vr::F_EST + 2).unwrap();
+        assert!((f2 / F2 - 1.0).abs() < 0.05, "stuck {stuck}: f2 {f2}");
+    }
+}

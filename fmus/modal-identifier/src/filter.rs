@@ -61,7 +61,8 @@ pub struct Decimator {
     input: Butterworth2,
     outputs: Vec<Butterworth2>,
     ratio: usize,
-    count: usize,
+    /// Samples pushed so far (the decimation phase is `count % ratio`).
+    pub(crate) count: usize,
     /// The last kept (filtered) output samples.
     pub y: Vec<f64>,
 }

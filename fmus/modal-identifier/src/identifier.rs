@@ -90,6 +90,18 @@ impl Identifier {
         })
     }
 
+    /// A fresh identifier with the same settings but `outputs` floor channels, at the same
+    /// decimation phase (its first step comes when this one's next would): the restart
+    /// after a sensor is excluded ([`crate::guard`]).
+    pub fn restarted(&self, outputs: usize) -> Result<Self, String> {
+        let mut id = Self::new(Config {
+            outputs,
+            ..self.config.clone()
+        })?;
+        id.dec.count = self.dec.count % self.config.ratio.max(1);
+        Ok(id)
+    }
+
     /// One incoming sample: measured ground acceleration `ag` and floor accelerations `y`.
     /// Returns true when an identifier step (RLS update) was made.
     pub fn push(&mut self, ag: f64, y: &[f64]) -> bool {

@@ -45,9 +45,12 @@
 
 pub mod alarm;
 pub mod filter;
+pub mod guard;
 pub mod identifier;
 pub mod modes;
 pub mod rls;
 
 pub use alarm::{AlarmConfig, AlarmState, FrequencyAlarm};
+pub use guard::{GuardConfig, Guarded};
 pub use identifier::{Config, Identifier};
+pub use sensor_health::Status as SensorStatus;

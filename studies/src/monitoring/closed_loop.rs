@@ -38,6 +38,10 @@ pub const ALARM_OUTPUTS: [&str; 8] = [
     "alarm_current_size",
 ];
 
+/// The identifier's bad-sensor outputs (each read when its FMU declares it): channels
+/// excluded so far, the ground channel's status.
+pub const SENSOR_OUTPUTS: [&str; 2] = ["sensors_excluded", "ag_status"];
+
 /// What to run.
 #[derive(Debug, Clone)]
 pub struct MonitorCase {
@@ -100,7 +104,8 @@ pub fn response_names(s: &SystemSpec) -> Vec<String> {
     names
 }
 
-/// The identifier's outputs the run records (alarm outputs only if its FMU has them).
+/// The identifier's outputs the run records (alarm and bad-sensor outputs only if its FMU
+/// has them).
 pub fn identifier_names(s: &SystemSpec) -> Result<(Vec<String>, bool), String> {
     let c = s
         .find(IDENTIFIER)
@@ -117,6 +122,12 @@ pub fn identifier_names(s: &SystemSpec) -> Result<(Vec<String>, bool), String> {
     if alarms {
         names.extend(ALARM_OUTPUTS.iter().map(|a| a.to_string()));
     }
+    names.extend(
+        SENSOR_OUTPUTS
+            .iter()
+            .filter(|n| md.variable(n).is_some())
+            .map(|n| n.to_string()),
+    );
     for n in &names {
         if md.variable(n).is_none() {
             return Err(format!(

@@ -228,6 +228,13 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
             if delay.is_nan() { String::new() } else { format!(", delay {delay:.2} s after the first hinge") }
         )
         .unwrap();
+        if let Some(n) = super::loop_score::sensors_excluded(m, *rows.last().ok_or("no rows")?) {
+            writeln!(
+                summary,
+                "Bad-sensor check: {n} channel(s) excluded from the identification by the end (modal_id.sensors_excluded).\n"
+            )
+            .unwrap();
+        }
         let f = out.join("alarm_score.csv");
         std::fs::write(&f, format!("{}\n{line}\n", super::loop_score::HEADER))
             .map_err(|e| err(&f, e))?;
@@ -437,7 +444,7 @@ mod tests {
                     "{score}"
                 );
                 assert!(lines[1].contains(",intact,1,1,0.30,"), "{score}");
-                assert!(lines[1].ends_with(",false_alarm,"), "{score}");
+                assert!(lines[1].ends_with(",false_alarm,,"), "{score}");
                 assert!(summary.contains("the alarm: false_alarm."), "{summary}");
             }
             let csv = std::fs::read_to_string(out.join("monitor.csv")).unwrap();

@@ -105,7 +105,15 @@ pub fn outcome_name(o: Outcome) -> (&'static str, f64) {
 
 /// The header of `alarm_score.csv`.
 pub const HEADER: &str = "case,seed,prelude_s,truth_peak_loss,truth_t_peak_s,first_hinge_s,truth_class,\
-alarm_ready_at_record_start,alarm,alarm_time_s,alarm_size,alarm_confidence,alarm_mode,outcome,delay_s";
+alarm_ready_at_record_start,alarm,alarm_time_s,alarm_size,alarm_confidence,alarm_mode,outcome,delay_s,\
+sensors_excluded";
+
+/// Channels the identifier's bad-sensor check excluded by row `r` (None: not recorded).
+pub fn sensors_excluded(m: &RunResult, r: usize) -> Option<f64> {
+    m.series
+        .get(&format!("{IDENTIFIER}.sensors_excluded"))
+        .and_then(|v| v.get(r).copied())
+}
 
 /// One row of `alarm_score.csv` and the outcome: the truth of the run, the alarm at the
 /// record's start (`start` row) and at the end (`end` row).
@@ -123,12 +131,13 @@ pub fn row(
         .find(|&r| m.series.time[r] - prelude >= -1e-9)
         .unwrap_or(0);
     let ready0 = alarm_at(m, start, prelude)?.ready;
-    let a = alarm_at(m, *rows.last().ok_or("no rows")?, prelude)?;
+    let last = *rows.last().ok_or("no rows")?;
+    let a = alarm_at(m, last, prelude)?;
     let o = score(&t, &a);
     let (name, delay) = outcome_name(o);
     let opt = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v:.2}"));
     let line = format!(
-        "{case},{},{prelude},{:.4},{:.2},{},{},{},{},{:.2},{:.4},{:.2},{},{name},{}",
+        "{case},{},{prelude},{:.4},{:.2},{},{},{},{},{:.2},{:.4},{:.2},{},{name},{},{}",
         seed.map_or("default".into(), |s| s.to_string()),
         t.peak,
         t.t_peak,
@@ -144,7 +153,8 @@ pub fn row(
             String::new()
         } else {
             format!("{delay:.2}")
-        }
+        },
+        sensors_excluded(m, last).map_or(String::new(), |n| n.to_string())
     );
     Ok((line, t, a, o, ready0))
 }
@@ -240,7 +250,7 @@ mod tests {
         assert!(ready0, "ready from row 5, the record starts at row 30");
         assert!(line.starts_with("x-1.0,7,3,"), "{line}");
         assert!(
-            line.ends_with(",event,1,1,2.50,0.2500,0.25,2,detected,1.50"),
+            line.ends_with(",event,1,1,2.50,0.2500,0.25,2,detected,1.50,"),
             "{line}"
         );
         assert_eq!(line.split(',').count(), HEADER.split(',').count());
@@ -250,6 +260,6 @@ mod tests {
         let early = result(n, drop, Some((35, 3.5)));
         let (line, _, _, o, _) = row(&early, &rows, prelude, "x", None).unwrap();
         assert_eq!(o, Outcome::False);
-        assert!(line.ends_with(",false_alarm,"), "{line}");
+        assert!(line.ends_with(",false_alarm,,"), "{line}");
     }
 }

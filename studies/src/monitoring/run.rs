@@ -3,11 +3,14 @@
 //!
 //! Sensors: absolute floor accelerations `a_i = ü_i + ẍ_g` of the chosen floors and the
 //! ground acceleration, each plus Gaussian white noise of RMS σ (seeded [`rng`] normals,
-//! one stream for all channels).
+//! one stream for all channels); optionally one floor's sensor faulty ([`Fault`]). The
+//! identifier runs behind the bad-sensor check ([`modal_identifier::guard`]): a faulty
+//! channel is excluded (the run reports when), and without a fault the estimates are the
+//! plain identifier's bit for bit.
 
 use building::monitor_truth::{active_masks, Monitor, Truth};
 use building::{response, FloorResponse, Frame, Params, Settings, Simulator};
-use modal_identifier::{Config, Identifier};
+use modal_identifier::{Config, GuardConfig, Guarded, Identifier};
 use rng::{NormalPairs, SplitMix64};
 use std::time::Instant;
 
@@ -28,6 +31,34 @@ pub struct Sensors {
     pub prelude_s: f64,
     /// RMS of the ambient ground acceleration \[m/s²\] (white, seeded; elastic response).
     pub prelude_rms: f64,
+    /// A faulty floor sensor (None: all sound).
+    pub fault: Option<Fault>,
+    /// The bad-sensor check ([`GuardConfig::check`]; false: only non-finite samples are
+    /// caught, a stuck or clipped channel is used as it reads).
+    pub check: bool,
+}
+
+/// How a floor accelerometer fails.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FaultKind {
+    /// Silent: holds the value it had at the onset.
+    Stuck,
+    /// Saturates: the reading (noise included) clipped at ±L \[m/s²\] (its range; applies
+    /// over the whole run, the onset is ignored).
+    Clipped(f64),
+    /// Delivers NaN.
+    NonFinite,
+}
+
+/// One faulty floor sensor.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fault {
+    /// The floor, one of the measured ones.
+    pub floor: usize,
+    /// How.
+    pub kind: FaultKind,
+    /// Onset, from the record's start \[s\] (negative: in the prelude).
+    pub from: f64,
 }
 
 impl Sensors {
@@ -40,6 +71,8 @@ impl Sensors {
             seed: 1,
             prelude_s: 60.0,
             prelude_rms: 0.3,
+            fault: None,
+            check: true,
         }
     }
     /// All 20 floors, same noise.
@@ -83,6 +116,8 @@ pub struct Run {
     pub id_seconds: f64,
     /// Identifier steps.
     pub id_steps: usize,
+    /// Floors whose sensor the check excluded, with the time \[s from the record's start\].
+    pub excluded: Vec<(usize, f64)>,
 }
 
 /// The elastic frequencies f_1…f_K of the benchmark frame \[Hz\] (the design model).
@@ -113,17 +148,34 @@ pub fn run(ag: &[f64], sensors: &Sensors, config: Config) -> Result<Run, String>
     if sensors.floors.iter().any(|&f| !(1..=20).contains(&f)) || sensors.floors.is_empty() {
         return Err("sensor floors must lie in 1…20".into());
     }
-    let mut id = Identifier::new(Config {
+    let id = Identifier::new(Config {
         outputs: sensors.floors.len(),
         ..config
     })?;
-    let a = 1.0 - id.config.lambda;
+    let (a, ratio) = (1.0 - id.config.lambda, id.config.ratio);
+    let guard = GuardConfig {
+        check: sensors.check,
+        ..GuardConfig::default()
+    };
+    let mut id = Guarded::new(id, guard)?;
+    let fault = match sensors.fault {
+        Some(f) => Some((
+            sensors
+                .floors
+                .iter()
+                .position(|&x| x == f.floor)
+                .ok_or(format!("faulty floor {} is not measured", f.floor))?,
+            f,
+        )),
+        None => None,
+    };
+    let mut held = f64::NAN;
     let mut rng: NormalPairs<SplitMix64> = NormalPairs::new(sensors.seed);
     let elastic: [f64; K] = std::array::from_fn(|k| mon.elastic.frequencies[k]);
     let mut win = elastic;
     let mut last: Option<(Vec<u8>, Truth)> = None;
     let mut rows = Vec::new();
-    let (mut id_seconds, mut sumsq, mut nsq) = (0.0, 0.0, 0usize);
+    let mut id_seconds = 0.0;
     let mut y = vec![0.0; sensors.floors.len()];
     let n0 = (sensors.prelude_s / config.dt_in).round() as usize;
     let mut amb: NormalPairs<SplitMix64> = NormalPairs::new(sensors.seed ^ 0xA3B1_E7D5);
@@ -149,35 +201,53 @@ pub fn run(ag: &[f64], sensors: &Sensors, config: Config) -> Result<Run, String>
         let r = FloorResponse::of(&sim);
         for (v, &f) in y.iter_mut().zip(&sensors.floors) {
             *v = r.a[f - 1] + sensors.noise_rms * rng.normal();
-            sumsq += *v * *v;
-            nsq += 1;
+        }
+        let t = (n as f64 - n0 as f64) * sim.settings.dt;
+        if let Some((j, f)) = fault {
+            let on = t >= f.from - 1e-9;
+            y[j] = match f.kind {
+                FaultKind::Stuck if on => {
+                    if held.is_nan() {
+                        held = y[j];
+                    }
+                    held
+                }
+                FaultKind::NonFinite if on => f64::NAN,
+                FaultKind::Clipped(l) => y[j].clamp(-l, l),
+                _ => y[j],
+            };
         }
         let g_meas = g + sensors.noise_rms * rng.normal();
         let t0 = Instant::now();
-        let stepped = id.push(g_meas, &y);
+        let stepped = id.step(g_meas, &y);
         id_seconds += t0.elapsed().as_secs_f64();
         for (w, f) in win.iter_mut().zip(truth.frequencies) {
-            *w += a * (f - *w) / id.config.ratio as f64;
+            *w += a * (f - *w) / ratio as f64;
         }
         if stepped {
             rows.push(Row {
-                t: (n as f64 - n0 as f64) * sim.settings.dt,
+                t,
                 truth: std::array::from_fn(|k| truth.frequencies[k]),
                 truth_window: win,
                 est: std::array::from_fn(|k| id.frequency(k)),
                 zeta: std::array::from_fn(|k| id.damping(k)),
                 active,
                 yielded: response::plastic_connections(&sim),
-                rms_y: (sumsq / nsq.max(1) as f64).sqrt(),
+                rms_y: id.rms(),
             });
-            (sumsq, nsq) = (0.0, 0);
         }
     }
+    // the guard's times count from the first sample it saw, step 1 of the simulation
+    let t_first = (1.0 - n0 as f64) * sim.settings.dt;
+    let excluded = (0..sensors.floors.len())
+        .filter_map(|j| id.excluded(j).map(|t| (sensors.floors[j], t + t_first)))
+        .collect();
     Ok(Run {
         id_steps: rows.len(),
         rows,
         elastic,
         id_seconds,
+        excluded,
     })
 }
 

@@ -1,6 +1,7 @@
 //! Bad sensors: a measured channel that goes silent, saturates or delivers non-finite values
-//! is detected, reported and excluded from the update ([`crate::masked`]); it is never a
-//! damage ([`crate::alarm`] is suspended for the storeys it identifies).
+//! is detected and reported, so that the identifier using it can exclude it from its update
+//! (chapter 5's `identifier::masked`, the frame's `modal_identifier::guard`) and never read
+//! it as a damage.
 //!
 //! # Rules, per channel (each `a_meas[i]` and `ag`), on the values as received
 //! With `x_k` the sample, `x̄` the largest finite |x| seen on the channel so far:
@@ -20,8 +21,9 @@
 //! value by chance with probability ≈ 0, a digitised record interpolated to a finer step
 //! repeats for its own flat stretches (El Centro: ≤ 0.04 s), shorter than
 //! [`EXCLUDE_AFTER`]. A run is recognised after its first samples have been processed:
-//! the channel reports in [`Channel::redo`] how many, and [`crate::online::Online`]
-//! processes them again without the channel from the state it kept before them.
+//! the channel reports in [`Channel::redo`] how many, and an identifier that keeps its
+//! state before them (chapter 5's `identifier::online::Online`) processes them again
+//! without the channel.
 
 /// Default window of identical samples after which a channel is reported stuck \[s\].
 pub const STUCK_WINDOW: f64 = 0.5;

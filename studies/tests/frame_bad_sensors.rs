@@ -1,0 +1,130 @@
+//! A bad floor accelerometer in the frame monitor: stuck (silent), saturated (clipped at its
+//! range ±L) or delivering NaN on the top floor of the controller's sensor set is reported
+//! excluded and never becomes a damage alarm (El Centro 1.0, intact frame: the truth never
+//! reaches the event threshold; 60 s ambient prelude, the alarm's default settings).
+//!
+//! Needs the records in `../shared/data/ground-motions` (fails, never skips, without them).
+
+use cosim_studies::monitoring::alarm::{replay, score, truth, Class, Outcome};
+use cosim_studies::monitoring::run::{baseline, run, Fault, FaultKind, Run, Sensors};
+use cosim_studies::monitoring::{AlarmConfig, Config};
+use ground_motion::{Record, Units};
+use std::path::Path;
+
+fn record_run(file: &str, scale: f64, fault: Option<Fault>, check: bool) -> Run {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/ground-motions");
+    let rec = Record::read(dir.join(file), Units::Auto)
+        .unwrap_or_else(|e| panic!("record {file} in {}: {e}", dir.display()));
+    run(
+        &rec.resample(0.005, scale),
+        &Sensors {
+            seed: 2,
+            fault,
+            check,
+            ..Sensors::controller()
+        },
+        Config::chosen(10, &baseline()),
+    )
+    .unwrap()
+}
+
+fn faulty_run(fault: Option<Fault>) -> Run {
+    record_run("elcentro_1940_ns.txt", 1.0, fault, true)
+}
+
+/// Without the check a stuck top-floor sensor can raise the alarm by itself (Northridge 0.5,
+/// stuck from 5 s, in the strong motion: the truth stays below the event threshold, and
+/// the sound run raises nothing); with it the sensor is excluded at once and nothing is
+/// raised.
+#[test]
+fn a_stuck_sensor_that_would_raise_the_alarm_is_excluded_instead() {
+    let file = "northridge_1994_sylmar_360.txt";
+    let cfg = AlarmConfig::default();
+    let fault = Fault {
+        floor: 20,
+        kind: FaultKind::Stuck,
+        from: 5.0,
+    };
+    let sound = record_run(file, 0.5, None, true);
+    assert!(sound.excluded.is_empty() && !replay(&sound, &cfg).unwrap().alarm);
+    assert!(truth(&sound).peak < 0.05, "{:?}", truth(&sound));
+    let unchecked = record_run(file, 0.5, Some(fault), false);
+    let a = replay(&unchecked, &cfg).unwrap();
+    assert!(unchecked.excluded.is_empty() && a.alarm, "{a:?}");
+    let checked = record_run(file, 0.5, Some(fault), true);
+    assert_eq!(checked.excluded.len(), 1);
+    let (floor, t) = checked.excluded[0];
+    assert!(
+        floor == 20 && (5.0..5.2).contains(&t),
+        "{:?}",
+        checked.excluded
+    );
+    let a = replay(&checked, &cfg).unwrap();
+    assert!(a.ready && !a.alarm, "{a:?}");
+}
+
+#[test]
+fn a_stuck_clipped_or_nan_floor_sensor_is_excluded_and_raises_no_alarm() {
+    let sound = faulty_run(None);
+    assert_eq!(sound.excluded, []);
+    let t0 = truth(&sound);
+    assert_eq!(t0.class(), Class::Intact, "{t0:?}");
+    let cfg = AlarmConfig::default();
+    assert!(!replay(&sound, &cfg).unwrap().alarm);
+    let peak20 = 2.0; // m/s², below the top floor's peak response to El Centro 1.0
+    for (kind, onset) in [
+        (FaultKind::Stuck, 10.0..10.2),
+        (FaultKind::NonFinite, 10.0..10.01),
+        // a sensor of range ±2 m/s² saturates in the strong motion (its onset ignored)
+        (FaultKind::Clipped(peak20), 0.0..10.0),
+    ] {
+        let r = faulty_run(Some(Fault {
+            floor: 20,
+            kind,
+            from: 10.0,
+        }));
+        // reported: floor 20 excluded, when the fault could first be recognised
+        assert_eq!(r.excluded.len(), 1, "{kind:?}: {:?}", r.excluded);
+        let (floor, t) = r.excluded[0];
+        assert!(
+            floor == 20 && onset.contains(&t),
+            "{kind:?}: excluded at {t} s"
+        );
+        // the frame's truth is the sound run's (the sensor does not act on the frame)
+        assert_eq!(truth(&r), t0);
+        // no alarm: the baseline was learnt in the prelude, the data excite, nothing raised
+        let a = replay(&r, &cfg).unwrap();
+        assert!(a.ready && !a.alarm && a.time == -1.0, "{kind:?}: {a:?}");
+        assert_eq!(score(&truth(&r), &a), Outcome::Quiet);
+        // not identified while the restarted identifier settles (20 s), then again on the
+        // nine sound floors: f2 identified, near its elastic value
+        let settle: Vec<_> = r
+            .rows
+            .iter()
+            .filter(|x| x.t > t + 0.2 && x.t < t + 19.8)
+            .collect();
+        assert!(
+            !settle.is_empty() && settle.iter().all(|x| x.est[1].is_nan()),
+            "{kind:?}"
+        );
+        let late: Vec<f64> = r
+            .rows
+            .iter()
+            .filter(|x| x.t > t + 25.0)
+            .map(|x| x.est[1])
+            .collect();
+        let ok: Vec<f64> = late.iter().copied().filter(|f| f.is_finite()).collect();
+        assert!(
+            late.len() > 50 && ok.len() as f64 > 0.8 * late.len() as f64,
+            "{kind:?}: f2 identified at {} of {} late rows",
+            ok.len(),
+            late.len()
+        );
+        let mean = ok.iter().sum::<f64>() / ok.len() as f64;
+        assert!(
+            (mean / r.elastic[1] - 1.0).abs() < 0.03,
+            "{kind:?}: late mean f2 {mean} vs {}",
+            r.elastic[1]
+        );
+    }
+}
