@@ -44,6 +44,18 @@
 //! intact then; with devices acting on it learn it, do not give the bare frame's value).
 //! A bad alarm setting is an fmi2Error at `fmi2ExitInitializationMode` naming it.
 //!
+//! Bad sensors: each sample's read floor channels and `ag` are checked as received (before
+//! the internal noise) by [`modal_identifier::Guarded`]: with `sensor_check` a run of
+//! identical samples (stuck, reported after `sensor_stuck_window`) or plateaus at the
+//! channel's peak (saturated), and always a non-finite value, excludes the channel for the
+//! rest of the run; the identifier restarts on the other floors (same decimation phase;
+//! `updates` counts on) and reports the modes not identified for `sensor_resettle` s, so
+//! the alarm sees no data (its timer resets, its baseline is kept). An excluded `ag` stops
+//! the identification. Outputs `sensor_status[i]` (0 ok or not read, 1 stuck, 2 saturated,
+//! 3 non-finite, now), `sensor_excluded[i]` (latched), `ag_status`, `sensors_excluded`;
+//! `rms_a` is over the floors in use. The noise is drawn for every read floor, excluded or
+//! not. Without a bad channel every output is the unguarded identifier's bit for bit.
+//!
 //! FMU state: get/set by `Clone` (the model holds its whole state by value), serialisation
 //! by serde (`canSerializeFMUstate` true; postcard, every f64 bit for bit).
 

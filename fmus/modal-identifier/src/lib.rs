@@ -42,6 +42,12 @@
 //! flags the *episode* of softening while hinges yield (the frequencies return after it) and
 //! does not localise: region 0 = global. Call [`FrequencyAlarm::update`] once per
 //! identifier step.
+//!
+//! **Bad sensors** ([`guard`]): [`Guarded`] checks every received sample with the detector
+//! shared with chapter 5's identifier ([`sensor_health`]); a stuck, saturated or non-finite
+//! floor channel is excluded for the rest of the run and the identifier restarted on the
+//! others (the modes reported not identified while it resettles), so a bad sensor is
+//! reported, never read as a stiffness loss.
 
 pub mod alarm;
 pub mod filter;
