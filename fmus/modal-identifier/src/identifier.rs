@@ -6,7 +6,7 @@ use crate::modes::{companion, physical, poles_to_modes, track, Mode, ModeFilter}
 use crate::rls::{History, Rls};
 
 /// Settings of the identifier.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Config {
     /// Number of measured floors m.
     pub outputs: usize,
@@ -65,7 +65,7 @@ impl Config {
 }
 
 /// The identifier's state.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Identifier {
     /// Its settings.
     pub config: Config,
@@ -88,6 +88,18 @@ impl Identifier {
             modes: vec![None; config.baseline.len()],
             config,
         })
+    }
+
+    /// A fresh identifier with the same settings but `outputs` floor channels, at the same
+    /// decimation phase (its first step comes when this one's next would): the restart
+    /// after a sensor is excluded ([`crate::guard`]).
+    pub fn restarted(&self, outputs: usize) -> Result<Self, String> {
+        let mut id = Self::new(Config {
+            outputs,
+            ..self.config.clone()
+        })?;
+        id.dec.count = self.dec.count % self.config.ratio.max(1);
+        Ok(id)
     }
 
     /// One incoming sample: measured ground acceleration `ag` and floor accelerations `y`.
