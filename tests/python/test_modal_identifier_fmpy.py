@@ -15,7 +15,7 @@ identified (two sensors, order 2: four poles, two modes); `updates` counts one u
 samples; and `input_timing` = 1 with the inputs one step later gives the outputs of
 `input_timing` = 0 (the series starts at rest, so the first sample, which input_timing 1 takes
 from initialisation, is the same); a rollback by fmpy's FMU-state bindings is bit-identical,
-and serialisation (not declared) is refused.
+and a serialised state restored into a fresh instance continues bit for bit.
 """
 
 from __future__ import annotations
@@ -167,32 +167,39 @@ def test_the_structures_modes_are_identified(runs):
     assert float(np.max(r["rms_a"])) > 0.0
 
 
-def test_rollback_through_fmpy_is_bit_identical_and_serialisation_is_refused(modal_identifier_fmu, tmp_path):
+def test_rollback_and_serialisation_through_fmpy_are_bit_identical(modal_identifier_fmu, tmp_path):
     """fmpy's own bindings of fmi2GetFMUstate/fmi2SetFMUstate: a state taken after 1000 steps,
     then 1000 steps recorded, the state set and the same steps again give the same bits; the
-    FMU declares no serialisation and refuses it with fmi2Error."""
+    state serialised, deserialised into a second instance, continues with the same bits too,
+    and a corrupted byte string is refused with fmi2Error."""
     from fmpy import extract, read_model_description
     from fmpy.fmi1 import FMICallException
     from fmpy.fmi2 import FMU2Slave
 
     md = read_model_description(str(modal_identifier_fmu))
-    assert md.coSimulation.canGetAndSetFMUstate and not md.coSimulation.canSerializeFMUstate
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
     vr = {v.name: v.valueReference for v in md.modelVariables}
     ag, floors = two_mode_series(2001, seed=29, sensors=range(2, 21, 2))
-    slave = FMU2Slave(
-        guid=md.guid,
-        unzipDirectory=extract(str(modal_identifier_fmu), unzipdir=str(tmp_path / "fmu")),
-        modelIdentifier=md.coSimulation.modelIdentifier,
-        instanceName="rollback",
-    )
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
+    unzipped = extract(str(modal_identifier_fmu), unzipdir=str(tmp_path / "fmu"))
+
+    def new_slave(name):
+        s = FMU2Slave(
+            guid=md.guid,
+            unzipDirectory=unzipped,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        s.instantiate()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+        return s
+
+    slave = new_slave("rollback")
     in_vrs = [vr["ag"]] + [vr[n] for n in floors]
     reals = [vr[f"f_est[{k}]"] for k in (1, 2, 3)] + [vr[f"zeta_est[{k}]"] for k in (1, 2, 3)] + [vr["rms_a"]]
 
-    def steps(k0, n):
+    def steps(k0, n, slave=slave):
         rows = []
         for k in range(k0, k0 + n):
             slave.setReal(in_vrs, [float(ag[k])] + [float(v[k]) for v in floors.values()])
@@ -208,9 +215,18 @@ def test_rollback_through_fmpy_is_bit_identical_and_serialisation_is_refused(mod
     again = steps(1000, 1000)
     diff = np.flatnonzero(first.view(np.uint64) != again.view(np.uint64))
     assert diff.size == 0, f"rollback: {diff.size} values differ"
+    blob = slave.serializeFMUstate(state)
+    assert len(blob) > 0
+    other = new_slave("restored")
+    restored = other.deSerializeFMUstate(blob)
+    other.setFMUstate(restored)
+    third = steps(1000, 1000, slave=other)
+    diff = np.flatnonzero(first.view(np.uint64) != third.view(np.uint64))
+    assert diff.size == 0, f"serialised state: {diff.size} values differ"
     with pytest.raises(FMICallException) as refused:
-        slave.serializeFMUstate(state)
+        other.deSerializeFMUstate(bytes(blob[: len(blob) // 2]))
     assert refused.value.status == 3, refused.value
-    slave.freeFMUstate(state)
-    slave.terminate()
-    slave.freeInstance()
+    for s, st in ((slave, state), (other, restored)):
+        s.freeFMUstate(st)
+        s.terminate()
+        s.freeInstance()

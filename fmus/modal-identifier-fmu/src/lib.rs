@@ -38,7 +38,7 @@
 //! the time of the sample that completed the update; the `alarm*` outputs are its
 //! [`modal_identifier::AlarmState`] (size `d = 1 − (f̂/f_ref)²`, confidence `z = d / s`,
 //! hold, excitation gate and baseline window as documented there). The `alarm_*`
-//! parameters are the fields of [`AlarmConfig`] (one monitored mode, `alarm_monitored_mode`,
+//! parameters are the fields of [`modal_identifier::AlarmConfig`] (one monitored mode, `alarm_monitored_mode`,
 //! 1-based) and `alarm_baseline_f` its `f_ref` (0: learnt from the first `alarm_settle` +
 //! `alarm_window` seconds of excited data with the mode identified — the structure must be
 //! intact then; with devices acting on it learn it, do not give the bare frame's value).
