@@ -161,8 +161,14 @@ fn synthetic_duration(spec: &SystemSpec) -> Result<f64, String> {
         .ok_or("gm: duration has no start value".into())
 }
 
-/// Run one case through `spec` and compute its responses.
-pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseResult, String> {
+/// `spec` set up for `case`: the record (absolute path) and intensity of `gm`, from 0 to the
+/// record's end (or the synthetic motion's duration) at the spec's step (default 5 ms).
+/// Returns the system, the step and the stop time.
+fn case_system(
+    spec: &SystemSpec,
+    case: &Case,
+    opts: &Options,
+) -> Result<(SystemSpec, f64, f64), String> {
     let mut s = spec.clone();
     let h = s.experiment.step.unwrap_or(0.005);
     let stop = match &opts.records {
@@ -179,6 +185,87 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
     s.experiment.start = 0.0;
     s.experiment.stop = Some(stop);
     s.experiment.step = Some(h);
+    Ok((s, h, stop))
+}
+
+/// The three peak responses of one case that J1–J3 normalise ([`run_case_peaks`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peaks {
+    /// max over storeys and time of |dᵢ(t)|/hᵢ (= [`ev::Responses::peak_drift_ratio`]).
+    pub drift_ratio: f64,
+    /// max over floors and time of |ẍ_ai(t)| (= [`ev::Responses::peak_accel`]).
+    pub accel: f64,
+    /// max over time of |F_b(t)| (= [`ev::Responses::peak_base_shear`]).
+    pub base_shear: f64,
+}
+
+impl Peaks {
+    /// J1, J2, J3 with the uncontrolled normalisers `n` (the first three of
+    /// [`ev::criteria`]).
+    pub fn objectives(&self, n: &ev::Normalisers) -> [f64; 3] {
+        [
+            ev::ratio(self.drift_ratio, n.peak_drift_ratio),
+            ev::ratio(self.accel, n.peak_accel),
+            ev::ratio(self.base_shear, n.peak_base_shear),
+        ]
+    }
+}
+
+/// The running max |x| of every recorded column (from 0, over every row including the one
+/// at t0): the fold of [`ev::peak`] over the column, one row at a time, in the same order.
+#[derive(Debug, Default)]
+struct PeakObserver {
+    peak: Vec<f64>,
+}
+
+impl cosim_master::observer::Observer for PeakObserver {
+    fn start(&mut self, columns: &[String]) -> cosim_master::Result<()> {
+        self.peak = vec![0.0; columns.len() - 1];
+        Ok(())
+    }
+    fn sample(&mut self, _step: u64, row: &[f64], _last: bool) -> cosim_master::Result<()> {
+        for (m, x) in self.peak.iter_mut().zip(&row[1..]) {
+            *m = m.max(x.abs());
+        }
+        Ok(())
+    }
+}
+
+/// Run one case through `spec` for J1–J3 only: the same co-simulation as [`run_case`], but
+/// only the 41 signals the three peaks need are read and, instead of being kept, folded into
+/// running maxima as they come. The peaks are those of [`CaseResult::responses`] to the last
+/// bit (a maximum is exact, and the fold runs over the same values in the same order).
+pub fn run_case_peaks(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<Peaks, String> {
+    let (s, _, _) = case_system(spec, case, opts)?;
+    let mut names: Vec<String> = Vec::with_capacity(41);
+    for q in ["d", "a"] {
+        names.extend((1..=20).map(|i| format!("bldg.{q}[{i}]")));
+    }
+    names.push("bldg.base_shear".into());
+    let cfg = RunConfig::from_spec(&s)?.algorithm(opts.algorithm);
+    let ex = Execution::new(&s, cfg)?;
+    let mut obs = PeakObserver::default();
+    let stats = ex.run(&names, &mut [&mut obs])?;
+    if stats.iteration.non_converged > 0 {
+        eprintln!("[{}] {}: {}", spec.name, case.id, stats.iteration.summary());
+    }
+    let p = &obs.peak;
+    let fold = |it: &mut dyn Iterator<Item = f64>| it.fold(0.0, f64::max);
+    Ok(Peaks {
+        drift_ratio: fold(
+            &mut p[..20]
+                .iter()
+                .zip(&ev::STOREY_HEIGHTS)
+                .map(|(d, hi)| d / hi),
+        ),
+        accel: fold(&mut p[20..40].iter().copied()),
+        base_shear: p[40],
+    })
+}
+
+/// Run one case through `spec` and compute its responses.
+pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseResult, String> {
+    let (s, h, stop) = case_system(spec, case, opts)?;
     let dampers = systems::device_forces(&s);
     let trace_vars = trace_variables(&s);
     let mut names: Vec<String> = Vec::new();
@@ -207,7 +294,12 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
     names.extend(desired.iter().cloned());
     let cfg = RunConfig::from_spec(&s)?.algorithm(opts.algorithm);
     let t = Instant::now();
-    let ex = Execution::new(&s, cfg)?;
+    let mut ex = Execution::new(&s, cfg)?;
+    // Only their end values are used: read at t0 and at the last row, not after every step
+    // (the frame evaluates energy_norm, the ductilities and the plastic connections when
+    // asked); the last row reads the same state, so the same values.
+    let end_columns: Vec<String> = end_names.iter().map(|n| format!("bldg.{n}")).collect();
+    ex.record_sparsely(&end_columns, u64::MAX);
     let mut ts = TimeSeries::default();
     let stats = ex.run(&names, &mut [&mut ts])?;
     let wall = t.elapsed().as_secs_f64();

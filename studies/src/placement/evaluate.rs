@@ -335,14 +335,23 @@ impl Evaluator {
         case: usize,
         design: &LayoutDesign,
     ) -> Result<CaseResult, String> {
+        bm::run_case(
+            &self.case_spec(layout, design),
+            &self.cases[case],
+            &self.options(),
+        )
+        .map_err(|e| format!("{}: {e}", self.cases[case].id))
+    }
+
+    /// The system of `layout` with its design file.
+    fn case_spec(&self, layout: &Layout, design: &LayoutDesign) -> SystemSpec {
         let mut spec = system(self.kind, layout, &self.fmu_dir, self.step);
         spec.param(
             systems::CONTROLLER,
             "design",
             Value::String(design.path().display().to_string()),
         );
-        bm::run_case(&spec, &self.cases[case], &self.options())
-            .map_err(|e| format!("{}: {e}", self.cases[case].id))
+        spec
     }
 
     /// One case of `layout`, designed for this case alone.
@@ -353,16 +362,23 @@ impl Evaluator {
         self.run_case_with(layout, case, &d)
     }
 
-    /// J1–J3 of one case with its design (errors for non-finite values).
+    /// J1–J3 of one case with its design (errors for non-finite values): the co-simulation
+    /// of [`Self::run_case_with`] recording only the peaks J1–J3 need
+    /// ([`bm::run_case_peaks`]; the same bits as the first three of
+    /// [`CaseResult::criteria`]).
     pub fn case_objectives_with(
         &self,
         layout: &Layout,
         case: usize,
         design: &LayoutDesign,
     ) -> Result<[f64; 3], String> {
-        let r = self.run_case_with(layout, case, design)?;
-        let j = r.criteria(&self.normalisers[case]);
-        let o = [j[0], j[1], j[2]];
+        let p = bm::run_case_peaks(
+            &self.case_spec(layout, design),
+            &self.cases[case],
+            &self.options(),
+        )
+        .map_err(|e| format!("{}: {e}", self.cases[case].id))?;
+        let o = p.objectives(&self.normalisers[case]);
         if o.iter().any(|v| !v.is_finite()) {
             return Err(format!("{}: non-finite J1-J3 {o:?}", self.cases[case].id));
         }
