@@ -232,8 +232,9 @@ impl cosim_master::observer::Observer for PeakObserver {
 }
 
 /// Run one case through `spec` for J1–J3 only: the same co-simulation as [`run_case`], but
-/// only the 41 signals the three peaks need are read and, instead of being kept, folded into
-/// running maxima as they come. The peaks are those of [`CaseResult::responses`] to the last
+/// only the 41 signals the three peaks need are recorded (the master reads nothing else but
+/// the exchanged variables) and, instead of being kept, folded into running maxima as they
+/// come. The peaks are those of [`CaseResult::responses`] to the last
 /// bit (a maximum is exact, and the fold runs over the same values in the same order).
 pub fn run_case_peaks(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<Peaks, String> {
     let (s, _, _) = case_system(spec, case, opts)?;

@@ -1,6 +1,8 @@
 //! One layout through the benchmark: the controlled 20-storey system of [`system`] run on
-//! every case of the campaign by [`crate::benchmark::run_case`] (our packed FMUs through the
-//! master, in process), and the three objectives
+//! every case of the campaign by [`crate::benchmark::run_case_peaks`] (our packed FMUs
+//! through the master, in process; it records only what the peaks below need, and gives the
+//! bits of the full [`crate::benchmark::run_case`], which the picks' J1–J17 use), and the
+//! three objectives
 //!
 //! J₁ = max over cases of  max_{i,t} |dᵢ(t)|/hᵢ  / δ^max  (peak inter-storey drift ratio),
 //! J₂ = max over cases of  max_{i,t} |ẍ_ai(t)|  / ẍ_a^max (peak floor acceleration),
