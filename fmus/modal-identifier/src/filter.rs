@@ -55,10 +55,17 @@ impl Butterworth2 {
     }
 }
 
-/// Low-pass filters for one input and `m` outputs, and the decimation counter.
+/// Low-pass filters for one input, optional extra inputs (the device forces) and `m`
+/// outputs, and the decimation counter.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Decimator {
     input: Butterworth2,
+    /// The extra inputs' filters (none by default).
+    #[serde(default)]
+    extra: Vec<Butterworth2>,
+    /// The last kept (filtered) extra input samples.
+    #[serde(default)]
+    pub extra_u: Vec<f64>,
     outputs: Vec<Butterworth2>,
     ratio: usize,
     /// Samples pushed so far (the decimation phase is `count % ratio`).
@@ -76,11 +83,34 @@ impl Decimator {
         let f = Butterworth2::new(fc, dt)?;
         Ok(Self {
             input: f.clone(),
+            extra: Vec::new(),
+            extra_u: Vec::new(),
             outputs: vec![f; m],
             ratio,
             count: 0,
             y: vec![0.0; m],
         })
+    }
+
+    /// The same with `extra` further inputs, filtered alike.
+    pub fn with_extra(mut self, extra: usize) -> Self {
+        self.extra = vec![self.input.clone(); extra];
+        self.extra_u = vec![0.0; extra];
+        self
+    }
+
+    /// Filter one simulation sample with the extra inputs `x` (as many as
+    /// [`Self::with_extra`] set); when it is kept, their filtered values are in
+    /// [`Self::extra_u`]. Returns what [`Self::push`] returns.
+    pub fn push_extra(&mut self, u: f64, x: &[f64], y: &[f64]) -> Option<f64> {
+        let keep = self.count % self.ratio == self.ratio - 1;
+        for (i, (f, &v)) in self.extra.iter_mut().zip(x).enumerate() {
+            let v = f.push(v);
+            if keep {
+                self.extra_u[i] = v;
+            }
+        }
+        self.push(u, y)
     }
 
     /// Filter one simulation sample; returns the filtered input when this sample is kept

@@ -152,6 +152,12 @@ impl Guarded {
     /// the caller's noise added). Returns true when an identifier step was made; the RMS of
     /// the floor channels in use over that step's samples is then [`Self::rms`].
     pub fn push(&mut self, ag: f64, y: &[f64]) -> bool {
+        self.push_forces(ag, &[], y)
+    }
+
+    /// [`Self::push`] with the measured device forces `f` ([`Identifier::push_forces`]; not
+    /// checked: the forces are the controller's measurements, read as given).
+    pub fn push_forces(&mut self, ag: f64, f: &[f64], y: &[f64]) -> bool {
         let Some(id) = self.id.as_mut() else {
             return false;
         };
@@ -161,7 +167,11 @@ impl Guarded {
         }
         self.count += self.used.len();
         self.since += 1;
-        let stepped = id.push(ag, &self.buf);
+        let stepped = if id.config.forces > 0 {
+            id.push_forces(ag, f, &self.buf)
+        } else {
+            id.push(ag, &self.buf)
+        };
         if stepped {
             self.steps += 1;
             self.rms = (self.sumsq / self.count.max(1) as f64).sqrt();

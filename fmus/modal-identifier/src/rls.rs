@@ -1,12 +1,16 @@
 //! Multi-output ARX model estimated by recursive least squares with exponential forgetting.
 //!
-//! Model (m outputs y ∈ ℝ^m, one input u, order p), at the decimated step k:
+//! Model (m outputs y ∈ ℝ^m, q inputs u = (u⁽¹⁾, …, u⁽q⁾), order p), at the decimated step k:
 //!
 //! ```text
-//! y_k = Σ_{i=1..p} A_i y_{k−i} + Σ_{i=0..p} b_i u_{k−i} + e_k,
-//! φ_k = [y_{k−1}; …; y_{k−p}; u_k; …; u_{k−p}] ∈ ℝ^n,  n = p m + p + 1,
-//! y_kᵀ = φ_kᵀ Θ + e_kᵀ,   Θ ∈ ℝ^{n×m}.
+//! y_k = Σ_{i=1..p} A_i y_{k−i} + Σ_c Σ_{i=0..p} b_{c,i} u⁽ᶜ⁾_{k−i} + e_k,
+//! φ_k = [y_{k−1}; …; y_{k−p}; u⁽¹⁾_k; …; u⁽¹⁾_{k−p}; …; u⁽q⁾_k; …; u⁽q⁾_{k−p}] ∈ ℝ^n,
+//! n = p m + q (p + 1),   y_kᵀ = φ_kᵀ Θ + e_kᵀ,   Θ ∈ ℝ^{n×m}.
 //! ```
+//!
+//! The monitoring's model has the ground acceleration as input 1 and, optionally, measured
+//! device forces as inputs 2…q ([`crate::identifier`]); with q = 1 the regressor and every
+//! operation are those of the single-input model.
 //!
 //! All outputs share the regressor, so one covariance P (n×n) serves all columns of Θ
 //! (Ljung, *System Identification*, 2nd ed., §11.2, RLS with forgetting factor λ):
@@ -27,6 +31,9 @@ pub struct Rls {
     pub m: usize,
     /// AR order p.
     pub p: usize,
+    /// Inputs q (1: the ground acceleration alone).
+    #[serde(default = "one")]
+    pub q: usize,
     /// Forgetting factor λ.
     pub lambda: f64,
     trace_max: f64,
@@ -41,23 +48,39 @@ pub struct Rls {
     pub updates: usize,
 }
 
+fn one() -> usize {
+    1
+}
+
 impl Rls {
-    /// An estimator with Θ = 0 and P = δ I.
+    /// A single-input estimator with Θ = 0 and P = δ I.
     pub fn new(m: usize, p: usize, lambda: f64, delta: f64) -> Result<Self, String> {
-        if m == 0 || p == 0 {
-            return Err("ARX model needs ≥ 1 output and order ≥ 1".into());
+        Self::with_inputs(m, p, 1, lambda, delta)
+    }
+
+    /// An estimator of `q` inputs with Θ = 0 and P = δ I.
+    pub fn with_inputs(
+        m: usize,
+        p: usize,
+        q: usize,
+        lambda: f64,
+        delta: f64,
+    ) -> Result<Self, String> {
+        if m == 0 || p == 0 || q == 0 {
+            return Err("ARX model needs ≥ 1 output, ≥ 1 input and order ≥ 1".into());
         }
         if !(lambda > 0.0 && lambda <= 1.0 && delta > 0.0) {
             return Err(format!(
                 "forgetting factor {lambda} must lie in (0, 1], initial covariance {delta} > 0"
             ));
         }
-        let n = p * m + p + 1;
+        let n = p * m + q * (p + 1);
         let mut p_mat = vec![0.0; n * n];
         (0..n).for_each(|i| p_mat[i * n + i] = delta);
         Ok(Self {
             m,
             p,
+            q,
             lambda,
             trace_max: delta * n as f64,
             theta: vec![0.0; n * m],
@@ -71,19 +94,29 @@ impl Rls {
 
     /// Regressor length n.
     pub fn n(&self) -> usize {
-        self.p * self.m + self.p + 1
+        self.p * self.m + self.q * (self.p + 1)
     }
 
-    /// One update with the new sample (u_k, y_k); `hist` holds the past outputs and inputs
-    /// (the caller's [`History`]). Returns the a-priori prediction error RMS.
+    /// One update of a single-input model with the new sample (u_k, y_k); `hist` holds the
+    /// past outputs and inputs (the caller's [`History`]). Returns the a-priori prediction
+    /// error RMS.
     pub fn update(&mut self, hist: &History, u: f64, y: &[f64]) -> f64 {
+        self.update_inputs(hist, &[u], y)
+    }
+
+    /// One update with the new sample (u_k ∈ ℝ^q, y_k); `hist` holds the past outputs and
+    /// inputs. Returns the a-priori prediction error RMS.
+    pub fn update_inputs(&mut self, hist: &History, u: &[f64], y: &[f64]) -> f64 {
         let (m, p, n) = (self.m, self.p, self.n());
         for i in 0..p {
             self.phi[i * m..(i + 1) * m].copy_from_slice(hist.y(i));
         }
-        self.phi[p * m] = u;
-        for i in 0..p {
-            self.phi[p * m + 1 + i] = hist.u(i);
+        for (c, &uc) in u.iter().enumerate().take(self.q) {
+            let base = p * m + c * (p + 1);
+            self.phi[base] = uc;
+            for i in 0..p {
+                self.phi[base + 1 + i] = hist.input(c, i);
+            }
         }
         // P φ and φᵀ P φ
         let mut s = self.lambda;
@@ -126,6 +159,12 @@ impl Rls {
         (e2 / m as f64).sqrt()
     }
 
+    /// The coefficient of input `c` (0-based) at lag `i` (0…p) for output `o`: b_{c,i}[o].
+    pub fn input_gain(&self, c: usize, i: usize, o: usize) -> f64 {
+        let r = self.p * self.m + c * (self.p + 1) + i;
+        self.theta[r * self.m + o]
+    }
+
     /// A_i (i = 1…p) as row-major m × m: `A_i[o][j] = Θ[(i−1) m + j][o]`.
     pub fn ar(&self, i: usize) -> Vec<f64> {
         let m = self.m;
@@ -145,34 +184,51 @@ pub struct History {
     m: usize,
     p: usize,
     ys: Vec<f64>,
+    /// Input c's last p samples at `c p .. (c + 1) p`.
     us: Vec<f64>,
 }
 
 impl History {
-    /// Zero history.
+    /// Zero history of a single-input model.
     pub fn new(m: usize, p: usize) -> Self {
+        Self::with_inputs(m, p, 1)
+    }
+
+    /// Zero history of a `q`-input model.
+    pub fn with_inputs(m: usize, p: usize, q: usize) -> Self {
         Self {
             m,
             p,
             ys: vec![0.0; m * p],
-            us: vec![0.0; p],
+            us: vec![0.0; q * p],
         }
     }
     /// y_{k−1−i}.
     pub fn y(&self, i: usize) -> &[f64] {
         &self.ys[i * self.m..(i + 1) * self.m]
     }
-    /// u_{k−1−i}.
+    /// u_{k−1−i} (input 1).
     pub fn u(&self, i: usize) -> f64 {
         self.us[i]
     }
-    /// Shift in the sample (u_k, y_k).
+    /// u⁽ᶜ⁾_{k−1−i} (input c, 0-based).
+    pub fn input(&self, c: usize, i: usize) -> f64 {
+        self.us[c * self.p + i]
+    }
+    /// Shift in the sample (u_k, y_k) of a single-input model.
     pub fn push(&mut self, u: f64, y: &[f64]) {
-        let m = self.m;
-        self.ys.copy_within(0..m * (self.p - 1), m);
+        self.push_inputs(&[u], y);
+    }
+    /// Shift in the sample (u_k ∈ ℝ^q, y_k).
+    pub fn push_inputs(&mut self, u: &[f64], y: &[f64]) {
+        let (m, p) = (self.m, self.p);
+        self.ys.copy_within(0..m * (p - 1), m);
         self.ys[..m].copy_from_slice(y);
-        self.us.copy_within(0..self.p - 1, 1);
-        self.us[0] = u;
+        for (c, &uc) in u.iter().enumerate().take(self.us.len() / p) {
+            let h = &mut self.us[c * p..(c + 1) * p];
+            h.copy_within(0..p - 1, 1);
+            h[0] = uc;
+        }
     }
 }
 
