@@ -8,7 +8,9 @@
   outputs: f_est[k], zeta_est[k], identified[k] (k = 1..3), updates, rms_a, and the damage
   alarm on the monitored mode's frequency (alarm, alarm_time, alarm_size, alarm_confidence,
   alarm_mode, alarm_region, alarm_ready, alarm_excited, alarm_active, alarm_current_*; its
-  settings the alarm_* parameters, alarm_baseline_f = 0: learn the baseline).
+  settings the alarm_* parameters, alarm_baseline_f = 0: learn the baseline). Optional
+  inputs: measured storey device forces f_dev[j], summed into the ARX input channels
+  force_group[j] = 1..G (0, the default: not read) and divided by force_scale.
   Discrete, sampled: samples at t0 + n*sample_period, fmi2DoStep(t, h) takes those in
   [t, t + h) with the inputs held (intended: h = sample_period, one sample per step); one
   identifier update every `decimation` samples. Outputs change only inside fmi2DoStep (no
@@ -42,6 +44,7 @@
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
   </UnitDefinitions>
 
   <LogCategories>
@@ -328,6 +331,88 @@
       <Integer/></ScalarVariable>
     <!-- 137 --><ScalarVariable name="sensors_excluded" valueReference="31" causality="output" variability="discrete" initial="calculated" description="Bad sensors: channels excluded so far (floors and ag)">
       <Integer/></ScalarVariable>
+    <!-- 138 --><ScalarVariable name="f_dev[1]" valueReference="701" causality="input" variability="continuous" description="Device forces: measured total device force of storey 1 (positive resisting positive drift velocity; read only when force_group[1] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 139 --><ScalarVariable name="f_dev[2]" valueReference="702" causality="input" variability="continuous" description="Device forces: measured total device force of storey 2 (positive resisting positive drift velocity; read only when force_group[2] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 140 --><ScalarVariable name="f_dev[3]" valueReference="703" causality="input" variability="continuous" description="Device forces: measured total device force of storey 3 (positive resisting positive drift velocity; read only when force_group[3] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 141 --><ScalarVariable name="f_dev[4]" valueReference="704" causality="input" variability="continuous" description="Device forces: measured total device force of storey 4 (positive resisting positive drift velocity; read only when force_group[4] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 142 --><ScalarVariable name="f_dev[5]" valueReference="705" causality="input" variability="continuous" description="Device forces: measured total device force of storey 5 (positive resisting positive drift velocity; read only when force_group[5] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 143 --><ScalarVariable name="f_dev[6]" valueReference="706" causality="input" variability="continuous" description="Device forces: measured total device force of storey 6 (positive resisting positive drift velocity; read only when force_group[6] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 144 --><ScalarVariable name="f_dev[7]" valueReference="707" causality="input" variability="continuous" description="Device forces: measured total device force of storey 7 (positive resisting positive drift velocity; read only when force_group[7] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 145 --><ScalarVariable name="f_dev[8]" valueReference="708" causality="input" variability="continuous" description="Device forces: measured total device force of storey 8 (positive resisting positive drift velocity; read only when force_group[8] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 146 --><ScalarVariable name="f_dev[9]" valueReference="709" causality="input" variability="continuous" description="Device forces: measured total device force of storey 9 (positive resisting positive drift velocity; read only when force_group[9] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 147 --><ScalarVariable name="f_dev[10]" valueReference="710" causality="input" variability="continuous" description="Device forces: measured total device force of storey 10 (positive resisting positive drift velocity; read only when force_group[10] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 148 --><ScalarVariable name="f_dev[11]" valueReference="711" causality="input" variability="continuous" description="Device forces: measured total device force of storey 11 (positive resisting positive drift velocity; read only when force_group[11] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 149 --><ScalarVariable name="f_dev[12]" valueReference="712" causality="input" variability="continuous" description="Device forces: measured total device force of storey 12 (positive resisting positive drift velocity; read only when force_group[12] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 150 --><ScalarVariable name="f_dev[13]" valueReference="713" causality="input" variability="continuous" description="Device forces: measured total device force of storey 13 (positive resisting positive drift velocity; read only when force_group[13] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 151 --><ScalarVariable name="f_dev[14]" valueReference="714" causality="input" variability="continuous" description="Device forces: measured total device force of storey 14 (positive resisting positive drift velocity; read only when force_group[14] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 152 --><ScalarVariable name="f_dev[15]" valueReference="715" causality="input" variability="continuous" description="Device forces: measured total device force of storey 15 (positive resisting positive drift velocity; read only when force_group[15] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 153 --><ScalarVariable name="f_dev[16]" valueReference="716" causality="input" variability="continuous" description="Device forces: measured total device force of storey 16 (positive resisting positive drift velocity; read only when force_group[16] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 154 --><ScalarVariable name="f_dev[17]" valueReference="717" causality="input" variability="continuous" description="Device forces: measured total device force of storey 17 (positive resisting positive drift velocity; read only when force_group[17] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 155 --><ScalarVariable name="f_dev[18]" valueReference="718" causality="input" variability="continuous" description="Device forces: measured total device force of storey 18 (positive resisting positive drift velocity; read only when force_group[18] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 156 --><ScalarVariable name="f_dev[19]" valueReference="719" causality="input" variability="continuous" description="Device forces: measured total device force of storey 19 (positive resisting positive drift velocity; read only when force_group[19] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 157 --><ScalarVariable name="f_dev[20]" valueReference="720" causality="input" variability="continuous" description="Device forces: measured total device force of storey 20 (positive resisting positive drift velocity; read only when force_group[20] &gt; 0)">
+      <Real unit="N" start="0.0"/></ScalarVariable>
+    <!-- 158 --><ScalarVariable name="force_group[1]" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[1] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 159 --><ScalarVariable name="force_group[2]" valueReference="42" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[2] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 160 --><ScalarVariable name="force_group[3]" valueReference="43" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[3] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 161 --><ScalarVariable name="force_group[4]" valueReference="44" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[4] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 162 --><ScalarVariable name="force_group[5]" valueReference="45" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[5] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 163 --><ScalarVariable name="force_group[6]" valueReference="46" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[6] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 164 --><ScalarVariable name="force_group[7]" valueReference="47" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[7] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 165 --><ScalarVariable name="force_group[8]" valueReference="48" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[8] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 166 --><ScalarVariable name="force_group[9]" valueReference="49" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[9] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 167 --><ScalarVariable name="force_group[10]" valueReference="50" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[10] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 168 --><ScalarVariable name="force_group[11]" valueReference="51" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[11] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 169 --><ScalarVariable name="force_group[12]" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[12] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 170 --><ScalarVariable name="force_group[13]" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[13] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 171 --><ScalarVariable name="force_group[14]" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[14] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 172 --><ScalarVariable name="force_group[15]" valueReference="55" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[15] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 173 --><ScalarVariable name="force_group[16]" valueReference="56" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[16] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 174 --><ScalarVariable name="force_group[17]" valueReference="57" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[17] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 175 --><ScalarVariable name="force_group[18]" valueReference="58" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[18] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 176 --><ScalarVariable name="force_group[19]" valueReference="59" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[19] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 177 --><ScalarVariable name="force_group[20]" valueReference="60" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[20] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
+      <Integer start="0" min="0" max="20"/></ScalarVariable>
+    <!-- 178 --><ScalarVariable name="force_scale" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Device forces: every force channel is divided by this before the prefilter (keeps the regressor's entries of the order of the accelerations)">
+      <Real unit="N" start="1000000.0" min="0.0"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -56,6 +56,16 @@
 //! `rms_a` is over the floors in use. The noise is drawn for every read floor, excluded or
 //! not. Without a bad channel every output is the unguarded identifier's bit for bit.
 //!
+//! Device forces as inputs: with `force_group[j]` = g > 0 the measured storey force
+//! `f_dev[j]` is summed into force channel g (groups 1…G without gaps); the G channels,
+//! divided by `force_scale`, are inputs of the ARX model besides `ag`
+//! ([`modal_identifier::Identifier::push_forces`]), so devices whose force is measured are
+//! known inputs, not part of the identified dynamics (the poles are the bare frame's). The
+//! forces are read as given (no noise added, no bad-sensor check). With every
+//! `force_group[j]` = 0 (the default) `f_dev` is not read and every output is the
+//! force-free identifier's bit for bit. A group outside 0…20 or a gap is an fmi2Error at
+//! `fmi2ExitInitializationMode`.
+//!
 //! FMU state: get/set by `Clone` (the model holds its whole state by value), serialisation
 //! by serde (`canSerializeFMUstate` true; postcard, every f64 bit for bit).
 
@@ -77,6 +87,8 @@ use variables::{self as vr, N_BASELINE, N_FLOORS, N_MODES};
 struct Sample {
     ag: f64,
     a: [f64; N_FLOORS],
+    /// The storeys' device forces `f_dev[j]`.
+    f: [f64; N_FLOORS],
 }
 
 /// The running identifier and what the adapter adds around it.
@@ -89,6 +101,10 @@ struct Running {
     floors: Vec<usize>,
     /// The read floor samples of this step (reused buffer).
     y: Vec<f64>,
+    /// The storeys (0-based) summed into each force channel (empty: no force inputs).
+    groups: Vec<Vec<usize>>,
+    /// The force channels of this step (reused buffer).
+    fsum: Vec<f64>,
     noise: NormalPairs<SplitMix64>,
     /// Index n of the next sample time t0 + n·sample_period.
     next: u64,
@@ -150,6 +166,9 @@ impl ModalIdentifierFmu {
         if (vr::ALARM_MONITORED_MODE..=vr::ALARM_MEDIAN).contains(&v) {
             return Some(&mut self.par.alarm_ints[(v - vr::ALARM_MONITORED_MODE) as usize]);
         }
+        if let Some(j) = index(v, vr::FORCE_GROUP, N_FLOORS) {
+            return Some(&mut self.par.force_group[j]);
+        }
         self.par.ints.get_mut(v as usize)
     }
 
@@ -161,6 +180,9 @@ impl ModalIdentifierFmu {
     fn input_mut(&mut self, v: ValueRef) -> Option<&mut f64> {
         if v == vr::AG {
             return Some(&mut self.inputs.ag);
+        }
+        if let Some(j) = index(v, vr::F_DEV, N_FLOORS) {
+            return Some(&mut self.inputs.f[j]);
         }
         index(v, vr::A_MEAS, N_FLOORS).map(|i| &mut self.inputs.a[i])
     }
@@ -186,7 +208,15 @@ impl Running {
         if ag_noise_rms > 0.0 {
             ag += ag_noise_rms * self.noise.normal();
         }
-        if self.guard.push(ag, &self.y) {
+        let stepped = if self.groups.is_empty() {
+            self.guard.push(ag, &self.y)
+        } else {
+            for (x, g) in self.fsum.iter_mut().zip(&self.groups) {
+                *x = g.iter().map(|&j| s.f[j]).sum();
+            }
+            self.guard.push_forces(ag, &self.fsum, &self.y)
+        };
+        if stepped {
             self.rms_a = self.guard.rms();
             let f: Vec<f64> = (self.alarm.config.modes.iter())
                 .map(|&k| self.guard.frequency(k))
@@ -214,6 +244,7 @@ impl Fmi2Model for ModalIdentifierFmu {
         let zero = Sample {
             ag: 0.0,
             a: [0.0; N_FLOORS],
+            f: [0.0; N_FLOORS],
         };
         let mut m = Self {
             par: Params {
@@ -224,6 +255,7 @@ impl Fmi2Model for ModalIdentifierFmu {
                 alarm_reals: [0.0; vr::N_ALARM_REAL],
                 alarm_ints: [0; 2],
                 sensor_check: true,
+                force_group: [0; N_FLOORS],
             },
             inputs: zero,
             held: zero,
@@ -265,10 +297,13 @@ impl Fmi2Model for ModalIdentifierFmu {
         let guard = Guarded::new(id, guard).map_err(err)?;
         let alarm = FrequencyAlarm::new(alarm, &[baseline]).map_err(err)?;
         let floors: Vec<usize> = (0..N_FLOORS).filter(|&i| self.par.sensor[i]).collect();
+        let groups = self.par.force_groups()?;
         self.run = Some(Running {
             guard,
             alarm,
             y: vec![0.0; floors.len()],
+            fsum: vec![0.0; groups.len()],
+            groups,
             floors,
             noise: NormalPairs::new(self.par.int(vr::SEED) as u32 as u64),
             next: 0,
@@ -338,6 +373,9 @@ impl Fmi2Model for ModalIdentifierFmu {
         if let Some(i) = index(v, vr::A_MEAS, N_FLOORS) {
             return Ok(self.inputs.a[i]);
         }
+        if let Some(j) = index(v, vr::F_DEV, N_FLOORS) {
+            return Ok(self.inputs.f[j]);
+        }
         if (vr::SAMPLE_PERIOD..=vr::LAST_REAL_PARAM).contains(&v) {
             return Ok(self.par.real(v));
         }
@@ -390,6 +428,9 @@ impl Fmi2Model for ModalIdentifierFmu {
         }
         if (vr::ALARM_MONITORED_MODE..=vr::ALARM_MEDIAN).contains(&v) {
             return Ok(self.par.alarm_ints[(v - vr::ALARM_MONITORED_MODE) as usize]);
+        }
+        if let Some(j) = index(v, vr::FORCE_GROUP, N_FLOORS) {
+            return Ok(self.par.force_group[j]);
         }
         self.par
             .ints

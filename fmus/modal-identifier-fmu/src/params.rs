@@ -7,13 +7,13 @@ use crate::variables::{self as vr, N_BASELINE, N_FLOORS, N_MODES};
 use fmi2_export::{ModelResult, ValueRef};
 use modal_identifier::{AlarmConfig, Config, GuardConfig};
 
-/// Real parameters with value references 1…12 (slot 7, the output `rms_a`, unused).
+/// Real parameters with value references 1…13 (slot 7, the output `rms_a`, unused).
 pub(crate) const N_REAL: usize = vr::LAST_REAL_PARAM as usize;
 
 /// The parameters, as set.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Params {
-    /// Real parameters with value references 1…12 (slot 7, the output `rms_a`, unused).
+    /// Real parameters with value references 1…13 (slot 7, the output `rms_a`, unused).
     pub reals: [f64; N_REAL],
     /// Integer parameters `decimation`, `order`, `seed`, `input_timing`.
     pub ints: [i32; vr::N_INT_PARAMS],
@@ -25,6 +25,8 @@ pub(crate) struct Params {
     pub alarm_ints: [i32; 2],
     /// `sensor_check`.
     pub sensor_check: bool,
+    /// `force_group[j]`.
+    pub force_group: [i32; N_FLOORS],
 }
 
 impl Params {
@@ -93,7 +95,15 @@ impl Params {
         if zeta_max <= 0.0 {
             return Err(err(format!("zeta_max = {zeta_max} must be > 0")));
         }
-        let mut c = Config::chosen(outputs, b);
+        let groups = self.force_groups()?.len();
+        let scale = self.real(vr::FORCE_SCALE);
+        if groups > 0 && !(scale.is_finite() && scale > 0.0) {
+            return Err(err(format!(
+                "force_scale = {scale} N must be finite and > 0"
+            )));
+        }
+        let mut c = Config::chosen(outputs, b).with_forces(groups);
+        c.force_scale = scale;
         c.filter.f_min = f_min;
         c.filter.f_max = f_max;
         c.filter.zeta_max = zeta_max;
@@ -104,6 +114,30 @@ impl Params {
         c.lambda = lambda;
         c.delta = delta;
         Ok(c)
+    }
+
+    /// The force channels: the storeys (0-based) summed into channel g = 1…G, validated
+    /// (groups in 0…20, those used 1…G without gaps); empty without force inputs.
+    pub fn force_groups(&self) -> ModelResult<Vec<Vec<usize>>> {
+        let g = &self.force_group;
+        if let Some(j) = g.iter().position(|&x| !(0..=N_FLOORS as i32).contains(&x)) {
+            return Err(err(format!(
+                "force_group[{}] = {} must lie in 0…{N_FLOORS}",
+                j + 1,
+                g[j]
+            )));
+        }
+        let n = g.iter().copied().max().unwrap_or(0) as usize;
+        let groups: Vec<Vec<usize>> = (1..=n)
+            .map(|k| (0..N_FLOORS).filter(|&j| g[j] as usize == k).collect())
+            .collect();
+        if let Some(k) = groups.iter().position(|s| s.is_empty()) {
+            return Err(err(format!(
+                "force_group: group {} is empty but group {n} is used (the groups must be                  1…G without gaps)",
+                k + 1
+            )));
+        }
+        Ok(groups)
     }
 
     /// The bad-sensor check's settings, validated.

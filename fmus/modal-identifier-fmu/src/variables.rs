@@ -22,6 +22,9 @@
 //!   parameters `sensor_stuck_window` 11, `sensor_resettle` 12; Integer outputs
 //!   `sensor_status[i]` 100+i, `ag_status` 30, `sensors_excluded` 31; Boolean outputs
 //!   `sensor_excluded[i]` 500+i.
+//! - Device forces as inputs ([`modal_identifier::identifier`]): Real inputs `f_dev[j]`
+//!   700+j (storeys j = 1…20); Integer parameters `force_group[j]` 40+j; Real parameter
+//!   `force_scale` 13.
 //!
 //! No output depends directly on an input: the estimates change only in `fmi2DoStep`.
 
@@ -48,13 +51,15 @@ pub const F_MAX: ValueRef = 9;
 pub const ZETA_MAX: ValueRef = 10;
 pub const SENSOR_STUCK_WINDOW: ValueRef = 11;
 pub const SENSOR_RESETTLE: ValueRef = 12;
+pub const FORCE_SCALE: ValueRef = 13;
+pub const F_DEV: ValueRef = 700;
 pub const A_MEAS: ValueRef = 100;
 pub const BASELINE_F: ValueRef = 200;
 pub const F_EST: ValueRef = 300;
 pub const ZETA_EST: ValueRef = 400;
 /// Real parameters with scalar value references `SAMPLE_PERIOD..=LAST_REAL_PARAM` (but the
 /// output `RMS_A`).
-pub const LAST_REAL_PARAM: ValueRef = SENSOR_RESETTLE;
+pub const LAST_REAL_PARAM: ValueRef = FORCE_SCALE;
 
 // Integer
 pub const DECIMATION: ValueRef = 0;
@@ -104,6 +109,9 @@ pub const SENSOR_EXCLUDED: ValueRef = 500;
 pub const SENSOR_STATUS: ValueRef = 100;
 pub const AG_STATUS: ValueRef = 30;
 pub const SENSORS_EXCLUDED: ValueRef = 31;
+
+// Device forces: Integer parameters `force_group[j]` 40+j
+pub const FORCE_GROUP: ValueRef = 40;
 
 /// The default accelerometer floors: 2, 4, …, 20 (the controller's).
 pub const fn default_sensor(floor: usize) -> bool {
@@ -168,6 +176,9 @@ macro_rules! table {
             $(VariableSpec::real_discrete_output(concat!("sensor_excluded[", $i, "]"), SENSOR_EXCLUDED + $i, "", concat!("Bad sensors: a_meas[", $i, "] is excluded from the identification (latched)")).with_type(ScalarType::Boolean),)*
             VariableSpec::real_discrete_output("ag_status", AG_STATUS, "", "Bad sensors: status of ag now (0 ok, 1 stuck, 2 saturated, 3 non-finite); once ag is excluded the identification stops").with_type(ScalarType::Integer),
             VariableSpec::real_discrete_output("sensors_excluded", SENSORS_EXCLUDED, "", "Bad sensors: channels excluded so far (floors and ag)").with_type(ScalarType::Integer),
+            $(VariableSpec::real_input(concat!("f_dev[", $i, "]"), F_DEV + $i, "N", concat!("Device forces: measured total device force of storey ", $i, " (positive resisting positive drift velocity; read only when force_group[", $i, "] > 0)")),)*
+            $(VariableSpec::integer_parameter(concat!("force_group[", $i, "]"), FORCE_GROUP + $i, 0, concat!("Device forces: the ARX input channel g = 1, 2, ... that f_dev[", $i, "] is summed into (0: not read). The groups used must be 1...G without gaps; with G > 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation")).with_min(0.0).with_max(20.0),)*
+            VariableSpec::real_parameter("force_scale", FORCE_SCALE, 1e6, "N", "Device forces: every force channel is divided by this before the prefilter (keeps the regressor's entries of the order of the accelerations)").with_min(0.0),
         ]
     };
 }

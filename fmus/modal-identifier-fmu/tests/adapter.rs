@@ -358,3 +358,78 @@ fn the_mode_filter_parameters_reach_the_identifier() {
         );
     }
 }
+
+/// Device forces: `f_dev[j]` summed per `force_group[j]`, divided by `force_scale`, are the
+/// physics crate's force channels bit for bit; without groups `f_dev` is not read; a gap in
+/// the groups or a group out of range is refused at initialisation.
+#[test]
+fn the_force_groups_are_summed_into_the_identifiers_force_channels() {
+    let samples = two_mode_samples(4000, 23);
+    let force = |k: usize, j: usize| 1e5 * ((0.013 * (k * (j + 3)) as f64).sin() + 0.1 * j as f64);
+    let set_forces = |m: &mut ModalIdentifierFmu, k: usize| {
+        for j in 1..=20 {
+            m.set_real(vr::F_DEV + j as u32, force(k, j)).unwrap();
+        }
+    };
+    // storeys 3 and 5 into channel 1, storey 9 into channel 2
+    let mut m = new_fmu(&[
+        ("force_group[3]", 1.0),
+        ("force_group[5]", 1.0),
+        ("force_group[9]", 2.0),
+        ("force_scale", 2e5),
+    ]);
+    m.exit_initialization().unwrap();
+    let mut plain = new_fmu(&[]);
+    plain.exit_initialization().unwrap();
+    let cfg = Config {
+        force_scale: 2e5,
+        ..Config::chosen(10, &vr::BASELINE_DEFAULT).with_forces(2)
+    };
+    let mut id = Identifier::new(cfg).unwrap();
+    let mut y = [0.0; 10];
+    let mut differs = false;
+    for (k, s) in samples.iter().enumerate() {
+        for mm in [&mut m, &mut plain] {
+            set_sample(mm, s);
+            set_forces(mm, k);
+            mm.do_step(k as f64 * DT, DT).unwrap();
+        }
+        for (j, v) in y.iter_mut().enumerate() {
+            *v = s.a[2 * j + 1];
+        }
+        id.push_forces(s.ag, &[force(k, 3) + force(k, 5), force(k, 9)], &y);
+        let o = outputs(&m);
+        for j in 0..3 {
+            let f = id.frequency(j);
+            let want = if f.is_nan() { 0.0 } else { f };
+            assert_eq!(o[3 * j], want, "sample {k}, mode {}", j + 1);
+        }
+        differs |= o != outputs(&plain);
+    }
+    assert!(differs, "the forces changed nothing");
+    // the plain FMU with forces set is the force-free identifier (as in the test above)
+    let mut id0 = Identifier::new(Config::chosen(10, &vr::BASELINE_DEFAULT)).unwrap();
+    for s in &samples {
+        for (j, v) in y.iter_mut().enumerate() {
+            *v = s.a[2 * j + 1];
+        }
+        id0.push(s.ag, &y);
+    }
+    assert_eq!(
+        plain.get_real(vr::F_EST + 2).unwrap(),
+        if id0.frequency(1).is_nan() {
+            0.0
+        } else {
+            id0.frequency(1)
+        }
+    );
+    for bad in [
+        vec![("force_group[2]", 2.0)],
+        vec![("force_group[2]", 21.0)],
+        vec![("force_group[1]", 1.0), ("force_scale", 0.0)],
+    ] {
+        let mut m = new_fmu(&bad);
+        let e = m.exit_initialization().unwrap_err();
+        assert!(format!("{e:?}").contains("force_"), "{bad:?}: {e:?}");
+    }
+}
