@@ -176,3 +176,73 @@ fn the_alarm_table_writes_one_row_per_case_and_seed_and_a_row_per_case() {
         "{md}"
     );
 }
+
+/// The COC loop with the measured device forces wired into the identifier (`coc-monitored`,
+/// the lowest three storeys with devices): on El Centro 0.5, an intact case, the alarm
+/// learns its baseline and raises nothing (without the forces it raised a false alarm in
+/// every run, the dampers' loss of pre-yield stiffness read as damage), and the identified
+/// f2 in the ambient prelude is below the force-free 0.92 Hz (the dampers of those storeys
+/// are known inputs, no longer part of the identified stiffness). Needs the records in
+/// `../shared/data/ground-motions` (fails, never skips, without them).
+#[test]
+fn the_coc_loop_with_the_device_forces_raises_no_alarm_on_el_centro_half() {
+    let records = common::root().join("../shared/data/ground-motions");
+    assert!(
+        records.join("elcentro_1940_ns.txt").is_file(),
+        "records missing in {}",
+        records.display()
+    );
+    let tmp = TempDir::new("monitor-forces").unwrap();
+    let out = tmp.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(["monitor", "--law", "coc", "--case", "elcentro-0.5"])
+        .args(["--seed", "3", "--no-baseline", "--records"])
+        .arg(&records)
+        .arg("--fmus")
+        .arg(dist())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("monitor.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |n: &str| {
+        header
+            .iter()
+            .position(|h| *h == n)
+            .unwrap_or_else(|| panic!("{n}: {header:?}"))
+    };
+    let (t, f2, id2, alarm, ready) = (
+        col("time_from_record_start"),
+        col("modal_id.f_est[2]"),
+        col("modal_id.identified[2]"),
+        col("modal_id.alarm"),
+        col("modal_id.alarm_ready"),
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let last = rows.last().unwrap();
+    assert_eq!(last[ready], 1.0, "the alarm never learnt its baseline");
+    assert!(rows.iter().all(|r| r[alarm] == 0.0), "alarm raised");
+    let mut pre: Vec<f64> = rows
+        .iter()
+        .filter(|r| (-40.0..0.0).contains(&r[t]) && r[id2] == 1.0)
+        .map(|r| r[f2])
+        .collect();
+    assert!(
+        pre.len() > 300,
+        "f2 identified in {} prelude updates",
+        pre.len()
+    );
+    pre.sort_by(f64::total_cmp);
+    let med = pre[pre.len() / 2];
+    assert!((0.76..0.87).contains(&med), "prelude f2 median {med} Hz");
+    let score = std::fs::read_to_string(out.join("alarm_score.csv")).unwrap();
+    assert!(
+        score.contains(",intact,") && score.contains(",quiet,"),
+        "{score}"
+    );
+}

@@ -7,9 +7,11 @@
 //! Names: `<system>-monitored` and `<system>-monitored-all-floors` ([`Builtin::parse`]).
 //!
 //! ```text
-//! -monitored (a controlled system: the controller's accelerometers)
+//! -monitored (a controlled system: the controller's accelerometers and force sensors)
 //!   ctrl.a_meas[j] → modal_id.a_meas[j]   (j = 2, 4, …, 20: the identifier's default sensor mask)
 //!   gm.ag → modal_id.ag                   ag_noise_rms = σ_ctrl, noise_rms = 0
+//!   damper_i.force → modal_id.f_dev[i]    (i: the lowest 3 storeys with devices, 1, 2, 4 by
+//!   default; the active law: ctrl.f_act[i])  force_group[i] = 1, 2, 3 ([`force_groups`])
 //! -monitored-all-floors (any system: the frame's 20 floors, the identifier's own sensors)
 //!   bldg.a[i] → modal_id.a_meas[i]        (i = 1…20, sensor[i] = true)
 //!   gm.ag → modal_id.ag                   noise_rms = ag_noise_rms = σ_ctrl
@@ -20,6 +22,12 @@
 //! carries that noise (and its A/D quantisation), the ground channel, which the controller
 //! does not measure, gets a sensor of the same grade inside the identifier, and the
 //! all-floors variant gives every channel that grade.
+//!
+//! The device forces are the ones the controller measures (`f_meas`, the dampers' `force`):
+//! as inputs of the identifier's ARX model they make the devices known inputs instead of a
+//! part of the identified dynamics, so that the identified frequencies are the bare frame's
+//! and the dampers' stiffness, large pre-yield in ambient motion and lost as they yield in
+//! strong motion, is not read as a change of the frame (docs/monitoring.md).
 //!
 //! Timing: under the systems' (iterated) Gauss–Seidel exchange the identifier is stepped
 //! after the ground motion, the frame and the controller (it reads them all), so before its
@@ -107,6 +115,9 @@ impl Builtin {
         let mut s = systems::build_steps(self.variant, layout, fmu_dir, steps);
         if let Some(m) = self.monitor {
             add_identifier(&mut s, m, fmu_dir, steps.coupling);
+            if m == Sensors::Controller {
+                add_forces(&mut s, self.variant, layout);
+            }
             s.name = self.name();
         }
         s
@@ -177,6 +188,44 @@ pub fn add_identifier(s: &mut SystemSpec, sensors: Sensors, fmu_dir: &Path, h: f
     }
 }
 
+/// How many storeys with devices, from the ground up, the identifier reads the forces of.
+///
+/// Measured (docs/monitoring.md, "Device forces as inputs"): the forces of every storey with
+/// devices (16 with the default layout) leave no physical pole for f2 in the ambient prelude
+/// — the MR dampers' pre-yield forces are nearly a linear function of the frame's state, so
+/// the force regressors explain the floor accelerations without the AR part — and the alarm
+/// never learns a baseline; 4 already lose f2 in the prelude, the lowest 3 keep it.
+pub const FORCE_STOREYS: usize = 3;
+
+/// The identifier's force channel of each storey it reads (1-based storeys): the lowest
+/// [`FORCE_STOREYS`] storeys with devices, one channel each.
+pub fn force_groups(layout: &Layout) -> Vec<(usize, i32)> {
+    let storeys = layout.iter().enumerate().filter(|(_, &n)| n > 0);
+    storeys
+        .take(FORCE_STOREYS)
+        .enumerate()
+        .map(|(g, (k, _))| (k + 1, g as i32 + 1))
+        .collect()
+}
+
+/// Wire the measured storey device forces of a controlled `variant` into the identifier
+/// (`f_dev[i]`, `force_group[i]`, see the module docs).
+pub fn add_forces(s: &mut SystemSpec, variant: Variant, layout: &Layout) {
+    let Variant::Controlled(law) = variant else {
+        return;
+    };
+    for (i, g) in force_groups(layout) {
+        let from = if law == systems::ACTIVE {
+            format!("{}.f_act[{i}]", systems::CONTROLLER)
+        } else {
+            format!("{}.force", systems::damper_instance(i))
+        };
+        s.connect(&from, &format!("{IDENTIFIER}.f_dev[{i}]"))
+            .expect("instances exist");
+        s.param(IDENTIFIER, &format!("force_group[{i}]"), Value::Integer(g));
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -210,15 +259,23 @@ mod tests {
             .filter(|c| c.to.instance == IDENTIFIER)
             .map(|c| format!("{}.{}", c.from.instance, c.from.variable))
             .collect();
-        assert_eq!(into.len(), 11);
+        // ag, 10 accelerometers, the forces of the lowest 3 storeys with devices: 1, 2, 4
+        let storeys = FORCE_STOREYS;
+        assert_eq!(
+            force_groups(&systems::DEFAULT_LAYOUT),
+            [(1, 1), (2, 2), (4, 3)]
+        );
+        assert_eq!(into.len(), 11 + storeys);
         assert!(into.contains(&"gm.ag".to_string()));
         assert!(into.contains(&"ctrl.a_meas[20]".to_string()));
+        assert!(into.contains(&"damper_04.force".to_string()));
+        assert!(!into.contains(&"damper_03.force".to_string()));
         assert!(s.connections.iter().all(|c| c.from.instance != IDENTIFIER));
         // the rest of the system is the unmonitored one
         let plain =
             b.unmonitored()
                 .build(&systems::DEFAULT_LAYOUT, Path::new(""), Steps::default());
-        assert_eq!(s.connections.len(), plain.connections.len() + 11);
+        assert_eq!(s.connections.len(), plain.connections.len() + 11 + storeys);
         assert_eq!(s.components.len(), plain.components.len() + 1);
         let all = Builtin::parse("coc-monitored-all-floors").unwrap().build(
             &systems::DEFAULT_LAYOUT,
