@@ -43,6 +43,17 @@
 //! does not localise: region 0 = global. Call [`FrequencyAlarm::update`] once per
 //! identifier step.
 //!
+//! **Device forces as inputs** (optional, [`Config::forces`], [`Identifier::push_forces`]):
+//! measured device forces F_j, scaled by [`Config::force_scale`], prefiltered and decimated
+//! like the ground acceleration, enter the model as further inputs,
+//! `… + Σ_j Σ_{i=0..p} c_{j,i} F_{j,k−i}`: a device whose force is measured is then a known
+//! input, not a part of the identified dynamics. This needs forces that are not a fixed
+//! linear function of the structure's state: a device acting as a linear spring in ambient
+//! motion (MR dampers pre-yield) makes its force regressors collinear with the state the AR
+//! part describes, and with many such channels no physical pole is left (measured,
+//! docs/monitoring.md). Without force channels (the default) every result is bit for bit
+//! the single-input model's.
+//!
 //! **Bad sensors** ([`guard`]): [`Guarded`] checks every received sample with the detector
 //! shared with chapter 5's identifier ([`sensor_health`]); a stuck, saturated or non-finite
 //! floor channel is excluded for the rest of the run and the identifier restarted on the
