@@ -159,7 +159,7 @@ impl Rls {
         (e2 / m as f64).sqrt()
     }
 
-    /// The coefficient of input `c` (0-based) at lag `i` (0…p) for output `o`: b_{c,i}[o].
+    /// The coefficient of input `c` (0-based) at lag `i` (0…p) for output `o`: `b_{c,i}[o]`.
     pub fn input_gain(&self, c: usize, i: usize, o: usize) -> f64 {
         let r = self.p * self.m + c * (self.p + 1) + i;
         self.theta[r * self.m + o]
