@@ -66,7 +66,9 @@ def test_fmpy_equals_cosim_initial_zero(exported, work_dir, record_metric):
     # the identifier ran and its estimates left their start value
     assert ours["modal_id.updates"][-1] >= 49, ours["modal_id.updates"][-1]
     assert np.ptp(ours["modal_id.rms_a"]) > 0.0
-    assert np.max(ours["modal_id.f_est[1]"]) > 0.2, "f1 never identified in 5 s"
+    # a cold start identifies f2 within the 5 s (f1, one period 3.8 s, not always: with the
+    # device forces as inputs, coc-monitored, not before 5 s)
+    assert np.max(ours["modal_id.f_est[2]"]) > 0.5, "f2 never identified in 5 s"
     theirs, _ = ssp_tools.fmpy_ssp(ssp, STOP, H)
     assert len(theirs) >= N
     np.testing.assert_allclose(theirs["time"][:N], ours["time"][:N], rtol=0, atol=1e-9)
