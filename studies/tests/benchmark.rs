@@ -7,30 +7,16 @@
 //!
 //! Needs the records in `../shared/data/ground-motions` (fails, never skips, without them).
 
+mod common;
+
 use cosim_master::algorithm::Algorithm;
 use cosim_master::archive::TempDir;
-use cosim_master::pack::{pack_one, PackOptions};
 use cosim_studies::benchmark::{self as bm, systems, CaseResult, Options};
 use cosim_studies::evaluation::{self as ev, CaseColumn};
 use std::path::PathBuf;
 
-// The workspace's FMU list, which the `cosim` binary owns.
-#[path = "../../master/cli/src/fmus.rs"]
-mod fmus;
-use fmus::FMUS as REGISTRY;
-
 fn fmus(dir: &TempDir) -> PathBuf {
-    let o = PackOptions::new(dir.path().to_path_buf(), "release", None);
-    for id in ["building", "mr_damper", "ground_motion"] {
-        let p = REGISTRY.iter().find(|p| p.id == id).expect("registered");
-        assert!(
-            o.cdylib_path(p).is_file(),
-            "{} is missing: run `cargo build --release` first",
-            o.cdylib_path(p).display()
-        );
-        pack_one(p, &o).expect("pack + validate");
-    }
-    dir.path().to_path_buf()
+    common::pack_fmus(dir, &["building", "mr_damper", "ground_motion"])
 }
 
 fn options(case: &str) -> Options {

@@ -17,15 +17,13 @@
 //! Needs the release libraries (`cargo build --release`) and the records in
 //! `../shared/data/ground-motions` (fails, never skips, without them).
 
+mod common;
+
 use cosim_master::algorithm::Algorithm;
 use cosim_master::archive::TempDir;
-use cosim_master::pack::{pack_one, PackOptions};
-#[path = "../../master/cli/src/fmus.rs"]
-mod fmus;
 use cosim_studies::benchmark::{self as bm, systems, CaseResult, Options};
 use cosim_studies::evaluation::{Criteria, NormaliserTable};
 use cosim_studies::reference::{self, Settings};
-use fmus::FMUS as REGISTRY;
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {
@@ -33,17 +31,10 @@ fn root() -> PathBuf {
 }
 
 fn fmus(dir: &TempDir) -> PathBuf {
-    let o = PackOptions::new(dir.path().to_path_buf(), "release", None);
-    for id in ["building", "mr_damper", "ground_motion", "controller"] {
-        let p = REGISTRY.iter().find(|p| p.id == id).expect("registered");
-        assert!(
-            o.cdylib_path(p).is_file(),
-            "{} is missing: run `cargo build --release` first",
-            o.cdylib_path(p).display()
-        );
-        pack_one(p, &o).expect("pack + validate");
-    }
-    dir.path().to_path_buf()
+    common::pack_fmus(
+        dir,
+        &["building", "mr_damper", "ground_motion", "controller"],
+    )
 }
 
 fn records() -> PathBuf {

@@ -9,34 +9,23 @@
 //! FMUs packed from the release libraries (`cargo build --release` first); needs the
 //! records in `../shared/data/ground-motions` (fails, never skips, without them).
 
+mod common;
+
 use cosim_master::archive::TempDir;
-use cosim_master::pack::{pack_one, PackOptions};
 use cosim_studies::benchmark::systems;
 use cosim_studies::placement::chromosome::Layout;
 use cosim_studies::placement::{Evaluator, Kind, Sources};
 use std::path::{Path, PathBuf};
-
-// The workspace's FMU list, which the `cosim` binary owns.
-#[path = "../../master/cli/src/fmus.rs"]
-mod fmus;
-use fmus::FMUS as REGISTRY;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
 fn fmus(dir: &TempDir) -> PathBuf {
-    let o = PackOptions::new(dir.path().to_path_buf(), "release", None);
-    for id in ["building", "mr_damper", "ground_motion", "controller"] {
-        let p = REGISTRY.iter().find(|p| p.id == id).expect("registered");
-        assert!(
-            o.cdylib_path(p).is_file(),
-            "{} is missing: run `cargo build --release` first",
-            o.cdylib_path(p).display()
-        );
-        pack_one(p, &o).expect("pack + validate");
-    }
-    dir.path().to_path_buf()
+    common::pack_fmus(
+        dir,
+        &["building", "mr_damper", "ground_motion", "controller"],
+    )
 }
 
 #[test]
