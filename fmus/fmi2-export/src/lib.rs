@@ -18,6 +18,7 @@
 //! - [`uri`]: resource-location parsing;
 //! - [`logging`]: the logger callback, categories;
 //! - [`guard`]: `catch_unwind` and the panic hook;
+//! - [`heap`]: freed heap memory back to the system when the binary is unloaded;
 //! - [`conformance`]: reusable misuse and random-sequence tests for any exported model.
 
 pub mod abi;
@@ -27,6 +28,7 @@ pub mod export;
 pub mod ffi;
 pub mod fmu_state;
 pub mod guard;
+pub mod heap;
 pub mod instance;
 pub mod logging;
 pub mod model;

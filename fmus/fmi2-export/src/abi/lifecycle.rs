@@ -140,11 +140,13 @@ pub unsafe fn free_instance<M: Fmi2Model>(c: fmi2Component) {
 }
 
 /// The library is being unloaded (or the process exits): let the model free its statics
-/// ([`Fmi2Model::unload`]) and remove this binary's panic hook ([`guard`]). Not an fmi2
+/// ([`Fmi2Model::unload`]), give the freed heap memory back to the system
+/// ([`crate::heap`]) and remove this binary's panic hook ([`guard`]). Not an fmi2
 /// function: [`crate::export_fmi2!`] registers it as the binary's finaliser. A panic is
 /// stopped here (there is no instance left to report it to).
 pub fn unload<M: Fmi2Model>() {
     let _ = std::panic::catch_unwind(M::unload);
+    crate::heap::release_free_memory();
     guard::uninstall_hook();
 }
 
