@@ -534,6 +534,8 @@
       <Integer/></ScalarVariable>
     <!-- 237 --><ScalarVariable name="tangent_status" valueReference="4" causality="output" variability="discrete" initial="calculated" description="0, or the sum of: 1 tangent not positive definite (k_tangent 0), 2 fewer than 5 lateral modes (missing f_tangent 0), 4 a storey drift not positive (its k_tangent 0)">
       <Integer/></ScalarVariable>
+    <!-- 238 --><ScalarVariable name="force_jumps" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Device forces changed between steps act as a jump at the step's start (held actuator commands); false: they enter the first sub-step as a ramp from the previous values (continuous device forces)">
+      <Boolean start="false"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

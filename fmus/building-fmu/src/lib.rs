@@ -6,7 +6,12 @@
 //! structure starts at rest in equilibrium with the current inputs. `fmi2DoStep(t, h)`
 //! splits h into n = ceil(h / step_size) equal Newmark steps with the inputs `ag`, `f[i]`
 //! held (zero-order hold) over the communication step; the outputs are the state at
-//! t + h. A changed sub-step length refactors the initial matrix (no cost when the
+//! t + h. Forces that changed since the last step enter the first sub-step as a ramp from
+//! their previous values (the Newmark step takes its start loads from the committed state:
+//! right for a continuous device force sampled at the step ends), or, with `force_jumps`,
+//! as a jump at t (`Simulator::jump_device_forces_mut`: right for an actuator command held
+//! from t on). The right limits after a jump count for the running peaks and RMS values
+//! (`building::Tracker::jump`), as the acceleration and the base shear jump with the forces. A changed sub-step length refactors the initial matrix (no cost when the
 //! communication step stays the same).
 //!
 //! The monitoring truth (`building::monitor_truth`: tangent frequencies, tangent storey
@@ -127,6 +132,9 @@ pub struct BuildingFmu {
     reals: [f64; N_REAL_PARAMS],
     damping_modes: (i32, i32),
     p_delta: bool,
+    /// Changed device forces act as a jump at the step's start (module docs).
+    #[serde(default)]
+    force_jumps: bool,
     ag: f64,
     forces: [f64; 20],
     running: Option<Box<Running>>,
@@ -314,7 +322,7 @@ impl Fmi2Model for BuildingFmu {
 
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut reals = [f64::NAN; N_REAL_PARAMS];
-        let (mut mi, mut mj, mut p_delta) = (0, 0, false);
+        let (mut mi, mut mj, mut p_delta, mut force_jumps) = (0, 0, false, false);
         for spec in vr::VARIABLES {
             match (spec.scalar_type, spec.start) {
                 (ScalarType::Real, Start::Real(s)) => {
@@ -327,7 +335,11 @@ impl Fmi2Model for BuildingFmu {
                     vr::DAMPING_MODE_J => mj = s,
                     _ => {}
                 },
-                (ScalarType::Boolean, Start::Boolean(b)) => p_delta = b,
+                (ScalarType::Boolean, Start::Boolean(b)) => match spec.value_reference {
+                    vr::P_DELTA => p_delta = b,
+                    vr::FORCE_JUMPS => force_jumps = b,
+                    _ => {}
+                },
                 _ => {}
             }
         }
@@ -335,6 +347,7 @@ impl Fmi2Model for BuildingFmu {
             reals,
             damping_modes: (mi, mj),
             p_delta,
+            force_jumps,
             ag: 0.0,
             forces: [0.0; 20],
             running: None,
@@ -372,6 +385,15 @@ impl Fmi2Model for BuildingFmu {
         run.truth.advance();
         let n = ((h / step_size) * (1.0 - 1e-12)).ceil().max(1.0);
         let dt = h / n;
+        if self.force_jumps && run.sim.forces != self.forces {
+            run.sim
+                .jump_device_forces_mut(&self.forces)
+                .map_err(|e| ModelError::new(format!("building: device forces: {e}")))?;
+            // the right limits at t: the peaks, and the trapezoidal weight in the RMS sums
+            let after = FloorResponse::of(&run.sim);
+            run.tracker.jump(&run.response, &after, dt);
+            run.response = after;
+        }
         run.sim
             .set_dt_mut(dt)
             .map_err(|e| ModelError::new(format!("building: {e}")))?;
@@ -448,18 +470,23 @@ impl Fmi2Model for BuildingFmu {
     fn get_boolean(&self, v: ValueRef) -> ModelResult<bool> {
         match v {
             vr::P_DELTA => Ok(self.p_delta),
+            vr::FORCE_JUMPS => Ok(self.force_jumps),
             _ => Err(no_var("Boolean", v)),
         }
     }
 
     fn set_boolean(&mut self, v: ValueRef, value: bool) -> ModelResult<()> {
-        if v != vr::P_DELTA {
+        if !matches!(v, vr::P_DELTA | vr::FORCE_JUMPS) {
             return Err(no_var("Boolean", v));
         }
         if self.running.is_some() {
             return Err(fixed_after_init(v));
         }
-        self.p_delta = value;
+        if v == vr::P_DELTA {
+            self.p_delta = value;
+        } else {
+            self.force_jumps = value;
+        }
         Ok(())
     }
 }

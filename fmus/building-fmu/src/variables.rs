@@ -10,7 +10,7 @@
 //! - Real parameters 1000–1008; Integer: output `plastic_connections` 0, parameters
 //!   `damping_mode_i` 1, `damping_mode_j` 2, outputs `active_hinges_total` 3,
 //!   `tangent_status` 4, `active_hinges[i]` 100 + i, `yielded_hinges[i]` 200 + i;
-//!   Boolean parameter `p_delta` 0.
+//!   Boolean parameters `p_delta` 0, `force_jumps` 1 (the last variable of the table).
 //!
 //! The monitoring truth (`building::monitor_truth`) is computed only when one of its
 //! outputs is read, once per step (and per set of yielding hinge ends).
@@ -76,6 +76,7 @@ pub const ACTIVE_HINGES0: ValueRef = 100;
 pub const YIELDED_HINGES0: ValueRef = 200;
 /// Boolean value references.
 pub const P_DELTA: ValueRef = 0;
+pub const FORCE_JUMPS: ValueRef = 1;
 
 /// 20 rows of a per-floor family: `name[i]`, vr `base + i`.
 macro_rules! family {
@@ -344,7 +345,15 @@ const INT_TRUTH: [VariableSpec; 2] = [
     ),
 ];
 
-const N_VARS: usize = 1 + 20 * 6 + 16 + 1 + 12 + 5 + 20 * 4 + 2;
+/// Appended after every other variable so that the indices of the older ones stay.
+const LATE_PARAMS: [VariableSpec; 1] = [VariableSpec::boolean_parameter(
+    "force_jumps",
+    FORCE_JUMPS,
+    false,
+    "Device forces changed between steps act as a jump at the step's start (held actuator commands); false: they enter the first sub-step as a ramp from the previous values (continuous device forces)",
+)];
+
+const N_VARS: usize = 1 + 20 * 6 + 16 + 1 + 12 + 5 + 20 * 4 + 2 + 1;
 
 const fn concat(parts: &[&[VariableSpec]]) -> [VariableSpec; N_VARS] {
     let mut out = [SCALAR_IN[0]; N_VARS];
@@ -379,6 +388,7 @@ static ALL: [VariableSpec; N_VARS] = concat(&[
     &ACTIVE_HINGES,
     &YIELDED_HINGES,
     &INT_TRUTH,
+    &LATE_PARAMS,
 ]);
 
 /// Every variable of the FMU, in the order of `<ModelVariables>`.

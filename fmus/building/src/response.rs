@@ -91,6 +91,38 @@ impl Tracker {
         }
     }
 
+    /// Account for a jump of the response at the current time (device forces that jump,
+    /// [`Simulator::jump_device_forces_mut`]) from `before` (the left limit, the end of the
+    /// last step, already accounted for) to `after` (the right limit), ahead of steps of
+    /// length `dt_next`.
+    ///
+    /// The peaks take the right limit. The mean squares are sums over the step ends,
+    /// Σ q(t_k)² dt: for a continuous q that is the trapezoidal rule up to the end terms
+    /// (the half weights of the interior points telescope), but across a jump the
+    /// trapezoidal rule weighs the right limit, `dt/2 (q⁺(t_k)² + q(t_k + dt)²)` for the next
+    /// step. Adding `dt/2 (q⁺² − q⁻²)` at every jump keeps the sums equal to the trapezoidal
+    /// rule of the jumping signal (second order in dt) instead of reading it by its left
+    /// limits only (a first-order error that does not vanish with the number of jumps:
+    /// one jump per control step).
+    pub fn jump(&mut self, before: &FloorResponse, after: &FloorResponse, dt_next: f64) {
+        let w = 0.5 * dt_next;
+        for i in 0..N_FLOORS {
+            let h = storey_i_height(i + 1);
+            let (d0, d1) = (before.d[i] / h, after.d[i] / h);
+            self.drift_envelope[i] = self.drift_envelope[i].max(d1.abs());
+            self.accel_envelope[i] = self.accel_envelope[i].max(after.a[i].abs());
+            self.sum_drift2[i] += w * (d1 * d1 - d0 * d0);
+            self.sum_accel2[i] += w * (after.a[i] * after.a[i] - before.a[i] * before.a[i]);
+            self.peak_disp = self.peak_disp.max(after.x[i].abs());
+            self.peak_vel = self.peak_vel.max(after.v[i].abs());
+        }
+        self.peak_drift_ratio = self.drift_envelope.iter().fold(0.0, |m, &x| m.max(x));
+        self.peak_accel = self.accel_envelope.iter().fold(0.0, |m, &x| m.max(x));
+        self.peak_base_shear = self.peak_base_shear.max(after.base_shear.abs());
+        self.sum_shear2 +=
+            w * (after.base_shear * after.base_shear - before.base_shear * before.base_shear);
+    }
+
     /// Account for the step just taken (of length `dt`) with its end-of-step response.
     pub fn update(&mut self, sim: &Simulator, r: &FloorResponse, dt: f64) {
         self.duration += dt;

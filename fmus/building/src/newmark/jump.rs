@@ -79,4 +79,65 @@ mod tests {
         assert!(r2 > r1 / 3.0, "ramp: {r1:e} then {r2:e}");
         assert!(j2 < r2, "jump {j2:e} vs ramp {r2:e}");
     }
+
+    /// Forces that jump every 5 ms (a held actuator command, here a square wave on two
+    /// floors): the RMS floor acceleration read at the 5 ms step ends with the jump
+    /// correction of [`crate::Tracker::jump`] agrees with the one read every 0.1 ms to 0.3 %,
+    /// while the left limits alone are off by more than that.
+    #[test]
+    fn rms_of_a_jumping_response_needs_the_jump_correction() {
+        use crate::{FloorResponse, Tracker};
+        let frame = Frame::benchmark(Params::default());
+        let n_el = frame.elements.len();
+        let base = Simulator::new(frame, Settings::default()).unwrap();
+        let t_ctrl = 0.005;
+        let run = |sub: usize, correct: bool| {
+            let mut s = base.clone();
+            let h = t_ctrl / sub as f64;
+            s.set_dt_mut(h).unwrap();
+            let mut tr = Tracker::new(n_el);
+            let mut r = FloorResponse::of(&s);
+            for k in 0..200 {
+                let mut f = [0.0; 20];
+                let sign = if (k / 3) % 2 == 0 { 1.0 } else { -1.0 };
+                f[19] = 4e5 * sign;
+                f[9] = -2e5 * sign * (k % 2) as f64;
+                s.jump_device_forces_mut(&f).unwrap();
+                let after = FloorResponse::of(&s);
+                if correct {
+                    tr.jump(&r, &after, h);
+                }
+                for _ in 0..sub {
+                    s.step_mut(0.0, &f).unwrap();
+                    r = FloorResponse::of(&s);
+                    tr.update(&s, &r, h);
+                }
+            }
+            (tr.rms_accel(), tr.rms_base_shear(), tr.peak_accel)
+        };
+        let fine = run(50, true);
+        let with = run(1, true);
+        let without = run(1, false);
+        let rel = |a: f64, b: f64| (a - b).abs() / b;
+        assert!(
+            rel(with.0, fine.0) < 3e-3,
+            "corrected {} vs {}",
+            with.0,
+            fine.0
+        );
+        assert!(
+            rel(with.1, fine.1) < 3e-3,
+            "corrected {} vs {}",
+            with.1,
+            fine.1
+        );
+        assert!(
+            rel(without.0, fine.0) > 3e-3,
+            "uncorrected {} vs {}",
+            without.0,
+            fine.0
+        );
+        // the right limits count for the peak
+        assert!(with.2 > without.2, "peaks {} vs {}", with.2, without.2);
+    }
 }
