@@ -85,7 +85,11 @@ fn the_default_exchange_at_the_default_step_is_within_1_percent_of_the_reference
     let tmp = TempDir::new("coupling-accuracy").unwrap();
     let dir = fmus(&tmp);
     let cases = bm::select(bm::ten_cases(), "elcentro-1.0,northridge-1.0").unwrap();
-    for v in [systems::Variant::PassiveOn, systems::Variant::Controlled(2)] {
+    for v in [
+        systems::Variant::PassiveOn,
+        systems::Variant::Controlled(2),
+        systems::Variant::Controlled(systems::ACTIVE),
+    ] {
         let s = Settings::new(
             0.0005,
             systems::DEFAULT_CONTROL_STEP,
@@ -94,10 +98,12 @@ fn the_default_exchange_at_the_default_step_is_within_1_percent_of_the_reference
         );
         let r = criteria(&reference::run_cases(v, &cases, &s, 2).unwrap(), &cases);
         let (c, runs) = cosim(v, systems::DEFAULT_EXCHANGE, &dir, &cases);
-        let held: &[usize] = if v == systems::Variant::PassiveOn {
-            &[0, 1, 2, 3, 4, 5, 6, 9]
-        } else {
+        // J1–J7 and J10; COC's peaks and RMS accelerations are not converged in the step
+        // (docs/benchmark-accuracy.md), its drift, shear, ductility and energy criteria are
+        let held: &[usize] = if v == systems::Variant::Controlled(2) {
             &[0, 3, 5, 6, 9]
+        } else {
+            &[0, 1, 2, 3, 4, 5, 6, 9]
         };
         for (k, case) in cases.iter().enumerate() {
             let it = runs[k].iteration;

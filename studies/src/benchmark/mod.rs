@@ -243,6 +243,7 @@ pub fn run_case_peaks(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<
         names.extend((1..=20).map(|i| format!("bldg.{q}[{i}]")));
     }
     names.push("bldg.base_shear".into());
+    names.extend(RUNNING_PEAKS.iter().map(|n| format!("bldg.{n}")));
     let cfg = RunConfig::from_spec(&s)?.algorithm(opts.algorithm);
     let ex = Execution::new(&s, cfg)?;
     let mut obs = PeakObserver::default();
@@ -259,10 +260,22 @@ pub fn run_case_peaks(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<
                 .zip(&ev::STOREY_HEIGHTS)
                 .map(|(d, hi)| d / hi),
         ),
-        accel: fold(&mut p[20..40].iter().copied()),
-        base_shear: p[40],
+        accel: fold(&mut p[20..40].iter().copied()).max(p[41]),
+        base_shear: p[40].max(p[42]),
     })
 }
+
+/// The building's running peaks of the floor accelerations and the base shear: read at the
+/// end and folded into J2 and J3, as they also hold the values between communication points
+/// (the sub-steps, and the right limits after a jump of the device forces with
+/// `force_jumps`); a building stepping once per communication step without jumps has the
+/// sampled peaks there, to the bit.
+const RUNNING_PEAKS: [&str; 2] = ["peak_accel", "peak_base_shear"];
+
+/// The building's running RMS floor acceleration and base shear: J5 and J6 of a system
+/// whose building applies the device forces as jumps (`force_jumps`), where the sampled
+/// series hold only the left limits at the jumps.
+const JUMP_RMS: [&str; 2] = ["rms_accel", "rms_base_shear"];
 
 /// Run one case through `spec` and compute its responses.
 pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseResult, String> {
@@ -281,6 +294,10 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
         "plastic_connections",
         "peak_disp",
         "peak_vel",
+        RUNNING_PEAKS[0],
+        RUNNING_PEAKS[1],
+        JUMP_RMS[0],
+        JUMP_RMS[1],
     ];
     names.extend(end_names.iter().map(|n| format!("bldg.{n}")));
     names.extend(dampers.iter().map(|(_, f, _)| f.clone()));
@@ -381,7 +398,15 @@ pub fn run_case(spec: &SystemSpec, case: &Case, opts: &Options) -> Result<CaseRe
         }),
         None => None,
     };
-    let responses = signals.responses(&ev::STOREY_HEIGHTS)?;
+    let mut responses = signals.responses(&ev::STOREY_HEIGHTS)?;
+    responses.peak_accel = responses.peak_accel.max(last(RUNNING_PEAKS[0])?);
+    responses.peak_base_shear = responses.peak_base_shear.max(last(RUNNING_PEAKS[1])?);
+    if systems::building_force_jumps(&s) {
+        // the samples are left limits of jumping signals: the building's own sums weigh
+        // the right limits too (`building::Tracker::jump`)
+        responses.rms_accel = last(JUMP_RMS[0])?;
+        responses.rms_base_shear = last(JUMP_RMS[1])?;
+    }
     Ok(CaseResult {
         case: case.clone(),
         responses,

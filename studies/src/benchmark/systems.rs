@@ -261,8 +261,30 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
             }
         }
     }
+    if law == Some(ACTIVE) {
+        // the actuators hold each command from its sample instant on: a jump of the forces
+        s.param("bldg", "force_jumps", Value::Boolean(true));
+    }
     s.experiment.step = Some(h);
     s
+}
+
+/// Whether the system's building (`bldg`) applies changed device forces as a jump
+/// (`force_jumps` true, as [`build`] sets it for the active system).
+pub fn building_force_jumps(s: &SystemSpec) -> bool {
+    s.find("bldg").is_some_and(|c| {
+        c.params.iter().any(|(n, v)| {
+            n == "force_jumps"
+                && match v {
+                    Value::Boolean(b) => *b,
+                    Value::Text(t) | Value::String(t) => {
+                        matches!(t.trim(), "true" | "1")
+                    }
+                    Value::Integer(i) => *i != 0,
+                    Value::Real(x) => *x != 0.0,
+                }
+        })
+    })
 }
 
 /// The exchange the benchmark systems are run with (`cosim benchmark`, `cosim demo`, the
