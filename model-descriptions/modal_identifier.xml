@@ -241,7 +241,7 @@
       <Real/></ScalarVariable>
     <!-- 92 --><ScalarVariable name="alarm_current_confidence" valueReference="605" causality="output" variability="discrete" initial="calculated" description="Damage alarm: z of the current size (0 until the baseline is complete)">
       <Real/></ScalarVariable>
-    <!-- 93 --><ScalarVariable name="sensor_check" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Bad sensors: check every read channel for stuck (silent) and saturated (clipped) values; non-finite values are caught either way. A bad floor channel is excluded for the rest of the run and the identifier restarted on the others">
+    <!-- 93 --><ScalarVariable name="sensor_check" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Bad sensors: check every read channel for stuck (silent) and saturated (clipped) values; non-finite values are caught either way. A bad floor channel is excluded and the identifier restarted on the others, until it has passed the check for sensor_readmit">
       <Boolean start="true"/></ScalarVariable>
     <!-- 94 --><ScalarVariable name="sensor_stuck_window" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Bad sensors: a channel holding one value this long is reported stuck (sensor_status 1); it is excluded already after 0.1 s">
       <Real unit="s" start="0.5" min="0.0"/></ScalarVariable>
@@ -287,49 +287,49 @@
       <Integer/></ScalarVariable>
     <!-- 115 --><ScalarVariable name="sensor_status[20]" valueReference="120" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of a_meas[20] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite">
       <Integer/></ScalarVariable>
-    <!-- 116 --><ScalarVariable name="sensor_excluded[1]" valueReference="501" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[1] is excluded from the identification (latched)">
+    <!-- 116 --><ScalarVariable name="sensor_excluded[1]" valueReference="501" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[1] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 117 --><ScalarVariable name="sensor_excluded[2]" valueReference="502" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[2] is excluded from the identification (latched)">
+    <!-- 117 --><ScalarVariable name="sensor_excluded[2]" valueReference="502" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[2] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 118 --><ScalarVariable name="sensor_excluded[3]" valueReference="503" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[3] is excluded from the identification (latched)">
+    <!-- 118 --><ScalarVariable name="sensor_excluded[3]" valueReference="503" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[3] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 119 --><ScalarVariable name="sensor_excluded[4]" valueReference="504" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[4] is excluded from the identification (latched)">
+    <!-- 119 --><ScalarVariable name="sensor_excluded[4]" valueReference="504" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[4] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 120 --><ScalarVariable name="sensor_excluded[5]" valueReference="505" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[5] is excluded from the identification (latched)">
+    <!-- 120 --><ScalarVariable name="sensor_excluded[5]" valueReference="505" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[5] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 121 --><ScalarVariable name="sensor_excluded[6]" valueReference="506" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[6] is excluded from the identification (latched)">
+    <!-- 121 --><ScalarVariable name="sensor_excluded[6]" valueReference="506" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[6] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 122 --><ScalarVariable name="sensor_excluded[7]" valueReference="507" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[7] is excluded from the identification (latched)">
+    <!-- 122 --><ScalarVariable name="sensor_excluded[7]" valueReference="507" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[7] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 123 --><ScalarVariable name="sensor_excluded[8]" valueReference="508" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[8] is excluded from the identification (latched)">
+    <!-- 123 --><ScalarVariable name="sensor_excluded[8]" valueReference="508" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[8] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 124 --><ScalarVariable name="sensor_excluded[9]" valueReference="509" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[9] is excluded from the identification (latched)">
+    <!-- 124 --><ScalarVariable name="sensor_excluded[9]" valueReference="509" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[9] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 125 --><ScalarVariable name="sensor_excluded[10]" valueReference="510" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[10] is excluded from the identification (latched)">
+    <!-- 125 --><ScalarVariable name="sensor_excluded[10]" valueReference="510" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[10] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 126 --><ScalarVariable name="sensor_excluded[11]" valueReference="511" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[11] is excluded from the identification (latched)">
+    <!-- 126 --><ScalarVariable name="sensor_excluded[11]" valueReference="511" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[11] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 127 --><ScalarVariable name="sensor_excluded[12]" valueReference="512" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[12] is excluded from the identification (latched)">
+    <!-- 127 --><ScalarVariable name="sensor_excluded[12]" valueReference="512" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[12] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 128 --><ScalarVariable name="sensor_excluded[13]" valueReference="513" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[13] is excluded from the identification (latched)">
+    <!-- 128 --><ScalarVariable name="sensor_excluded[13]" valueReference="513" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[13] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 129 --><ScalarVariable name="sensor_excluded[14]" valueReference="514" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[14] is excluded from the identification (latched)">
+    <!-- 129 --><ScalarVariable name="sensor_excluded[14]" valueReference="514" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[14] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 130 --><ScalarVariable name="sensor_excluded[15]" valueReference="515" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[15] is excluded from the identification (latched)">
+    <!-- 130 --><ScalarVariable name="sensor_excluded[15]" valueReference="515" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[15] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 131 --><ScalarVariable name="sensor_excluded[16]" valueReference="516" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[16] is excluded from the identification (latched)">
+    <!-- 131 --><ScalarVariable name="sensor_excluded[16]" valueReference="516" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[16] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 132 --><ScalarVariable name="sensor_excluded[17]" valueReference="517" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[17] is excluded from the identification (latched)">
+    <!-- 132 --><ScalarVariable name="sensor_excluded[17]" valueReference="517" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[17] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 133 --><ScalarVariable name="sensor_excluded[18]" valueReference="518" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[18] is excluded from the identification (latched)">
+    <!-- 133 --><ScalarVariable name="sensor_excluded[18]" valueReference="518" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[18] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 134 --><ScalarVariable name="sensor_excluded[19]" valueReference="519" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[19] is excluded from the identification (latched)">
+    <!-- 134 --><ScalarVariable name="sensor_excluded[19]" valueReference="519" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[19] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 135 --><ScalarVariable name="sensor_excluded[20]" valueReference="520" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[20] is excluded from the identification (latched)">
+    <!-- 135 --><ScalarVariable name="sensor_excluded[20]" valueReference="520" causality="output" variability="discrete" initial="calculated" description="Bad sensors: a_meas[20] is excluded from the identification now (until readmitted, see sensor_readmit)">
       <Boolean/></ScalarVariable>
-    <!-- 136 --><ScalarVariable name="ag_status" valueReference="30" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of ag now (0 ok, 1 stuck, 2 saturated, 3 non-finite); once ag is excluded the identification stops">
+    <!-- 136 --><ScalarVariable name="ag_status" valueReference="30" causality="output" variability="discrete" initial="calculated" description="Bad sensors: status of ag now (0 ok, 1 stuck, 2 saturated, 3 non-finite); while ag is excluded the identification stops">
       <Integer/></ScalarVariable>
-    <!-- 137 --><ScalarVariable name="sensors_excluded" valueReference="31" causality="output" variability="discrete" initial="calculated" description="Bad sensors: channels excluded so far (floors and ag)">
+    <!-- 137 --><ScalarVariable name="sensors_excluded" valueReference="31" causality="output" variability="discrete" initial="calculated" description="Bad sensors: channels excluded now (floors and ag; a readmitted channel no longer counts)">
       <Integer/></ScalarVariable>
     <!-- 138 --><ScalarVariable name="f_dev[1]" valueReference="701" causality="input" variability="continuous" description="Device forces: measured total device force of storey 1 (positive resisting positive drift velocity; read only when force_group[1] &gt; 0)">
       <Real unit="N" start="0.0"/></ScalarVariable>
@@ -413,6 +413,8 @@
       <Integer start="0" min="0" max="20"/></ScalarVariable>
     <!-- 178 --><ScalarVariable name="force_scale" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Device forces: every force channel is divided by this before the prefilter (keeps the regressor's entries of the order of the accelerations)">
       <Real unit="N" start="1000000.0" min="0.0"/></ScalarVariable>
+    <!-- 179 --><ScalarVariable name="sensor_readmit" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="Bad sensors: an excluded channel whose samples have all passed the check for this long (doubled at each further readmission of that channel) is readmitted and the identifier restarted with it (the modes then resettle for sensor_resettle); 0: an excluded channel is never readmitted">
+      <Real unit="s" start="10.0" min="0.0"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

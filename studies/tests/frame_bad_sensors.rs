@@ -1,7 +1,8 @@
 //! A bad floor accelerometer in the frame monitor: stuck (silent), saturated (clipped at its
 //! range ±L) or delivering NaN on the top floor of the controller's sensor set is reported
 //! excluded and never becomes a damage alarm (El Centro 1.0, intact frame: the truth never
-//! reaches the event threshold; 60 s ambient prelude, the alarm's default settings).
+//! reaches the event threshold; 60 s ambient prelude, the alarm's default settings); one
+//! that recovers is readmitted after the readmission window of sound samples.
 //!
 //! Needs the records in `../shared/data/ground-motions` (fails, never skips, without them).
 
@@ -12,6 +13,16 @@ use ground_motion::{Record, Units};
 use std::path::Path;
 
 fn record_run(file: &str, scale: f64, fault: Option<Fault>, check: bool) -> Run {
+    record_run_readmit(file, scale, fault, check, Sensors::controller().readmit)
+}
+
+fn record_run_readmit(
+    file: &str,
+    scale: f64,
+    fault: Option<Fault>,
+    check: bool,
+    readmit: f64,
+) -> Run {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/ground-motions");
     let rec = Record::read(dir.join(file), Units::Auto)
         .unwrap_or_else(|e| panic!("record {file} in {}: {e}", dir.display()));
@@ -21,6 +32,7 @@ fn record_run(file: &str, scale: f64, fault: Option<Fault>, check: bool) -> Run 
             seed: 2,
             fault,
             check,
+            readmit,
             ..Sensors::controller()
         },
         Config::chosen(10, &baseline()),
@@ -78,11 +90,20 @@ fn a_stuck_clipped_or_nan_floor_sensor_is_excluded_and_raises_no_alarm() {
         // a sensor of range ±2 m/s² saturates in the strong motion (its onset ignored)
         (FaultKind::Clipped(peak20), 0.0..10.0),
     ] {
-        let r = faulty_run(Some(Fault {
+        let fault = Fault {
             floor: 20,
             kind,
             from: 10.0,
-        }));
+        };
+        // a stuck or NaN sensor never recovers: never readmitted; the clipped one is sound
+        // between its excursions beyond ±L and would be (the next test): here without
+        // readmission, so that every fault is excluded for good
+        let readmit = match kind {
+            FaultKind::Clipped(_) => 0.0,
+            _ => Sensors::controller().readmit,
+        };
+        let r = record_run_readmit("elcentro_1940_ns.txt", 1.0, Some(fault), true, readmit);
+        assert_eq!(r.readmitted, [], "{kind:?}");
         // reported: floor 20 excluded, when the fault could first be recognised
         assert_eq!(r.excluded.len(), 1, "{kind:?}: {:?}", r.excluded);
         let (floor, t) = r.excluded[0];
@@ -127,4 +148,84 @@ fn a_stuck_clipped_or_nan_floor_sensor_is_excluded_and_raises_no_alarm() {
             r.elastic[1]
         );
     }
+}
+
+/// A sensor that recovers is readmitted: floor 20 stuck or NaN from 10 s to 15 s is excluded
+/// at once, readmitted after 10 s of sound samples (at 25 s), the identifier restarted on
+/// all ten floors; not identified while it resettles (20 s), then f2 within 3 % of its
+/// elastic value again; no alarm. With readmission off it stays excluded.
+#[test]
+fn a_recovered_sensor_is_readmitted_after_the_window() {
+    let cfg = AlarmConfig::default();
+    for kind in [FaultKind::StuckFor(5.0), FaultKind::NonFiniteFor(5.0)] {
+        let fault = Fault {
+            floor: 20,
+            kind,
+            from: 10.0,
+        };
+        let r = faulty_run(Some(fault));
+        assert_eq!(r.excluded.len(), 1, "{kind:?}: {:?}", r.excluded);
+        let (floor, t) = r.excluded[0];
+        assert!(floor == 20 && (10.0..10.2).contains(&t), "{kind:?}: {t}");
+        assert_eq!(r.readmitted.len(), 1, "{kind:?}: {:?}", r.readmitted);
+        let (floor, t_in) = r.readmitted[0];
+        assert!(
+            floor == 20 && (24.99..25.06).contains(&t_in),
+            "{kind:?}: readmitted at {t_in} s"
+        );
+        let a = replay(&r, &cfg).unwrap();
+        assert!(a.ready && !a.alarm, "{kind:?}: {a:?}");
+        let resettling: Vec<_> = r
+            .rows
+            .iter()
+            .filter(|x| x.t > t_in + 0.2 && x.t < t_in + 19.8)
+            .collect();
+        assert!(
+            !resettling.is_empty() && resettling.iter().all(|x| x.est[1].is_nan()),
+            "{kind:?}"
+        );
+        let late: Vec<f64> = r
+            .rows
+            .iter()
+            .filter(|x| x.t > t_in + 20.2)
+            .map(|x| x.est[1])
+            .collect();
+        let ok: Vec<f64> = late.iter().copied().filter(|f| f.is_finite()).collect();
+        assert!(
+            late.len() > 50 && ok.len() as f64 > 0.8 * late.len() as f64,
+            "{kind:?}: f2 identified at {} of {} late rows",
+            ok.len(),
+            late.len()
+        );
+        let mean = ok.iter().sum::<f64>() / ok.len() as f64;
+        assert!(
+            (mean / r.elastic[1] - 1.0).abs() < 0.03,
+            "{kind:?}: late mean f2 {mean} vs {}",
+            r.elastic[1]
+        );
+        let never = record_run_readmit("elcentro_1940_ns.txt", 1.0, Some(fault), true, 0.0);
+        assert_eq!((never.excluded.len(), never.readmitted.len()), (1, 0));
+    }
+    // the ±2 m/s² sensor: excluded in the strong motion, readmitted once its samples have
+    // stayed sound for the window (each readmission after at least the window, doubled
+    // after every earlier one), and no alarm
+    let r = faulty_run(Some(Fault {
+        floor: 20,
+        kind: FaultKind::Clipped(2.0),
+        from: 10.0,
+    }));
+    assert_eq!(r.excluded.len(), 1, "{:?}", r.excluded);
+    assert!(!r.readmitted.is_empty(), "clipped: never readmitted");
+    assert!(r.readmitted.iter().all(|&(f, _)| f == 20));
+    assert!(
+        r.readmitted[0].1 - r.excluded[0].1 >= 10.0,
+        "{:?} {:?}",
+        r.excluded,
+        r.readmitted
+    );
+    for w in r.readmitted.windows(2) {
+        assert!(w[1].1 - w[0].1 >= 20.0, "{:?}", r.readmitted);
+    }
+    let a = replay(&r, &cfg).unwrap();
+    assert!(a.ready && !a.alarm, "clipped, readmitted: {a:?}");
 }

@@ -47,12 +47,15 @@
 //! Bad sensors: each sample's read floor channels and `ag` are checked as received (before
 //! the internal noise) by [`modal_identifier::Guarded`]: with `sensor_check` a run of
 //! identical samples (stuck, reported after `sensor_stuck_window`) or plateaus at the
-//! channel's peak (saturated), and always a non-finite value, excludes the channel for the
-//! rest of the run; the identifier restarts on the other floors (same decimation phase;
-//! `updates` counts on) and reports the modes not identified for `sensor_resettle` s, so
-//! the alarm sees no data (its timer resets, its baseline is kept). An excluded `ag` stops
-//! the identification. Outputs `sensor_status[i]` (0 ok or not read, 1 stuck, 2 saturated,
-//! 3 non-finite, now), `sensor_excluded[i]` (latched), `ag_status`, `sensors_excluded`;
+//! channel's peak (saturated), and always a non-finite value, excludes the channel; the
+//! identifier restarts on the other floors (same decimation phase; `updates` counts on) and
+//! reports the modes not identified for `sensor_resettle` s, so the alarm sees no data (its
+//! timer resets, its baseline is kept). An excluded `ag` stops the identification. An
+//! excluded channel whose samples pass the check without a break for `sensor_readmit` s
+//! (doubled at each further readmission of that channel; 0: never) is readmitted, and the
+//! identifier restarts with it the same way. Outputs `sensor_status[i]` (0 ok or not read,
+//! 1 stuck, 2 saturated, 3 non-finite, now), `sensor_excluded[i]` (now), `ag_status`,
+//! `sensors_excluded` (now);
 //! `rms_a` is over the floors in use. The noise is drawn for every read floor, excluded or
 //! not. Without a bad channel every output is the unguarded identifier's bit for bit.
 //!

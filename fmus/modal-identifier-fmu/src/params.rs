@@ -7,13 +7,13 @@ use crate::variables::{self as vr, N_BASELINE, N_FLOORS, N_MODES};
 use fmi2_export::{ModelResult, ValueRef};
 use modal_identifier::{AlarmConfig, Config, GuardConfig};
 
-/// Real parameters with value references 1…13 (slot 7, the output `rms_a`, unused).
+/// Real parameters with value references 1…14 (slot 7, the output `rms_a`, unused).
 pub(crate) const N_REAL: usize = vr::LAST_REAL_PARAM as usize;
 
 /// The parameters, as set.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Params {
-    /// Real parameters with value references 1…13 (slot 7, the output `rms_a`, unused).
+    /// Real parameters with value references 1…14 (slot 7, the output `rms_a`, unused).
     pub reals: [f64; N_REAL],
     /// Integer parameters `decimation`, `order`, `seed`, `input_timing`.
     pub ints: [i32; vr::N_INT_PARAMS],
@@ -146,10 +146,11 @@ impl Params {
             check: self.sensor_check,
             stuck_window: self.real(vr::SENSOR_STUCK_WINDOW),
             resettle: self.real(vr::SENSOR_RESETTLE),
+            readmit: self.real(vr::SENSOR_READMIT),
         };
         g.validate().map_err(|e| {
             err(format!(
-                "{e} (parameters sensor_stuck_window, sensor_resettle)"
+                "{e} (parameters sensor_stuck_window, sensor_resettle, sensor_readmit)"
             ))
         })?;
         Ok(g)

@@ -19,7 +19,7 @@
 //!   `alarm_region` 21; Boolean outputs `alarm` 400, `alarm_ready` 401, `alarm_excited` 402,
 //!   `alarm_active` 403.
 //! - Bad sensors ([`modal_identifier::guard`]): Boolean parameter `sensor_check` 1; Real
-//!   parameters `sensor_stuck_window` 11, `sensor_resettle` 12; Integer outputs
+//!   parameters `sensor_stuck_window` 11, `sensor_resettle` 12, `sensor_readmit` 14; Integer outputs
 //!   `sensor_status[i]` 100+i, `ag_status` 30, `sensors_excluded` 31; Boolean outputs
 //!   `sensor_excluded[i]` 500+i.
 //! - Device forces as inputs ([`modal_identifier::identifier`]): Real inputs `f_dev[j]`
@@ -52,6 +52,7 @@ pub const ZETA_MAX: ValueRef = 10;
 pub const SENSOR_STUCK_WINDOW: ValueRef = 11;
 pub const SENSOR_RESETTLE: ValueRef = 12;
 pub const FORCE_SCALE: ValueRef = 13;
+pub const SENSOR_READMIT: ValueRef = 14;
 pub const F_DEV: ValueRef = 700;
 pub const A_MEAS: ValueRef = 100;
 pub const BASELINE_F: ValueRef = 200;
@@ -59,7 +60,7 @@ pub const F_EST: ValueRef = 300;
 pub const ZETA_EST: ValueRef = 400;
 /// Real parameters with scalar value references `SAMPLE_PERIOD..=LAST_REAL_PARAM` (but the
 /// output `RMS_A`).
-pub const LAST_REAL_PARAM: ValueRef = FORCE_SCALE;
+pub const LAST_REAL_PARAM: ValueRef = SENSOR_READMIT;
 
 // Integer
 pub const DECIMATION: ValueRef = 0;
@@ -169,16 +170,17 @@ macro_rules! table {
             VariableSpec::real_discrete_output("alarm_active", ALARM_ACTIVE, "", "Damage alarm: its condition holds now, with the data exciting (the hold timer runs)").with_type(ScalarType::Boolean),
             VariableSpec::real_discrete_output("alarm_current_size", ALARM_CURRENT_SIZE, "", "Damage alarm: current running-median size of the monitored mode (0 until the baseline is complete)"),
             VariableSpec::real_discrete_output("alarm_current_confidence", ALARM_CURRENT_CONFIDENCE, "", "Damage alarm: z of the current size (0 until the baseline is complete)"),
-            VariableSpec::boolean_parameter("sensor_check", SENSOR_CHECK, true, "Bad sensors: check every read channel for stuck (silent) and saturated (clipped) values; non-finite values are caught either way. A bad floor channel is excluded for the rest of the run and the identifier restarted on the others"),
+            VariableSpec::boolean_parameter("sensor_check", SENSOR_CHECK, true, "Bad sensors: check every read channel for stuck (silent) and saturated (clipped) values; non-finite values are caught either way. A bad floor channel is excluded and the identifier restarted on the others, until it has passed the check for sensor_readmit"),
             VariableSpec::real_parameter("sensor_stuck_window", SENSOR_STUCK_WINDOW, 0.5, "s", "Bad sensors: a channel holding one value this long is reported stuck (sensor_status 1); it is excluded already after 0.1 s").with_min(0.0),
             VariableSpec::real_parameter("sensor_resettle", SENSOR_RESETTLE, 20.0, "s", "Bad sensors: after a channel is excluded and the identifier restarted, the modes are reported not identified for this long (the fresh fit converges; the damage alarm sees no data)").with_min(0.0),
             $(VariableSpec::real_discrete_output(concat!("sensor_status[", $i, "]"), SENSOR_STATUS + $i, "", concat!("Bad sensors: status of a_meas[", $i, "] now: 0 ok (or not read), 1 stuck, 2 saturated, 3 non-finite")).with_type(ScalarType::Integer),)*
-            $(VariableSpec::real_discrete_output(concat!("sensor_excluded[", $i, "]"), SENSOR_EXCLUDED + $i, "", concat!("Bad sensors: a_meas[", $i, "] is excluded from the identification (latched)")).with_type(ScalarType::Boolean),)*
-            VariableSpec::real_discrete_output("ag_status", AG_STATUS, "", "Bad sensors: status of ag now (0 ok, 1 stuck, 2 saturated, 3 non-finite); once ag is excluded the identification stops").with_type(ScalarType::Integer),
-            VariableSpec::real_discrete_output("sensors_excluded", SENSORS_EXCLUDED, "", "Bad sensors: channels excluded so far (floors and ag)").with_type(ScalarType::Integer),
+            $(VariableSpec::real_discrete_output(concat!("sensor_excluded[", $i, "]"), SENSOR_EXCLUDED + $i, "", concat!("Bad sensors: a_meas[", $i, "] is excluded from the identification now (until readmitted, see sensor_readmit)")).with_type(ScalarType::Boolean),)*
+            VariableSpec::real_discrete_output("ag_status", AG_STATUS, "", "Bad sensors: status of ag now (0 ok, 1 stuck, 2 saturated, 3 non-finite); while ag is excluded the identification stops").with_type(ScalarType::Integer),
+            VariableSpec::real_discrete_output("sensors_excluded", SENSORS_EXCLUDED, "", "Bad sensors: channels excluded now (floors and ag; a readmitted channel no longer counts)").with_type(ScalarType::Integer),
             $(VariableSpec::real_input(concat!("f_dev[", $i, "]"), F_DEV + $i, "N", concat!("Device forces: measured total device force of storey ", $i, " (positive resisting positive drift velocity; read only when force_group[", $i, "] > 0)")),)*
             $(VariableSpec::integer_parameter(concat!("force_group[", $i, "]"), FORCE_GROUP + $i, 0, concat!("Device forces: the ARX input channel g = 1, 2, ... that f_dev[", $i, "] is summed into (0: not read). The groups used must be 1...G without gaps; with G > 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation")).with_min(0.0).with_max(20.0),)*
             VariableSpec::real_parameter("force_scale", FORCE_SCALE, 1e6, "N", "Device forces: every force channel is divided by this before the prefilter (keeps the regressor's entries of the order of the accelerations)").with_min(0.0),
+            VariableSpec::real_parameter("sensor_readmit", SENSOR_READMIT, 10.0, "s", "Bad sensors: an excluded channel whose samples have all passed the check for this long (doubled at each further readmission of that channel) is readmitted and the identifier restarted with it (the modes then resettle for sensor_resettle); 0: an excluded channel is never readmitted").with_min(0.0),
         ]
     };
 }

@@ -284,15 +284,19 @@ fn the_state_survives_serialisation_bit_for_bit() {
 /// at a range ±L of 70 % of the channel's peak (clipped from the first excursion beyond it).
 /// Reported (`sensor_status`, `sensor_excluded`, `sensors_excluded`), excluded, no alarm;
 /// the identifier goes on stepping and, after resettling on the nine others, identifies f2
-/// again.
+/// again (stuck: excluded to the end). The clipped sensor is sound between its excursions
+/// beyond ±L: it is readmitted after `sensor_readmit` (10 s) of sound samples, excluded at
+/// its next clip, readmitted after twice the window, and so on; with `sensor_readmit` 0 it
+/// is excluded once, to the end, and f2 identified again on the nine others.
 #[test]
 fn a_stuck_or_saturated_floor_sensor_is_reported_excluded_and_raises_no_alarm() {
     let data = samples(16_000, 23);
     let peak = data.iter().map(|s| s.1[3].abs()).fold(0.0, f64::max);
     let l = 0.7 * peak;
-    for stuck in [true, false] {
-        let mut m = new_fmu(&[]);
+    for (stuck, readmit) in [(true, 10.0), (false, 10.0), (false, 0.0)] {
+        let mut m = new_fmu(&[("sensor_readmit", readmit)]);
         let (mut held, mut status_seen, mut excluded_at) = (None, 0, None);
+        let (mut was, mut changes) = (false, Vec::new());
         for (k, s) in data.iter().enumerate() {
             let t = k as f64 * DT;
             let mut s = *s;
@@ -306,7 +310,12 @@ fn a_stuck_or_saturated_floor_sensor_is_reported_excluded_and_raises_no_alarm() 
             let o = alarm_outputs(&m);
             assert_eq!(o[0], 0.0, "stuck {stuck}, sample {k}: false alarm");
             status_seen = status_seen.max(m.get_integer(vr::SENSOR_STATUS + 4).unwrap());
-            if excluded_at.is_none() && m.get_boolean(vr::SENSOR_EXCLUDED + 4).unwrap() {
+            let ex = m.get_boolean(vr::SENSOR_EXCLUDED + 4).unwrap();
+            if ex != was {
+                changes.push(t);
+                was = ex;
+            }
+            if excluded_at.is_none() && ex {
                 excluded_at = Some(t);
             }
             // one update per 20 samples throughout
@@ -316,8 +325,19 @@ fn a_stuck_or_saturated_floor_sensor_is_reported_excluded_and_raises_no_alarm() 
         if stuck {
             assert!((55.0..55.15).contains(&t), "excluded at {t} s");
             assert_eq!(status_seen, 1, "reported stuck");
+            assert_eq!(changes.len(), 1, "stuck: never readmitted");
+        } else if readmit > 0.0 {
+            assert_eq!(status_seen, 2, "reported saturated");
+            // excluded, readmitted, excluded, readmitted, excluded (measured: 9.9, 23.3,
+            // 33.9, 58.2, 73.6 s): each readmission after at least the doubled window
+            assert!(changes.len() >= 4, "saturated: {changes:?}");
+            for (n, w) in changes.chunks(2).filter(|c| c.len() == 2).enumerate() {
+                let need = 10.0 * 2f64.powi(n as i32);
+                assert!(w[1] - w[0] >= need, "saturated: {changes:?}");
+            }
         } else {
             assert_eq!(status_seen, 2, "reported saturated");
+            assert_eq!(changes.len(), 1, "saturated, no readmission: {changes:?}");
         }
         assert_eq!(m.get_integer(vr::SENSORS_EXCLUDED).unwrap(), 1);
         for i in (2..=20).step_by(2).filter(|&i| i != 4) {
@@ -326,6 +346,10 @@ fn a_stuck_or_saturated_floor_sensor_is_reported_excluded_and_raises_no_alarm() 
                 "floor {i}"
             );
         }
+        if !stuck && readmit > 0.0 {
+            // excluded again at the end, resettling
+            continue;
+        }
         assert!(
             m.get_boolean(vr::IDENTIFIED + 2).unwrap(),
             "stuck {stuck}: f2 identified at the end (excluded at {t} s)"
@@ -333,4 +357,75 @@ fn a_stuck_or_saturated_floor_sensor_is_reported_excluded_and_raises_no_alarm() 
         let f2 = m.get_real(vr::F_EST + 2).unwrap();
         assert!((f2 / F2 - 1.0).abs() < 0.05, "stuck {stuck}: f2 {f2}");
     }
+}
+
+/// A floor sensor that recovers is readmitted: floor 4 of the intact structure stuck from
+/// 20 s to 25 s is excluded at 20.1 s and readmitted 10 s (`sensor_readmit`) after its first
+/// sound sample; every output then counts it in again (`sensor_excluded`, `sensors_excluded`,
+/// `sensor_status`), the modes resettle for `sensor_resettle` and f2 is identified again
+/// within 5 % on all ten floors; no alarm, one update per 20 samples throughout. With
+/// `sensor_readmit` 0 it stays excluded; a negative window is refused.
+#[test]
+fn a_recovered_floor_sensor_is_readmitted_after_the_window() {
+    let data = samples(16_000, 23);
+    let (from, to) = (20.0, 25.0);
+    for readmit in [10.0, 0.0] {
+        let mut m = new_fmu(&[("sensor_readmit", readmit)]);
+        let mut held = None;
+        let (mut was, mut changes) = (false, Vec::new());
+        for (k, s) in data.iter().enumerate() {
+            let t = k as f64 * DT;
+            let mut s = *s;
+            if (from..to).contains(&t) {
+                s.1[3] = *held.get_or_insert(s.1[3]);
+            }
+            step(&mut m, k, &s);
+            assert_eq!(alarm_outputs(&m)[0], 0.0, "sample {k}: false alarm");
+            let ex = m.get_boolean(vr::SENSOR_EXCLUDED + 4).unwrap();
+            assert_eq!(
+                m.get_integer(vr::SENSORS_EXCLUDED).unwrap(),
+                i32::from(ex),
+                "sample {k}"
+            );
+            if ex != was {
+                changes.push(t);
+                was = ex;
+            }
+            assert_eq!(m.get_integer(vr::UPDATES).unwrap() as usize, (k + 1) / 20);
+        }
+        assert!(
+            (from..from + 0.15).contains(&changes[0]),
+            "excluded at {changes:?}"
+        );
+        if readmit == 0.0 {
+            assert_eq!(changes.len(), 1, "never readmitted: {changes:?}");
+            continue;
+        }
+        assert_eq!(changes.len(), 2, "readmitted once: {changes:?}");
+        let back = changes[1] - to;
+        assert!(
+            (readmit - DT..readmit + 2.0 * DT).contains(&back),
+            "readmitted {back} s after the recovery"
+        );
+        assert_eq!(m.get_integer(vr::SENSOR_STATUS + 4).unwrap(), 0);
+        assert!(m.get_boolean(vr::IDENTIFIED + 2).unwrap(), "f2 identified");
+        let f2 = m.get_real(vr::F_EST + 2).unwrap();
+        assert!((f2 / F2 - 1.0).abs() < 0.05, "f2 {f2}");
+    }
+    let ctx = InstantiateContext {
+        instance_name: "mi".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
+    m.set_real(vr::SENSOR_READMIT, -1.0).unwrap();
+    m.setup_experiment(&Experiment {
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+    })
+    .unwrap();
+    m.enter_initialization().unwrap();
+    let e = m.exit_initialization().unwrap_err();
+    assert!(format!("{e:?}").contains("sensor_readmit"), "{e:?}");
 }

@@ -1,14 +1,14 @@
 //! The identifier behind a bad-sensor check: a floor accelerometer that goes silent (stuck
 //! at one value), saturates (clipped at ±L) or delivers a non-finite value is detected by
 //! the shared detector ([`sensor_health`], the rules of chapter 5's identifier), reported,
-//! and excluded from the identification — never read as a stiffness loss.
+//! and excluded from the identification — never read as a stiffness loss; once it has
+//! delivered sound samples long enough it is readmitted.
 //!
 //! # Rule
-//! Every received sample is checked per channel (the floors read, then `ag`). The first
-//! time a floor channel is not usable ([`sensor_health::Channel::check`] false: non-finite,
-//! saturated, or stuck longer than [`sensor_health::EXCLUDE_AFTER`]) it is **excluded for
-//! the rest of the run** (a sensor that failed once is not trusted again), and the
-//! identifier is **restarted** on the remaining floors ([`Identifier::restarted`]: same
+//! Every received sample is checked per channel (the floors read, then `ag`). When a floor
+//! channel is not usable ([`sensor_health::Channel::check`] false: non-finite, saturated,
+//! or stuck longer than [`sensor_health::EXCLUDE_AFTER`]) it is **excluded**, and the
+//! identifier is **restarted** on the remaining floors ([`Identifier::restarted_at`]: same
 //! settings, same decimation phase, fresh RLS): the ARX model's outputs share one
 //! regressor, so a channel cannot be dropped from a running fit without biasing the
 //! others, and the samples a stuck or clipped channel delivered before it was recognised
@@ -16,9 +16,26 @@
 //! reported not identified (the fresh fit converges; the memory of the window is 10 s), so
 //! the damage alarm, which reads them, sees no data rather than a transient: its timer
 //! resets, its baseline (learnt before the failure) is kept. An excluded ground channel
-//! (the ARX model's input) stops the identification for the rest of the run, as does the
-//! loss of every floor. A channel that never becomes bad is used bit for bit as without
-//! the guard.
+//! (the ARX model's input) stops the identification, as does the loss of every floor.
+//!
+//! # Readmission
+//! The detector goes on checking an excluded channel. Let `t_s` be the time of the first
+//! of its samples since which every one has been usable, and `n` the number of times this
+//! channel was readmitted before. At the sample `t` with
+//!
+//! ```text
+//! t − t_s ≥ T_r · 2ⁿ        (T_r = readmit, default 10 s; T_r = 0: never)
+//! ```
+//!
+//! it is **readmitted**: the identifier restarts with it (as above: same phase, fresh RLS,
+//! the modes resettle; for the ground channel, on the floors in use then). One unusable
+//! sample sets `t_s` again. The doubling
+//! keeps an intermittent fault (a sensor clipping at every strong excursion) from
+//! restarting the fit again and again: a channel readmitted twice has proved itself 10 s,
+//! then 20 s, then 40 s. A stuck channel that moves again, a NaN burst that ends, come
+//! back after `T_r`; a readmission is never an alarm (the alarm sees no data while the
+//! modes resettle). A channel that never becomes bad is used bit for bit as without the
+//! guard.
 
 use crate::identifier::Identifier;
 use sensor_health::{Sensors, Status, STUCK_WINDOW};
@@ -33,15 +50,30 @@ pub struct GuardConfig {
     pub stuck_window: f64,
     /// Modes reported not identified for this long after a restart \[s\].
     pub resettle: f64,
+    /// An excluded channel that has passed the check for this long without a break is
+    /// readmitted \[s\] (the identifier restarted with it); 0: never readmitted.
+    #[serde(default = "readmit_default")]
+    pub readmit: f64,
 }
 
+fn readmit_default() -> f64 {
+    READMIT
+}
+
+/// The default readmission window \[s\]: 10 s of sound samples (a stuck channel then
+/// delivers 2000 different values, a clipped one has stayed below its clip level 5 times
+/// [`sensor_health::SAT_CLEAR`]).
+pub const READMIT: f64 = 10.0;
+
 impl Default for GuardConfig {
-    /// Stuck window 0.5 s; 20 s of resettling (the alarm's default settling time).
+    /// Stuck window 0.5 s; 20 s of resettling (the alarm's default settling time);
+    /// readmission after 10 s of sound samples.
     fn default() -> Self {
         Self {
             check: true,
             stuck_window: STUCK_WINDOW,
             resettle: 20.0,
+            readmit: READMIT,
         }
     }
 }
@@ -61,6 +93,12 @@ impl GuardConfig {
                 self.resettle
             ));
         }
+        if !(self.readmit.is_finite() && self.readmit >= 0.0) {
+            return Err(format!(
+                "sensor readmission window must be finite and ≥ 0, got {}",
+                self.readmit
+            ));
+        }
         Ok(())
     }
 }
@@ -76,6 +114,17 @@ pub struct Guarded {
     /// Per floor channel (the order given): excluded, and when \[s from the first sample\].
     excluded: Vec<Option<f64>>,
     ag_excluded: Option<f64>,
+    /// Per channel (floors…, `ag`): while excluded, the time since which every sample has
+    /// been usable (None: the last one was not).
+    #[serde(default)]
+    sound_since: Vec<Option<f64>>,
+    /// Readmissions so far (channels), and per channel (floors…, `ag`).
+    #[serde(default)]
+    readmitted: usize,
+    #[serde(default)]
+    readmissions: Vec<u32>,
+    /// The settings of the identifier (for a restart when none runs).
+    config: crate::identifier::Config,
     /// The channels in use (indices into the floor channels), ascending.
     used: Vec<usize>,
     id: Option<Identifier>,
@@ -103,6 +152,10 @@ impl Guarded {
             usable: vec![true; m + 1],
             excluded: vec![None; m],
             ag_excluded: None,
+            sound_since: vec![None; m + 1],
+            readmitted: 0,
+            readmissions: vec![0; m + 1],
+            config: id.config.clone(),
             used: (0..m).collect(),
             buf: vec![0.0; m],
             id: Some(id),
@@ -118,30 +171,77 @@ impl Guarded {
 
     /// Check one received sample (ground `ag`, floors `y`, before any noise the caller adds
     /// inside); a floor or ground channel found unusable for the first time is excluded
-    /// here (the identifier restarted). Call once per sample, before [`Self::push`].
+    /// here, an excluded one that has been usable for [`GuardConfig::readmit`] seconds is
+    /// readmitted (either way the identifier is restarted). Call once per sample, before
+    /// [`Self::push`].
     pub fn check(&mut self, ag: f64, y: &[f64]) {
         let dt = self.dt_in();
         let t = self.k as f64 * dt;
         self.k += 1;
         self.usable = self.health.check(t, dt, y, ag);
         let m = self.excluded.len();
+        let mut changed = false;
+        // readmission: an excluded channel whose samples have all been usable for the window
+        // (judged on the samples before this one; this one must be usable too)
+        if self.guard.readmit > 0.0 {
+            for i in 0..=m {
+                let out = if i < m {
+                    self.excluded[i].is_some()
+                } else {
+                    self.ag_excluded.is_some()
+                };
+                if !out {
+                    continue;
+                }
+                if !self.usable[i] {
+                    self.sound_since[i] = None;
+                    continue;
+                }
+                let since = *self.sound_since[i].get_or_insert(t);
+                // a channel readmitted before and failed again must prove itself twice as
+                // long each time (an intermittent fault does not restart the fit often)
+                let window = self.guard.readmit * 2f64.powi(self.readmissions[i].min(30) as i32);
+                if t - since >= window - 0.5 * dt {
+                    self.readmissions[i] += 1;
+                    if i < m {
+                        self.excluded[i] = None;
+                    } else {
+                        self.ag_excluded = None;
+                    }
+                    self.sound_since[i] = None;
+                    self.readmitted += 1;
+                    changed = true;
+                }
+            }
+        }
         if !self.usable[m] && self.ag_excluded.is_none() {
             self.ag_excluded = Some(t);
-            self.id = None;
+            self.sound_since[m] = None;
         }
-        let mut lost = false;
         for i in 0..m {
             if !self.usable[i] && self.excluded[i].is_none() {
                 self.excluded[i] = Some(t);
-                lost = true;
+                self.sound_since[i] = None;
+                changed = true;
             }
         }
-        if lost {
+        if self.ag_excluded.is_some() {
+            self.id = None;
+            if changed {
+                self.restarts += 1;
+                self.since = 0;
+            }
             self.used.retain(|&i| self.excluded[i].is_none());
-            self.buf.truncate(self.used.len());
-            self.id = match self.id.take() {
-                Some(old) if !self.used.is_empty() => old.restarted(self.used.len()).ok(),
-                _ => None,
+            return;
+        }
+        if changed {
+            self.used = (0..m).filter(|&i| self.excluded[i].is_none()).collect();
+            self.buf.resize(self.used.len(), 0.0);
+            self.id = if self.used.is_empty() {
+                None
+            } else {
+                // the samples pushed so far are k − 1 (this one comes next): same phase
+                Identifier::restarted_at(&self.config, self.used.len(), self.k - 1).ok()
             };
             self.since = 0;
             self.restarts += 1;
@@ -187,7 +287,7 @@ impl Guarded {
     }
 
     fn dt_in(&self) -> f64 {
-        self.id.as_ref().map_or(1.0, |id| id.config.dt_in)
+        self.config.dt_in
     }
 
     /// The identifier (None: stopped, no ground channel or no floor left).
@@ -255,7 +355,12 @@ impl Guarded {
         self.ag_excluded
     }
 
-    /// Excluded channels, the ground's included.
+    /// Readmissions so far (a channel readmitted twice counts twice).
+    pub fn readmitted(&self) -> usize {
+        self.readmitted
+    }
+
+    /// Channels excluded now, the ground's included.
     pub fn n_excluded(&self) -> usize {
         self.excluded.iter().filter(|e| e.is_some()).count()
             + usize::from(self.ag_excluded.is_some())
@@ -368,6 +473,74 @@ mod tests {
     }
 
     #[test]
+    fn a_recovered_channel_is_readmitted_after_the_window_and_not_before() {
+        let (m, n, from, to) = (4, 12000, 2000, 3000);
+        // stuck or NaN for 5 s (samples 2000…2999), sound again from 15 s
+        let stuck = move |k: usize, x: f64| if k < to { 0.0123 } else { x };
+        let nan = move |k: usize, x: f64| if k < to { f64::NAN } else { x };
+        let cases: [&Fault; 2] = [&stuck, &nan];
+        for f in cases {
+            let mut g = guarded(m);
+            // 1 s short of the window after the recovery: still excluded
+            let stepped = feed(&mut g, to + 1800, m, 2, from, f);
+            assert!(g.excluded(2).is_some());
+            assert_eq!((g.n_excluded(), g.readmitted(), g.restarts()), (1, 0, 1));
+            assert_eq!(g.identifier().unwrap().config.outputs, 3);
+            assert!(stepped
+                .iter()
+                .enumerate()
+                .all(|(k, &s)| s == (k % 20 == 19)));
+            let mut g = guarded(m);
+            let stepped = feed(&mut g, n, m, 2, from, f);
+            // readmitted 10 s (2000 samples) after its first sound sample, the identifier
+            // restarted on all four floors in phase, and resettled 20 s later
+            assert_eq!(g.excluded(2), None);
+            assert_eq!((g.n_excluded(), g.readmitted(), g.restarts()), (0, 1, 2));
+            assert_eq!(g.identifier().unwrap().config.outputs, m);
+            assert_eq!(g.status(2), Status::Ok);
+            for (k, s) in stepped.iter().enumerate() {
+                assert_eq!(*s, k % 20 == 19, "sample {k}");
+            }
+            assert_eq!(g.steps(), n / 20);
+            assert!(g.settled());
+        }
+        // the window 0: never readmitted
+        let id = Identifier::new(Config::chosen(m, &[0.26, 0.76, 1.31])).unwrap();
+        let never = GuardConfig {
+            readmit: 0.0,
+            ..GuardConfig::default()
+        };
+        let mut g = Guarded::new(id, never).unwrap();
+        feed(&mut g, n, m, 2, from, stuck);
+        assert!(g.excluded(2).is_some());
+        assert_eq!((g.readmitted(), g.restarts()), (0, 1));
+        assert!(GuardConfig {
+            readmit: -1.0,
+            ..GuardConfig::default()
+        }
+        .validate()
+        .is_err());
+    }
+
+    #[test]
+    fn a_channel_failing_again_inside_the_window_is_not_readmitted() {
+        let (m, n, from) = (3, 10000, 2000);
+        // stuck 2000…2999, sound 3000…4199 (6 s), NaN at 4200, sound from 4201 on
+        let f = |k: usize, x: f64| match k {
+            _ if k < 3000 => 0.5,
+            4200 => f64::NAN,
+            _ => x,
+        };
+        let mut g = guarded(m);
+        feed(&mut g, 6100, m, 1, from, f);
+        // 4201 + 2000 samples needed: not yet at 6100
+        assert!(g.excluded(1).is_some());
+        let mut g = guarded(m);
+        feed(&mut g, n, m, 1, from, f);
+        assert_eq!((g.excluded(1), g.readmitted()), (None, 1));
+    }
+
+    #[test]
     fn a_bad_ground_channel_stops_the_identification() {
         let m = 3;
         let mut g = guarded(m);
@@ -384,5 +557,17 @@ mod tests {
         assert!(g.identifier().is_none() && !g.settled());
         assert!(!(0..100).any(|_| sample(&mut g, None)));
         assert!(g.frequency(1).is_nan());
+        // sound for the readmission window (10 s from its first sound sample, 20): back at
+        // sample 2020, on the same decimation phase (5 steps in the last 100 samples)
+        let stepped: Vec<bool> = (0..2000).map(|_| sample(&mut g, None)).collect();
+        assert_eq!(
+            (g.ag_excluded(), g.n_excluded(), g.readmitted()),
+            (None, 0, 1)
+        );
+        assert!(g.identifier().is_some());
+        assert_eq!(stepped.iter().filter(|&&s| s).count(), 5);
+        for (k, s) in stepped.iter().enumerate() {
+            assert_eq!(*s, k + 120 > 2020 && (k + 120) % 20 == 19, "sample {k}");
+        }
     }
 }

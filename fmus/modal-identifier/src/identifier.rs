@@ -132,15 +132,16 @@ impl Identifier {
         })
     }
 
-    /// A fresh identifier with the same settings but `outputs` floor channels, at the same
-    /// decimation phase (its first step comes when this one's next would): the restart
-    /// after a sensor is excluded ([`crate::guard`]).
-    pub fn restarted(&self, outputs: usize) -> Result<Self, String> {
+    /// A fresh identifier with the settings `config` but `outputs` floor channels, at the
+    /// decimation phase of one that started with the first sample and has been pushed
+    /// `samples` samples (its next step comes when that one's would): the restart of the
+    /// bad-sensor check when a channel is excluded or readmitted ([`crate::guard`]).
+    pub fn restarted_at(config: &Config, outputs: usize, samples: usize) -> Result<Self, String> {
         let mut id = Self::new(Config {
             outputs,
-            ..self.config.clone()
+            ..config.clone()
         })?;
-        id.dec.count = self.dec.count % self.config.ratio.max(1);
+        id.dec.count = samples % config.ratio.max(1);
         Ok(id)
     }
 

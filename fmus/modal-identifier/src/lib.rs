@@ -56,9 +56,10 @@
 //!
 //! **Bad sensors** ([`guard`]): [`Guarded`] checks every received sample with the detector
 //! shared with chapter 5's identifier ([`sensor_health`]); a stuck, saturated or non-finite
-//! floor channel is excluded for the rest of the run and the identifier restarted on the
-//! others (the modes reported not identified while it resettles), so a bad sensor is
-//! reported, never read as a stiffness loss.
+//! floor channel is excluded and the identifier restarted on the others (the modes reported
+//! not identified while it resettles), so a bad sensor is reported, never read as a
+//! stiffness loss; a channel sound again for the readmission window is readmitted the same
+//! way.
 
 pub mod alarm;
 pub mod filter;

@@ -231,7 +231,7 @@ pub fn write(mc: &MonitorCase, p: &Pair, out: &Path) -> Result<(Vec<PathBuf>, St
         if let Some(n) = super::loop_score::sensors_excluded(m, *rows.last().ok_or("no rows")?) {
             writeln!(
                 summary,
-                "Bad-sensor check: {n} channel(s) excluded from the identification by the end (modal_id.sensors_excluded).\n"
+                "Bad-sensor check: at most {n} channel(s) excluded from the identification at once (modal_id.sensors_excluded; a readmitted channel counts until readmitted).\n"
             )
             .unwrap();
         }

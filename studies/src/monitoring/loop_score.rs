@@ -108,11 +108,14 @@ pub const HEADER: &str = "case,seed,prelude_s,truth_peak_loss,truth_t_peak_s,fir
 alarm_ready_at_record_start,alarm,alarm_time_s,alarm_size,alarm_confidence,alarm_mode,outcome,delay_s,\
 sensors_excluded";
 
-/// Channels the identifier's bad-sensor check excluded by row `r` (None: not recorded).
+/// The most channels the identifier's bad-sensor check had excluded at once up to row `r`
+/// (None: not recorded). The output counts the channels excluded *now*; a channel
+/// readmitted before `r` still shows here.
 pub fn sensors_excluded(m: &RunResult, r: usize) -> Option<f64> {
-    m.series
-        .get(&format!("{IDENTIFIER}.sensors_excluded"))
-        .and_then(|v| v.get(r).copied())
+    let v = m.series.get(&format!("{IDENTIFIER}.sensors_excluded"))?;
+    v.get(..=r)
+        .filter(|w| !w.is_empty())
+        .map(|w| w.iter().copied().fold(0.0, f64::max))
 }
 
 /// One row of `alarm_score.csv` and the outcome: the truth of the run, the alarm at the

@@ -36,6 +36,9 @@ pub struct Sensors {
     /// The bad-sensor check ([`GuardConfig::check`]; false: only non-finite samples are
     /// caught, a stuck or clipped channel is used as it reads).
     pub check: bool,
+    /// An excluded channel that has passed the check this long is readmitted \[s\]
+    /// ([`GuardConfig::readmit`]; 0: never).
+    pub readmit: f64,
 }
 
 /// How a floor accelerometer fails.
@@ -48,6 +51,10 @@ pub enum FaultKind {
     Clipped(f64),
     /// Delivers NaN.
     NonFinite,
+    /// Stuck for this long \[s\], then sound again.
+    StuckFor(f64),
+    /// Delivers NaN for this long \[s\], then sound again.
+    NonFiniteFor(f64),
 }
 
 /// One faulty floor sensor.
@@ -73,6 +80,7 @@ impl Sensors {
             prelude_rms: 0.3,
             fault: None,
             check: true,
+            readmit: modal_identifier::guard::READMIT,
         }
     }
     /// All 20 floors, same noise.
@@ -116,8 +124,12 @@ pub struct Run {
     pub id_seconds: f64,
     /// Identifier steps.
     pub id_steps: usize,
-    /// Floors whose sensor the check excluded, with the time \[s from the record's start\].
+    /// Floors whose sensor the check excluded, with the time of its first exclusion \[s
+    /// from the record's start\], in the order excluded.
     pub excluded: Vec<(usize, f64)>,
+    /// Floors readmitted after an exclusion, with the time \[s from the record's start\],
+    /// in the order readmitted.
+    pub readmitted: Vec<(usize, f64)>,
 }
 
 /// The elastic frequencies f_1…f_K of the benchmark frame \[Hz\] (the design model).
@@ -155,6 +167,7 @@ pub fn run(ag: &[f64], sensors: &Sensors, config: Config) -> Result<Run, String>
     let (a, ratio) = (1.0 - id.config.lambda, id.config.ratio);
     let guard = GuardConfig {
         check: sensors.check,
+        readmit: sensors.readmit,
         ..GuardConfig::default()
     };
     let mut id = Guarded::new(id, guard)?;
@@ -177,6 +190,8 @@ pub fn run(ag: &[f64], sensors: &Sensors, config: Config) -> Result<Run, String>
     let mut rows = Vec::new();
     let mut id_seconds = 0.0;
     let mut y = vec![0.0; sensors.floors.len()];
+    let mut was_out = vec![false; sensors.floors.len()];
+    let (mut excluded, mut readmitted) = (Vec::new(), Vec::new());
     let n0 = (sensors.prelude_s / config.dt_in).round() as usize;
     let mut amb: NormalPairs<SplitMix64> = NormalPairs::new(sensors.seed ^ 0xA3B1_E7D5);
     let ag: Vec<f64> = (0..n0)
@@ -205,7 +220,15 @@ pub fn run(ag: &[f64], sensors: &Sensors, config: Config) -> Result<Run, String>
         let t = (n as f64 - n0 as f64) * sim.settings.dt;
         if let Some((j, f)) = fault {
             let on = t >= f.from - 1e-9;
+            let within = |d: f64| on && t < f.from + d - 1e-9;
             y[j] = match f.kind {
+                FaultKind::StuckFor(d) if within(d) => {
+                    if held.is_nan() {
+                        held = y[j];
+                    }
+                    held
+                }
+                FaultKind::NonFiniteFor(d) if within(d) => f64::NAN,
                 FaultKind::Stuck if on => {
                     if held.is_nan() {
                         held = y[j];
@@ -221,6 +244,18 @@ pub fn run(ag: &[f64], sensors: &Sensors, config: Config) -> Result<Run, String>
         let t0 = Instant::now();
         let stepped = id.step(g_meas, &y);
         id_seconds += t0.elapsed().as_secs_f64();
+        for (j, out) in was_out.iter_mut().enumerate() {
+            let now = id.excluded(j).is_some();
+            if now != *out {
+                let floor = sensors.floors[j];
+                if !now {
+                    readmitted.push((floor, t));
+                } else if !excluded.iter().any(|&(f, _)| f == floor) {
+                    excluded.push((floor, t));
+                }
+                *out = now;
+            }
+        }
         for (w, f) in win.iter_mut().zip(truth.frequencies) {
             *w += a * (f - *w) / ratio as f64;
         }
@@ -237,12 +272,8 @@ pub fn run(ag: &[f64], sensors: &Sensors, config: Config) -> Result<Run, String>
             });
         }
     }
-    // the guard's times count from the first sample it saw, step 1 of the simulation
-    let t_first = (1.0 - n0 as f64) * sim.settings.dt;
-    let excluded = (0..sensors.floors.len())
-        .filter_map(|j| id.excluded(j).map(|t| (sensors.floors[j], t + t_first)))
-        .collect();
     Ok(Run {
+        readmitted,
         id_steps: rows.len(),
         rows,
         elastic,
