@@ -57,6 +57,77 @@ pub const C_MIN: f64 = 0.1;
 /// Exponent of the sample weight.
 pub const Q: f64 = 1.0;
 
+/// CUSUM drift κ and threshold h of the change detector ([`Cusum`]).
+pub const CUSUM_K: f64 = 1.0;
+pub const CUSUM_H: f64 = 50.0;
+/// On a detected change every parameter's sd is raised to at least this fraction of |θ̂|.
+pub const RESET_SD: f64 = 0.1;
+
+/// One-sided CUSUM (Page 1954) on the ratio `r_k = ‖e_k‖²/⟨‖e‖²⟩_long,k−1` of a residual's
+/// power to its long (debiased) mean before the sample: `S_k = max(0, S_{k−1} + r_k − 1 − κ)`;
+/// `S_k > h` reports a change and restarts `S = 0`. With white residuals `E r = 1` and the
+/// statistic stays near 0; a sudden change of the system raises `r` well above `1 + κ`
+/// (the innovation-based jump detection of Willsky & Jones 1976). Used by the Kalman filters
+/// ([`crate::excite_kf`]).
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct Cusum {
+    pub drift: f64,
+    pub threshold: f64,
+    /// Weight of a sample's increment (1: per sample).
+    #[serde(default = "one")]
+    pub weight: f64,
+    s: f64,
+    detections: usize,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl Default for Cusum {
+    fn default() -> Self {
+        Self {
+            drift: CUSUM_K,
+            threshold: CUSUM_H,
+            weight: 1.0,
+            s: 0.0,
+            detections: 0,
+        }
+    }
+}
+
+impl Cusum {
+    /// One sample: residual power `e2` against the long mean `reference` before it (no
+    /// update when `reference ≤ 0`); `true` on a detected change.
+    pub fn step(&mut self, e2: f64, reference: f64) -> bool {
+        if reference <= 0.0 {
+            return false;
+        }
+        self.s = if self.weight == 1.0 {
+            (self.s + e2 / reference - 1.0 - self.drift).max(0.0)
+        } else {
+            (self.s + self.weight * (e2 / reference - 1.0 - self.drift)).max(0.0)
+        };
+        if self.s > self.threshold {
+            self.s = 0.0;
+            self.detections += 1;
+            true
+        } else {
+            false
+        }
+    }
+
+    /// The statistic `S_k`.
+    pub fn statistic(&self) -> f64 {
+        self.s
+    }
+
+    /// Changes reported so far.
+    pub fn detections(&self) -> usize {
+        self.detections
+    }
+}
+
 /// Per-direction excitation gate `g_i` (module docs).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Excitation {

@@ -74,7 +74,8 @@
 //! The excitation-aware filters use `q_x = q_v Δt²/3` and clip the parameters' sigma points
 //! at `0.01·|θ₀|` ([`crate::ukf`]).
 
-use crate::excite::{Excitation, RHO, T_POWER};
+use crate::excite::{Cusum, Excitation, RHO, T_POWER};
+pub use crate::excite::{CUSUM_H, CUSUM_K, RESET_SD};
 use nalgebra::{DMatrix, DVector};
 
 /// Relative variance rate of a parameter on full evidence \[1/s\].
@@ -83,11 +84,6 @@ pub const RATE: f64 = 0.02;
 pub const T_U: f64 = 0.1;
 /// Fading memory of the parameters while the data excite \[s\].
 pub const T_FADE: f64 = 2.0;
-/// CUSUM drift and threshold of the change detector (innovation-power ratio).
-pub const CUSUM_K: f64 = 1.0;
-pub const CUSUM_H: f64 = 50.0;
-/// On a detected change every parameter's sd is raised to at least this fraction of |θ̂|.
-pub const RESET_SD: f64 = 0.1;
 
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ParamNoise {
@@ -100,12 +96,9 @@ pub struct ParamNoise {
     /// Velocity state indices and their base noise (empty: velocities untouched).
     #[serde(default)]
     vel: Vec<(usize, f64)>,
-    /// CUSUM statistic of the change detector.
+    /// Change detector on the innovation-power ratio.
     #[serde(default)]
-    cusum: f64,
-    /// Changes detected so far.
-    #[serde(default)]
-    detections: usize,
+    cusum: Cusum,
 }
 
 impl ParamNoise {
@@ -120,8 +113,7 @@ impl ParamNoise {
             s2,
             q_base,
             vel: Vec::new(),
-            cusum: 0.0,
-            detections: 0,
+            cusum: Cusum::default(),
         }
     }
 
@@ -136,12 +128,9 @@ impl ParamNoise {
         self
     }
 
-    /// Before the measurement update: set the parameter and velocity rows of `q` from the
-    /// innovation power `innov2` over `ny` rows and the measurement power `y2`, and bound
-    /// `p`.
     /// Changes the detector has reported so far.
     pub fn detections(&self) -> usize {
-        self.detections
+        self.cusum.detections()
     }
 
     /// Before the measurement update: set the parameter and velocity rows of `q` from the
@@ -159,15 +148,7 @@ impl ParamNoise {
         let reference = self.x.long();
         let c = self.x.change(innov2);
         let g = self.x.gates(&[y2])[0];
-        let mut detected = false;
-        if reference > 0.0 {
-            self.cusum = (self.cusum + innov2 / reference - 1.0 - CUSUM_K).max(0.0);
-            if self.cusum > CUSUM_H {
-                self.cusum = 0.0;
-                self.detections += 1;
-                detected = true;
-            }
-        }
+        let detected = self.cusum.step(innov2, reference);
         let n = p.nrows();
         let per_row = innov2 / ny.max(1) as f64;
         for &(i, b) in &self.vel {
