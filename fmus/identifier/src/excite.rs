@@ -41,6 +41,78 @@
 //! once the memory is long: with a diagonal P and λ = 1 the gain decays before the coupled
 //! parameters have converged (measured: the estimates froze 10–15 % off).
 //!
+//! # Change detection, covariance reset, fading memory (AMFF-RLS, [`crate::mff`])
+//! ```text
+//! z_k  as (2) with debiased means (÷ 1 − (1 − w)ⁿ after n samples): no start-up window
+//! S_k  = max(0, S_{k−1} + w_c (‖e_k‖²/⟨‖e‖²⟩_long,k−1 − 1 − κ)),  w_c = min(1, Δt/T_c)
+//!        S_k > h: a change, S_k = 0                                          CUSUM   (7)
+//! on a change: P_ii ← max(P_ii, (r θ̂_i)²/σ²),  σ² = ⟨‖e‖²⟩_long/m                   (8)
+//! λ̃_i ≤ 1 − min(g_i, g_y) Δt/T_f   for every parameter that may change (λ_min < 1)   (9)
+//! ```
+//! `κ`, `h` = [`CUSUM_K`], [`CUSUM_H`] (the Kalman filters' values, [`crate::excite_kf`]);
+//! `r` = [`RESET_SD_RLS`]; `T_c` = [`T_CUSUM`], `T_f` = [`T_FADE_RLS`].
+//!
+//! Measured below: runs meeting all three targets of the robust study
+//! (`studies::robust`; `results/identification/robust/rls_summary.md`) over the 540
+//! excitation-aware rows there (3 cases × 1, 3, 5 % noise × damage at the chapter-5 times, 5 s
+//! and 10 s later × seeds 1–20), and their false drops: the final update 330, 1826 (2DOF
+//! case 1 154/180, case 2 142/180, 3DOF 34/180), each entry with one element changed.
+//!
+//! - *Start-up window*: both residual means are exponential means started at 0; without
+//!   debiasing z ≫ 1 for the first `T_long` = 5 s and forgetting is fully on until then,
+//!   whatever the data say (the chapter-5 damages fall at the end of that window). Without
+//!   debiasing: 318, 2228 (2DOF 165 and 147/180, but 3DOF 6/180).
+//! - *Sudden change*: the CUSUM on the residual-power ratio (Page 1954, "Continuous
+//!   inspection schemes", Biometrika 41; Willsky & Jones 1976, IEEE TAC 21) and a covariance
+//!   reset on a detected change (Fortescue, Kershenbaum & Ydstie 1981; Salgado, Goodwin &
+//!   Middleton 1988), added to the diagonal as in the Kalman filters. P is the covariance
+//!   for unit noise, hence the division by the residual level before the change. Without
+//!   (7)–(8): 98, 3364. The reset is smaller than the Kalman filters' ([`RESET_SD`] = 0.1):
+//!   in the first samples after the reset the residual of the damaged storey's step is
+//!   spread over every parameter and the others jolt (3DOF: k̂₂ 15 % low for 20 ms after the
+//!   k₁ step at `r` = 0.03); `r` = 0.1: 252, 0.05: 285, 0.03: 310, 0.02: 330, 0.015: 318,
+//!   0.01: 237 (the 2DOF steps then take longer than 3 s). The increments are weighted by
+//!   `Δt/T_c` below `T_c` = 10 ms: the RLS residual carries the integrated measurement noise
+//!   of the regressors, which is correlated over many samples at 1000 samples/s (3DOF
+//!   case), and per-sample increments report a change several times a second there (per
+//!   sample: 299, 3DOF 3/180).
+//! - *Gradual change* (2DOF case 2: k₂ 9 → 7 over 5 s): neither (2) nor (7) sees a ramp;
+//!   with λ from (5-43) near 1 the estimate lags the ramp by more than 10 %. (9) bounds
+//!   the memory to `T_f` while the data excite (exponential forgetting, the RLS form of the
+//!   Kalman filters' fading memory, Sorenson & Sacks 1971). Without (9): 278 (case 2
+//!   63/180, case 1 171/180, 3DOF 44/180, 1136 false drops); `T_f` = 2 s: 280, 1 s: 299
+//!   (case 2 103/180), 0.7 s: 330, 0.5 s: 205 (case 1 53/180): a compromise between the
+//!   ramp's lag and the noise a short memory lets through.
+//!
+//! # The filter's free response
+//! The regressors and the left side are the data passed through the same filter `HP²`
+//! ([`crate::regress`]); the relation `y = Φθ` holds for constant θ only. After a step Δθ at
+//! `t₀` the residual of the true new parameters is `HP²(Δθ·φ·1[t < t₀])`: the free response
+//! of the filter from its state at `t₀`, `α_i ρʲ + β_i j ρʲ` in row i, j samples after the
+//! step (a double pole at ρ = exp(−2π f_c Δt); time constant 3.2 s at f_c = 0.05 Hz). It
+//! was the cause of the other storey's dip while the damaged one was tracked: measured
+//! without noise on 2DOF case 1, k̂₂ sat 13.8 % below the new truth for more than 0.6 s
+//! after the reset (+3.8 % with the damage 10 s later: the size depends on the filter's
+//! state), and the residual it left in row 1 pulled k̂₁. With [`crate::mff::Mff::filter_transient`]
+//! the update estimates the two coefficients per row with θ from the first detected change
+//! on (regressors `ρʲ`, `(1 − ρ) j ρʲ`, zero mean, variance of the peak power of y; a
+//! later change re-origins the same functions, [`Transient::restart`]; dropped once both
+//! are below [`TRANSIENT_END`] or a sample has fewer rows, i.e. a bad sensor): a
+//! disturbance of known shape and unknown size, estimated jointly with θ by augmenting
+//! the regression (how a filter's unknown initial state is handled in least squares). Without
+//! noise k̂₂ is then within 0.4 % of the new truth 0.5 s after the step. Without the free
+//! response: 83, 3953.
+//!
+//! # What the RLS update does not meet
+//! The targets on every run. At 3–5 % noise the 3DOF case keeps an errors-in-variables bias
+//! of the stiffnesses (noise integrated into the regressors): 5 of its 120 runs meet the
+//! targets, with hundreds of false drops per 20 runs. At 1 % on 3DOF the short jolt of the
+//! undamaged storeys after the reset (above) is one false drop in most runs with the damage
+//! at 5 s (1/20 meet the targets); 17/20 and 11/20 with the damage 5 s and 10 s later. At 5 %
+//! on the 2DOF cases 8–15/20 (case 1) and 5–14/20 (case 2) runs meet them; at 1 and 3 %
+//! 15–20/20. The Kalman filters' excitation-aware update ([`crate::excite_kf`]) meets them
+//! in all but a few runs of these cases (`results/identification/robust/summary.md`).
+//!
 //! With `update` = 0 none of this runs: the thesis's AMFF-RLS, bit for bit.
 
 /// Power averaging time T_π \[s\].
@@ -62,13 +134,21 @@ pub const CUSUM_K: f64 = 1.0;
 pub const CUSUM_H: f64 = 50.0;
 /// On a detected change every parameter's sd is raised to at least this fraction of |θ̂|.
 pub const RESET_SD: f64 = 0.1;
+/// RLS family: on a detected change every parameter's sd is raised to at least this fraction
+/// of |θ̂| (module docs: the Kalman filters' [`RESET_SD`] makes the other parameters jolt).
+pub const RESET_SD_RLS: f64 = 0.02;
+/// RLS family: time over which the change detector's increments add up to one sample's
+/// (a sample period below it weighs `Δt/T_CUSUM`) \[s\].
+pub const T_CUSUM: f64 = 0.01;
+/// RLS family: fading memory of the parameters while the data excite \[s\].
+pub const T_FADE_RLS: f64 = 0.7;
 
 /// One-sided CUSUM (Page 1954) on the ratio `r_k = ‖e_k‖²/⟨‖e‖²⟩_long,k−1` of a residual's
 /// power to its long (debiased) mean before the sample: `S_k = max(0, S_{k−1} + r_k − 1 − κ)`;
 /// `S_k > h` reports a change and restarts `S = 0`. With white residuals `E r = 1` and the
 /// statistic stays near 0; a sudden change of the system raises `r` well above `1 + κ`
-/// (the innovation-based jump detection of Willsky & Jones 1976). Used by the Kalman filters
-/// ([`crate::excite_kf`]).
+/// (the innovation-based jump detection of Willsky & Jones 1976). Shared by the RLS family
+/// ([`crate::mff`]) and the Kalman filters ([`crate::excite_kf`]).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Cusum {
     pub drift: f64,
@@ -125,6 +205,85 @@ impl Cusum {
     /// Changes reported so far.
     pub fn detections(&self) -> usize {
         self.detections
+    }
+}
+
+/// Free response `b_{2i} ρ^j + b_{2i+1} (1 − ρ) j ρ^j` of the filter `HP²` in row i, j
+/// samples after its origin (module docs, "The filter's free response").
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct Transient {
+    rho: f64,
+    j: f64,
+    b: Vec<f64>,
+}
+
+/// The free response is dropped once both basis functions are below this.
+pub const TRANSIENT_END: f64 = 1e-3;
+
+impl Transient {
+    pub fn new(rho: f64, rows: usize) -> Self {
+        Self {
+            rho,
+            j: 0.0,
+            b: vec![0.0; 2 * rows],
+        }
+    }
+
+    pub fn rows(&self) -> usize {
+        self.b.len() / 2
+    }
+
+    /// The two basis functions at the current sample.
+    pub fn basis(&self) -> (f64, f64) {
+        let u = self.rho.powf(self.j);
+        (u, (1.0 - self.rho) * self.j * u)
+    }
+
+    /// Predicted free response per row.
+    pub fn predict(&self) -> nalgebra::DVector<f64> {
+        let (u, w) = self.basis();
+        nalgebra::DVector::from_fn(self.rows(), |i, _| {
+            self.b[2 * i] * u + self.b[2 * i + 1] * w
+        })
+    }
+
+    /// After the update of this sample: add the coefficients' step, move to the next sample.
+    pub fn advance(&mut self, step: &[f64]) {
+        for (b, s) in self.b.iter_mut().zip(step) {
+            *b += s;
+        }
+        self.j += 1.0;
+    }
+
+    pub fn decayed(&self) -> bool {
+        let (u, w) = self.basis();
+        self.j > 0.0 && u.max(w) < TRANSIENT_END
+    }
+
+    /// A new change while a free response is still running: the same functions from a new
+    /// origin (the span is shift-invariant: with j = j' + d, `(b₀, b₁) → ρ^d (b₀ + (1 − ρ) d
+    /// b₁, b₁)`), the coefficients' rows and columns of the joint covariance `p` (θ first,
+    /// `n` entries) transformed alike and their variances raised to at least `var`.
+    pub fn restart(&mut self, p: &mut nalgebra::DMatrix<f64>, n: usize, var: f64) {
+        let d = self.j;
+        let r = self.rho.powf(d);
+        let a = (1.0 - self.rho) * d;
+        let na = p.nrows();
+        let mut t = nalgebra::DMatrix::identity(na, na);
+        for i in 0..self.rows() {
+            let (k0, k1) = (n + 2 * i, n + 2 * i + 1);
+            t[(k0, k0)] = r;
+            t[(k0, k1)] = r * a;
+            t[(k1, k1)] = r;
+            let (b0, b1) = (self.b[2 * i], self.b[2 * i + 1]);
+            self.b[2 * i] = r * (b0 + a * b1);
+            self.b[2 * i + 1] = r * b1;
+        }
+        *p = &t * &*p * t.transpose();
+        for k in n..na {
+            p[(k, k)] = p[(k, k)].max(var);
+        }
+        self.j = 0.0;
     }
 }
 
@@ -210,6 +369,11 @@ impl Excitation {
     /// A sample without data: the short residual power relaxes to the long one (ratio → 1).
     pub fn idle(&mut self) {
         self.e_short += self.w_short * (self.e_long - self.e_short);
+    }
+
+    /// Largest running power so far of direction `i`.
+    pub fn peak(&self, i: usize) -> f64 {
+        self.peak[i]
     }
 
     /// Number of directions.

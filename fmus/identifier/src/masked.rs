@@ -166,7 +166,10 @@ pub fn inflate_velocities(q_m: &mut DMatrix<f64>, n: usize, q: f64) {
 /// to 1 (no evidence of a change during a gap).
 pub(crate) fn rls_idle(s: &mut Solver) {
     let x = match s {
-        Solver::M(m) => m.excitation.as_mut(),
+        Solver::M(m) => {
+            m.idle();
+            m.excitation.as_mut()
+        }
         Solver::S(r) => r.excitation.as_mut(),
     };
     if let Some(x) = x {

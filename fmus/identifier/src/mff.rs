@@ -41,7 +41,7 @@
 //! identifiable only when m > r (the thesis's condition (i)): for m = r the residual is
 //! absorbed entirely by f̂* and θ never moves (shown in the SDOF study).
 
-use crate::excite::Excitation;
+use crate::excite::{Cusum, Excitation, Transient, RESET_SD_RLS, T_CUSUM, T_FADE_RLS};
 use crate::linalg::{inv_spd, symmetrise};
 use crate::unknown_input;
 use nalgebra::{DMatrix, DVector};
@@ -71,6 +71,22 @@ pub struct Mff {
     pub excitation: Option<Excitation>,
     /// Full covariance of the excitation-aware update (its diagonal is `p`).
     pub p_full: Option<DMatrix<f64>>,
+    /// Change detector of the excitation-aware update ([`crate::excite`]): on a detected
+    /// change the covariance is reset.
+    #[serde(default)]
+    pub detector: Option<Cusum>,
+    /// Sample period of the excitation-aware update.
+    #[serde(default)]
+    pub dt_fade: f64,
+    /// Pole ρ of the regressors' filter ([`Mff::filter_transient`]); `None`: not modelled.
+    #[serde(default)]
+    pub transient_rho: Option<f64>,
+    /// The filter's free response after the last detected change, while it lasts.
+    #[serde(default)]
+    transient: Option<Transient>,
+    /// Joint covariance of θ and the transient's coefficients (θ's block is `p_full`).
+    #[serde(default)]
+    p_aug: Option<DMatrix<f64>>,
 }
 
 /// Largest initial variance of the full covariance (beyond it round-off breaks definiteness).
@@ -93,6 +109,11 @@ impl Mff {
             p_ceiling: DVector::from_element(n, p0),
             excitation: None,
             p_full: None,
+            detector: None,
+            dt_fade: 0.0,
+            transient_rho: None,
+            transient: None,
+            p_aug: None,
         }
     }
 
@@ -132,8 +153,30 @@ impl Mff {
 
     /// Forget only in excited directions ([`crate::excite`]), sample period `dt`.
     pub fn excitation_aware(mut self, dt: f64) -> Self {
-        self.excitation = Some(Excitation::new(self.theta.len() + 1, dt));
+        let mut x = Excitation::new(self.theta.len() + 1, dt);
+        x.debias = true;
+        self.excitation = Some(x);
+        let mut cusum = Cusum::default();
+        cusum.weight = (dt / T_CUSUM).min(1.0);
+        self.detector = Some(cusum);
+        self.dt_fade = dt;
         self
+    }
+
+    /// Excitation-aware update only: the regressors and the left side are the data passed
+    /// through the same filter with a double pole at `rho` (`HP²` of [`crate::regress`]);
+    /// after a detected change the filter's free response is estimated with θ
+    /// ([`crate::excite`], "The filter's free response").
+    pub fn filter_transient(mut self, rho: f64) -> Self {
+        self.transient_rho = Some(rho);
+        self
+    }
+
+    /// A sample without data: the filter's free response moves on by one sample.
+    pub fn idle(&mut self) {
+        if let Some(t) = self.transient.as_mut() {
+            t.advance(&[]);
+        }
     }
 
     /// One update; returns the error `e_k` (minus `η f̂*` with unknown input).
@@ -185,35 +228,101 @@ impl Mff {
     /// covariance, `D = W P W` with `W = diag(λ̃_i^{−1/2})`, then the RLS step on D
     /// (Joseph form); the unknown input as [`crate::rls::Rls::unknown_input`]; the factors
     /// adapted by (5-43) from the diagonal of P; `P_ii` bounded by the ceiling (row and
-    /// column i scaled down).
+    /// column i scaled down). On a detected change the covariance is reset and, with
+    /// [`Mff::filter_transient`], the filter's free response is estimated with θ.
     fn update_full(
         &mut self,
         phi: &DMatrix<f64>,
         y: &DVector<f64>,
     ) -> Result<DVector<f64>, String> {
         let (m, n) = (phi.nrows(), phi.ncols());
+        if self.transient.as_ref().is_some_and(|t| t.rows() != m) {
+            // a sample with fewer rows (bad sensors): the transient is dropped
+            self.transient = None;
+            self.p_aug = None;
+        }
         let phi2: Vec<f64> = (0..n).map(|i| phi.column(i).norm_squared()).collect();
-        let e = y - phi * &self.theta;
+        let mut e = y - phi * &self.theta;
+        if let Some(t) = &self.transient {
+            e -= t.predict();
+        }
         let x = self.excitation.as_mut().ok_or("no excitation gate")?;
-        let c = x.change(e.norm_squared());
+        let e2 = e.norm_squared();
+        let reference = x.long();
+        let c = x.change(e2);
+        let detected = self
+            .detector
+            .as_mut()
+            .is_some_and(|d| d.step(e2, reference));
         let mut pw = phi2.clone();
         pw.push(y.norm_squared());
         let g = x.gates(&pw);
+        let peak_y = x.peak(n);
         let lam: Vec<f64> = (0..n)
-            .map(|i| 1.0 - (1.0 - self.lambda[i]) * g[i].min(g[n]) * c)
+            .map(|i| {
+                let l = 1.0 - (1.0 - self.lambda[i]) * g[i].min(g[n]) * c;
+                if self.lambda_min[i] < 1.0 {
+                    // fading memory while the data excite (T_FADE_RLS)
+                    l.min(1.0 - self.dt_fade / T_FADE_RLS * g[i].min(g[n]))
+                } else {
+                    l
+                }
+            })
             .collect();
         // information weighting: the sample counts with weight w = g_y^q
         let sw = g[n].powf(0.5 * x.q);
-        let phi = &(phi * sw);
         let e = &e * sw;
         let p = self
             .p_full
             .get_or_insert_with(|| DMatrix::from_diagonal(&self.p.map(|v| v.min(P_FULL_MAX))));
+        let s2 = reference / m as f64;
+        if detected {
+            // covariance reset: sd of θ̂_i ≥ RESET_SD_RLS·|θ̂_i| for the residual level before
+            // the change, σ² = ⟨‖e‖²⟩_long / m (P is the covariance for unit noise)
+            for i in 0..n {
+                let cap = self.p_ceiling[i].min(P_FULL_MAX);
+                let lo = ((RESET_SD_RLS * self.theta[i]).powi(2) / s2).min(cap);
+                p[(i, i)] = p[(i, i)].max(lo);
+            }
+            if let Some(rho) = self.transient_rho {
+                // the filter's free response, coefficients of the size of y's peak RMS
+                let var = (peak_y / m as f64 / s2).min(P_FULL_MAX);
+                match self.transient.as_mut() {
+                    Some(t) => t.restart(self.p_aug.as_mut().ok_or("no joint covariance")?, n, var),
+                    None => {
+                        self.transient = Some(Transient::new(rho, m));
+                        let mut pa = DMatrix::zeros(n + 2 * m, n + 2 * m);
+                        for i in 0..2 * m {
+                            pa[(n + i, n + i)] = var;
+                        }
+                        self.p_aug = Some(pa);
+                    }
+                }
+            }
+        }
+        // the joint system [θ; b] with the transient's basis, or θ alone
+        let na = n + self.transient.as_ref().map_or(0, |t| 2 * t.rows());
+        let (phi_a, p) = match (&self.transient, self.p_aug.as_mut()) {
+            (Some(t), Some(pa)) => {
+                pa.view_mut((0, 0), (n, n)).copy_from(p);
+                let mut f = DMatrix::zeros(m, na);
+                f.view_mut((0, 0), (m, n)).copy_from(phi);
+                let (u, w) = t.basis();
+                for i in 0..m {
+                    f[(i, n + 2 * i)] = u;
+                    f[(i, n + 2 * i + 1)] = w;
+                }
+                (f * sw, &*pa)
+            }
+            _ => (phi * sw, &*p),
+        };
+        let phi = &phi_a;
+        let lam_a = |i: usize| if i < n { lam[i] } else { 1.0 };
         let p_prior: Vec<f64> = (0..n).map(|i| p[(i, i)]).collect();
-        let d = DMatrix::from_fn(n, n, |i, j| p[(i, j)] / (lam[i] * lam[j]).sqrt());
+        let d = DMatrix::from_fn(na, na, |i, j| p[(i, j)] / (lam_a(i) * lam_a(j)).sqrt());
         let s = DMatrix::identity(m, m) + phi * &d * phi.transpose();
         let l = &d * phi.transpose() * inv_spd(&s)?;
-        let mut extra = DMatrix::zeros(n, n);
+        let mut extra = DMatrix::zeros(na, na);
         let e_used = match &self.eta {
             None => e,
             Some(eta) => {
@@ -224,18 +333,29 @@ impl Mff {
                 ui.e_used
             }
         };
-        self.theta += &l * &e_used;
-        let ilp = DMatrix::identity(n, n) - &l * phi;
-        let mut pn = &ilp * &d * ilp.transpose() + &l * l.transpose() + extra;
-        symmetrise(&mut pn);
+        let step = &l * &e_used;
+        self.theta += step.rows(0, n);
+        let ilp = DMatrix::identity(na, na) - &l * phi;
+        let mut pa = &ilp * &d * ilp.transpose() + &l * l.transpose() + extra;
+        symmetrise(&mut pa);
         for i in 0..n {
             let cap = self.p_ceiling[i].min(P_FULL_MAX);
-            if pn[(i, i)] > cap {
-                let f = (cap / pn[(i, i)]).sqrt();
-                for j in 0..n {
-                    pn[(i, j)] *= f;
-                    pn[(j, i)] *= f;
+            if pa[(i, i)] > cap {
+                let f = (cap / pa[(i, i)]).sqrt();
+                for j in 0..na {
+                    pa[(i, j)] *= f;
+                    pa[(j, i)] *= f;
                 }
+            }
+        }
+        let pn = pa.view((0, 0), (n, n)).into_owned();
+        if let Some(t) = self.transient.as_mut() {
+            t.advance(step.rows(n, na - n).as_slice());
+            if t.decayed() {
+                self.transient = None;
+                self.p_aug = None;
+            } else {
+                self.p_aug = Some(pa);
             }
         }
         let err2 = e_used.norm_squared();

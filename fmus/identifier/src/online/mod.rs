@@ -355,7 +355,7 @@ impl Online {
         t_mem.extend(vec![2.0; n]);
         let mut d = Driver::new(est, &th0, &vec![s.p0; 2 * n], h, &t_mem, eta);
         if s.excitation_aware {
-            d = d.excitation_aware(h);
+            d = d.excitation_aware(h).filter_transient(h, s.fc);
         }
         Engine::Shear(reg, d)
     }

@@ -159,6 +159,16 @@ impl Driver {
         };
         self
     }
+    /// With the excitation-aware update of AMFF-RLS: model the free response of the
+    /// regressors' filter (`HP²` at `fc`, [`crate::regress::ShearRegressor`]) after a detected
+    /// change ([`crate::mff::Mff::filter_transient`]).
+    pub(crate) fn filter_transient(mut self, dt: f64, fc: f64) -> Self {
+        if let Solver::M(m) = self.s {
+            let rho = (-2.0 * std::f64::consts::PI * fc * dt).exp();
+            self.s = Solver::M(m.filter_transient(rho));
+        }
+        self
+    }
     /// Standard deviation of θ̂_i: `sqrt(σ̂² P_ii)`, σ̂² the running mean squared residual
     /// per measurement row (P is the covariance for unit noise).
     pub(crate) fn sd(&self, i: usize) -> f64 {

@@ -88,6 +88,7 @@ pub fn amff(
     let mut d = Driver::new(Est::Amff, &th0, &vec![p0; 2 * nf], s.dt, &t_mem, None);
     if robust {
         d = d.excitation_aware(s.dt);
+        d = d.filter_transient(s.dt, fc);
     }
     let mut names: Vec<String> = (1..=nf).map(|i| format!("k{i}")).collect();
     names.extend((1..=nf).map(|i| format!("c{i}")));
