@@ -6,7 +6,9 @@
 //! with every damage event moved 5 s and 10 s later (the update must not depend on when the
 //! damage falls).
 //! Writes `results/identification/robust/` (`runs.csv` per run, `summary.csv`/`.md`).
-//! `SEEDS=n` runs seeds 1–n.
+//! `SEEDS=n` runs seeds 1–n. `--rls`: only the AMFF-RLS rows (both updates, the
+//! excitation-aware one also with the damages 5 s and 10 s later), written to
+//! `results/identification/robust/rls_summary.*` and `rls_runs.csv`.
 
 mod common;
 
@@ -21,6 +23,7 @@ fn main() {
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(20);
+    let rls_only = std::env::args().any(|a| a == "--rls");
     let dir = common::out_dir("robust");
     let mut runs = common::Table::new(&[
         "case",
@@ -53,31 +56,45 @@ fn main() {
             .map(|&d| alarm::plant_shifted(case, d, Some(&rec)).expect("plant"))
             .collect();
         let mut ests: Vec<(&str, Est)> = vec![
-            ("AMFF-RLS", Est::Amff(false)),
-            ("AMFF-RLS excitation-aware", Est::Amff(true)),
+            ("AMFF-RLS", Est::Amff(false, 0)),
+            ("AMFF-RLS excitation-aware", Est::Amff(true, 0)),
+            (
+                "AMFF-RLS excitation-aware, damage 5 s later",
+                Est::Amff(true, 1),
+            ),
+            (
+                "AMFF-RLS excitation-aware, damage 10 s later",
+                Est::Amff(true, 2),
+            ),
         ];
-        if case != Case::ThreeDof {
+        if rls_only {
+        } else if case != Case::ThreeDof {
             for kf in Kf::ALL {
                 ests.push((kf.name(), Est::Kalman(kf, false)));
                 ests.push((kf_robust_name(kf), Est::Kalman(kf, true)));
             }
         }
-        ests.push(("UKF excitation-aware, online", Est::Online(0)));
-        ests.push((
-            "UKF excitation-aware, online, damage 5 s later",
-            Est::Online(1),
-        ));
-        ests.push((
-            "UKF excitation-aware, online, damage 10 s later",
-            Est::Online(2),
-        ));
+        if !rls_only {
+            ests.push(("UKF excitation-aware, online", Est::Online(0)));
+            ests.push((
+                "UKF excitation-aware, online, damage 5 s later",
+                Est::Online(1),
+            ));
+            ests.push((
+                "UKF excitation-aware, online, damage 10 s later",
+                Est::Online(2),
+            ));
+        }
         for noise in [0.01, 0.03, 0.05] {
             for (name, est) in &ests {
                 let mut sc: Vec<Score> = Vec::new();
                 let mut cov: Vec<f64> = Vec::new();
                 for seed in 1..=n_seeds {
                     let h = match *est {
-                        Est::Amff(robust) => amff(&s, case, robust, noise, seed).expect("amff"),
+                        Est::Amff(robust, j) => {
+                            let pl = if j == 0 { &s } else { &shifted[j - 1] };
+                            amff(pl, case, robust, noise, seed).expect("amff")
+                        }
                         Est::Kalman(k, robust) => {
                             kalman::twodof_robust(&s, k, noise, &TWODOF_X0_NEAR, seed, robust)
                                 .expect("kf")
@@ -91,7 +108,7 @@ fn main() {
                         }
                     };
                     let r = score(&h, nk);
-                    let c = if matches!(est, Est::Amff(_)) {
+                    let c = if matches!(est, Est::Amff(..)) {
                         coverage(&h, nk, 2.0, 2.0)
                     } else {
                         f64::NAN
@@ -162,7 +179,7 @@ fn main() {
                     format!("{nofalse}/{n}"),
                     total.to_string(),
                     format!("{all}/{n}"),
-                    if matches!(est, Est::Amff(_)) {
+                    if matches!(est, Est::Amff(..)) {
                         format!("{:.2}", median(&cov))
                     } else {
                         "–".into()
@@ -171,10 +188,11 @@ fn main() {
             }
         }
     }
-    runs.write(&dir, "runs", "");
+    let prefix = if rls_only { "rls_" } else { "" };
+    runs.write(&dir, &format!("{prefix}runs"), "");
     sum.write(
         &dir,
-        "summary",
+        &format!("{prefix}summary"),
         &format!(
             "Seeds 1–{n_seeds} per row. Targets: a real stiffness drop tracked within 10 % in ≤ 3 s; \
              after that every stiffness within 10 % of the truth to the end; no false drop \
@@ -186,8 +204,9 @@ fn main() {
 /// Which estimator a row runs.
 #[derive(Clone, Copy)]
 enum Est {
-    /// AMFF-RLS, excitation-aware or not.
-    Amff(bool),
+    /// AMFF-RLS, excitation-aware or not, with the chapter-5 damage times (0) or all damage
+    /// events moved by `SHIFTS[j − 1]`.
+    Amff(bool, usize),
     /// A Kalman filter of the 2DOF study (thesis tuning), excitation-aware or not.
     Kalman(Kf, bool),
     /// The UKF with the excitation-aware update through the online identifier: the
@@ -195,7 +214,7 @@ enum Est {
     Online(usize),
 }
 
-/// Damage-time shifts of the extra online rows \[s\].
+/// Damage-time shifts of the extra rows \[s\].
 const SHIFTS: [f64; 2] = [5.0, 10.0];
 
 fn kf_robust_name(kf: Kf) -> &'static str {
