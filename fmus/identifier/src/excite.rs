@@ -99,8 +99,9 @@
 //! later change re-origins the same functions, [`Transient::restart`]; dropped once both
 //! are below [`TRANSIENT_END`] or a sample has fewer rows, i.e. a bad sensor): a
 //! disturbance of known shape and unknown size, estimated jointly with θ by augmenting
-//! the regression (how a filter's unknown initial state is handled in least squares). Without
-//! noise k̂₂ is then within 0.4 % of the new truth 0.5 s after the step. Without the free
+//! the regression (how a filter's unknown initial state is handled in least squares). With
+//! it, on 2DOF case 1 at 1 % noise (seed 1), k̂₁ stays within 4 % of its truth while k̂₂ is
+//! tracked (within 10 % after 1.2 s with the damage at 5 s, 0.9 s at 15 s). Without the free
 //! response: 83, 3953.
 //!
 //! # What the RLS update does not meet
