@@ -18,6 +18,10 @@ J1-J6 are computed here (`criteria`) with the definitions of the studies crate's
 (docs/benchmark-accuracy.md): peaks over the samples at the communication points,
 rms = sqrt(sum_{k>=1} q_k^2 h / t_f), drifts over the storey heights, base shear the building
 FMU's output, normalised by the uncontrolled responses of results/uncontrolled/normalisers.csv.
+A building with `force_jumps` (the active system) jumps its accelerations and base shear at the
+communication points, where the samples hold only the left limits: J2 and J3 then also take the
+building's running peaks (`peak_accel`, `peak_base_shear`) and J5, J6 its running RMS values
+(`rms_accel`, `rms_base_shear`, which weigh the right limits), as `cosim benchmark` does.
 `cosim run` of the same system evaluated here against `cosim benchmark` checks this evaluation.
 
 Usage (from the repository root, FMUs packed in dist/):
@@ -67,26 +71,41 @@ def normalisers(path: Path, record: str, scale: float) -> dict[str, float]:
     raise SystemExit(f"{path}: no row for {record} x{scale}")
 
 
-def criteria(cols: dict[str, np.ndarray], n: dict[str, float], h: float, tf: float) -> list[float]:
-    """J1-J6 from samples k = 0..N (row 0 = t0) of bldg.d[i], bldg.a[i], bldg.base_shear."""
+def criteria(cols: dict[str, np.ndarray], n: dict[str, float], h: float, tf: float,
+             jumps: bool = False) -> list[float]:
+    """J1-J6 from samples k = 0..N (row 0 = t0) of bldg.d[i], bldg.a[i], bldg.base_shear and,
+    for a building with force jumps (`jumps`), the end values of its running peaks and RMS."""
     def rms(q):
         return math.sqrt(float(np.sum(q[1:] ** 2)) * h / tf)
     d = [cols[f"bldg.d[{i}]"] for i in range(1, 21)]
     a = [cols[f"bldg.a[{i}]"] for i in range(1, 21)]
     vb = cols["bldg.base_shear"]
+    end = {c: float(cols[f"bldg.{c}"][-1]) for c in RUNNING} if jumps else {}
+    peak_a = max(np.max(np.abs(x)) for x in a)
+    peak_vb = np.max(np.abs(vb))
     return [
         max(np.max(np.abs(x)) / hi for x, hi in zip(d, STOREY_HEIGHTS)) / n["peak_drift_ratio"],
-        max(np.max(np.abs(x)) for x in a) / n["peak_accel_m_s2"],
-        np.max(np.abs(vb)) / n["peak_base_shear_N"],
+        max(peak_a, end.get("peak_accel", 0.0)) / n["peak_accel_m_s2"],
+        max(peak_vb, end.get("peak_base_shear", 0.0)) / n["peak_base_shear_N"],
         max(rms(x) / hi for x, hi in zip(d, STOREY_HEIGHTS)) / n["rms_drift_ratio"],
-        max(rms(x) for x in a) / n["rms_accel_m_s2"],
-        rms(vb) / n["rms_base_shear_N"],
+        end.get("rms_accel", max(rms(x) for x in a)) / n["rms_accel_m_s2"],
+        end.get("rms_base_shear", rms(vb)) / n["rms_base_shear_N"],
     ]
+
+
+# the building's running values that J2, J3, J5, J6 of a jumping building take (`criteria`)
+RUNNING = ["peak_accel", "peak_base_shear", "rms_accel", "rms_base_shear"]
 
 
 def columns() -> list[str]:
     return ([f"bldg.d[{i}]" for i in range(1, 21)] + [f"bldg.a[{i}]" for i in range(1, 21)]
-            + ["bldg.base_shear"])
+            + ["bldg.base_shear"] + [f"bldg.{c}" for c in RUNNING])
+
+
+def force_jumps(folder: Path) -> bool:
+    """Whether the exported system's building applies its device forces as jumps."""
+    comps, _ = read_ssp(folder)
+    return comps.get("bldg", (None, {}))[1].get("force_jumps", ("Boolean", False))[1] is True
 
 
 def export_case(law: str, record: Path, scale: float, out: Path, stop: float) -> Path:
@@ -132,7 +151,8 @@ def read_ssp(folder: Path):
                 v = p[0]
                 tag = v.tag.replace(NS_SSV, "")
                 val = v.get("value")
-                params[p.get("name")] = (tag, int(val) if tag == "Integer" else float(val) if tag == "Real" else val)
+                params[p.get("name")] = (tag, int(val) if tag == "Integer" else float(val) if tag == "Real"
+                                         else val.strip() in ("true", "1") if tag == "Boolean" else val)
         comps[c.get("name")] = (folder / c.get("source"), params)
     conns = [(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
              for c in root.iterfind(".//ssd:Connection", NS_SSD)]
@@ -307,6 +327,7 @@ def main() -> None:
             work.mkdir(parents=True, exist_ok=True)
             folder = export_case(law, record, scale, work / "system", stop)
             n = normalisers(a.normalisers, file, scale)
+            jumps = force_jumps(folder)
             runs = {
                 MASTERS[2]: lambda: cosim_run(folder, stop, "gauss-seidel", rec, work),
                 MASTERS[3]: lambda: cosim_run(folder, stop, "jacobi", rec, work),
@@ -320,7 +341,7 @@ def main() -> None:
                 t0 = time.perf_counter()
                 try:
                     cols = fn()
-                    j = criteria(cols, n, H, stop)
+                    j = criteria(cols, n, H, stop, jumps)
                     note = ""
                 except Exception as e:  # a failed master is a row, not the end of the study
                     j, note = [float("nan")] * 6, f"failed: {type(e).__name__}: {str(e)[:120]}"

@@ -72,3 +72,41 @@ def test_python_criteria_equal_cosim_benchmark(coc):
     j = om.criteria(ours, n, om.H, stop)
     bench = om.cosim_benchmark("coc", ["elcentro-1.0"], "gauss-seidel", RECORDS, work)["elcentro-1.0"]
     np.testing.assert_allclose(j, bench, rtol=1e-9, err_msg="J1-J6: Python vs cosim benchmark")
+
+
+@pytest.fixture(scope="module")
+def active(tmp_path_factory, dist_dir, cosim):
+    record = RECORDS / "northridge_1994_sylmar_360.txt"
+    t, _ = helpers.load_two_column_record(record)
+    stop = math.floor(t[-1] / om.H + 1e-9) * om.H
+    work = tmp_path_factory.mktemp("active")
+    return om.export_case("active", record.resolve(), 1.0, work / "system", stop), stop, work
+
+
+def test_active_in_the_fmpy_loop_with_force_jumps(active):
+    """The active system's Boolean `force_jumps` reaches the building through the fmpy loop's
+    parameters: the loop equals ours; without it (the building ramping the forces) it would
+    not."""
+    folder, _, work = active
+    assert om.force_jumps(folder)
+    rec = om.columns()
+    ours = om.cosim_run(folder, SHORT, "gauss-seidel", rec, work)
+    theirs = om.fmpy_gauss_seidel(folder, SHORT, om.H, rec)
+    n = round(SHORT / om.H) + 1
+    worst = worst_rel(ours, theirs, n)
+    assert worst <= 1e-9, f"fmpy Gauss-Seidel loop differs from cosim by {worst:.3e} of the peak"
+
+
+def test_python_criteria_of_a_jumping_building_equal_cosim_benchmark(active):
+    """J2, J3, J5, J6 of the active system from the building's running values agree with
+    `cosim benchmark`; the samples alone (left limits at the jumps) read J5 lower or higher
+    by more than that."""
+    folder, stop, work = active
+    ours = om.cosim_run(folder, stop, "gauss-seidel", om.columns(), work)
+    n = om.normalisers(helpers.REPO_ROOT / "results/uncontrolled/normalisers.csv",
+                       "northridge_1994_sylmar_360.txt", 1.0)
+    j = om.criteria(ours, n, om.H, stop, jumps=True)
+    bench = om.cosim_benchmark("active", ["northridge-1.0"], "gauss-seidel", RECORDS, work)["northridge-1.0"]
+    np.testing.assert_allclose(j, bench, rtol=1e-9, err_msg="J1-J6: Python vs cosim benchmark")
+    samples = om.criteria(ours, n, om.H, stop, jumps=False)
+    assert abs(samples[4] - bench[4]) > 1e-3 * bench[4], (samples, bench)
