@@ -109,6 +109,7 @@ impl ControllerFmu {
             gamma_g: self.r(vr::GAMMA_G),
             q_drift: self.r(vr::Q_DRIFT),
             q_velocity: self.r(vr::Q_VELOCITY),
+            ..Weights::DEFAULT
         };
         let n_modes = usize::try_from(self.ints[vr::N_MODES as usize]).unwrap_or(0);
         let gains = if self.design.is_empty() {

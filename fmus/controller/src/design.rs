@@ -249,7 +249,9 @@ impl DesignFile {
         if let Some(g) = &self.gains {
             let n = 2 * self.model.n_modes;
             let m = n_dev.iter().filter(|&&c| c > 0).count();
-            let p = sensors.iter().filter(|&&s| s).count();
+            // Γ_y's columns: the file's sensors, and its ground accelerometer if any.
+            let p =
+                g.sensors.iter().filter(|&&s| s).count() + usize::from(g.weights.ground_measured());
             let gains = Gains {
                 n_dev: g.n_dev,
                 sensors: g.sensors,
@@ -270,7 +272,7 @@ impl DesignFile {
     }
 }
 
-type Key = (usize, [u32; N], [bool; N], [u64; 6]);
+type Key = (usize, [u32; N], [bool; N], Vec<u64>);
 
 /// The default building's design models (by `n_modes`) and gains (by parameter set).
 struct DefaultCache {
@@ -307,13 +309,19 @@ pub fn default_gains(
         *n_dev,
         *sensors,
         [
-            w.q_accel.to_bits(),
-            w.r_force.to_bits(),
-            w.gamma_g.to_bits(),
-            w.q_drift.to_bits(),
-            w.q_velocity.to_bits(),
-            dt.to_bits(),
-        ],
+            w.q_accel,
+            w.r_force,
+            w.gamma_g,
+            w.q_drift,
+            w.q_velocity,
+            w.ground_noise,
+            dt,
+        ]
+        .iter()
+        .chain(&w.accel_profile)
+        .chain(&w.drift_profile)
+        .map(|x| x.to_bits())
+        .collect(),
     );
     if let Some(g) = with_cache(|c| c.gains.get(&key).cloned())? {
         return Ok(g);

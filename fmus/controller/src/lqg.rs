@@ -13,7 +13,9 @@
 //! (`q_velocity` I₂₀, [s²/m²]), `C_d = [TΦ, 0]`, `C_v = [0, TΦ]` with T the drift operator
 //! (`d_i = x_i − x_{i−1}`, `x_0 = 0`); neither has a force feedthrough, so they add
 //! `q_d C_dᵀC_d + q_v C_vᵀC_v` to `C_eᵀQC_e` and nothing to `Ñ`, `R̃`. With both 0 (the
-//! thesis) the design is the acceleration-only one.
+//! thesis) the design is the acceleration-only one. Per-floor and per-storey multipliers
+//! (`accel_profile`, `drift_profile`, default all 1) turn `q I₂₀`, `q_d I₂₀`, `q_v I₂₀` into
+//! `q diag(p_a)`, `q_d Tᵀdiag(p_d)T`, `q_v Tᵀdiag(p_d)T` (in modal form as above).
 //!
 //! **Kalman estimator** (eq. 4.34–4.40): ẍ_g white with intensity γ_g (relative to a unit
 //! measurement-noise intensity), measurement `y = C_m x + D_m f + F_m ẍ_g + v`:
@@ -23,6 +25,14 @@
 //! ĀS + SĀᵀ − S C_mᵀR̃_e⁻¹C_m S + γ_g E Eᵀ − N_e R̃_e⁻¹N_eᵀ = 0,  L = (S C_mᵀ + N_e) R̃_e⁻¹
 //! dx̂/dt = A x̂ + B_f f + L (y − C_m x̂ − D_m f)
 //! ```
+//!
+//! **Ground measurement** (`ground_noise` ρ_g > 0; 0, the default, is the thesis' filter):
+//! the measurement gets one more row, a ground accelerometer `y_g = ẍ_g + v_g` (`C = 0`,
+//! `D = 0`, `F = 1`) whose noise intensity is ρ_g times a floor accelerometer's, so the
+//! unit measurement-noise intensity above becomes `V = diag(1, …, 1, ρ_g)`: `R̃_e = V +
+//! γ_g F_mF_mᵀ`, the rest unchanged. Its cross-correlation with the process noise
+//! (`N_e = γ_g E F_mᵀ`) is what lets the filter take the ground pulse into its estimate as
+//! it arrives instead of inferring it from the floor accelerations.
 //!
 //! **Discretisation** at the control period T (zero-order hold of y and f, [`crate::linalg::zoh`]):
 //! `x̂_{k+1} = Φ x̂_k + Γ_y y_k + Γ_f f_k` with `Φ = e^{(A − LC_m)T}` and `[Γ_y, Γ_f]` from
@@ -56,6 +66,23 @@ pub struct Weights {
     /// Weight on each storey drift velocity [s²/m²].
     #[serde(default)]
     pub q_velocity: f64,
+    /// Multiplier of `q_accel` on floor i (index i − 1); all 1: the same weight on every
+    /// floor.
+    #[serde(default = "ones")]
+    pub accel_profile: [f64; N],
+    /// Multiplier of `q_drift` and `q_velocity` on storey i (index i − 1); all 1: the same
+    /// weight on every storey.
+    #[serde(default = "ones")]
+    pub drift_profile: [f64; N],
+    /// Measurement-noise intensity of a ground accelerometer relative to a floor
+    /// accelerometer's; 0: ẍ_g is not measured (the estimator sees it as process noise only),
+    /// > 0: the estimator also measures ẍ_g (module docs, "ground measurement").
+    #[serde(default)]
+    pub ground_noise: f64,
+}
+
+fn ones() -> [f64; N] {
+    [1.0; N]
 }
 
 impl Weights {
@@ -67,6 +94,9 @@ impl Weights {
         gamma_g: 25.0,
         q_drift: 0.0,
         q_velocity: 0.0,
+        accel_profile: [1.0; N],
+        drift_profile: [1.0; N],
+        ground_noise: 0.0,
     };
 
     /// The default: candidate 24 of the weight study (`cosim lqg-weights`,
@@ -78,7 +108,16 @@ impl Weights {
         gamma_g: 25.0,
         q_drift: 2e13,
         q_velocity: 0.0,
+        accel_profile: [1.0; N],
+        drift_profile: [1.0; N],
+        ground_noise: 0.0,
     };
+
+    /// Whether the estimator measures the ground acceleration (one more measurement, after
+    /// the floor accelerometers).
+    pub fn ground_measured(&self) -> bool {
+        self.ground_noise > 0.0
+    }
 }
 
 impl Default for Weights {
@@ -116,6 +155,25 @@ pub struct Lqg {
     pub estimator_abscissa: f64,
 }
 
+/// The measured outputs `(C_m, D_m, F_m)`: the floor accelerations on the mask and, with
+/// `ground`, the ground acceleration as the last row (`C = 0`, `D = 0`, `F = 1`).
+pub fn measurement(
+    dm: &DesignModel,
+    mask: &[bool; N],
+    ground: bool,
+) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    let mut cm = DesignModel::rows(&dm.ce, mask);
+    let mut dmf = DesignModel::rows(&dm.def, mask);
+    let mut fm = DesignModel::rows(&dm.fe, mask);
+    if ground {
+        let p = cm.nrows();
+        cm = cm.insert_row(p, 0.0);
+        dmf = dmf.insert_row(p, 0.0);
+        fm = fm.insert_row(p, 1.0);
+    }
+    (cm, dmf, fm)
+}
+
 /// Design the LQG for a layout (device counts per storey), a sensor mask and weights.
 pub fn design(
     dm: &DesignModel,
@@ -131,13 +189,18 @@ pub fn design(
         return Err("the sensor mask selects no floor".into());
     }
     let q = [w.q_accel, w.q_drift, w.q_velocity];
+    let profile_ok = |p: &[f64; N]| p.iter().all(|x| x.is_finite() && *x >= 0.0);
     let valid = w.r_force > 0.0
         && w.gamma_g > 0.0
         && q.iter().all(|q| q.is_finite() && *q >= 0.0)
-        && q.iter().any(|&q| q > 0.0);
+        && q.iter().any(|&q| q > 0.0)
+        && profile_ok(&w.accel_profile)
+        && profile_ok(&w.drift_profile)
+        && w.ground_noise.is_finite()
+        && w.ground_noise >= 0.0;
     if !valid {
         return Err(format!(
-            "weights: r and gamma must be > 0, the q's >= 0 and one of them > 0: {w:?}"
+            "weights: r and gamma must be > 0, the q's, profiles and ground noise >= 0 and one q > 0: {w:?}"
         ));
     }
     if !(dt.is_finite() && dt > 0.0) {
@@ -147,7 +210,10 @@ pub fn design(
     let m = kf.ncols();
     let b = &dm.bf * &kf;
     let de = &dm.def * &kf;
-    let q = DMatrix::identity(N, N) * w.q_accel;
+    let q = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+        N,
+        w.accel_profile.iter().map(|p| p * w.q_accel),
+    ));
     let r = DMatrix::identity(m, m) * w.r_force;
     let nt = dm.ce.transpose() * &q * &de;
     let rt = &r + de.transpose() * &q * &de;
@@ -157,7 +223,8 @@ pub fn design(
     if w.q_drift > 0.0 || w.q_velocity > 0.0 {
         let r = dm.omega.len();
         let td = drift_operator() * &dm.phi;
-        let tdt = td.transpose() * &td;
+        let prof = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&w.drift_profile));
+        let tdt = td.transpose() * prof * &td;
         let mut add = DMatrix::zeros(2 * r, 2 * r);
         add.view_mut((0, 0), (r, r)).copy_from(&(&tdt * w.q_drift));
         add.view_mut((r, r), (r, r))
@@ -168,12 +235,14 @@ pub fn design(
     let regulator = care(&at, &g, &qt).ok_or("regulator CARE failed")?;
     let k = &rti * (nt.transpose() + b.transpose() * &regulator.x);
     // Estimator.
-    let cm = DesignModel::rows(&dm.ce, mask);
-    let dmf = DesignModel::rows(&dm.def, mask);
-    let fm = DesignModel::rows(&dm.fe, mask);
+    let (cm, dmf, fm) = measurement(dm, mask, w.ground_measured());
     let p = cm.nrows();
     let gg = w.gamma_g;
-    let re = DMatrix::identity(p, p) + &fm * fm.transpose() * gg;
+    let mut noise = DMatrix::identity(p, p);
+    if w.ground_measured() {
+        noise[(p - 1, p - 1)] = w.ground_noise;
+    }
+    let re = noise + &fm * fm.transpose() * gg;
     let rei = re.clone().try_inverse().ok_or("R̃_e is singular")?;
     let ne = &dm.e * fm.transpose() * gg;
     let abar = &dm.a - &ne * &rei * &cm;

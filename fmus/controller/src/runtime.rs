@@ -10,7 +10,8 @@
 //! prediction for that instant (see [`crate::lqg`]).
 //!
 //! ## Per sample
-//! 1. measured accelerations `y` on the mask ([`crate::sensors`]);
+//! 1. measured accelerations `y` on the mask ([`crate::sensors`]), and the measured ground
+//!    acceleration `ag` last when the design measures it ([`crate::Weights::ground_noise`]);
 //! 2. `x̂ ← Φx̂ + Γ_y y + Γ_f f` with f the storey forces: the measured `f_meas`
 //!    (`estimator_force` = 0, default), or the desired forces in effect (= 1, thesis 4.34);
 //!    for `active` always the applied `f_act`;
@@ -248,6 +249,10 @@ impl Controller {
                 w.y[p] = m;
                 p += 1;
             }
+        }
+        if g.weights.ground_measured() {
+            // the ground accelerometer: the same sensor model, after the floors' draws
+            w.y[p] = self.cfg.sensor.measure(inp.ag, &mut self.rng);
         }
         let f_used = if self.cfg.law == Law::Active {
             &self.out.f_act

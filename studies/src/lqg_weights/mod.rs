@@ -16,6 +16,7 @@
 //! laws (COC, MCOC, MaxMin, …: the same primary controller) run with the first candidate
 //! (put the old design first) and the chosen one.
 
+mod profile;
 mod report;
 
 pub use report::{write, Files};
@@ -27,6 +28,8 @@ use crate::reference::control::Design;
 use crate::reference::{run_case, Settings};
 use controller::{Weights, N};
 use std::path::PathBuf;
+
+pub use profile::Profile;
 
 /// A named set of accelerometer floors.
 #[derive(Debug, Clone, PartialEq)]
@@ -83,6 +86,13 @@ pub struct Grid {
     pub modes: Vec<usize>,
     /// Accelerometer floors.
     pub sensors: Vec<SensorSet>,
+    /// Multipliers of q on the floors.
+    pub accel_profile: Vec<Profile>,
+    /// Multipliers of q_d (and q_v) on the storeys.
+    pub drift_profile: Vec<Profile>,
+    /// Ground accelerometer noise intensities relative to a floor accelerometer's (0: ẍ_g not
+    /// measured).
+    pub ground_noise: Vec<f64>,
 }
 
 /// One candidate design.
@@ -94,34 +104,50 @@ pub struct Candidate {
     pub design: Design,
     /// Name of its sensor set.
     pub sensors: String,
+    /// Name of its acceleration profile.
+    pub accel_profile: String,
+    /// Name of its drift profile.
+    pub drift_profile: String,
 }
 
 impl Grid {
-    /// The candidates in grid order (sensor sets outermost, q_accel innermost).
+    /// The candidates in grid order (ground noise, drift profiles, acceleration profiles,
+    /// sensor sets outermost, q_accel innermost).
     pub fn candidates(&self) -> Vec<Candidate> {
         let mut out = Vec::new();
-        for s in &self.sensors {
-            for &n_modes in &self.modes {
-                for &gamma_g in &self.gamma_g {
-                    for &r_force in &self.r_force {
-                        for &q_velocity in &self.q_velocity {
-                            for &q_drift in &self.q_drift {
-                                for &q_accel in &self.q_accel {
-                                    out.push(Candidate {
-                                        index: out.len(),
-                                        design: Design {
-                                            weights: Weights {
-                                                q_accel,
-                                                r_force,
-                                                gamma_g,
-                                                q_drift,
-                                                q_velocity,
-                                            },
-                                            n_modes,
-                                            sensors: s.mask,
-                                        },
-                                        sensors: s.name.clone(),
-                                    });
+        for &ground_noise in &self.ground_noise {
+            for dp in &self.drift_profile {
+                for ap in &self.accel_profile {
+                    for s in &self.sensors {
+                        for &n_modes in &self.modes {
+                            for &gamma_g in &self.gamma_g {
+                                for &r_force in &self.r_force {
+                                    for &q_velocity in &self.q_velocity {
+                                        for &q_drift in &self.q_drift {
+                                            for &q_accel in &self.q_accel {
+                                                out.push(Candidate {
+                                                    index: out.len(),
+                                                    design: Design {
+                                                        weights: Weights {
+                                                            q_accel,
+                                                            r_force,
+                                                            gamma_g,
+                                                            q_drift,
+                                                            q_velocity,
+                                                            accel_profile: ap.values,
+                                                            drift_profile: dp.values,
+                                                            ground_noise,
+                                                        },
+                                                        n_modes,
+                                                        sensors: s.mask,
+                                                    },
+                                                    sensors: s.name.clone(),
+                                                    accel_profile: ap.name.clone(),
+                                                    drift_profile: dp.name.clone(),
+                                                });
+                                            }
+                                        }
+                                    }
                                 }
                             }
                         }
@@ -308,13 +334,24 @@ pub fn run(
     })
 }
 
-/// `q=… qd=… qv=… r=… γ=… modes=… sensors=…`.
+/// `q=… qd=… qv=… r=… γ=… modes=… sensors=…`, then the profiles and the ground noise
+/// when not the defaults.
 pub fn label(c: &Candidate) -> String {
     let w = &c.design.weights;
-    format!(
+    let mut s = format!(
         "q={:e} qd={:e} qv={:e} r={} gamma={} modes={} sensors={}",
         w.q_accel, w.q_drift, w.q_velocity, w.r_force, w.gamma_g, c.design.n_modes, c.sensors
-    )
+    );
+    if c.accel_profile != "flat" {
+        s += &format!(" accel-profile={}", c.accel_profile);
+    }
+    if c.drift_profile != "flat" {
+        s += &format!(" drift-profile={}", c.drift_profile);
+    }
+    if w.ground_noise > 0.0 {
+        s += &format!(" ground-noise={}", w.ground_noise);
+    }
+    s
 }
 
 /// The default output folder of the study.

@@ -5,7 +5,7 @@
 use super::number_list;
 use clap::Args;
 use cosim_studies::benchmark::{self as bm, sources, systems};
-use cosim_studies::lqg_weights::{self as lw, Grid, Inputs, SensorSet};
+use cosim_studies::lqg_weights::{self as lw, Grid, Inputs, Profile, SensorSet};
 use cosim_studies::reference::Settings;
 use std::path::PathBuf;
 
@@ -43,6 +43,17 @@ pub struct LqgWeightsArgs {
     /// or floors joined by '-'.
     #[arg(long, default_value = "even")]
     pub sensors: String,
+    /// Multipliers of q over the floors, comma-separated profiles: flat, or segments A-BxF
+    /// joined by '/' (floors A…B times F, the others 1), e.g. 1-3x4/20x0.5.
+    #[arg(long = "accel-profile", default_value = "flat")]
+    pub accel_profile: String,
+    /// Multipliers of q-drift and q-velocity over the storeys, profiles as --accel-profile.
+    #[arg(long = "drift-profile", default_value = "flat")]
+    pub drift_profile: String,
+    /// Ground accelerometer noise intensities relative to a floor accelerometer's,
+    /// comma-separated; 0: the estimator does not measure the ground acceleration.
+    #[arg(long = "ground-noise", default_value = "0")]
+    pub ground_noise: String,
     /// Semi-active laws run with the first and the chosen design, comma-separated
     /// (coc, mcoc, maxmin, …); empty: none.
     #[arg(long, default_value = "")]
@@ -76,6 +87,17 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
             .split(',')
             .map(|s| SensorSet::parse(s.trim()))
             .collect::<Result<_, _>>()?,
+        accel_profile: a
+            .accel_profile
+            .split(',')
+            .map(|s| Profile::parse(s.trim()))
+            .collect::<Result<_, _>>()?,
+        drift_profile: a
+            .drift_profile
+            .split(',')
+            .map(|s| Profile::parse(s.trim()))
+            .collect::<Result<_, _>>()?,
+        ground_noise: number_list(&a.ground_noise, "ground-noise")?,
     };
     let laws = a
         .laws
