@@ -105,39 +105,29 @@ impl Tracker {
     /// limits only (a first-order error that does not vanish with the number of jumps:
     /// one jump per control step).
     pub fn jump(&mut self, before: &FloorResponse, after: &FloorResponse, dt_next: f64) {
+        // the displacements do not jump, so the drift sums need no correction
+        self.take_peaks(after);
         let w = 0.5 * dt_next;
-        for i in 0..N_FLOORS {
-            let h = storey_i_height(i + 1);
-            let (d0, d1) = (before.d[i] / h, after.d[i] / h);
-            self.drift_envelope[i] = self.drift_envelope[i].max(d1.abs());
-            self.accel_envelope[i] = self.accel_envelope[i].max(after.a[i].abs());
-            self.sum_drift2[i] += w * (d1 * d1 - d0 * d0);
-            self.sum_accel2[i] += w * (after.a[i] * after.a[i] - before.a[i] * before.a[i]);
-            self.peak_disp = self.peak_disp.max(after.x[i].abs());
-            self.peak_vel = self.peak_vel.max(after.v[i].abs());
+        for (s, (a1, a0)) in self
+            .sum_accel2
+            .iter_mut()
+            .zip(after.a.iter().zip(&before.a))
+        {
+            *s += w * (a1 * a1 - a0 * a0);
         }
-        self.peak_drift_ratio = self.drift_envelope.iter().fold(0.0, |m, &x| m.max(x));
-        self.peak_accel = self.accel_envelope.iter().fold(0.0, |m, &x| m.max(x));
-        self.peak_base_shear = self.peak_base_shear.max(after.base_shear.abs());
-        self.sum_shear2 +=
-            w * (after.base_shear * after.base_shear - before.base_shear * before.base_shear);
+        let (v1, v0) = (after.base_shear, before.base_shear);
+        self.sum_shear2 += w * (v1 * v1 - v0 * v0);
     }
 
     /// Account for the step just taken (of length `dt`) with its end-of-step response.
     pub fn update(&mut self, sim: &Simulator, r: &FloorResponse, dt: f64) {
         self.duration += dt;
+        self.take_peaks(r);
         for i in 0..N_FLOORS {
             let dr = r.d[i] / storey_i_height(i + 1);
-            self.drift_envelope[i] = self.drift_envelope[i].max(dr.abs());
-            self.accel_envelope[i] = self.accel_envelope[i].max(r.a[i].abs());
             self.sum_drift2[i] += dr * dr * dt;
             self.sum_accel2[i] += r.a[i] * r.a[i] * dt;
-            self.peak_disp = self.peak_disp.max(r.x[i].abs());
-            self.peak_vel = self.peak_vel.max(r.v[i].abs());
         }
-        self.peak_drift_ratio = self.drift_envelope.iter().fold(0.0, |m, &x| m.max(x));
-        self.peak_accel = self.accel_envelope.iter().fold(0.0, |m, &x| m.max(x));
-        self.peak_base_shear = self.peak_base_shear.max(r.base_shear.abs());
         self.sum_shear2 += r.base_shear * r.base_shear * dt;
         for (k, (e, s)) in sim.frame.elements.iter().zip(&sim.elements).enumerate() {
             for a in 0..2 {
@@ -146,6 +136,20 @@ impl Tracker {
                 self.hinge_sum2[k][a] += mu * mu * dt;
             }
         }
+    }
+
+    /// The running peaks and envelopes with the response `r`.
+    fn take_peaks(&mut self, r: &FloorResponse) {
+        for i in 0..N_FLOORS {
+            let dr = r.d[i] / storey_i_height(i + 1);
+            self.drift_envelope[i] = self.drift_envelope[i].max(dr.abs());
+            self.accel_envelope[i] = self.accel_envelope[i].max(r.a[i].abs());
+            self.peak_disp = self.peak_disp.max(r.x[i].abs());
+            self.peak_vel = self.peak_vel.max(r.v[i].abs());
+        }
+        self.peak_drift_ratio = self.drift_envelope.iter().fold(0.0, |m, &x| m.max(x));
+        self.peak_accel = self.accel_envelope.iter().fold(0.0, |m, &x| m.max(x));
+        self.peak_base_shear = self.peak_base_shear.max(r.base_shear.abs());
     }
 
     fn rms(sum: f64, t: f64) -> f64 {

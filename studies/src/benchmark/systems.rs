@@ -274,15 +274,12 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
 pub fn building_force_jumps(s: &SystemSpec) -> bool {
     s.find("bldg").is_some_and(|c| {
         c.params.iter().any(|(n, v)| {
+            // read as the master sets a Boolean start value from text
             n == "force_jumps"
-                && match v {
-                    Value::Boolean(b) => *b,
-                    Value::Text(t) | Value::String(t) => {
-                        matches!(t.trim(), "true" | "1")
-                    }
-                    Value::Integer(i) => *i != 0,
-                    Value::Real(x) => *x != 0.0,
-                }
+                && matches!(
+                    v.to_text().trim().to_ascii_lowercase().as_str(),
+                    "true" | "1"
+                )
         })
     })
 }

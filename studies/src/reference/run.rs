@@ -182,9 +182,6 @@ pub fn run_observed(
     };
     let t0 = Instant::now();
     let mut applied = [0.0; N_FLOORS];
-    let (mut jump_peak, mut jump_shear) = ([0.0f64; N_FLOORS], 0.0f64);
-    // the trapezoidal weights of the right limits at the jumps (`building::Tracker::jump`)
-    let (mut jump_sq, mut jump_sq_shear) = ([0.0f64; N_FLOORS], 0.0f64);
     let trace_now = |c: &Option<controller::Controller>| {
         c.as_ref().map(|c| {
             let o = c.outputs();
@@ -213,17 +210,8 @@ pub fn run_observed(
                     .map_err(|e| format!("actuator forces at t = {:.4} s: {e}", plant.sim.time))?;
                 plant.forces = applied;
                 // the right limits at t_k count for the peaks (J2, J3) and, with the
-                // trapezoidal weight h/2 against the left limits', for the RMS (J5, J6)
-                let r = FloorResponse::of(&plant.sim);
-                let before = &plant.response;
-                for i in 0..N_FLOORS {
-                    jump_peak[i] = jump_peak[i].max(r.a[i].abs());
-                    jump_sq[i] += 0.5 * s.h * (r.a[i] * r.a[i] - before.a[i] * before.a[i]);
-                }
-                jump_shear = jump_shear.max(r.base_shear.abs());
-                jump_sq_shear += 0.5
-                    * s.h
-                    * (r.base_shear * r.base_shear - before.base_shear * before.base_shear);
+                // trapezoidal weight, for the RMS (J5, J6), as in the building FMU
+                tracker.jump(&plant.response, &FloorResponse::of(&plant.sim), s.h);
             }
         }
         if n == 0 {
@@ -300,27 +288,18 @@ pub fn run_observed(
         accel: signals
             .accel
             .iter()
-            .zip(&jump_peak)
+            .zip(&tracker.accel_envelope)
             .map(|(a, j)| ev::peak(a).max(*j))
             .collect(),
     };
     let mut responses = signals.responses(&ev::STOREY_HEIGHTS)?;
-    responses.peak_accel = responses
-        .peak_accel
-        .max(jump_peak.iter().fold(0.0, |m, &x| m.max(x)));
-    responses.peak_base_shear = responses.peak_base_shear.max(jump_shear);
+    // the tracker's peaks hold the step ends (the samples) and the right limits at jumps
+    responses.peak_accel = responses.peak_accel.max(tracker.peak_accel);
+    responses.peak_base_shear = responses.peak_base_shear.max(tracker.peak_base_shear);
     if active {
-        let rms = |q: &[f64], extra: f64| {
-            let sum = q.iter().skip(1).map(|x| x * x).sum::<f64>() * s.h + extra;
-            (sum.max(0.0) / stop).sqrt()
-        };
-        responses.rms_accel = signals
-            .accel
-            .iter()
-            .zip(&jump_sq)
-            .map(|(a, &j)| rms(a, j))
-            .fold(0.0, f64::max);
-        responses.rms_base_shear = rms(&signals.base_shear, jump_sq_shear);
+        // the samples are left limits at the jumps: the tracker's sums weigh the right ones
+        responses.rms_accel = tracker.rms_accel();
+        responses.rms_base_shear = tracker.rms_base_shear();
     }
     let accel = signals.accel;
     let result = CaseResult {
