@@ -119,34 +119,7 @@ fn a_stuck_clipped_or_nan_floor_sensor_is_excluded_and_raises_no_alarm() {
         assert_eq!(score(&truth(&r), &a), Outcome::Quiet);
         // not identified while the restarted identifier settles (20 s), then again on the
         // nine sound floors: f2 identified, near its elastic value
-        let settle: Vec<_> = r
-            .rows
-            .iter()
-            .filter(|x| x.t > t + 0.2 && x.t < t + 19.8)
-            .collect();
-        assert!(
-            !settle.is_empty() && settle.iter().all(|x| x.est[1].is_nan()),
-            "{kind:?}"
-        );
-        let late: Vec<f64> = r
-            .rows
-            .iter()
-            .filter(|x| x.t > t + 25.0)
-            .map(|x| x.est[1])
-            .collect();
-        let ok: Vec<f64> = late.iter().copied().filter(|f| f.is_finite()).collect();
-        assert!(
-            late.len() > 50 && ok.len() as f64 > 0.8 * late.len() as f64,
-            "{kind:?}: f2 identified at {} of {} late rows",
-            ok.len(),
-            late.len()
-        );
-        let mean = ok.iter().sum::<f64>() / ok.len() as f64;
-        assert!(
-            (mean / r.elastic[1] - 1.0).abs() < 0.03,
-            "{kind:?}: late mean f2 {mean} vs {}",
-            r.elastic[1]
-        );
+        resettles_then_identifies_f2(&r, t, t + 25.0, &format!("{kind:?}"));
     }
 }
 
@@ -175,34 +148,7 @@ fn a_recovered_sensor_is_readmitted_after_the_window() {
         );
         let a = replay(&r, &cfg).unwrap();
         assert!(a.ready && !a.alarm, "{kind:?}: {a:?}");
-        let resettling: Vec<_> = r
-            .rows
-            .iter()
-            .filter(|x| x.t > t_in + 0.2 && x.t < t_in + 19.8)
-            .collect();
-        assert!(
-            !resettling.is_empty() && resettling.iter().all(|x| x.est[1].is_nan()),
-            "{kind:?}"
-        );
-        let late: Vec<f64> = r
-            .rows
-            .iter()
-            .filter(|x| x.t > t_in + 20.2)
-            .map(|x| x.est[1])
-            .collect();
-        let ok: Vec<f64> = late.iter().copied().filter(|f| f.is_finite()).collect();
-        assert!(
-            late.len() > 50 && ok.len() as f64 > 0.8 * late.len() as f64,
-            "{kind:?}: f2 identified at {} of {} late rows",
-            ok.len(),
-            late.len()
-        );
-        let mean = ok.iter().sum::<f64>() / ok.len() as f64;
-        assert!(
-            (mean / r.elastic[1] - 1.0).abs() < 0.03,
-            "{kind:?}: late mean f2 {mean} vs {}",
-            r.elastic[1]
-        );
+        resettles_then_identifies_f2(&r, t_in, t_in + 20.2, &format!("{kind:?}"));
         let never = record_run_readmit("elcentro_1940_ns.txt", 1.0, Some(fault), true, 0.0);
         assert_eq!((never.excluded.len(), never.readmitted.len()), (1, 0));
     }
@@ -228,4 +174,38 @@ fn a_recovered_sensor_is_readmitted_after_the_window() {
     }
     let a = replay(&r, &cfg).unwrap();
     assert!(a.ready && !a.alarm, "clipped, readmitted: {a:?}");
+}
+
+/// After a restart of the identifier at `restart` (an exclusion or a readmission): f2 not
+/// identified while it resettles (20 s), then identified in most rows after `late_from`,
+/// their mean within 3 % of the elastic value.
+fn resettles_then_identifies_f2(r: &Run, restart: f64, late_from: f64, what: &str) {
+    let settle: Vec<_> = r
+        .rows
+        .iter()
+        .filter(|x| x.t > restart + 0.2 && x.t < restart + 19.8)
+        .collect();
+    assert!(
+        !settle.is_empty() && settle.iter().all(|x| x.est[1].is_nan()),
+        "{what}"
+    );
+    let late: Vec<f64> = r
+        .rows
+        .iter()
+        .filter(|x| x.t > late_from)
+        .map(|x| x.est[1])
+        .collect();
+    let ok: Vec<f64> = late.iter().copied().filter(|f| f.is_finite()).collect();
+    assert!(
+        late.len() > 50 && ok.len() as f64 > 0.8 * late.len() as f64,
+        "{what}: f2 identified at {} of {} late rows",
+        ok.len(),
+        late.len()
+    );
+    let mean = ok.iter().sum::<f64>() / ok.len() as f64;
+    assert!(
+        (mean / r.elastic[1] - 1.0).abs() < 0.03,
+        "{what}: late mean f2 {mean} vs {}",
+        r.elastic[1]
+    );
 }
