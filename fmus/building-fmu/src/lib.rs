@@ -35,7 +35,7 @@ use variables as vr;
 const N_REAL_PARAMS: usize = (vr::GRAVITY - vr::DAMPING_RATIO + 1) as usize;
 
 /// The running model after initialization.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
 struct Running {
     sim: Simulator,
     tracker: Tracker,
@@ -44,6 +44,13 @@ struct Running {
     #[serde(skip)]
     truth: TruthCache,
 }
+
+building::clone_by_fields!(Running {
+    sim,
+    tracker,
+    response,
+    truth,
+});
 
 /// The monitoring truth of the current step (filled on the first read) and of the last
 /// evaluation (by its active set).
@@ -127,7 +134,7 @@ fn memoised<K: std::hash::Hash + Eq, V: Clone>(
 }
 
 /// The FMU's model.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
 pub struct BuildingFmu {
     reals: [f64; N_REAL_PARAMS],
     damping_modes: (i32, i32),
@@ -139,6 +146,16 @@ pub struct BuildingFmu {
     forces: [f64; 20],
     running: Option<Box<Running>>,
 }
+
+building::clone_by_fields!(BuildingFmu {
+    reals,
+    damping_modes,
+    p_delta,
+    force_jumps,
+    ag,
+    forces,
+    running,
+});
 
 /// Rayleigh coefficients by the parameters that determine them (modes are the costly part
 /// of initialization; instances with the same parameters share them).

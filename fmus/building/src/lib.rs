@@ -33,6 +33,7 @@ pub mod monitor_truth;
 pub mod newmark;
 pub mod pushover;
 pub mod response;
+pub mod reuse_clone;
 pub mod sections;
 
 pub use frame::{Frame, LinearModel, Params};

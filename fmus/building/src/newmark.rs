@@ -130,7 +130,7 @@ pub struct ElementState {
 }
 
 /// The time-stepping simulator of a [`Frame`].
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
 pub struct Simulator {
     /// The frame (read-only; shared by copies of the simulator).
     pub frame: Arc<Frame>,
@@ -187,6 +187,47 @@ pub struct Simulator {
     s_p: Vec<f64>,
     cv: Vec<f64>,
 }
+
+crate::clone_by_fields!(Simulator {
+    frame,
+    settings,
+    rayleigh,
+    c,
+    c_rows,
+    kg_rows,
+    base,
+    initial_factor,
+    tangent_factor,
+    use_tangent,
+    scheme,
+    time,
+    u,
+    v,
+    a,
+    ag,
+    forces,
+    elements,
+    energies,
+    hinge_work,
+    stats,
+    kernels,
+    f_int,
+    p_ground,
+    p_dev,
+    p_ground_next,
+    p_dev_next,
+    trial,
+    s_du,
+    s_r,
+    s_v,
+    s_a,
+    s_f,
+    s_tmp,
+    s_cv,
+    s_u1,
+    s_p,
+    cv,
+});
 
 impl Simulator {
     /// A simulator at rest; the Rayleigh coefficients come from the frame's modes.

@@ -54,7 +54,7 @@ pub fn storey_i_height(i: usize) -> f64 {
 }
 
 /// Running peaks and norms.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
 pub struct Tracker {
     pub duration: f64,
     pub peak_drift_ratio: f64,
@@ -71,6 +71,22 @@ pub struct Tracker {
     hinge_peak: Vec<[f64; 2]>,
     hinge_sum2: Vec<[f64; 2]>,
 }
+
+crate::clone_by_fields!(Tracker {
+    duration,
+    peak_drift_ratio,
+    peak_accel,
+    peak_base_shear,
+    peak_disp,
+    peak_vel,
+    drift_envelope,
+    accel_envelope,
+    sum_drift2,
+    sum_accel2,
+    sum_shear2,
+    hinge_peak,
+    hinge_sum2,
+});
 
 impl Tracker {
     pub fn new(n_elements: usize) -> Self {

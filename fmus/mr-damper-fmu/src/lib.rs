@@ -20,6 +20,7 @@ use fmi2_export::{
     VariableSpec,
 };
 use mr_damper::{Inputs, ModelKind, MrDamper, Outputs, Params};
+use std::cell::Cell;
 use variables as vr;
 
 const N_REAL_PARAMS: usize = (vr::TOLERANCE - vr::V_MAX + 1) as usize;
@@ -34,7 +35,11 @@ pub struct MrDamperFmu {
     n_devices: i32,
     inputs: Inputs,
     damper: Option<MrDamper>,
-    outputs: Outputs,
+    /// The outputs at the current state and inputs, computed at the first read after a
+    /// change (a master sets the three inputs one by one and reads the force once): not
+    /// part of the state, since it is a function of it.
+    #[serde(skip)]
+    outputs: Cell<Option<Outputs>>,
 }
 
 impl MrDamperFmu {
@@ -81,9 +86,20 @@ impl MrDamperFmu {
         }
     }
 
+    /// Forget the cached outputs (the state or an input changed).
     fn refresh(&mut self) {
-        if let Some(d) = &self.damper {
-            self.outputs = d.outputs(&self.inputs);
+        self.outputs.set(None);
+    }
+
+    /// The outputs of the built damper at the current state and inputs, cached.
+    fn built_outputs(&self, d: &MrDamper) -> Outputs {
+        match self.outputs.get() {
+            Some(o) => o,
+            None => {
+                let o = d.outputs(&self.inputs);
+                self.outputs.set(Some(o));
+                o
+            }
         }
     }
 
@@ -140,7 +156,7 @@ impl Fmi2Model for MrDamperFmu {
             n_devices,
             inputs: Inputs::default(),
             damper: None,
-            outputs: Outputs::default(),
+            outputs: Cell::new(None),
         })
     }
 
@@ -163,10 +179,9 @@ impl Fmi2Model for MrDamperFmu {
 
     fn get_real(&self, vr: ValueRef) -> ModelResult<f64> {
         let out = |f: fn(&Outputs) -> f64| -> ModelResult<f64> {
-            if self.damper.is_some() {
-                Ok(f(&self.outputs))
-            } else {
-                Ok(f(&self.current_outputs()?))
+            match &self.damper {
+                Some(d) => Ok(f(&self.built_outputs(d))),
+                None => Ok(f(&self.current_outputs()?)),
             }
         };
         match vr {
