@@ -3,7 +3,8 @@
 //! The variable table is in [`variables`]; the contract is `model-descriptions/controller.xml`.
 //! Parameters are read at `fmi2ExitInitializationMode`: the gains come from the `design` file
 //! (its own gains when layout, sensors, weights and `dt_control` match the parameters, else
-//! recomputed from its design model) or, with `design` empty, from the default building's
+//! recomputed from its design model; the weight profiles and the ground accelerometer's noise,
+//! which have no parameter, are the file's) or, with `design` empty, from the default building's
 //! design model with `n_modes` modes (computed once per load of the library and parameter set,
 //! and freed when the library is unloaded). TSKInv (law 5) reads the
 //! inverse TSK model `tsk_inverse` (default `tskinv-inverse.json`, shipped in the resources
@@ -116,7 +117,10 @@ impl ControllerFmu {
             default_gains(n_modes, &n_dev, &self.sensor, &w, dt)
         } else {
             DesignFile::read(&self.resolve(&self.design))
-                .and_then(|f| f.gains_for(&n_dev, &self.sensor, &w, dt))
+                .and_then(|f| {
+                    let w = f.weights_with_file_options(&w);
+                    f.gains_for(&n_dev, &self.sensor, &w, dt)
+                })
                 .map(Arc::new)
         }
         .map_err(|e| err(format!("controller design: {e}")))?;

@@ -136,6 +136,74 @@ fn a_design_file_sets_the_gains_and_tskinv_without_its_model_is_refused() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+/// A design file made with weight profiles and a ground accelerometer (weights that have no
+/// FMU parameter) is used as it is by an FMU whose scalar weights match: the FMU gives the
+/// samples of the crate's controller with the file's gains, not those of a flat design.
+#[test]
+fn a_design_file_keeps_its_weight_profiles_and_ground_accelerometer() {
+    let dm = controller::DesignModel::new(&building::Params::default(), 4).unwrap();
+    let mut accel_profile = [1.0; 20];
+    accel_profile[..3].copy_from_slice(&[4.0; 3]);
+    let mut drift_profile = [1.0; 20];
+    drift_profile[..5].copy_from_slice(&[2.0; 5]);
+    let w = Weights {
+        accel_profile,
+        drift_profile,
+        ground_noise: 0.5,
+        ..Weights::default()
+    };
+    let g = compute_gains(&dm, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &w, 0.005).unwrap();
+    let flat = compute_gains(
+        &dm,
+        &DEFAULT_LAYOUT,
+        &DEFAULT_SENSORS,
+        &Weights::default(),
+        0.005,
+    )
+    .unwrap();
+    assert_ne!(g.k, flat.k);
+    let dir = std::env::temp_dir().join(format!("controller-fmu-prof-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("profiles.json");
+    DesignFile::new(&dm, &building::Params::default(), Some(&g))
+        .write(&path)
+        .unwrap();
+    let run = |gains: controller::Gains| {
+        let mut f = fmu();
+        f.set_string(vr::DESIGN, path.to_str().unwrap()).unwrap();
+        f.set_integer(vr::LAW, Law::Active as i32).unwrap();
+        f.exit_initialization().unwrap();
+        let mut c = Controller::new(
+            Config {
+                law: Law::Active,
+                ..Config::default()
+            },
+            gains.into(),
+        )
+        .unwrap();
+        drive(&mut f, &mut c, 40, 0.005);
+        (0..20u32)
+            .map(|i| {
+                (
+                    f.get_real(vr::F_DES0 + 1 + i).unwrap(),
+                    c.outputs().f_des[i as usize],
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    let with_file = run(g.clone());
+    assert!(with_file.iter().any(|(fmu, _)| *fmu != 0.0));
+    for (fmu, crate_) in &with_file {
+        assert_eq!(fmu, crate_, "the FMU uses the file's gains");
+    }
+    let against_flat = run(flat);
+    assert!(
+        against_flat.iter().any(|(fmu, crate_)| fmu != crate_),
+        "a flat design gives other samples"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
 #[test]
 fn tskinv_reads_its_model_from_the_resources_folder_and_equals_the_crate() {
     let res = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources");

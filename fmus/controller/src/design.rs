@@ -11,6 +11,10 @@
 //! `model` alone is enough: the FMU recomputes the gains at initialisation for its own
 //! layout, sensor mask, weights and control period. `gains` (written by `cosim design`) is
 //! used as-is when those four match the FMU's parameters, else recomputed from `model`.
+//! The weights without an FMU parameter — the per-floor and per-storey profiles and the
+//! ground accelerometer's noise — are the file's ([`DesignFile::weights_with_file_options`]):
+//! a design made with profiles is used as it is by an FMU whose scalar weights (q, r, γ_g,
+//! q_d, q_v) match it, and recomputed with the same profiles when they do not.
 
 use crate::design_model::{DesignModel, N};
 use crate::lqg::{self, Weights};
@@ -236,6 +240,21 @@ impl DesignFile {
             fe: check(from_rows(&m.fe, 1)?, N, "fe")?,
             building_lateral_hz: Vec::new(),
         })
+    }
+
+    /// `w` with the weights that have no FMU parameter taken from the file's gains: the
+    /// acceleration and drift profiles and the ground accelerometer's noise (`w` unchanged
+    /// for a file without gains).
+    pub fn weights_with_file_options(&self, w: &Weights) -> Weights {
+        match &self.gains {
+            Some(g) => Weights {
+                accel_profile: g.weights.accel_profile,
+                drift_profile: g.weights.drift_profile,
+                ground_noise: g.weights.ground_noise,
+                ..*w
+            },
+            None => *w,
+        }
     }
 
     /// Gains for these parameters: the file's own when they match, else recomputed.

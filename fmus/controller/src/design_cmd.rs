@@ -4,13 +4,19 @@
 //! ```text
 //! cosim design --out design.json [--layout 2,2,2,2,2,2,2,2,2,1,1,1,1,1,1,1,0,0,0,0]
 //!              [--sensors 2,4,6,8,10,12,14,16,18,20] [--weights q=3e9,r=0.125,gamma=25,drift=2e13]
-//!              [--modes 20] [--dt 0.005]
+//!              [--accel-profile 1-3x4] [--drift-profile 1-5x2] [--modes 20] [--dt 0.005]
 //! ```
+//!
+//! `--weights` also takes `ground=ρ_g` (a ground accelerometer in the estimator, its noise
+//! intensity relative to a floor accelerometer's); the profiles are those of
+//! [`crate::profile`]. The profiles and ρ_g have no FMU parameter: the FMU takes them from the
+//! design file ([`crate::design`]).
 
 use crate::design::{compute_gains, DesignFile};
 use crate::design_model::{DesignModel, N};
 use crate::layout::parse_layout;
 use crate::lqg::Weights;
+use crate::profile::{parse_profile, profile_text};
 use std::path::PathBuf;
 
 /// Arguments of `cosim design` (the command line parses them into this).
@@ -22,9 +28,13 @@ pub struct DesignArgs {
     pub layout: Option<String>,
     /// Floors with accelerometers, comma separated; default 2,4,…,20.
     pub sensors: Option<String>,
-    /// LQG weights `q=…,r=…,gamma=…,drift=…,velocity=…` (any subset; defaults
+    /// LQG weights `q=…,r=…,gamma=…,drift=…,velocity=…,ground=…` (any subset; defaults
     /// [`Weights::default`]).
     pub weights: Option<String>,
+    /// Multipliers of q over the floors ([`crate::profile`]); default flat.
+    pub accel_profile: Option<String>,
+    /// Multipliers of q_drift and q_velocity over the storeys; default flat.
+    pub drift_profile: Option<String>,
     /// Modes of the design model.
     pub modes: usize,
     /// Control period \[s\].
@@ -62,9 +72,10 @@ pub fn parse_weights(s: &str) -> Result<Weights, String> {
             "gamma" => w.gamma_g = v,
             "drift" => w.q_drift = v,
             "velocity" => w.q_velocity = v,
+            "ground" => w.ground_noise = v,
             other => {
                 return Err(format!(
-                    "weights: unknown key {other:?} (q, r, gamma, drift, velocity)"
+                    "weights: unknown key {other:?} (q, r, gamma, drift, velocity, ground)"
                 ))
             }
         }
@@ -82,10 +93,16 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
         Some(s) => parse_sensors(s)?,
         None => crate::DEFAULT_SENSORS,
     };
-    let w = match &args.weights {
+    let mut w = match &args.weights {
         Some(s) => parse_weights(s)?,
         None => Weights::default(),
     };
+    if let Some(p) = &args.accel_profile {
+        w.accel_profile = parse_profile(p).map_err(|e| format!("--accel-profile: {e}"))?;
+    }
+    if let Some(p) = &args.drift_profile {
+        w.drift_profile = parse_profile(p).map_err(|e| format!("--drift-profile: {e}"))?;
+    }
     let params = building::Params::default();
     let dm = DesignModel::new(&params, args.modes)?;
     let g = compute_gains(&dm, &layout, &sensors, &w, args.dt)?;
@@ -97,7 +114,8 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
         .collect();
     Ok(format!(
         "design model: {} modes (state dimension {}), frequencies [Hz] {}\n\
-         devices {} in {} storeys, {} sensors, weights q={} r={} gamma={} drift={} velocity={}, dt={} s\n\
+         devices {} in {} storeys, {} sensors, weights q={} r={} gamma={} drift={} velocity={} ground={}, \
+         accel profile {}, drift profile {}, dt={} s\n\
          regulator CARE residual {:.2e}, closed-loop abscissa {:.4} 1/s\n\
          estimator CARE residual {:.2e}, observer abscissa {:.4} 1/s\n\
          wrote {}",
@@ -112,6 +130,9 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
         w.gamma_g,
         w.q_drift,
         w.q_velocity,
+        w.ground_noise,
+        profile_text(&w.accel_profile),
+        profile_text(&w.drift_profile),
         args.dt,
         g.checks.regulator_residual,
         g.checks.regulator_abscissa,

@@ -23,6 +23,7 @@ pub mod laws;
 pub mod layout;
 pub mod linalg;
 pub mod lqg;
+pub mod profile;
 pub mod riccati;
 pub mod runtime;
 pub mod sensors;

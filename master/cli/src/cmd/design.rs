@@ -15,10 +15,19 @@ pub struct DesignArgs {
     /// Floors with accelerometers, comma separated; default 2,4,…,20.
     #[arg(long)]
     pub sensors: Option<String>,
-    /// LQG weights `q=…,r=…,gamma=…,drift=…,velocity=…` (any subset; defaults: the
-    /// controller's, docs/controller.md "Weights").
+    /// LQG weights `q=…,r=…,gamma=…,drift=…,velocity=…,ground=…` (any subset; defaults:
+    /// the controller's, docs/controller.md "Weights"; ground > 0: the estimator also
+    /// measures the ground acceleration, with that noise intensity relative to a floor
+    /// accelerometer's).
     #[arg(long)]
     pub weights: Option<String>,
+    /// Multipliers of q over the floors: flat, or segments A-BxF joined by '/' (floors A…B
+    /// times F, the others 1), e.g. 1-3x4/20x0.5.
+    #[arg(long = "accel-profile")]
+    pub accel_profile: Option<String>,
+    /// Multipliers of q-drift and q-velocity over the storeys, as --accel-profile.
+    #[arg(long = "drift-profile")]
+    pub drift_profile: Option<String>,
     /// Modes of the design model.
     #[arg(long, default_value_t = controller::DEFAULT_MODES)]
     pub modes: usize,
@@ -34,6 +43,8 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
         layout: a.layout,
         sensors: a.sensors,
         weights: a.weights,
+        accel_profile: a.accel_profile,
+        drift_profile: a.drift_profile,
         modes: a.modes,
         dt: a.dt,
     })?;
