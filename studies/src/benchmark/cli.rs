@@ -38,6 +38,9 @@ pub struct BenchmarkArgs {
     /// Control step T \[s\] (built-in systems: the controller's `dt_control`, an integer
     /// multiple of `step`).
     pub control_step: f64,
+    /// `--design FILE`: the controlled built-in systems use this LQG design file
+    /// ([`super::with_design`]).
+    pub design: Option<PathBuf>,
 }
 
 /// The semi-active laws of the study, in the order of thesis Table 4-1 (TSKInv is left out
@@ -73,6 +76,7 @@ pub fn semi_active_demo(
         algorithm: systems::DEFAULT_EXCHANGE,
         step: steps.coupling,
         control_step: steps.control,
+        design: None,
     };
     benchmark(&a)
 }
@@ -173,12 +177,27 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         algorithm: a.algorithm,
         progress: true,
     };
+    let design = match &a.design {
+        Some(p) => Some((p, super::with_design::read_checked(p, &layout, steps)?)),
+        None => None,
+    };
     // every system read before anything runs: a bad file fails at once
-    let loaded = a
+    let mut loaded = a
         .systems
         .iter()
         .map(|s| super::load_system(s, &fmu_dir, &layout, steps).map(|l| (s, l)))
         .collect::<Result<Vec<_>, _>>()?;
+    if let Some((path, file)) = &design {
+        for (s, (spec, _)) in &mut loaded {
+            if super::monitored::Builtin::parse(s).is_none() {
+                return Err(format!(
+                    "--design applies to the built-in systems; {s} is an SSP system (set its \
+                     controller's design parameter in the system instead)"
+                ));
+            }
+            super::with_design::apply(spec, path, file)?;
+        }
+    }
     let uncontrolled = if opts.normalisers.is_none() {
         let (spec, _) = super::load_system("uncontrolled", &fmu_dir, &layout, steps)?;
         Some(run_cases(&spec, &opts)?)
@@ -196,10 +215,15 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     }
     let wall = start.elapsed().as_secs_f64();
     let header = format!(
-        "# J1–J17 of the 20-storey benchmark\n\nMade by `cosim benchmark {}{} --records {} --cases {} --jobs {} --coupling-step {} --control-step {}` \
+        "# J1–J17 of the 20-storey benchmark\n\nMade by `cosim benchmark {}{}{} --records {} --cases {} --jobs {} --coupling-step {} --control-step {}` \
          ({} exchange, coupling step h = {} s, control step T = {} s (built-in systems); records: {}; normalisers: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
         a.systems.join(" "),
         a.layout.as_ref().map(|l| format!(" --layout {l}")).unwrap_or_default(),
+        a.design
+            .as_ref()
+            .and_then(|p| p.file_name())
+            .map(|n| format!(" --design {}", n.to_string_lossy()))
+            .unwrap_or_default(),
         if records.is_some() { "DIR" } else { "synthetic" },
         a.cases,
         opts.jobs,

@@ -25,6 +25,7 @@ mod plots;
 mod report;
 pub mod sources;
 pub mod systems;
+pub mod with_design;
 
 pub use cli::{benchmark, repo_root, semi_active_demo, BenchmarkArgs, STUDY};
 pub use report::{columns, write_outputs, CaseResult, Envelopes, Trace};

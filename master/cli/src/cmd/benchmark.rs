@@ -52,6 +52,12 @@ pub struct BenchmarkArgs {
     /// benchmark controller's sampling).
     #[arg(long = "control-step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_CONTROL_STEP)]
     pub control_step: f64,
+    /// LQG design file (from `cosim design`) for the controlled built-in systems, instead of
+    /// the controller's default design; it must be made for the systems' layout, their
+    /// accelerometers (floors 2,4,…,20) and the control step. Its weights (profiles and
+    /// ground accelerometer included) are the controller's.
+    #[arg(long)]
+    pub design: Option<PathBuf>,
 }
 
 /// Run the benchmark and print the files written.
@@ -59,6 +65,7 @@ pub fn run(a: BenchmarkArgs) -> Result<(), String> {
     let b = cosim_studies::benchmark::BenchmarkArgs {
         step: a.step,
         control_step: a.control_step,
+        design: a.design,
         systems: a.systems,
         records: a.records,
         out: a.out,
