@@ -267,7 +267,11 @@ def cosim_benchmark(law: str, cases: list[str], algorithm: str, records: Path, w
 
 MASTERS = ["cosim benchmark (Gauss-Seidel)", "cosim benchmark (Jacobi)", "cosim run (Gauss-Seidel)",
            "cosim run (Jacobi)", "fmpy FMU2Slave loop (Gauss-Seidel)",
-           "fmpy simulate_ssp (Jacobi; zero first inputs)", "libcosim (Jacobi; propagated first inputs)"]
+           "fmpy simulate_ssp (Jacobi; zero first inputs)", "libcosim (Jacobi; propagated first inputs)",
+           "cosim benchmark (iterated Gauss-Seidel, the default)",
+           "cosim run (iterated Gauss-Seidel, the SSD's exchange)"]
+# The order of the tables: our default exchange first, then the fixed-step loops.
+DISPLAY = MASTERS[7:] + MASTERS[:7]
 HEADER = ["system", "case", "master", "J1", "J2", "J3", "J4", "J5", "J6", "wall_s", "note"]
 
 
@@ -308,7 +312,8 @@ def main() -> None:
         rows = [r for r in csv.reader((a.out / "other-masters.csv").read_text().splitlines())][1:]
     cases = a.cases.split(",")
     for law in a.systems.split(","):
-        for alg, master in [("gauss-seidel", MASTERS[0]), ("jacobi", MASTERS[1])]:
+        for alg, master in [("iterated-gauss-seidel", MASTERS[7]), ("gauss-seidel", MASTERS[0]),
+                            ("jacobi", MASTERS[1])]:
             if master in which:
                 t0 = time.perf_counter()
                 got = cosim_benchmark(law, cases, alg, a.records, a.work)
@@ -329,6 +334,7 @@ def main() -> None:
             n = normalisers(a.normalisers, file, scale)
             jumps = force_jumps(folder)
             runs = {
+                MASTERS[8]: lambda: cosim_run(folder, stop, "iterated-gauss-seidel", rec, work),
                 MASTERS[2]: lambda: cosim_run(folder, stop, "gauss-seidel", rec, work),
                 MASTERS[3]: lambda: cosim_run(folder, stop, "jacobi", rec, work),
                 MASTERS[4]: lambda: fmpy_gauss_seidel(folder, stop, H, rec),
@@ -348,7 +354,7 @@ def main() -> None:
                 wall = time.perf_counter() - t0
                 rows.append([law, case, master] + [f"{x:.4f}" for x in j] + [f"{wall:.1f}", note])
                 print(" | ".join(rows[-1]), flush=True)
-    order = {m: k for k, m in enumerate(MASTERS)}
+    order = {m: k for k, m in enumerate(DISPLAY)}
     rows.sort(key=lambda r: (a.systems.split(",").index(r[0]) if r[0] in a.systems.split(",") else 99,
                              order.get(r[2], 99), r[1]))
     if a.out:
