@@ -9,6 +9,7 @@
 //! | [`rls`] | RLS with a single forgetting factor | (5-26) – (5-33) |
 //! | [`mff`] | RLS-MFF, AMFF-RLS, AMFF-RLS-UI | (5-37) – (5-53) |
 //! | [`excite`] | excitation-aware (directional) forgetting for the RLS family | Kulhavý 1987 |
+//! | [`bias`] | bias compensation of the excitation-aware RLS for noisy regressors | Sagara & Wada 1977 |
 //! | [`excite_kf`] | excitation-aware parameter noise for the Kalman filters | |
 //! | [`models`] | Bouc–Wen SDOF and N-storey linear joint models | (5-21) – (5-25) |
 //! | [`regress`] | RLS regressors from noisy accelerations (leaky integration) | (5-55) – (5-60) |
@@ -23,6 +24,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod alarm;
+pub mod bias;
 pub mod ekf;
 pub mod excite;
 pub mod excite_kf;

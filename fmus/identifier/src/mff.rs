@@ -41,6 +41,7 @@
 //! identifiable only when m > r (the thesis's condition (i)): for m = r the residual is
 //! absorbed entirely by f̂* and θ never moves (shown in the SDOF study).
 
+use crate::bias::Compensation;
 use crate::excite::{Cusum, Excitation, Transient, RESET_SD_RLS, T_CUSUM, T_FADE_RLS};
 use crate::linalg::{inv_spd, symmetrise};
 use crate::unknown_input;
@@ -87,6 +88,10 @@ pub struct Mff {
     /// Joint covariance of θ and the transient's coefficients (θ's block is `p_full`).
     #[serde(default)]
     p_aug: Option<DMatrix<f64>>,
+    /// Excitation-aware update, known input only: bias compensation for the noise in the
+    /// regressors ([`crate::bias`]); `None`: not compensated.
+    #[serde(default)]
+    pub bias: Option<Compensation>,
 }
 
 /// Largest initial variance of the full covariance (beyond it round-off breaks definiteness).
@@ -114,6 +119,7 @@ impl Mff {
             transient_rho: None,
             transient: None,
             p_aug: None,
+            bias: None,
         }
     }
 
@@ -172,8 +178,18 @@ impl Mff {
         self
     }
 
+    /// Excitation-aware update with a known input only: compensate the bias of the noise in
+    /// the regressors ([`crate::bias`]).
+    pub fn bias_compensation(mut self, c: Compensation) -> Self {
+        self.bias = Some(c);
+        self
+    }
+
     /// A sample without data: the filter's free response moves on by one sample.
     pub fn idle(&mut self) {
+        if let Some(b) = self.bias.as_mut() {
+            b.step();
+        }
         if let Some(t) = self.transient.as_mut() {
             t.advance(&[]);
         }
@@ -333,11 +349,30 @@ impl Mff {
                 ui.e_used
             }
         };
-        let step = &l * &e_used;
-        self.theta += step.rows(0, n);
         let ilp = DMatrix::identity(na, na) - &l * phi;
         let mut pa = &ilp * &d * ilp.transpose() + &l * l.transpose() + extra;
         symmetrise(&mut pa);
+        let moments = self
+            .bias
+            .as_mut()
+            .map(|b| (b.step(), b.structure.rows))
+            .filter(|_| self.bias.as_ref().is_some_and(|b| b.active()));
+        let step = match moments {
+            Some(((big, small), rows)) if self.eta.is_none() && rows == m => {
+                // bias compensation ([`crate::bias`] (3)–(4)), weighted as the sample
+                let w = sw * sw;
+                let mut th = DVector::zeros(na);
+                th.rows_mut(0, n).copy_from(&self.theta);
+                let grad = phi.transpose() * &e_used;
+                let added = (phi * &pa * phi.transpose()).trace();
+                let (pk, step) =
+                    crate::bias::apply(&pa, &th, &grad, &(big * w), &(small * w), added)?;
+                pa = pk;
+                step
+            }
+            _ => &l * &e_used,
+        };
+        self.theta += step.rows(0, n);
         for i in 0..n {
             let cap = self.p_ceiling[i].min(P_FULL_MAX);
             if pa[(i, i)] > cap {

@@ -143,6 +143,45 @@ impl ShearRegressor {
     }
 }
 
+impl ShearRegressor {
+    /// How the white noise of each acceleration channel enters `(Φ, y)` ([`crate::bias`]):
+    /// channels 0…N−1 the floors' accelerations (the left side's `m_i a_i` and, through the
+    /// relative acceleration, the regressors), channel N the ground's (`ground`: the relative
+    /// accelerations are formed as `a_i − a_g`; otherwise they are measured, and channel N does
+    /// not enter).
+    pub fn noise_structure(&self, ground: bool) -> crate::bias::Structure {
+        use crate::bias::Kind;
+        let n = self.m.len();
+        // coefficient of channel c in the relative acceleration of floor i, and in storey i's
+        // drift (floor i minus floor i − 1)
+        let rel = |i: usize, c: usize| {
+            f64::from(u8::from(c == i)) - if ground && c == n { 1.0 } else { 0.0 }
+        };
+        let drift = |i: usize, c: usize| rel(i, c) - if i > 0 { rel(i - 1, c) } else { 0.0 };
+        let mut a = Vec::new();
+        let mut b = Vec::new();
+        for c in 0..=n {
+            let mut ac = DMatrix::zeros(n, 2 * n);
+            for i in 0..n {
+                ac[(i, i)] = -drift(i, c);
+                ac[(i, n + i)] = -drift(i, c);
+                if i + 1 < n {
+                    ac[(i, i + 1)] = drift(i + 1, c);
+                    ac[(i, n + i + 1)] = drift(i + 1, c);
+                }
+            }
+            a.push(ac);
+            b.push(DVector::from_fn(
+                n,
+                |i, _| if i == c { self.m[i] } else { 0.0 },
+            ));
+        }
+        let mut kinds = vec![Kind::Disp; n];
+        kinds.extend(vec![Kind::Vel; n]);
+        crate::bias::Structure::new(kinds, &a, &b)
+    }
+}
+
 /// Regressor of the SDOF Bouc–Wen force form (corrector form, (5-56) – (5-59)).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct CorrectorSdof {

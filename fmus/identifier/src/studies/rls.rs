@@ -169,6 +169,22 @@ impl Driver {
         }
         self
     }
+    /// With the excitation-aware update of AMFF-RLS and a known input: compensate the bias of
+    /// the noise in the regressors ([`crate::bias`]) of `structure`, channel noise variances
+    /// `sigma2`.
+    pub(crate) fn bias_compensation(
+        mut self,
+        structure: crate::bias::Structure,
+        sigma2: Vec<f64>,
+        dt: f64,
+        fc: f64,
+    ) -> Self {
+        if let Solver::M(m) = self.s {
+            let c = crate::bias::Compensation::new(structure, sigma2, dt, fc);
+            self.s = Solver::M(m.bias_compensation(c));
+        }
+        self
+    }
     /// Standard deviation of θ̂_i: `sqrt(σ̂² P_ii)`, σ̂² the running mean squared residual
     /// per measurement row (P is the covariance for unit noise).
     pub(crate) fn sd(&self, i: usize) -> f64 {
