@@ -8,14 +8,16 @@
 //! Writes `results/identification/robust/` (`runs.csv` per run, `summary.csv`/`.md`).
 //! `SEEDS=n` runs seeds 1–n. `--rls`: only the AMFF-RLS rows (both updates, the
 //! excitation-aware one also with the damages 5 s and 10 s later), written to
-//! `results/identification/robust/rls_summary.*` and `rls_runs.csv`.
+//! `results/identification/robust/rls_summary.*` and `rls_runs.csv`, with variants of the
+//! excitation-aware update: the bias compensation of module `bias`, the regressors' filter
+//! corner three times the case's, and both.
 
 mod common;
 
 use identifier::online::Algorithm;
 use identifier::studies::alarm;
 use identifier::studies::kalman::{self, Kf, TWODOF_X0_NEAR};
-use identifier::studies::robust::{amff, coverage, score, Case, Score};
+use identifier::studies::robust::{amff, amff_variant, coverage, score, Case, Score, Variant};
 
 fn main() {
     let rec = common::el_centro();
@@ -67,6 +69,39 @@ fn main() {
                 Est::Amff(true, 2),
             ),
         ];
+        let bc = |corner: f64| Variant {
+            compensated: true,
+            corner,
+        };
+        let wide = Variant {
+            compensated: false,
+            corner: 3.0,
+        };
+        let variants = [
+            (
+                "AMFF-RLS excitation-aware, bias-compensated",
+                Est::Variant(bc(1.0), 0),
+            ),
+            (
+                "AMFF-RLS excitation-aware, corner ×3",
+                Est::Variant(wide, 0),
+            ),
+            (
+                "AMFF-RLS excitation-aware, bias-compensated, corner ×3",
+                Est::Variant(bc(3.0), 0),
+            ),
+            (
+                "AMFF-RLS excitation-aware, bias-compensated, corner ×3, damage 5 s later",
+                Est::Variant(bc(3.0), 1),
+            ),
+            (
+                "AMFF-RLS excitation-aware, bias-compensated, corner ×3, damage 10 s later",
+                Est::Variant(bc(3.0), 2),
+            ),
+        ];
+        if rls_only {
+            ests.extend(variants);
+        }
         if rls_only {
         } else if case != Case::ThreeDof {
             for kf in Kf::ALL {
@@ -95,6 +130,10 @@ fn main() {
                             let pl = if j == 0 { &s } else { &shifted[j - 1] };
                             amff(pl, case, robust, noise, seed).expect("amff")
                         }
+                        Est::Variant(v, j) => {
+                            let pl = if j == 0 { &s } else { &shifted[j - 1] };
+                            amff_variant(pl, case, v, noise, seed).expect("amff")
+                        }
                         Est::Kalman(k, robust) => {
                             kalman::twodof_robust(&s, k, noise, &TWODOF_X0_NEAR, seed, robust)
                                 .expect("kf")
@@ -108,7 +147,7 @@ fn main() {
                         }
                     };
                     let r = score(&h, nk);
-                    let c = if matches!(est, Est::Amff(..)) {
+                    let c = if matches!(est, Est::Amff(..) | Est::Variant(..)) {
                         coverage(&h, nk, 2.0, 2.0)
                     } else {
                         f64::NAN
@@ -179,7 +218,7 @@ fn main() {
                     format!("{nofalse}/{n}"),
                     total.to_string(),
                     format!("{all}/{n}"),
-                    if matches!(est, Est::Amff(..)) {
+                    if matches!(est, Est::Amff(..) | Est::Variant(..)) {
                         format!("{:.2}", median(&cov))
                     } else {
                         "–".into()
@@ -207,6 +246,9 @@ enum Est {
     /// AMFF-RLS, excitation-aware or not, with the chapter-5 damage times (0) or all damage
     /// events moved by `SHIFTS[j − 1]`.
     Amff(bool, usize),
+    /// The excitation-aware AMFF-RLS in a variant (bias compensation, filter corner), damage
+    /// times as [`Est::Amff`].
+    Variant(Variant, usize),
     /// A Kalman filter of the 2DOF study (thesis tuning), excitation-aware or not.
     Kalman(Kf, bool),
     /// The UKF with the excitation-aware update through the online identifier: the

@@ -79,16 +79,66 @@ pub fn amff(
     noise: f64,
     seed: u64,
 ) -> Result<Histories, String> {
+    let v = robust.then_some(Variant::default());
+    amff_with(s, case, v, noise, seed)
+}
+
+/// Variants of the excitation-aware update ([`amff_variant`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Variant {
+    /// Bias compensation for the noise in the regressors ([`crate::bias`]), given the noise
+    /// variance of every channel as the Kalman filters' measurement noise R is:
+    /// `(noise · RMS)²`.
+    pub compensated: bool,
+    /// Corner of the regressors' filter relative to the case's ([`Case::start`]).
+    pub corner: f64,
+}
+
+impl Default for Variant {
+    fn default() -> Self {
+        Self {
+            compensated: false,
+            corner: 1.0,
+        }
+    }
+}
+
+/// [`amff`] with the excitation-aware update in variant `v`.
+pub fn amff_variant(
+    s: &Sampled,
+    case: Case,
+    v: Variant,
+    noise: f64,
+    seed: u64,
+) -> Result<Histories, String> {
+    amff_with(s, case, Some(v), noise, seed)
+}
+
+fn amff_with(
+    s: &Sampled,
+    case: Case,
+    robust: Option<Variant>,
+    noise: f64,
+    seed: u64,
+) -> Result<Histories, String> {
     let m = case.masses();
     let nf = m.len();
     let (th0, p0, fc) = case.start();
+    let fc = fc * robust.map_or(1.0, |v| v.corner);
     let data = super::rls::shear_data(s, &m, None, noise, seed, fc);
     let mut t_mem = vec![0.5; nf];
     t_mem.extend(vec![2.0; nf]);
     let mut d = Driver::new(Est::Amff, &th0, &vec![p0; 2 * nf], s.dt, &t_mem, None);
-    if robust {
+    if let Some(v) = robust {
         d = d.excitation_aware(s.dt);
         d = d.filter_transient(s.dt, fc);
+        if v.compensated {
+            let reg = crate::regress::ShearRegressor::new(m.clone(), s.dt, fc);
+            let rms = crate::study::rms;
+            let mut s2: Vec<f64> = s.a.iter().map(|c| (noise * rms(c)).powi(2)).collect();
+            s2.push((noise * rms(&s.ag)).powi(2));
+            d = d.bias_compensation(reg.noise_structure(true), s2, s.dt, fc);
+        }
     }
     let mut names: Vec<String> = (1..=nf).map(|i| format!("k{i}")).collect();
     names.extend((1..=nf).map(|i| format!("c{i}")));
