@@ -16,8 +16,8 @@
 //! `Σ_j h_x(j)² ≈ Δt/(4ε³)` (`ε = 2πf_c`), the left side's noise `HP²` about 1; the noise of
 //! the storey-force term `k·x` against the inertia noise `m·a` is `(k/m)² Δt/(4ε³)` ≈ 220 in
 //! the 3DOF case (k/m ≈ 5.2e3 s⁻², f_c = 0.5 Hz, Δt = 1 ms) and ≈ 8 in the 2DOF cases:
-//! the integrated noise, not the noise of y, sets the bias. The cross term `E[Nᵀw]` is
-//! `2ε²m/k` (< 1 %) of the `NᵀN` term.
+//! the integrated noise, not the noise of y, sets the bias. The cross term `E[Nᵀw]` is of
+//! order `2ε²m/k` of the `NᵀN` term (0.4 % in the 3DOF case, 2 % in the 2DOF cases).
 //!
 //! # The compensation (bias-compensated least squares)
 //! Subtract the noise's expected contribution from the information and from the normal
@@ -83,7 +83,8 @@
 use crate::regress::{HighPass, Leaky};
 use nalgebra::{DMatrix, DVector};
 
-/// Largest share `tr(P'Δ_k)` of the information one sample's compensation may remove.
+/// Largest share of the information a sample adds, `min(1, tr(Φ̃P'Φ̃ᵀ))`, that its
+/// compensation may remove (as `tr(P'Δ_k)`, module docs).
 pub const MAX_SHARE: f64 = 0.5;
 /// The compensation starts after this time \[s\] (module docs).
 pub const T_START: f64 = 1.0;
