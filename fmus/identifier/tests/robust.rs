@@ -6,7 +6,7 @@
 
 use identifier::online::{Algorithm, InputTiming, Online, Settings, Structure};
 use identifier::studies::alarm::plant_shifted;
-use identifier::studies::robust::{amff, score, Case};
+use identifier::studies::robust::{amff, amff_variant, score, Case, Variant};
 use identifier::studies::Histories;
 use identifier::study::EL_CENTRO_FILE;
 use std::path::PathBuf;
@@ -271,5 +271,32 @@ fn online_ukf_without_damage_reports_no_false_drop() {
         assert_eq!(sc.false_drops, 0, "{}: {sc:?}", case.name());
         let w = worst_from(&r.h, nk, 5.0);
         assert!(w <= 0.10, "{}: off by {w:.3} after 5 s", case.name());
+    }
+}
+
+/// The errors-in-variables bias (module `bias`): on the 3DOF case at 3 and 5 % noise the
+/// excitation-aware update has tens of false drops per run (the stiffnesses biased low by
+/// the noise integrated into the regressors); compensated, with the regressors' filter corner
+/// three times higher (the integrated noise decorrelates within the memory), at most a fifth
+/// of them (robust table, seeds 1–3: 21 → 1 at 3 %, 105 → 2 at 5 %).
+#[test]
+fn bias_compensation_with_a_higher_corner_cuts_the_3dof_false_drops() {
+    let case = Case::ThreeDof;
+    let s = case.plant(None).expect("plant");
+    let v = Variant {
+        compensated: true,
+        corner: 3.0,
+    };
+    for noise in [0.03, 0.05] {
+        let (mut old, mut new) = (0, 0);
+        for seed in 1..=3 {
+            old += score(&amff(&s, case, true, noise, seed).unwrap(), 3).false_drops;
+            new += score(&amff_variant(&s, case, v, noise, seed).unwrap(), 3).false_drops;
+        }
+        assert!(
+            old >= 15,
+            "{noise}: only {old} false drops without the compensation"
+        );
+        assert!(5 * new <= old, "{noise}: {old} false drops → {new}");
     }
 }
