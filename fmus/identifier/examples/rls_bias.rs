@@ -5,7 +5,10 @@
 //!    the realised one (`Σ‖Φ − Φ⁰‖²`, k columns);
 //! 2. the recursive excitation-aware update from 10 s to the end, seeds 1–5: mean and sd of
 //!    every stiffness error, without and with the compensation, at the case's corner and at
-//!    three times it.
+//!    three times it;
+//! 3. the robust study's targets (seeds 1–20, damage at the chapter-5 times, 5 s and 10 s
+//!    later) for corners 1, 2, 3, 5, 8 and 12 times the case's, without and with the
+//!    compensation.
 //!
 //! `cargo run --release -p identifier --example rls_bias -- --records DIR` → `rls_diagnostics/bias.*`
 
@@ -14,8 +17,9 @@ mod common;
 use common::{out_dir, Table};
 use identifier::bias::Compensation;
 use identifier::regress::ShearRegressor;
+use identifier::studies::alarm::plant_shifted;
 use identifier::studies::rls::{shear_data, shear_data_clean_phi};
-use identifier::studies::robust::{amff_variant, Case, Variant};
+use identifier::studies::robust::{amff_variant, score, Case, Variant};
 use identifier::study::rms;
 use nalgebra::{DMatrix, DVector};
 
@@ -130,6 +134,58 @@ fn main() {
             }
         }
     }
+    let corners = [1.0, 2.0, 3.0, 5.0, 8.0, 12.0];
+    let mut head = vec!["case".to_string(), "damage".into(), "noise".into()];
+    head.extend(corners.iter().map(|c| format!("corner ×{c}")));
+    let head: Vec<&str> = head.iter().map(String::as_str).collect();
+    let mut sweep = Table::new(&head);
+    for case in Case::ALL {
+        let nk = case.masses().len();
+        for shift in [0.0, 5.0, 10.0] {
+            let s = plant_shifted(case, shift, Some(&rec)).expect("plant");
+            for noise in [0.01, 0.03, 0.05] {
+                let mut row = vec![
+                    case.name().to_string(),
+                    if shift == 0.0 {
+                        "chapter 5".into()
+                    } else {
+                        format!("{shift} s later")
+                    },
+                    format!("{:.0} %", 100.0 * noise),
+                ];
+                for &corner in &corners {
+                    let mut cell = Vec::new();
+                    for compensated in [false, true] {
+                        let v = Variant {
+                            compensated,
+                            corner,
+                        };
+                        let (mut all, mut fd) = (0, 0);
+                        for seed in 1..=20 {
+                            let h = amff_variant(&s, case, v, noise, seed).expect("amff");
+                            let r = score(&h, nk);
+                            let ok = r.track.is_some_and(|t| t <= 3.0)
+                                && r.worst_after <= 0.10
+                                && r.false_drops == 0;
+                            all += usize::from(ok);
+                            fd += r.false_drops;
+                        }
+                        cell.push(format!("{all} ({fd})"));
+                    }
+                    row.push(format!("{} / {}", cell[0], cell[1]));
+                }
+                sweep.row(row);
+            }
+        }
+    }
+    sweep.write(
+        &dir,
+        "bias_corner_sweep",
+        "The excitation-aware AMFF-RLS (robust study settings and targets), seeds 1–20: runs \
+         meeting all three targets (false drops in 20 runs), without / with the bias \
+         compensation, for the regressors' filter corner at 1–12 times the case's (2DOF: \
+         0.05 Hz, 3DOF: 0.5 Hz).",
+    );
     batch.write(
         &dir,
         "bias",
