@@ -62,8 +62,10 @@
 //! +2.1 ± 17.7, +3.3 ± 19.4, +2.1 ± 12.8 % with; on the 2DOF cases at their corner it
 //! diverges at 3–5 %. With the regressors' filter corner three times higher the noise
 //! variance of `L²` falls by 27 (`∝ ε⁻³`) and its correlation time by 3: then −4.5 ± 2.0,
-//! −4.1 ± 3.5, −3.8 ± 3.9 % without and +1.4 ± 2.4, +2.7 ± 4.5, +1.3 ± 4.5 % with (the
-//! targets of the robust study: `results/identification/robust/README.md`).
+//! −4.1 ± 3.5, −3.8 ± 3.9 % without and +1.4 ± 2.4, +2.7 ± 4.5, +1.3 ± 4.5 % with. On the
+//! robust study's targets (seeds 1–20, `rls_diagnostics/bias_corner_sweep.md`) the 3DOF case
+//! at 5 % meets them in 18, 20, 3 of 20 runs (damage at 5 s, 10 s, 15 s) at a corner of 6 Hz
+//! without and in 20, 20, 20 with the compensation (at 0.5 Hz: 0, 0, 0 either way).
 //!
 //! # The noise moments
 //! Channel c (a floor's or the ground's acceleration, white, variance σ_c²) enters entry

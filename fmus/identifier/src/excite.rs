@@ -109,7 +109,9 @@
 //! of the stiffnesses (noise integrated into the regressors): 5 of its 120 runs meet the
 //! targets, with hundreds of false drops per 20 runs. Compensating the bias
 //! ([`crate::bias`]) removes its mean but not its spread at the case's filter corner; with
-//! a three times higher corner it cuts the false drops to tens (module docs there). At 1 % on 3DOF the short jolt of the
+//! a three times higher corner it cuts the false drops to tens, and with a corner of
+//! several Hz (the regression then rests on the storeys' free vibrations) the 3DOF case
+//! meets the targets at 3–5 % in 19–20 of 20 runs (module docs there). At 1 % on 3DOF the short jolt of the
 //! undamaged storeys after the reset (above) is one false drop in most runs with the damage
 //! at 5 s (1/20 meet the targets); 17/20 and 11/20 with the damage 5 s and 10 s later. At 5 %
 //! on the 2DOF cases 8–15/20 (case 1) and 5–14/20 (case 2) runs meet them; at 1 and 3 %
