@@ -42,8 +42,10 @@ pub struct MonitorArgs {
     pub parallel: bool,
     /// The alarm table over these cases (`all` or a comma list) instead of one case.
     pub cases: Option<String>,
-    /// The table's seeds 1…N.
+    /// The table's seeds: `first_seed` … `first_seed` + N − 1.
     pub seeds: u32,
+    /// The table's first seed (1 by default; 11 with 10 seeds: the held-out seeds 11–20).
+    pub first_seed: u32,
     /// The table's worker threads.
     pub jobs: usize,
 }
@@ -106,21 +108,25 @@ fn table(
     records: Option<PathBuf>,
     fmus: &std::path::Path,
 ) -> Result<Vec<PathBuf>, String> {
-    if a.seeds == 0 || a.jobs == 0 {
-        return Err("--seeds and --jobs must be ≥ 1".into());
+    if a.seeds == 0 || a.jobs == 0 || a.first_seed == 0 {
+        return Err("--seeds, --first-seed and --jobs must be ≥ 1".into());
     }
+    let last = a
+        .first_seed
+        .checked_add(a.seeds - 1)
+        .ok_or("--first-seed + --seeds overflows")?;
     let spec = TableSpec {
         system,
         cases,
         records: records.clone(),
-        seeds: (1..=a.seeds).collect(),
+        seeds: (a.first_seed..=last).collect(),
         prelude: a.prelude,
         stop_time: a.stop_time,
         jobs: a.jobs,
         progress: true,
     };
     let command = format!(
-        "cosim monitor --law {}{} --records {} --cases {} --seeds {} --prelude {}{} --jobs {}",
+        "cosim monitor --law {}{} --records {} --cases {} --seeds {}{} --prelude {}{} --jobs {}",
         a.law,
         if a.all_floors { " --all-floors" } else { "" },
         if records.is_some() {
@@ -130,6 +136,11 @@ fn table(
         },
         a.cases.as_deref().unwrap_or("all"),
         a.seeds,
+        if a.first_seed == 1 {
+            String::new()
+        } else {
+            format!(" --first-seed {}", a.first_seed)
+        },
         a.prelude,
         a.stop_time
             .map(|t| format!(" --stop-time {t}"))

@@ -22,9 +22,13 @@ pub struct MonitorArgs {
     /// alarms per case); progress on stderr.
     #[arg(long, value_name = "all|ID,ID,...")]
     pub cases: Option<String>,
-    /// The table's seeds 1…N (with --cases).
+    /// The number of seeds of the table: seeds 1…N, or from --first-seed (with --cases).
     #[arg(long, requires = "cases", default_value_t = cosim_studies::monitoring::cli::DEFAULT_SEEDS)]
     pub seeds: u32,
+    /// The table's first seed: seeds first…first+N−1 (with --cases; e.g. 11 with --seeds 10
+    /// for seeds 11–20).
+    #[arg(long, requires = "cases", default_value_t = 1)]
+    pub first_seed: u32,
     /// The table's runs on this many threads (with --cases).
     #[arg(long, requires = "cases", default_value_t = 2)]
     pub jobs: usize,
@@ -84,6 +88,7 @@ pub fn run(a: MonitorArgs) -> Result<(), String> {
         parallel: a.parallel,
         cases: a.cases,
         seeds: a.seeds,
+        first_seed: a.first_seed,
         jobs: a.jobs,
     };
     for f in cosim_studies::monitoring::cli::monitor(&m)? {
