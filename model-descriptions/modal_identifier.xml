@@ -415,6 +415,8 @@
       <Real unit="N" start="1000000.0" min="0.0"/></ScalarVariable>
     <!-- 179 --><ScalarVariable name="sensor_readmit" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="Bad sensors: an excluded channel whose samples have all passed the check for this long (doubled at each further readmission of that channel) is readmitted and the identifier restarted with it (the modes then resettle for sensor_resettle); 0: an excluded channel is never readmitted">
       <Real unit="s" start="10.0" min="0.0"/></ScalarVariable>
+    <!-- 180 --><ScalarVariable name="alarm_sd_max" valueReference="510" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: bound on the baseline's scatter (the standard deviation of the size over the baseline window): the baseline completes only when it is at most this, else the window slides on until it is (0.02 = alarm_threshold / alarm_z_min at the defaults: a wandering baseline cannot resolve the threshold); at least alarm_sd_min">
+      <Real start="0.02" min="0.0"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -42,6 +42,8 @@
 //! 1-based) and `alarm_baseline_f` its `f_ref` (0: learnt from the first `alarm_settle` +
 //! `alarm_window` seconds of excited data with the mode identified — the structure must be
 //! intact then; with devices acting on it learn it, do not give the bare frame's value).
+//! `alarm_sd_max` bounds the baseline window's scatter: a window that wandered more slides
+//! on and the alarm is not ready until one does not.
 //! A bad alarm setting is an fmi2Error at `fmi2ExitInitializationMode` naming it.
 //!
 //! Bad sensors: each sample's read floor channels and `ag` are checked as received (before
@@ -159,7 +161,7 @@ impl ModalIdentifierFmu {
         if (vr::SAMPLE_PERIOD..=vr::LAST_REAL_PARAM).contains(&v) && v != vr::RMS_A {
             return Some(&mut self.par.reals[(v - vr::SAMPLE_PERIOD) as usize]);
         }
-        if (vr::ALARM_THRESHOLD..=vr::ALARM_BASELINE_F).contains(&v) {
+        if (vr::ALARM_THRESHOLD..=vr::ALARM_LAST_REAL).contains(&v) {
             return Some(&mut self.par.alarm_reals[(v - vr::ALARM_THRESHOLD) as usize]);
         }
         index(v, vr::BASELINE_F, N_BASELINE).map(|k| &mut self.par.baseline[k])
@@ -367,7 +369,7 @@ impl Fmi2Model for ModalIdentifierFmu {
                 _ => a.current_confidence,
             });
         }
-        if (vr::ALARM_THRESHOLD..=vr::ALARM_BASELINE_F).contains(&v) {
+        if (vr::ALARM_THRESHOLD..=vr::ALARM_LAST_REAL).contains(&v) {
             return Ok(self.par.alarm_reals[(v - vr::ALARM_THRESHOLD) as usize]);
         }
         if v == vr::AG {

@@ -19,7 +19,7 @@ pub(crate) struct Params {
     pub ints: [i32; vr::N_INT_PARAMS],
     pub sensor: [bool; N_FLOORS],
     pub baseline: [f64; N_BASELINE],
-    /// The alarm's Real parameters, value references `ALARM_THRESHOLD..=ALARM_BASELINE_F`.
+    /// The alarm's Real parameters, value references `ALARM_THRESHOLD..=ALARM_LAST_REAL`.
     pub alarm_reals: [f64; vr::N_ALARM_REAL],
     /// `alarm_monitored_mode`, `alarm_median`.
     pub alarm_ints: [i32; 2],
@@ -176,12 +176,13 @@ impl Params {
             window: a(vr::ALARM_WINDOW),
             sd_min: a(vr::ALARM_SD_MIN),
             median: usize::try_from(self.alarm_ints[1]).unwrap_or(0),
+            sd_max: a(vr::ALARM_SD_MAX),
         };
         // the crate's messages name the setting; add the parameter names
         c.validate().map_err(|e| {
             err(format!(
                 "{e} (parameters alarm_threshold, alarm_z_min, alarm_hold, alarm_a_min, \
-                 alarm_gate_time, alarm_settle, alarm_window, alarm_sd_min, alarm_median)"
+                 alarm_gate_time, alarm_settle, alarm_window, alarm_sd_min, alarm_median, alarm_sd_max)"
             ))
         })?;
         let f = a(vr::ALARM_BASELINE_F);

@@ -12,7 +12,8 @@
 //! - Boolean: parameters `sensor[i]` 100+i; outputs `identified[k]` 300+k (k = 1…3).
 //! - The damage alarm ([`modal_identifier::alarm`]): Real parameters `alarm_threshold` 501,
 //!   `alarm_z_min` 502, `alarm_hold` 503, `alarm_a_min` 504, `alarm_gate_time` 505,
-//!   `alarm_settle` 506, `alarm_window` 507, `alarm_sd_min` 508, `alarm_baseline_f` 509;
+//!   `alarm_settle` 506, `alarm_window` 507, `alarm_sd_min` 508, `alarm_baseline_f` 509,
+//!   `alarm_sd_max` 510 (the last variable of the table);
 //!   Real outputs `alarm_time` 601, `alarm_size` 602, `alarm_confidence` 603,
 //!   `alarm_current_size` 604, `alarm_current_confidence` 605; Integer parameters
 //!   `alarm_monitored_mode` 10, `alarm_median` 11; Integer outputs `alarm_mode` 20,
@@ -71,7 +72,7 @@ pub const UPDATES: ValueRef = 4;
 /// Integer parameters have value references `0..N_INT_PARAMS`.
 pub const N_INT_PARAMS: usize = 4;
 
-// The alarm's Real parameters, value references `ALARM_THRESHOLD..=ALARM_BASELINE_F`.
+// The alarm's Real parameters, value references `ALARM_THRESHOLD..=ALARM_LAST_REAL`.
 pub const ALARM_THRESHOLD: ValueRef = 501;
 pub const ALARM_Z_MIN: ValueRef = 502;
 pub const ALARM_HOLD: ValueRef = 503;
@@ -81,8 +82,11 @@ pub const ALARM_SETTLE: ValueRef = 506;
 pub const ALARM_WINDOW: ValueRef = 507;
 pub const ALARM_SD_MIN: ValueRef = 508;
 pub const ALARM_BASELINE_F: ValueRef = 509;
+pub const ALARM_SD_MAX: ValueRef = 510;
+/// The last of the alarm's Real parameters.
+pub const ALARM_LAST_REAL: ValueRef = ALARM_SD_MAX;
 /// Number of the alarm's Real parameters.
-pub const N_ALARM_REAL: usize = 9;
+pub const N_ALARM_REAL: usize = (ALARM_LAST_REAL - ALARM_THRESHOLD + 1) as usize;
 // The alarm's Real outputs
 pub const ALARM_TIME: ValueRef = 601;
 pub const ALARM_SIZE: ValueRef = 602;
@@ -181,6 +185,7 @@ macro_rules! table {
             $(VariableSpec::integer_parameter(concat!("force_group[", $i, "]"), FORCE_GROUP + $i, 0, concat!("Device forces: the ARX input channel g = 1, 2, ... that f_dev[", $i, "] is summed into (0: not read). The groups used must be 1...G without gaps; with G > 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation")).with_min(0.0).with_max(20.0),)*
             VariableSpec::real_parameter("force_scale", FORCE_SCALE, 1e6, "N", "Device forces: every force channel is divided by this before the prefilter (keeps the regressor's entries of the order of the accelerations)").with_min(0.0),
             VariableSpec::real_parameter("sensor_readmit", SENSOR_READMIT, 10.0, "s", "Bad sensors: an excluded channel whose samples have all passed the check for this long (doubled at each further readmission of that channel) is readmitted and the identifier restarted with it (the modes then resettle for sensor_resettle); 0: an excluded channel is never readmitted").with_min(0.0),
+            VariableSpec::real_parameter("alarm_sd_max", ALARM_SD_MAX, 0.02, "", "Damage alarm: bound on the baseline's scatter (the standard deviation of the size over the baseline window): the baseline completes only when it is at most this, else the window slides on until it is (0.02 = alarm_threshold / alarm_z_min at the defaults: a wandering baseline cannot resolve the threshold); at least alarm_sd_min").with_min(0.0),
         ]
     };
 }

@@ -183,6 +183,73 @@ fn the_alarm_is_the_physics_crates_bit_for_bit_and_latches_on_a_stiffness_loss()
     assert!(o[3] > 3.0, "alarm_confidence {}", o[3]);
 }
 
+/// `alarm_sd_max` is the crate's `sd_max`: with the floor `alarm_sd_min` lowered to 1e-6
+/// the synthetic structure's baseline scatter s is measured (the default bound does not
+/// bind: the run latches the loss); with a bound of s/10 the FMU's alarm outputs are still
+/// the crate's bit for bit with the same settings, and the alarm is never ready and never
+/// raised on the same loss; a bound below `alarm_sd_min` is refused at initialisation,
+/// naming the parameter.
+#[test]
+fn a_baseline_scattering_more_than_alarm_sd_max_never_arms() {
+    let data = samples(40_000, 21);
+    let sd_min = 1e-6;
+    let run = |sd_max: f64| {
+        let mut m = new_fmu(&[("alarm_sd_min", sd_min), ("alarm_sd_max", sd_max)]);
+        let mut id = Identifier::new(Config::chosen(10, &vr::BASELINE_DEFAULT)).unwrap();
+        let cfg = AlarmConfig {
+            sd_min,
+            sd_max,
+            ..AlarmConfig::default()
+        };
+        let mut alarm = FrequencyAlarm::new(cfg, &[]).unwrap();
+        let (mut y, mut sumsq) = ([0.0; 10], 0.0);
+        let mut ever_ready = false;
+        for (k, s) in data.iter().enumerate() {
+            step(&mut m, k, s);
+            for (j, v) in y.iter_mut().enumerate() {
+                *v = s.1[2 * j + 1];
+                sumsq += *v * *v;
+            }
+            if id.push(s.0, &y) {
+                alarm.update(k as f64 * DT, &id, (sumsq / 200.0).sqrt());
+                sumsq = 0.0;
+                let o = alarm_outputs(&m);
+                let a = alarm.state();
+                assert_eq!(o[0].to_bits(), f64::from(u8::from(a.alarm)).to_bits());
+                assert_eq!(o[2].to_bits(), a.size.to_bits(), "sample {k}");
+                assert_eq!(o[6].to_bits(), f64::from(u8::from(a.ready)).to_bits());
+                assert_eq!(o[9].to_bits(), a.current_size.to_bits(), "sample {k}");
+                ever_ready |= a.ready;
+            }
+        }
+        (alarm, ever_ready)
+    };
+    let (default, _) = run(AlarmConfig::default().sd_max);
+    let s0 = default.baseline_sd()[0];
+    eprintln!("synthetic baseline sd {s0}");
+    assert!(default.state().alarm && s0 > 10.0 * sd_min, "{s0}");
+    let (tight, ever_ready) = run(0.1 * s0);
+    assert!(!ever_ready && !tight.state().alarm);
+    assert!(tight.baseline()[0].is_nan());
+    // below the floor: refused
+    let ctx = InstantiateContext {
+        instance_name: "mi".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
+    m.set_real(vr::ALARM_SD_MAX, 0.001).unwrap();
+    m.setup_experiment(&Experiment {
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+    })
+    .unwrap();
+    m.enter_initialization().unwrap();
+    let e = m.exit_initialization().unwrap_err();
+    assert!(format!("{e:?}").contains("alarm_sd_max"), "{e:?}");
+}
+
 #[test]
 fn no_alarm_on_the_intact_structure_and_none_before_ready() {
     // the same structure without the loss (stopped before it): quiet, ready after 50 s
@@ -249,6 +316,7 @@ fn the_defaults_are_the_crates_chosen_settings() {
         ("alarm_sd_min", c.sd_min),
         ("alarm_median", c.median as f64),
         ("alarm_baseline_f", 0.0),
+        ("alarm_sd_max", c.sd_max),
     ] {
         assert_eq!(start(n), v, "{n}");
     }

@@ -25,8 +25,16 @@
 //! The first `settle` seconds of excited steps with the mode identified let the identifier
 //! converge; the next `window` seconds of such steps are the baseline window: `f_ref,k` is
 //! the given baseline when > 0, else the mean of f̂_k over the window, and
-//! `s_k = √var(f̂_k²) / f_ref,k²`. Until the window is complete the mode cannot alarm. The
-//! structure must be intact during it (a loss before becomes the baseline).
+//! `s_k = max(s_min, √var(f̂_k²) / f_ref,k²)`. Until the window is complete the mode cannot
+//! alarm. The structure must be intact during it (a loss before becomes the baseline).
+//!
+//! **Stable baseline.** The window completes only if its scatter resolves the alarm's
+//! threshold, `s_k ≤ s_max` (default 0.02 = d_min / z_min at the defaults: a baseline that
+//! wanders by z_min · s_k > d_min cannot tell a drop of d_min from its own wander). Otherwise
+//! the window slides — the oldest step leaves, the next excited, identified step enters —
+//! and the test is repeated at every such step; the mode arms at the first window of
+//! `window` seconds whose scatter is below the bound (the sums of that window are formed
+//! from its values in order, so the first window is summed exactly as without the test).
 //!
 //! # Rule
 //! `C_k = D_k > d_min ∧ z_k > z_min`. A timer τ_k runs while `C_k` holds and the data
@@ -69,6 +77,9 @@ pub struct AlarmConfig {
     pub sd_min: f64,
     /// Length `n_med` of the running median of the size, in identifier steps (1 = none).
     pub median: usize,
+    /// Bound `s_max` on the baseline's scatter `s_k`: the baseline window completes only
+    /// when `s_k ≤ s_max`, else it slides on \[-\].
+    pub sd_max: f64,
 }
 
 impl Default for AlarmConfig {
@@ -85,6 +96,7 @@ impl Default for AlarmConfig {
             window: 30.0,
             sd_min: 0.002,
             median: 9,
+            sd_max: 0.02,
         }
     }
 }
@@ -127,6 +139,13 @@ impl AlarmConfig {
         nonneg(self.settle, "settling time")?;
         pos(self.window, "baseline window")?;
         pos(self.sd_min, "sd floor")?;
+        pos(self.sd_max, "sd bound")?;
+        if self.sd_max < self.sd_min {
+            return Err(format!(
+                "alarm sd bound {} must not be below the sd floor {}",
+                self.sd_max, self.sd_min
+            ));
+        }
         if self.median == 0 || self.median > 1000 {
             return Err(format!(
                 "alarm median length must lie in 1…1000 steps, got {}",
@@ -195,10 +214,28 @@ struct Track {
     s1: f64,
     s2: f64,
     s4: f64,
+    /// The frequencies of the baseline window so far, oldest first (emptied once ready).
+    win: std::collections::VecDeque<f64>,
     timer: f64,
     /// The last `n_med` sizes (ring), and the next slot.
     recent: Vec<f64>,
     next: usize,
+}
+
+impl Track {
+    /// Drops the oldest frequency of the baseline window and forms the sums of the rest
+    /// from its values in order.
+    fn slide(&mut self) {
+        self.win.pop_front();
+        (self.n, self.s1, self.s2, self.s4) = (0.0, 0.0, 0.0, 0.0);
+        for &f in &self.win {
+            let f2 = f * f;
+            self.n += 1.0;
+            self.s1 += f;
+            self.s2 += f2;
+            self.s4 += f2 * f2;
+        }
+    }
 }
 
 /// The alarm's state.
@@ -241,6 +278,7 @@ impl FrequencyAlarm {
                     s1: 0.0,
                     s2: 0.0,
                     s4: 0.0,
+                    win: std::collections::VecDeque::new(),
                     timer: 0.0,
                     recent: Vec::with_capacity(config.median),
                     next: 0,
@@ -305,11 +343,17 @@ impl FrequencyAlarm {
                         tr.s1 += fj;
                         tr.s2 += f2;
                         tr.s4 += f2 * f2;
+                        tr.win.push_back(fj);
                         if tr.n * dt >= c.window - 0.5 * dt {
-                            tr.f_ref = tr.given.unwrap_or(tr.s1 / tr.n);
+                            let f_ref = tr.given.unwrap_or(tr.s1 / tr.n);
                             let var = (tr.s4 / tr.n - (tr.s2 / tr.n).powi(2)).max(0.0);
-                            tr.sd = (var.sqrt() / (tr.f_ref * tr.f_ref)).max(c.sd_min);
-                            tr.ready = true;
+                            let sd = (var.sqrt() / (f_ref * f_ref)).max(c.sd_min);
+                            if sd <= c.sd_max {
+                                (tr.f_ref, tr.sd, tr.ready) = (f_ref, sd, true);
+                                tr.win = std::collections::VecDeque::new();
+                            } else {
+                                tr.slide();
+                            }
                         }
                     }
                 }

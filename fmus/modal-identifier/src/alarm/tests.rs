@@ -175,6 +175,101 @@ fn a_given_baseline_is_used() {
     assert!(!run(0.77).state().alarm);
 }
 
+/// f̂ wandering as in the COC loop's ambient prelude with the device forces as inputs
+/// (0.84 ± 0.04 Hz with a 20 s period: the scatter of the window is
+/// s ≈ 2 · 0.04 / 0.84 / √2 ≈ 0.067, three times the bound 0.02), then a drop to 0.70 Hz at
+/// 70 s (d = 0.31 against 0.84). Without the bound (s_max = 1) the baseline completes at
+/// 50 s on the wander and the drop is latched (z ≈ 4.5 > 3); with it the window never
+/// completes on the wander, the drop is not alarmed, and the baseline arms only once the
+/// sliding window holds mostly the new level (after 90 s; all of it at 100 s) — on that
+/// level.
+#[test]
+fn a_wandering_baseline_does_not_arm_and_does_not_alarm() {
+    let f = |t: f64| {
+        if t >= 70.0 {
+            0.70
+        } else {
+            0.84 + 0.04 * (2.0 * std::f64::consts::PI * t / 20.0).sin()
+        }
+    };
+    let run = |sd_max: f64| {
+        let cfg = AlarmConfig { sd_max, ..f2_cfg() };
+        replay(cfg, &[], 0.002, 160.0, &f, &|_| 0.2)
+    };
+    let (old, old_out) = run(1.0);
+    assert!(old.state().alarm, "the unbounded baseline must alarm here");
+    assert!(old_out.iter().any(|(t, s)| s.ready && *t < 50.05));
+    assert!(old.baseline_sd()[0] > 0.05, "{:?}", old.baseline_sd());
+    let (new, out) = run(0.02);
+    assert!(out.iter().all(|(_, s)| !s.alarm && !s.active));
+    // not armed on the wander, nor while the window holds more than a few s of it
+    let armed = out.iter().find(|(_, s)| s.ready).map(|(t, _)| *t).unwrap();
+    eprintln!(
+        "wander then 0.70 Hz: armed at {armed}, {:?}",
+        new.baseline()
+    );
+    assert!((90.0..100.15).contains(&armed), "armed at {armed}");
+    assert!(
+        (new.baseline()[0] - 0.70).abs() < 0.005,
+        "{:?}",
+        new.baseline()
+    );
+    assert!(new.baseline_sd()[0] <= 0.02);
+    assert!(out.iter().all(|(_, s)| all_finite(s)));
+}
+
+/// A wander that settles: 60 s of the wander above, then a steady 0.84 Hz (scatter
+/// 0.002 Hz) with a step to 0.9 × 0.84 at 130 s. The baseline arms once the sliding window
+/// holds mostly steady steps (after 80 s; only steady ones at 90 s), on the steady level;
+/// the genuine drop after it is
+/// latched one hold after the running median (5 steps) crosses, at 132.1 s, with its size
+/// 0.19.
+#[test]
+fn a_genuine_drop_after_a_stable_baseline_still_alarms() {
+    let f0 = 0.84;
+    let f = |t: f64| {
+        if t >= 130.0 {
+            0.9 * f0
+        } else if t >= 60.0 {
+            f0
+        } else {
+            f0 + 0.04 * (2.0 * std::f64::consts::PI * t / 20.0).sin()
+        }
+    };
+    let (a, out) = replay(f2_cfg(), &[], 0.002, 170.0, &f, &|_| 0.2);
+    let armed = out.iter().find(|(_, s)| s.ready).map(|(t, _)| *t).unwrap();
+    eprintln!("wander then steady: armed at {armed}, {:?}", a.baseline());
+    assert!((80.0..90.15).contains(&armed), "armed at {armed}");
+    assert!((a.baseline()[0] - f0).abs() < 0.005, "{:?}", a.baseline());
+    let s = a.state();
+    assert!(
+        s.alarm && (s.time - (130.2 + 2.0 - DT)).abs() < 1e-9,
+        "{s:?}"
+    );
+    assert!((s.size - 0.19).abs() < 0.02, "size {}", s.size);
+    assert!(out
+        .iter()
+        .filter(|(t, _)| *t < 132.05)
+        .all(|(_, s)| !s.alarm));
+}
+
+/// A baseline within the bound is learnt exactly as without it: every output of every step
+/// equal, bit for bit, with s_max = 0.02 and with s_max = 1 (the window's sums are formed in
+/// the same order), for the step drop of the first test.
+#[test]
+fn a_stable_baseline_is_learnt_as_without_the_bound() {
+    let f = |t: f64| if t >= 80.0 { 0.9 * 0.75 } else { 0.75 };
+    let run = |sd_max: f64| {
+        let cfg = AlarmConfig { sd_max, ..f2_cfg() };
+        replay(cfg, &[], 0.002, 120.0, &f, &|_| 0.2)
+    };
+    let ((a, x), (b, y)) = (run(0.02), run(1.0));
+    assert_eq!(x, y);
+    assert!(a.state().alarm);
+    assert_eq!(a.baseline()[0].to_bits(), b.baseline()[0].to_bits());
+    assert_eq!(a.baseline_sd()[0].to_bits(), b.baseline_sd()[0].to_bits());
+}
+
 #[test]
 fn bad_settings_are_refused() {
     let bad = |c: AlarmConfig| FrequencyAlarm::new(c, &[]).is_err();
@@ -204,6 +299,12 @@ fn bad_settings_are_refused() {
         hold: -1.0,
         ..d.clone()
     }));
+    for sd_max in [0.0, -0.01, f64::NAN, f64::INFINITY, 0.5 * d.sd_min] {
+        assert!(bad(AlarmConfig {
+            sd_max,
+            ..d.clone()
+        }));
+    }
     assert!(FrequencyAlarm::new(d.clone(), &[0.7, 0.8]).is_err());
     assert!(FrequencyAlarm::new(d.clone(), &[f64::NAN]).is_err());
     assert!(FrequencyAlarm::new(d, &[-1.0]).is_err());
