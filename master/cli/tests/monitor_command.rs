@@ -177,6 +177,55 @@ fn the_alarm_table_writes_one_row_per_case_and_seed_and_a_row_per_case() {
     );
 }
 
+/// `--first-seed S --seeds N` runs seeds S…S+N−1 (the held-out seeds of a table), in order,
+/// and the table says so.
+#[test]
+fn the_alarm_table_runs_the_seeds_from_first_seed() {
+    let tmp = TempDir::new("monitor-first-seed").unwrap();
+    let out = tmp.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(["monitor", "--law", "coc", "--records", "synthetic"])
+        .args([
+            "--cases",
+            "synthetic-0.5",
+            "--seeds",
+            "2",
+            "--first-seed",
+            "11",
+        ])
+        .args(["--stop-time", "1", "--prelude", "2", "--jobs", "2"])
+        .arg("--fmus")
+        .arg(dist())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("runs.csv")).unwrap();
+    let seeds: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap())
+        .collect();
+    assert_eq!(seeds, ["11", "12"], "{csv}");
+    let md = std::fs::read_to_string(out.join("table.md")).unwrap();
+    assert!(
+        md.contains("seeds 11–12") && md.contains("--seeds 2 --first-seed 11"),
+        "{md}"
+    );
+    // seed 0 is refused
+    let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(["monitor", "--law", "coc", "--records", "synthetic"])
+        .args(["--cases", "synthetic-0.5", "--first-seed", "0"])
+        .arg("--fmus")
+        .arg(dist())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+}
+
 /// The COC loop with the measured device forces wired into the identifier (`coc-monitored`,
 /// the lowest three storeys with devices): on El Centro 0.5, an intact case, the alarm
 /// raises nothing (without the forces it raised a false alarm in every run, the dampers'
