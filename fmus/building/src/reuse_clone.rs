@@ -4,7 +4,7 @@
 //! `Vec` of the destination is freed and a new one allocated. An FMU state restore
 //! (`fmi2SetFMUstate`) of the iterated exchange overwrites the same instance with the same
 //! saved state several times per communication step, so the frame's model implements
-//! `clone_from` field by field ([`clone_by_fields!`]): a `Vec` of `Copy` elements becomes one
+//! `clone_from` field by field ([`crate::clone_by_fields!`]): a `Vec` of `Copy` elements becomes one
 //! copy into the capacity it already has, an `Arc` a reference count. The values are those of
 //! `clone`, bit for bit.
 
