@@ -39,6 +39,23 @@ fn drive(f: &mut ControllerFmu, c: &mut Controller, steps: usize, h: f64) {
     }
 }
 
+/// `gains` on the design model `dm` written as the design file `name` in a fresh temporary
+/// folder `prefix-<pid>`: (folder, file).
+fn write_design(
+    prefix: &str,
+    name: &str,
+    dm: &controller::DesignModel,
+    gains: &controller::Gains,
+) -> (std::path::PathBuf, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("{prefix}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    DesignFile::new(dm, &building::Params::default(), Some(gains))
+        .write(&path)
+        .unwrap();
+    (dir, path)
+}
+
 #[test]
 fn the_fmu_equals_the_crate_and_holds_between_samples() {
     let mut f = fmu();
@@ -97,12 +114,7 @@ fn a_design_file_sets_the_gains_and_tskinv_without_its_model_is_refused() {
     mask[19] = true;
     let w = Weights::default();
     let g = compute_gains(&dm, &layout, &mask, &w, 0.005).unwrap();
-    let dir = std::env::temp_dir().join(format!("controller-fmu-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("d.json");
-    DesignFile::new(&dm, &building::Params::default(), Some(&g))
-        .write(&path)
-        .unwrap();
+    let (dir, _) = write_design("controller-fmu", "d.json", &dm, &g);
     let mut f = ControllerFmu::instantiate(&InstantiateContext {
         instance_name: "c".into(),
         resource_dir: Some(dir.clone()),
@@ -162,12 +174,7 @@ fn a_design_file_keeps_its_weight_profiles_and_ground_accelerometer() {
     )
     .unwrap();
     assert_ne!(g.k, flat.k);
-    let dir = std::env::temp_dir().join(format!("controller-fmu-prof-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("profiles.json");
-    DesignFile::new(&dm, &building::Params::default(), Some(&g))
-        .write(&path)
-        .unwrap();
+    let (dir, path) = write_design("controller-fmu-prof", "profiles.json", &dm, &g);
     let run = |gains: controller::Gains| {
         let mut f = fmu();
         f.set_string(vr::DESIGN, path.to_str().unwrap()).unwrap();
