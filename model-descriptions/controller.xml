@@ -711,7 +711,7 @@
       description="Accelerometer on floor 20">
       <Boolean start="true"/></ScalarVariable>
     <!-- 219 --><ScalarVariable name="design" valueReference="0" causality="parameter" variability="fixed" initial="exact"
-      description="Design file (JSON from cosim design); relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation">
+      description="Design file (JSON from cosim design: gains, weights, weight profiles, ground-accelerometer noise); its gains are used when the weight parameters match the file, otherwise the design is recomputed with the profiles of the file; relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation">
       <String start=""/></ScalarVariable>
     <!-- 220 --><ScalarVariable name="tsk_inverse" valueReference="1" causality="parameter" variability="fixed" initial="exact"
       description="Inverse TSK model of law 5 (TSKInv, JSON of tsk-fuzzy, one device, docs/tsk-model-format.md); relative paths resolve in the resources folder, then the working directory; read only when law = 5">

@@ -252,7 +252,7 @@ const SENSOR: [VariableSpec; 20] = family_start!(
 );
 
 const DESIGN_PARAM: [VariableSpec; 3] = [
-    VariableSpec::string_parameter("design", DESIGN, "", "Design file (JSON from cosim design); relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation"),
+    VariableSpec::string_parameter("design", DESIGN, "", "Design file (JSON from cosim design: gains, weights, weight profiles, ground-accelerometer noise); its gains are used when the weight parameters match the file, otherwise the design is recomputed with the profiles of the file; relative paths resolve in the resources folder, then the working directory; empty = computed at initialisation"),
     VariableSpec::string_parameter("tsk_inverse", TSK_INVERSE, "tskinv-inverse.json", "Inverse TSK model of law 5 (TSKInv, JSON of tsk-fuzzy, one device, docs/tsk-model-format.md); relative paths resolve in the resources folder, then the working directory; read only when law = 5"),
     VariableSpec::string_parameter("tsk_forward", TSK_FORWARD, "", "Optional forward TSK model of the device force for law 5: when set its prediction replaces f_meas in the inverse model's force feedback; empty = measured force"),
 ];
