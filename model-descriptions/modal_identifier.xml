@@ -417,6 +417,12 @@
       <Real unit="s" start="10.0" min="0.0"/></ScalarVariable>
     <!-- 180 --><ScalarVariable name="alarm_sd_max" valueReference="510" causality="parameter" variability="fixed" initial="exact" description="Damage alarm: bound on the baseline's scatter (the standard deviation of the size over the baseline window): the baseline completes only when it is at most this, else the window slides on until it is (0.02 = alarm_threshold / alarm_z_min at the defaults: a wandering baseline cannot resolve the threshold); at least alarm_sd_min">
       <Real start="0.02" min="0.0"/></ScalarVariable>
+    <!-- 181 --><ScalarVariable name="alarm_baseline" valueReference="606" causality="output" variability="discrete" initial="calculated" description="Damage alarm: the baseline f_ref of the monitored mode in use (given or learnt; 0 until the baseline is complete)">
+      <Real unit="Hz"/></ScalarVariable>
+    <!-- 182 --><ScalarVariable name="alarm_baseline_sd" valueReference="607" causality="output" variability="discrete" initial="calculated" description="Damage alarm: scatter s_k (standard deviation of the size) of the last complete baseline window tested: the accepted one once alarm_ready, before that the last one rejected for exceeding alarm_sd_max (0 before the first complete window)">
+      <Real/></ScalarVariable>
+    <!-- 183 --><ScalarVariable name="alarm_ready_time" valueReference="608" causality="output" variability="discrete" initial="calculated" description="Damage alarm: time the baseline completed and the alarm armed (-1 before)">
+      <Real unit="s"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -485,6 +491,9 @@
       <Unknown index="135" dependencies=""/>
       <Unknown index="136" dependencies=""/>
       <Unknown index="137" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="60"/>
@@ -551,6 +560,9 @@
       <Unknown index="135"/>
       <Unknown index="136"/>
       <Unknown index="137"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -369,6 +369,17 @@ impl Fmi2Model for ModalIdentifierFmu {
                 _ => a.current_confidence,
             });
         }
+        if (vr::ALARM_BASELINE..=vr::ALARM_READY_TIME).contains(&v) {
+            let Some(r) = self.run.as_ref() else {
+                return Ok(if v == vr::ALARM_READY_TIME { -1.0 } else { 0.0 });
+            };
+            let x = match v {
+                vr::ALARM_BASELINE => r.alarm.baseline()[0],
+                vr::ALARM_BASELINE_SD => r.alarm.window_sd()[0],
+                _ => r.alarm.state().ready_time,
+            };
+            return Ok(if x.is_nan() { 0.0 } else { x });
+        }
         if (vr::ALARM_THRESHOLD..=vr::ALARM_LAST_REAL).contains(&v) {
             return Ok(self.par.alarm_reals[(v - vr::ALARM_THRESHOLD) as usize]);
         }

@@ -13,9 +13,11 @@
 //! - The damage alarm ([`modal_identifier::alarm`]): Real parameters `alarm_threshold` 501,
 //!   `alarm_z_min` 502, `alarm_hold` 503, `alarm_a_min` 504, `alarm_gate_time` 505,
 //!   `alarm_settle` 506, `alarm_window` 507, `alarm_sd_min` 508, `alarm_baseline_f` 509,
-//!   `alarm_sd_max` 510 (the last variable of the table);
+//!   `alarm_sd_max` 510;
 //!   Real outputs `alarm_time` 601, `alarm_size` 602, `alarm_confidence` 603,
-//!   `alarm_current_size` 604, `alarm_current_confidence` 605; Integer parameters
+//!   `alarm_current_size` 604, `alarm_current_confidence` 605, and the baseline's
+//!   `alarm_baseline` 606, `alarm_baseline_sd` 607, `alarm_ready_time` 608 (the last
+//!   variables of the table); Integer parameters
 //!   `alarm_monitored_mode` 10, `alarm_median` 11; Integer outputs `alarm_mode` 20,
 //!   `alarm_region` 21; Boolean outputs `alarm` 400, `alarm_ready` 401, `alarm_excited` 402,
 //!   `alarm_active` 403.
@@ -93,6 +95,9 @@ pub const ALARM_SIZE: ValueRef = 602;
 pub const ALARM_CONFIDENCE: ValueRef = 603;
 pub const ALARM_CURRENT_SIZE: ValueRef = 604;
 pub const ALARM_CURRENT_CONFIDENCE: ValueRef = 605;
+pub const ALARM_BASELINE: ValueRef = 606;
+pub const ALARM_BASELINE_SD: ValueRef = 607;
+pub const ALARM_READY_TIME: ValueRef = 608;
 // The alarm's Integer parameters (`ALARM_MONITORED_MODE..=ALARM_MEDIAN`) and outputs
 pub const ALARM_MONITORED_MODE: ValueRef = 10;
 pub const ALARM_MEDIAN: ValueRef = 11;
@@ -186,6 +191,9 @@ macro_rules! table {
             VariableSpec::real_parameter("force_scale", FORCE_SCALE, 1e6, "N", "Device forces: every force channel is divided by this before the prefilter (keeps the regressor's entries of the order of the accelerations)").with_min(0.0),
             VariableSpec::real_parameter("sensor_readmit", SENSOR_READMIT, 10.0, "s", "Bad sensors: an excluded channel whose samples have all passed the check for this long (doubled at each further readmission of that channel) is readmitted and the identifier restarted with it (the modes then resettle for sensor_resettle); 0: an excluded channel is never readmitted").with_min(0.0),
             VariableSpec::real_parameter("alarm_sd_max", ALARM_SD_MAX, 0.02, "", "Damage alarm: bound on the baseline's scatter (the standard deviation of the size over the baseline window): the baseline completes only when it is at most this, else the window slides on until it is (0.02 = alarm_threshold / alarm_z_min at the defaults: a wandering baseline cannot resolve the threshold); at least alarm_sd_min").with_min(0.0),
+            VariableSpec::real_discrete_output("alarm_baseline", ALARM_BASELINE, "Hz", "Damage alarm: the baseline f_ref of the monitored mode in use (given or learnt; 0 until the baseline is complete)"),
+            VariableSpec::real_discrete_output("alarm_baseline_sd", ALARM_BASELINE_SD, "", "Damage alarm: scatter s_k (standard deviation of the size) of the last complete baseline window tested: the accepted one once alarm_ready, before that the last one rejected for exceeding alarm_sd_max (0 before the first complete window)"),
+            VariableSpec::real_discrete_output("alarm_ready_time", ALARM_READY_TIME, "s", "Damage alarm: time the baseline completed and the alarm armed (-1 before)"),
         ]
     };
 }

@@ -101,8 +101,8 @@ fn step(m: &mut ModalIdentifierFmu, k: usize, s: &(f64, [f64; 20])) {
 }
 
 /// The alarm outputs: alarm, time, size, confidence, mode, region, ready, excited, active,
-/// current size, current confidence.
-fn alarm_outputs(m: &ModalIdentifierFmu) -> [f64; 11] {
+/// current size, current confidence, baseline, baseline sd, ready time.
+fn alarm_outputs(m: &ModalIdentifierFmu) -> [f64; 14] {
     let b = |v| f64::from(u8::from(m.get_boolean(v).unwrap()));
     let i = |v| f64::from(m.get_integer(v).unwrap());
     let r = |v| m.get_real(v).unwrap();
@@ -118,6 +118,9 @@ fn alarm_outputs(m: &ModalIdentifierFmu) -> [f64; 11] {
         b(vr::ALARM_ACTIVE),
         r(vr::ALARM_CURRENT_SIZE),
         r(vr::ALARM_CURRENT_CONFIDENCE),
+        r(vr::ALARM_BASELINE),
+        r(vr::ALARM_BASELINE_SD),
+        r(vr::ALARM_READY_TIME),
     ]
 }
 
@@ -152,6 +155,9 @@ fn the_alarm_is_the_physics_crates_bit_for_bit_and_latches_on_a_stiffness_loss()
             f64::from(u8::from(a.active)),
             a.current_size,
             a.current_confidence,
+            if a.ready { alarm.baseline()[0] } else { 0.0 },
+            alarm.window_sd()[0],
+            a.ready_time,
         ];
         let got = alarm_outputs(&m);
         assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "sample {k}");
@@ -170,6 +176,13 @@ fn the_alarm_is_the_physics_crates_bit_for_bit_and_latches_on_a_stiffness_loss()
     let learnt = alarm.baseline()[0];
     assert!((learnt - F2).abs() < 0.03 * F2, "learnt f2 {learnt}");
     let o = alarm_outputs(&m);
+    // the baseline as outputs: f_ref, its scatter within the bound, the arming time
+    assert_eq!((o[11], o[13]), (learnt, ready));
+    assert!(
+        o[12] > 0.0 && o[12] <= AlarmConfig::default().sd_max,
+        "sd {}",
+        o[12]
+    );
     assert_eq!((o[0], o[4], o[5]), (1.0, 2.0, 0.0), "alarm, mode 2, global");
     // raised after the loss (the identifier's slow tracking of a step: see the module docs)
     assert!(o[1] > T_LOSS && o[1] < T_LOSS + 60.0, "alarm_time {}", o[1]);
@@ -219,6 +232,8 @@ fn a_baseline_scattering_more_than_alarm_sd_max_never_arms() {
                 assert_eq!(o[2].to_bits(), a.size.to_bits(), "sample {k}");
                 assert_eq!(o[6].to_bits(), f64::from(u8::from(a.ready)).to_bits());
                 assert_eq!(o[9].to_bits(), a.current_size.to_bits(), "sample {k}");
+                assert_eq!(o[12].to_bits(), alarm.window_sd()[0].to_bits());
+                assert_eq!(o[13].to_bits(), a.ready_time.to_bits());
                 ever_ready |= a.ready;
             }
         }
@@ -231,6 +246,14 @@ fn a_baseline_scattering_more_than_alarm_sd_max_never_arms() {
     let (tight, ever_ready) = run(0.1 * s0);
     assert!(!ever_ready && !tight.state().alarm);
     assert!(tight.baseline()[0].is_nan());
+    // why it never armed: the windows it rejected scatter more than the bound
+    let rejected = tight.window_sd()[0];
+    assert!(
+        rejected > 0.1 * s0,
+        "rejected window sd {rejected} vs bound {}",
+        0.1 * s0
+    );
+    assert_eq!(tight.state().ready_time, -1.0);
     // below the floor: refused
     let ctx = InstantiateContext {
         instance_name: "mi".into(),

@@ -182,6 +182,13 @@ pub struct AlarmState {
     pub excited: bool,
     /// Every monitored mode has its baseline.
     pub ready: bool,
+    /// Time the last monitored mode completed its baseline \[s\] (−1 before).
+    #[serde(default = "not_yet")]
+    pub ready_time: f64,
+}
+
+fn not_yet() -> f64 {
+    -1.0
 }
 
 impl AlarmState {
@@ -198,6 +205,7 @@ impl AlarmState {
             active: false,
             excited: false,
             ready: false,
+            ready_time: -1.0,
         }
     }
 }
@@ -209,6 +217,10 @@ struct Track {
     f_ref: f64,
     sd: f64,
     ready: bool,
+    /// `s_k` of the last complete baseline window tested (the accepted one once ready;
+    /// 0 before the first).
+    #[serde(default)]
+    tested_sd: f64,
     settled: f64,
     n: f64,
     s1: f64,
@@ -273,6 +285,7 @@ impl FrequencyAlarm {
                     f_ref: 0.0,
                     sd: 0.0,
                     ready: false,
+                    tested_sd: 0.0,
                     settled: 0.0,
                     n: 0.0,
                     s1: 0.0,
@@ -348,6 +361,7 @@ impl FrequencyAlarm {
                             let f_ref = tr.given.unwrap_or(tr.s1 / tr.n);
                             let var = (tr.s4 / tr.n - (tr.s2 / tr.n).powi(2)).max(0.0);
                             let sd = (var.sqrt() / (f_ref * f_ref)).max(c.sd_min);
+                            tr.tested_sd = sd;
                             if sd <= c.sd_max {
                                 (tr.f_ref, tr.sd, tr.ready) = (f_ref, sd, true);
                                 tr.win = std::collections::VecDeque::new();
@@ -393,7 +407,11 @@ impl FrequencyAlarm {
                 tr.timer = 0.0;
             }
         }
-        st.ready = self.tracks.iter().all(|t| t.ready);
+        let ready = self.tracks.iter().all(|t| t.ready);
+        if ready && !st.ready {
+            st.ready_time = t;
+        }
+        st.ready = ready;
         if cur_d.is_finite() {
             st.current_size = cur_d;
             st.current_confidence = cur_z;
@@ -412,6 +430,14 @@ impl FrequencyAlarm {
             .iter()
             .map(|t| if t.ready { t.f_ref } else { f64::NAN })
             .collect()
+    }
+
+    /// Scatter `s_k` of the last complete baseline window tested per monitored mode: the
+    /// accepted window's once the mode is ready, before that the last window that was
+    /// rejected for `s_k > s_max` (0 before the first complete window). It tells a user
+    /// why the alarm is not ready: the baseline wanders more than the bound.
+    pub fn window_sd(&self) -> Vec<f64> {
+        self.tracks.iter().map(|t| t.tested_sd).collect()
     }
 
     /// Baseline standard deviation `s_k` of the size per monitored mode (NaN until learnt).

@@ -289,6 +289,25 @@ fn the_coc_loop_with_the_device_forces_raises_no_alarm_on_el_centro_half() {
     let m = window.iter().sum::<f64>() / n;
     let sd = (window.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt() / m;
     assert!(sd > 0.02, "prelude scatter {sd}");
+    // the FMU says why it did not arm: every baseline window it completed (the first one
+    // after the record's start: f2 is identified in too little of the prelude for settle +
+    // window) scattered above alarm_sd_max
+    let (tested, armed_at, f_ref) = (
+        col("modal_id.alarm_baseline_sd"),
+        col("modal_id.alarm_ready_time"),
+        col("modal_id.alarm_baseline"),
+    );
+    let rejected: Vec<f64> = rows
+        .iter()
+        .map(|r| r[tested])
+        .filter(|&s| s > 0.0)
+        .collect();
+    assert!(!rejected.is_empty(), "no baseline window completed");
+    assert!(
+        rejected.iter().all(|&s| s > 0.02),
+        "a window within the bound was rejected: {rejected:?}"
+    );
+    assert!(rows.iter().all(|r| r[armed_at] == -1.0 && r[f_ref] == 0.0));
     let mut pre: Vec<f64> = rows
         .iter()
         .filter(|r| (-40.0..0.0).contains(&r[t]) && r[id2] == 1.0)

@@ -38,6 +38,10 @@ pub const ALARM_OUTPUTS: [&str; 8] = [
     "alarm_current_size",
 ];
 
+/// The alarm's baseline outputs (each read when its FMU declares it): the baseline f_ref,
+/// the scatter of the last baseline window tested, the time it armed.
+pub const BASELINE_OUTPUTS: [&str; 3] = ["alarm_baseline", "alarm_baseline_sd", "alarm_ready_time"];
+
 /// The identifier's bad-sensor outputs (each read when its FMU declares it): channels
 /// excluded so far, the ground channel's status.
 pub const SENSOR_OUTPUTS: [&str; 2] = ["sensors_excluded", "ag_status"];
@@ -125,6 +129,7 @@ pub fn identifier_names(s: &SystemSpec) -> Result<(Vec<String>, bool), String> {
     names.extend(
         SENSOR_OUTPUTS
             .iter()
+            .chain(BASELINE_OUTPUTS.iter().filter(|_| alarms))
             .filter(|n| md.variable(n).is_some())
             .map(|n| n.to_string()),
     );

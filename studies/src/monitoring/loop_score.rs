@@ -79,6 +79,11 @@ pub fn alarm_at(m: &RunResult, r: usize, prelude: f64) -> Result<AlarmState, Str
         active: false,
         excited: g("alarm_excited")? != 0.0,
         ready: g("alarm_ready")? != 0.0,
+        // recorded when the identifier declares it (older FMUs do not)
+        ready_time: match g("alarm_ready_time") {
+            Ok(t) if t >= 0.0 => t - prelude,
+            _ => -1.0,
+        },
     })
 }
 

@@ -44,6 +44,7 @@ fn all_finite(s: &AlarmState) -> bool {
         s.confidence,
         s.current_size,
         s.current_confidence,
+        s.ready_time,
     ]
     .iter()
     .all(|v| v.is_finite())
@@ -216,6 +217,25 @@ fn a_wandering_baseline_does_not_arm_and_does_not_alarm() {
     );
     assert!(new.baseline_sd()[0] <= 0.02);
     assert!(out.iter().all(|(_, s)| all_finite(s)));
+    // the arming time and the accepted window's scatter are outputs
+    assert_eq!(new.state().ready_time, armed);
+    assert_eq!(new.window_sd()[0], new.baseline_sd()[0]);
+    assert!(out.iter().all(|(_, s)| s.ready || s.ready_time == -1.0));
+}
+
+/// Before it arms, the alarm says why: the scatter of the last baseline window it tested
+/// and rejected. Wander f = 0.84 + 0.04 sin(2πt/20) Hz: the size's scatter over a window is
+/// about 2 · (0.04/√2) / 0.84 ≈ 0.067 (d linearised, a sine's RMS), above the bound 0.02.
+#[test]
+fn a_rejected_window_reports_its_scatter() {
+    let f = |t: f64| 0.84 + 0.04 * (2.0 * std::f64::consts::PI * t / 20.0).sin();
+    let (a, out) = replay(f2_cfg(), &[], 0.002, 49.0, &f, &|_| 0.2);
+    assert_eq!(a.window_sd()[0], 0.0, "no complete window before 50 s");
+    let (a, out2) = replay(f2_cfg(), &[], 0.002, 65.0, &f, &|_| 0.2);
+    let sd = a.window_sd()[0];
+    assert!((0.045..0.09).contains(&sd), "window scatter {sd}");
+    assert!(a.baseline_sd()[0].is_nan() && !a.state().ready);
+    assert!(out.iter().chain(&out2).all(|(_, s)| s.ready_time == -1.0));
 }
 
 /// A wander that settles: 60 s of the wander above, then a steady 0.84 Hz (scatter
