@@ -260,3 +260,38 @@ def test_the_exchange_is_a_campaign_setting(cosim, dist_dir, records, reference,
     )
     assert p.returncode != 0 and "exchange" in p.stderr and "gauss-seidel" in p.stderr, p.stderr
     assert files(reference) == before
+
+
+def test_a_resume_evaluates_in_the_campaigns_own_system(cosim, dist_dir, records, reference, tmp_path):
+    """The kind (actuators or MR dampers) is the campaign's: a resume with another `--kind`
+    is refused, and one without `--kind` evaluates in the system the state names. The
+    second is checked on the reference campaign's state relabelled as an MR-damper campaign
+    and continued by one generation: every layout evaluated in that generation has the
+    objectives of a semi-active eval shard, not an active one."""
+    before = files(reference)
+    p = subprocess.run(
+        [str(cosim), "place", "resume", "--out", str(reference), "--kind", "semi-active", "--no-criteria",
+         *common(records, dist_dir)],
+        cwd=helpers.REPO_ROOT, capture_output=True, text=True, timeout=300,
+    )
+    assert p.returncode != 0 and "kind = active" in p.stderr and "kind = semi-active" in p.stderr, p.stderr
+    assert files(reference) == before
+    semi = tmp_path / "semi"
+    semi.mkdir()
+    text = (reference / "state.txt").read_text()
+    assert "setting kind active\n" in text
+    (semi / "state.txt").write_text(text.replace("setting kind active\n", "setting kind semi-active\n"))
+    (semi / "fronts").mkdir()
+    for f in (reference / "fronts").iterdir():
+        (semi / "fronts" / f.name).write_bytes(f.read_bytes())
+    _, _, old_memo = parse_state(semi)
+    place(cosim, ["resume", "--out", str(semi), "--generations", "4", "--jobs", "2", "--no-criteria",
+                  *common(records, dist_dir)])
+    gen, _, memo = parse_state(semi)
+    new = [l for l in memo if l not in old_memo]
+    assert gen == 4 and new, "the extra generation evaluated nothing new"
+    for kind in ["semi-active", "active"]:
+        shard = place(cosim, ["eval", "--kind", kind, "--layouts", ";".join(new), *common(records, dist_dir)])
+        got = dict(l.split(" ", 1) for l in shard.stdout.splitlines())
+        same = [got[l] == memo[l] for l in new]
+        assert all(same) if kind == "semi-active" else not any(same), (kind, new)

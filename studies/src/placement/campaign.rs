@@ -268,8 +268,21 @@ impl<'a> Campaign<'a> {
         };
         let state = State::read(&files.state())?;
         let mut settings = Settings::from_state(&state)?;
+        // a folder copied with its state file only still takes the next fronts
+        std::fs::create_dir_all(dir.join("fronts"))
+            .map_err(|e| format!("{}: {e}", dir.join("fronts").display()))?;
         if let Some(g) = generations {
             settings.generations = g;
+        }
+        // the evaluator's kind is not one of the settings' pairs (those take the kind from
+        // the state): without this check a resume would evaluate the rest in another system
+        if ev.kind != settings.kind {
+            return Err(format!(
+                "{}: the campaign was started with kind = {}, this run has kind = {}",
+                files.state().display(),
+                settings.kind.name(),
+                ev.kind.name()
+            ));
         }
         for (k, v) in settings.pairs(ev) {
             if k == "generations" {
@@ -293,6 +306,15 @@ impl<'a> Campaign<'a> {
             files,
             state,
         })
+    }
+
+    /// The kind (actuators or MR dampers) of the campaign in `dir`, from its state file: what
+    /// `cosim place resume` evaluates when no kind is given.
+    pub fn kind_of(dir: &Path) -> Result<Kind, String> {
+        let files = Files {
+            dir: dir.to_path_buf(),
+        };
+        Ok(Settings::from_state(&State::read(&files.state())?)?.kind)
     }
 
     /// The state of a campaign not yet started has no population.

@@ -27,7 +27,13 @@ pub fn write_front_files(
     let mut files = Vec::new();
     let mut all = front_header();
     for g in 0..=c.state.generation {
-        let text = std::fs::read_to_string(c.files.front(g)).map_err(|e| e.to_string())?;
+        let path = c.files.front(g);
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            format!(
+                "{}: {e} (every generation's front is kept in fronts/ for fronts.csv)",
+                path.display()
+            )
+        })?;
         all.extend(text.lines().skip(1).map(|l| format!("{l}\n")));
     }
     let front = first_front(&c.state.population);

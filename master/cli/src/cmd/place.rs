@@ -36,9 +36,9 @@ pub enum PlaceCommand {
 #[derive(Args, Clone)]
 pub struct SourceArgs {
     /// active (ideal actuators, LQG) or semi-active (MR dampers, LQG + clipped-optimal
-    /// control).
-    #[arg(long, default_value = "active")]
-    pub kind: String,
+    /// control) [default: active; `resume`: the campaign's own].
+    #[arg(long)]
+    pub kind: Option<String>,
     /// Folder of the benchmark records, or `synthetic` (default: COSIM_RECORDS, else
     /// synthetic).
     #[arg(long, value_name = "DIR|synthetic")]
@@ -211,8 +211,12 @@ pub struct EvalArgs {
     pub jobs: usize,
 }
 
-fn evaluator(s: &SourceArgs) -> Result<Evaluator, String> {
-    let kind = Kind::parse(&s.kind)?;
+/// The evaluator of the sources; `default_kind` when no `--kind` is given.
+fn evaluator(s: &SourceArgs, default_kind: Kind) -> Result<Evaluator, String> {
+    let kind = match &s.kind {
+        Some(k) => Kind::parse(k)?,
+        None => default_kind,
+    };
     Evaluator::new(
         kind,
         &Sources {
@@ -340,7 +344,7 @@ fn finish(
 pub fn run(a: PlaceArgs) -> Result<(), String> {
     match a.command {
         PlaceCommand::Run(a) => {
-            let ev = evaluator(&a.src)?;
+            let ev = evaluator(&a.src, Kind::Active)?;
             let s = settings(ev.kind, a.devices, &a.ga);
             let reference = reference(a.report.reference.as_deref(), &ev, a.backend.jobs)?;
             let mut c = Campaign::create(s, &ev, &a.out, a.overwrite)?;
@@ -350,7 +354,7 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
             finish(&c, &a.report, reference, a.backend.jobs)
         }
         PlaceCommand::Resume(a) => {
-            let ev = evaluator(&a.src)?;
+            let ev = evaluator(&a.src, Campaign::kind_of(&a.out)?)?;
             let reference = reference(a.report.reference.as_deref(), &ev, a.backend.jobs)?;
             let mut c = Campaign::resume(&ev, &a.out, a.generations)?;
             let mut b = backend(&a.backend, &a.out)?;
@@ -359,7 +363,7 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
             finish(&c, &a.report, reference, a.backend.jobs)
         }
         PlaceCommand::Count(a) => {
-            let ev = evaluator(&a.src)?;
+            let ev = evaluator(&a.src, Kind::Active)?;
             let template = settings(ev.kind, a.start, &a.ga);
             let reference = reference(
                 Some(a.report.reference.as_deref().unwrap_or("default")),
@@ -392,7 +396,7 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
             Ok(())
         }
         PlaceCommand::Eval(a) => {
-            let ev = evaluator(&a.src)?;
+            let ev = evaluator(&a.src, Kind::Active)?;
             let layouts = a
                 .layouts
                 .split(';')
