@@ -413,12 +413,15 @@ mod tests {
     #[test]
     fn profile_solves_give_the_bits_of_the_band_solve() {
         let mut st = 0x2545_f491_4f6c_dd1d;
-        for (n, b) in [(1, 0), (9, 3), (60, 7), (291, 25)] {
+        for (n, b) in [(1, 0), (5, 1), (9, 3), (60, 7), (291, 25), (293, 25)] {
             let mut a = BandMatrix::zeros(n, b);
             for i in 0..n {
-                let lo = match i % 5 {
+                // profiles starting at the band's edge, inside it and at the diagonal
+                let lo = match i % 7 {
                     1 => i.saturating_sub(b / 3),
                     3 => i,
+                    4 => i.saturating_sub(1),
+                    6 => i.saturating_sub(2),
                     _ => i.saturating_sub(b),
                 };
                 for j in lo..i {
