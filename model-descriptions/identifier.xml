@@ -920,6 +920,8 @@
       <Integer/></ScalarVariable>
     <!-- 432 --><ScalarVariable name="frozen[20]" valueReference="320" causality="output" variability="discrete" initial="calculated" description="1 while k_hat[20] and c_hat[20] are held because a channel they need is excluded">
       <Integer/></ScalarVariable>
+    <!-- 433 --><ScalarVariable name="bias_compensation" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="AMFF-RLS (6) on linear storeys with update = 1: 1 compensates the errors-in-variables bias of the measurement noise in the integrated regressors (bias-compensated least squares), the noise sd of a_meas and ag taken as sigma_a and sigma_ag; 0: none (docs/identifier.md)">
+      <Integer start="0" min="0" max="1"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

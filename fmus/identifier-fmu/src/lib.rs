@@ -31,7 +31,8 @@ use variables::{self as vr, N_MAX};
 
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 struct Params {
-    ints: [i32; 10],
+    /// Integer parameters by value reference (0…9 and 13; 10…12 are outputs).
+    ints: [i32; 14],
     reals: [f64; 13],
     m: [f64; N_MAX],
     k_ref: [f64; N_MAX],
@@ -139,6 +140,11 @@ impl IdentifierFmu {
             sigma_ag: self.real(vr::SIGMA_AG),
             noise_ratio: self.real(vr::NOISE_RATIO),
             seed: self.int(vr::SEED) as u64,
+            bias_compensation: match self.int(vr::BIAS_COMPENSATION) {
+                0 => false,
+                1 => true,
+                b => return Err(err(format!("bias_compensation = {b} is not 0 or 1"))),
+            },
             excitation_aware: match self.int(vr::UPDATE) {
                 0 => false,
                 1 => true,
@@ -267,7 +273,7 @@ impl Fmi2Model for IdentifierFmu {
     fn instantiate(_ctx: &InstantiateContext) -> ModelResult<Self> {
         let mut s = Self {
             par: Params {
-                ints: [0; 10],
+                ints: [0; 14],
                 reals: [0.0; 13],
                 m: [0.0; N_MAX],
                 k_ref: [0.0; N_MAX],
@@ -345,8 +351,8 @@ impl Fmi2Model for IdentifierFmu {
     }
 
     fn get_integer(&self, v: ValueRef) -> ModelResult<i32> {
-        if let Some(x) = self.par.ints.get(v as usize) {
-            return Ok(*x);
+        if let Some(i) = vr::int_param_index(v) {
+            return Ok(self.par.ints[i]);
         }
         self.integer_output(v)
             .ok_or_else(|| err(format!("no Integer variable {v}")))
@@ -356,11 +362,8 @@ impl Fmi2Model for IdentifierFmu {
         if self.online.is_some() {
             return Err(err("Integer parameters are fixed after initialisation"));
         }
-        *self
-            .par
-            .ints
-            .get_mut(v as usize)
-            .ok_or_else(|| err(format!("no Integer variable {v}")))? = value;
+        let i = vr::int_param_index(v).ok_or_else(|| err(format!("no Integer parameter {v}")))?;
+        self.par.ints[i] = value;
         Ok(())
     }
 }

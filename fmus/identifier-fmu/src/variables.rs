@@ -15,7 +15,7 @@
 //! `k_ref[i]` 1400+i; Real outputs `alarm_first_time` 5, `alarm_time[i]` 1500+i,
 //! `alarm_size[i]` 1600+i, `alarm_confidence[i]` 1700+i; Integer outputs `n_bad_sensors` 10,
 //! `sensor_status_ag` 11, `alarm_any` 12, `sensor_status[i]` 100+i, `alarm[i]` 200+i,
-//! `frozen[i]` 300+i.
+//! `frozen[i]` 300+i. Last: Integer parameter `bias_compensation` 13.
 //! No output depends directly on an input: estimates change only in `fmi2DoStep`.
 
 use fmi2_export::{ScalarType, ValueRef, VariableSpec};
@@ -69,6 +69,16 @@ pub const HYSTERESIS: ValueRef = 6;
 pub const INPUT_TIMING: ValueRef = 7;
 pub const UPDATE: ValueRef = 8;
 pub const SENSOR_CHECK: ValueRef = 9;
+pub const BIAS_COMPENSATION: ValueRef = 13;
+
+/// Index of an Integer parameter in the FMU's array (its value reference: 0…9 and 13;
+/// 10…12 are Integer outputs).
+pub const fn int_param_index(v: ValueRef) -> Option<usize> {
+    match v {
+        0..=9 | BIAS_COMPENSATION => Some(v as usize),
+        _ => None,
+    }
+}
 /// Integer outputs.
 pub const N_BAD_SENSORS: ValueRef = 10;
 pub const SENSOR_STATUS_AG: ValueRef = 11;
@@ -158,6 +168,7 @@ macro_rules! table {
             $(VariableSpec::real_discrete_output(concat!("sensor_status[", $i, "]"), SENSOR_STATUS + $i, "", concat!("Status of a_meas[", $i, "]: 0 ok, 1 stuck or silent, 2 saturated, 3 not finite")).with_type(ScalarType::Integer),)*
             $(VariableSpec::real_discrete_output(concat!("alarm[", $i, "]"), ALARM + $i, "", concat!("Damage alarm of storey ", $i, ": 1 once the loss exceeded alarm_threshold and alarm_z for alarm_hold while the data excite (latched)")).with_type(ScalarType::Integer),)*
             $(VariableSpec::real_discrete_output(concat!("frozen[", $i, "]"), FROZEN + $i, "", concat!("1 while k_hat[", $i, "] and c_hat[", $i, "] are held because a channel they need is excluded")).with_type(ScalarType::Integer),)*
+            VariableSpec::integer_parameter("bias_compensation", BIAS_COMPENSATION, 0, "AMFF-RLS (6) on linear storeys with update = 1: 1 compensates the errors-in-variables bias of the measurement noise in the integrated regressors (bias-compensated least squares), the noise sd of a_meas and ag taken as sigma_a and sigma_ag; 0: none (docs/identifier.md)").with_min(0.0).with_max(1.0),
         ]
     };
 }

@@ -162,6 +162,48 @@ fn the_excitation_aware_update_and_the_standard_deviations_through_the_adapter()
 }
 
 #[test]
+fn bias_compensation_reaches_the_engine_and_is_refused_where_it_does_not_apply() {
+    // AMFF-RLS, update = 1, compensated (sigma_a = sigma_ag = 0.01 as the added noise's
+    // order): it runs and tracks the 2DOF drop; the same with the UKF, with update = 0 or
+    // with an unknown value is refused at initialisation, naming the setting
+    let m = run_with(5, 6, 0.01, &[("update", 1.0), ("bias_compensation", 1.0)]);
+    let k2 = m.get_real(vr::K_HAT + 2).unwrap();
+    assert!((k2 - 5.0).abs() < 0.1 * 5.0, "k_hat[2] = {k2}");
+    let ctx = InstantiateContext {
+        instance_name: "id".into(),
+        resource_dir: None,
+        logging_on: false,
+    };
+    for (params, want) in [
+        (
+            &[
+                ("algorithm", 3.0),
+                ("update", 1.0),
+                ("bias_compensation", 1.0),
+            ][..],
+            "bias compensation needs",
+        ),
+        (
+            &[
+                ("algorithm", 6.0),
+                ("update", 0.0),
+                ("bias_compensation", 1.0),
+            ][..],
+            "bias compensation needs",
+        ),
+        (&[("bias_compensation", 2.0)][..], "bias_compensation = 2"),
+    ] {
+        let mut m = IdentifierFmu::instantiate(&ctx).unwrap();
+        for (n, v) in params {
+            set(&mut m, n, *v);
+        }
+        m.enter_initialization().unwrap();
+        let e = m.exit_initialization().unwrap_err();
+        assert!(format!("{e:?}").contains(want), "{params:?}: {e:?}");
+    }
+}
+
+#[test]
 fn an_unknown_update_is_refused_at_initialisation() {
     let ctx = InstantiateContext {
         instance_name: "id".into(),

@@ -48,6 +48,7 @@ fn settings(algorithm: Algorithm, n: usize, timing: InputTiming) -> Settings {
         noise_ratio: 0.02,
         seed: 3,
         excitation_aware: false,
+        bias_compensation: false,
         monitor: Default::default(),
     }
 }

@@ -149,6 +149,7 @@ fn settings(algorithm: Algorithm, excitation_aware: bool) -> Settings {
         noise_ratio: 0.0,
         seed: 1,
         excitation_aware,
+        bias_compensation: false,
         monitor: Default::default(),
     }
 }

@@ -139,6 +139,11 @@ pub struct Settings {
     /// filters: parameter noise on evidence of a change ([`crate::excite_kf`]); `false`: the
     /// thesis's update.
     pub excitation_aware: bool,
+    /// AMFF-RLS on linear storeys with `excitation_aware`: compensate the errors-in-variables
+    /// bias of the noise in the integrated regressors ([`crate::bias`]), the channels' noise
+    /// sd taken as `sigma_a` (floors) and `sigma_ag` (ground), as the Kalman filters' R is.
+    #[serde(default)]
+    pub bias_compensation: bool,
     /// Sensor checks and damage alarm ([`crate::monitor`]).
     #[serde(default)]
     pub monitor: Monitor,
@@ -209,6 +214,21 @@ impl Online {
                 return Err("structure 2 (force form): only AMFF-RLS (6); with unknown ground motion it is not identifiable".into())
             }
             _ => {}
+        }
+        if s.bias_compensation
+            && !(s.algorithm == Algorithm::Amff
+                && s.structure == Structure::Linear
+                && s.excitation_aware)
+        {
+            return Err("bias compensation needs AMFF-RLS (6) on linear storeys with the excitation-aware update (update = 1)".into());
+        }
+        if s.bias_compensation
+            && !(s.sigma_a > 0.0
+                && s.sigma_ag >= 0.0
+                && s.sigma_a.is_finite()
+                && s.sigma_ag.is_finite())
+        {
+            return Err(format!("bias compensation needs the channels' noise sd: sigma_a > 0 and sigma_ag >= 0, got {} and {}", s.sigma_a, s.sigma_ag));
         }
         if s.algorithm == Algorithm::AmffUi && (s.unknown_floor > n || n < 2) {
             return Err("AMFF-RLS-UI needs n_storeys >= 2 (more measurements than unknown inputs) and unknown_floor <= n_storeys".into());
@@ -356,6 +376,11 @@ impl Online {
         let mut d = Driver::new(est, &th0, &vec![s.p0; 2 * n], h, &t_mem, eta);
         if s.excitation_aware {
             d = d.excitation_aware(h).filter_transient(h, s.fc);
+            if s.bias_compensation && est == Est::Amff {
+                let mut s2 = vec![s.sigma_a * s.sigma_a; n];
+                s2.push(s.sigma_ag * s.sigma_ag);
+                d = d.bias_compensation(reg.noise_structure(true), s2, h, s.fc);
+            }
         }
         Engine::Shear(reg, d)
     }

@@ -118,6 +118,7 @@ pub fn settings(case: Case, alg: Algorithm, sd_a: f64, sd_ag: f64) -> Settings {
         noise_ratio: 0.0,
         seed: 1,
         excitation_aware: true,
+        bias_compensation: false,
         monitor: Default::default(),
     }
 }
