@@ -50,8 +50,8 @@ fn late_bias(s: &Sampled, sigma: f64, seed: u64, compensated: bool) -> Vec<f64> 
         o.step(s.t[k], s.dt, &a, ag, &p).unwrap();
         if s.t[k] >= t_end - 10.0 {
             let e = o.estimates();
-            for i in 0..n {
-                sum[i] += e.k[i] / s.k[i][k] - 1.0;
+            for (i, acc) in sum.iter_mut().enumerate() {
+                *acc += e.k[i] / s.k[i][k] - 1.0;
             }
             count += 1.0;
         }
