@@ -249,7 +249,7 @@ impl Driver {
         if folder.exists() {
             std::fs::remove_dir_all(&folder).map_err(|e| e.to_string())?;
         }
-        std::fs::create_dir_all(&folder).map_err(|e| e.to_string())?;
+        std::fs::create_dir_all(&folder).map_err(|e| format!("{}: {e}", folder.display()))?;
         let mut argv = vec![
             self.opts.worker_cosim.display().to_string(),
             "place".into(),
@@ -264,7 +264,7 @@ impl Driver {
             req += "\n";
         }
         let request = folder.join("request.txt");
-        std::fs::write(&request, req).map_err(|e| e.to_string())?;
+        std::fs::write(&request, req).map_err(|e| format!("{}: {e}", request.display()))?;
         writeln!(
             self.stdin,
             "RUN {}\t{}",
@@ -282,7 +282,8 @@ impl Driver {
             let ok = folder.join(format!("shard-{k}.txt"));
             let err = folder.join(format!("shard-{k}.err"));
             if ok.is_file() {
-                let text = std::fs::read_to_string(&ok).map_err(|e| e.to_string())?;
+                let text =
+                    std::fs::read_to_string(&ok).map_err(|e| format!("{}: {e}", ok.display()))?;
                 let got = parse_eval_lines(&text, &ok.display().to_string())?;
                 if got.len() != s.len() || got.iter().zip(s.iter()).any(|(g, l)| g.0 != *l) {
                     return Err(format!("{}: not the layouts of shard {k}", ok.display()));
