@@ -76,7 +76,7 @@ def reference(cosim, dist_dir, records, tmp_path_factory) -> Path:
 
 
 def files(d: Path) -> dict:
-    return {n: (d / n).read_bytes() for n in ["state.txt", "fronts.csv", "front.csv", "picks.csv"]}
+    return {n: (d / n).read_bytes() for n in ["state.txt", "fronts.csv", "front.csv", "picks.csv", "hypervolume.csv"]}
 
 
 def parse_state(d: Path):
@@ -295,3 +295,34 @@ def test_a_resume_evaluates_in_the_campaigns_own_system(cosim, dist_dir, records
         got = dict(l.split(" ", 1) for l in shard.stdout.splitlines())
         same = [got[l] == memo[l] for l in new]
         assert all(same) if kind == "semi-active" else not any(same), (kind, new)
+
+
+def test_hypervolume_file_matches_an_independent_computation(reference):
+    """hypervolume.csv: one row per generation, each the volume dominated by that
+    generation's first front (fronts.csv) up to the reference point named in its header,
+    recomputed here by inclusion-exclusion over the front's points."""
+    from itertools import combinations
+
+    lines = (reference / "hypervolume.csv").read_text().splitlines()
+    assert lines[0].startswith("# reference point (J1, J2, J3) = (")
+    r = [float(x) for x in lines[0].split("= (")[1].split(")")[0].split(",")]
+    rows = [l.split(",") for l in lines[2:]]
+    assert [int(x[0]) for x in rows] == [0, 1, 2, 3]
+    fronts = {}
+    for l in (reference / "fronts.csv").read_text().splitlines()[1:]:
+        v = l.split(",")
+        if v[4] == "ok":
+            fronts.setdefault(int(v[0]), []).append([float(x) for x in v[1:4]])
+    # the reference point bounds every front point
+    assert all(p[k] < r[k] for f in fronts.values() for p in f for k in range(3))
+    for g, n, hv, _change in rows:
+        pts = fronts[int(g)]
+        assert int(n) == len(pts)
+        want = 0.0
+        for m in range(1, len(pts) + 1):
+            for sub in combinations(pts, m):
+                vol = 1.0
+                for k in range(3):
+                    vol *= max(0.0, r[k] - max(p[k] for p in sub))
+                want += vol if m % 2 else -vol
+        assert abs(float(hv) - want) <= 1e-12 * max(1.0, want), (g, hv, want)

@@ -13,6 +13,7 @@
 //! - [`backend`]: evaluations on local threads or on a Dask cluster (`cosim place eval`
 //!   shards);
 //! - [`picks`]: trade-off point and the minimum of each objective;
+//! - [`hypervolume`]: the fronts' hypervolume per generation (convergence);
 //! - [`report`], [`plots`]: the front files, figures and J1–J17 of the picks;
 //! - [`count`]: the loop over the number of devices against a reference performance.
 //!
@@ -24,6 +25,7 @@ pub mod chromosome;
 pub mod count;
 pub mod design;
 pub mod evaluate;
+pub mod hypervolume;
 pub mod picks;
 pub mod plots;
 pub mod report;

@@ -4,6 +4,8 @@
 //! - `front.csv`: the final front, one row per layout (J1–J3, devices of storeys 1…20);
 //! - `picks.csv`: the picks of [`super::picks`] with their layouts;
 //! - `failures.csv`: every layout whose evaluation failed, with its error;
+//! - `hypervolume.csv`: the hypervolume of every generation's first front and its change
+//!   ([`super::hypervolume`]; the convergence of the campaign);
 //! - `fronts.png`: J1 vs J3 and J2 vs J3 of the final front (one colour per layout, the
 //!   same in both panels; picks as squares, the reference as a star);
 //! - `picks-layout.png`: devices per storey of the four picks;
@@ -18,6 +20,20 @@ use super::plots;
 use crate::benchmark::write_outputs;
 use std::path::PathBuf;
 
+/// J1–J3 of the evaluated rows of a `fronts/gen-NNNN.csv` (columns generation, J1, J2, J3,
+/// status, …).
+fn front_points(text: &str) -> Vec<[f64; 3]> {
+    text.lines()
+        .skip(1)
+        .filter_map(|l| {
+            let v: Vec<&str> = l.split(',').collect();
+            let j = |k: usize| v.get(k).and_then(|x| x.parse::<f64>().ok());
+            (v.get(4) == Some(&"ok")).then_some(())?;
+            Some([j(1)?, j(2)?, j(3)?])
+        })
+        .collect()
+}
+
 /// Write everything but the criteria; returns the files.
 pub fn write_front_files(
     c: &Campaign,
@@ -26,6 +42,7 @@ pub fn write_front_files(
     let dir = &c.files.dir;
     let mut files = Vec::new();
     let mut all = front_header();
+    let mut gens: Vec<Vec<[f64; 3]>> = Vec::new();
     for g in 0..=c.state.generation {
         let path = c.files.front(g);
         let text = std::fs::read_to_string(&path).map_err(|e| {
@@ -35,6 +52,7 @@ pub fn write_front_files(
             )
         })?;
         all.extend(text.lines().skip(1).map(|l| format!("{l}\n")));
+        gens.push(front_points(&text));
     }
     let front = first_front(&c.state.population);
     let mut fr = front_header().replacen("generation,", "", 1);
@@ -66,11 +84,18 @@ pub fn write_front_files(
             );
         }
     }
+    if let Some(ch) = super::hypervolume::change_over_last(&gens, 10) {
+        eprintln!(
+            "place: hypervolume of the first front changed by {:+.2} % over the last 10 generations (hypervolume.csv)",
+            100.0 * ch
+        );
+    }
     for (name, text) in [
         ("fronts.csv", all),
         ("front.csv", fr),
         ("failures.csv", fails),
         ("picks.csv", pk),
+        ("hypervolume.csv", super::hypervolume::table(&gens)),
     ] {
         let p = dir.join(name);
         std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
