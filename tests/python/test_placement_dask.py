@@ -248,18 +248,25 @@ def test_dask_worker_killed_mid_shard_is_rerun(cosim, dist_dir, records, referen
     assert files(out) == files(reference)
 
 
+def refused_resume(cosim, out: Path, extra, records, dist_dir) -> str:
+    """`cosim place resume` of `out` with the options `extra`, which must be refused and
+    leave every file as it was; its stderr."""
+    before = files(out)
+    p = subprocess.run(
+        [str(cosim), "place", "resume", "--out", str(out), *extra, "--no-criteria", *common(records, dist_dir)],
+        cwd=helpers.REPO_ROOT, capture_output=True, text=True, timeout=300,
+    )
+    assert p.returncode != 0, p.stderr
+    assert files(out) == before
+    return p.stderr
+
+
 def test_the_exchange_is_a_campaign_setting(cosim, dist_dir, records, reference, tmp_path):
     settings = [l for l in (reference / "state.txt").read_text().splitlines() if l.startswith("setting exchange ")]
     assert settings and settings[0].startswith("setting exchange iterated-gauss-seidel ("), settings
     # a resume with another exchange is refused (and changes nothing)
-    before = files(reference)
-    p = subprocess.run(
-        [str(cosim), "place", "resume", "--out", str(reference), "--algorithm", "gauss-seidel", "--no-criteria",
-         *common(records, dist_dir)],
-        cwd=helpers.REPO_ROOT, capture_output=True, text=True, timeout=300,
-    )
-    assert p.returncode != 0 and "exchange" in p.stderr and "gauss-seidel" in p.stderr, p.stderr
-    assert files(reference) == before
+    err = refused_resume(cosim, reference, ["--algorithm", "gauss-seidel"], records, dist_dir)
+    assert "exchange" in err and "gauss-seidel" in err, err
 
 
 def test_a_resume_evaluates_in_the_campaigns_own_system(cosim, dist_dir, records, reference, tmp_path):
@@ -268,14 +275,8 @@ def test_a_resume_evaluates_in_the_campaigns_own_system(cosim, dist_dir, records
     second is checked on the reference campaign's state relabelled as an MR-damper campaign
     and continued by one generation: every layout evaluated in that generation has the
     objectives of a semi-active eval shard, not an active one."""
-    before = files(reference)
-    p = subprocess.run(
-        [str(cosim), "place", "resume", "--out", str(reference), "--kind", "semi-active", "--no-criteria",
-         *common(records, dist_dir)],
-        cwd=helpers.REPO_ROOT, capture_output=True, text=True, timeout=300,
-    )
-    assert p.returncode != 0 and "kind = active" in p.stderr and "kind = semi-active" in p.stderr, p.stderr
-    assert files(reference) == before
+    err = refused_resume(cosim, reference, ["--kind", "semi-active"], records, dist_dir)
+    assert "kind = active" in err and "kind = semi-active" in err, err
     semi = tmp_path / "semi"
     semi.mkdir()
     text = (reference / "state.txt").read_text()

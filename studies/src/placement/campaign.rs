@@ -87,7 +87,9 @@ impl Settings {
     /// The settings as (name, value) pairs, with what the evaluation depends on.
     pub fn pairs(&self, ev: &Evaluator) -> Vec<(String, String)> {
         let mut v: Vec<(String, String)> = [
-            ("kind", self.kind.name().to_string()),
+            // the system that evaluates, like the cases, step and exchange below: a resume
+            // is then checked against it with the other settings
+            ("kind", ev.kind.name().to_string()),
             ("devices", self.devices.to_string()),
             ("population", self.pop.to_string()),
             ("generations", self.generations.to_string()),
@@ -216,6 +218,13 @@ impl<'a> Campaign<'a> {
         if settings.devices == 0 || settings.pop < 2 {
             return Err("--devices must be >= 1 and --population >= 2".into());
         }
+        if settings.kind != ev.kind {
+            return Err(format!(
+                "settings for {} devices, evaluator for {}",
+                settings.kind.name(),
+                ev.kind.name()
+            ));
+        }
         let files = Files {
             dir: dir.to_path_buf(),
         };
@@ -274,16 +283,6 @@ impl<'a> Campaign<'a> {
         if let Some(g) = generations {
             settings.generations = g;
         }
-        // the evaluator's kind is not one of the settings' pairs (those take the kind from
-        // the state): without this check a resume would evaluate the rest in another system
-        if ev.kind != settings.kind {
-            return Err(format!(
-                "{}: the campaign was started with kind = {}, this run has kind = {}",
-                files.state().display(),
-                settings.kind.name(),
-                ev.kind.name()
-            ));
-        }
         for (k, v) in settings.pairs(ev) {
             if k == "generations" {
                 continue;
@@ -295,7 +294,7 @@ impl<'a> Campaign<'a> {
             });
             if was != v {
                 return Err(format!(
-                    "{}: the campaign was started with {k} = {was}, this run has {v}",
+                    "{}: the campaign was started with {k} = {was}, this run has {k} = {v}",
                     files.state().display()
                 ));
             }

@@ -74,38 +74,40 @@ pub fn reference_point(fronts: &[Vec<[f64; 3]>]) -> Option<[f64; 3]> {
     Some(r)
 }
 
-/// `hypervolume.csv`: generation, front size, hypervolume, its relative change against the
-/// previous generation, and the reference point in the header comment line.
-pub fn table(fronts: &[Vec<[f64; 3]>]) -> String {
-    let Some(r) = reference_point(fronts) else {
-        return "generation,front_points,hypervolume,relative_change\n".into();
+/// The campaign's reference point and the hypervolume of every front up to it (None without
+/// any front point).
+pub fn series(fronts: &[Vec<[f64; 3]>]) -> Option<([f64; 3], Vec<f64>)> {
+    let r = reference_point(fronts)?;
+    Some((r, fronts.iter().map(|f| hypervolume(f, r)).collect()))
+}
+
+/// `hypervolume.csv` of `series` over `fronts`: generation, front size, hypervolume, its
+/// relative change against the previous generation; the reference point in a header
+/// comment line.
+pub fn table(fronts: &[Vec<[f64; 3]>], series: Option<&([f64; 3], Vec<f64>)>) -> String {
+    let header = "generation,front_points,hypervolume,relative_change\n";
+    let Some((r, hvs)) = series else {
+        return header.into();
     };
     let mut s = format!(
-        "# reference point (J1, J2, J3) = ({}, {}, {}): the nadir of all first fronts moved out by 10 % of their range\ngeneration,front_points,hypervolume,relative_change\n",
+        "# reference point (J1, J2, J3) = ({}, {}, {}): the nadir of all first fronts moved out by 10 % of their range\n{header}",
         r[0], r[1], r[2]
     );
-    let mut prev: Option<f64> = None;
-    for (g, f) in fronts.iter().enumerate() {
-        let hv = hypervolume(f, r);
-        let change = match prev {
+    for (g, (f, hv)) in fronts.iter().zip(hvs).enumerate() {
+        let change = match g.checked_sub(1).map(|p| hvs[p]) {
             Some(p) if p > 0.0 => format!("{}", hv / p - 1.0),
             _ => String::new(),
         };
         s += &format!("{g},{},{hv},{change}\n", f.len());
-        prev = Some(hv);
     }
     s
 }
 
-/// The relative change of the hypervolume over the last `n` generations of `fronts` (None
-/// with fewer than n + 1 generations or a zero start).
-pub fn change_over_last(fronts: &[Vec<[f64; 3]>], n: usize) -> Option<f64> {
-    let r = reference_point(fronts)?;
-    if fronts.len() <= n {
-        return None;
-    }
-    let a = hypervolume(&fronts[fronts.len() - 1 - n], r);
-    let b = hypervolume(&fronts[fronts.len() - 1], r);
+/// The relative change of the hypervolumes `hvs` over their last `n` generations (None with
+/// fewer than n + 1 generations or a zero start).
+pub fn change_over_last(hvs: &[f64], n: usize) -> Option<f64> {
+    let a = *hvs.len().checked_sub(n + 1).and_then(|i| hvs.get(i))?;
+    let b = *hvs.last()?;
     (a > 0.0).then(|| b / a - 1.0)
 }
 
@@ -183,7 +185,8 @@ mod tests {
         for (x, y) in r.iter().zip([0.96, 1.01, 1.105]) {
             assert!((x - y).abs() < 1e-12, "{r:?}");
         }
-        let t = table(&fronts);
+        let sr = series(&fronts).unwrap();
+        let t = table(&fronts, Some(&sr));
         let hv: Vec<f64> = t
             .lines()
             .skip(2)
@@ -191,7 +194,7 @@ mod tests {
             .collect();
         assert!(hv[0] > 0.0 && hv[1] > hv[0] && hv[2] > hv[1], "{hv:?}");
         assert!(t.starts_with("# reference point"));
-        let c = change_over_last(&fronts, 2).unwrap();
+        let c = change_over_last(&sr.1, 2).unwrap();
         assert!((c - (hv[2] / hv[0] - 1.0)).abs() < 1e-12);
     }
 }

@@ -84,7 +84,11 @@ pub fn write_front_files(
             );
         }
     }
-    if let Some(ch) = super::hypervolume::change_over_last(&gens, 10) {
+    let hv = super::hypervolume::series(&gens);
+    if let Some(ch) = hv
+        .as_ref()
+        .and_then(|(_, h)| super::hypervolume::change_over_last(h, 10))
+    {
         eprintln!(
             "place: hypervolume of the first front changed by {:+.2} % over the last 10 generations (hypervolume.csv)",
             100.0 * ch
@@ -95,7 +99,10 @@ pub fn write_front_files(
         ("front.csv", fr),
         ("failures.csv", fails),
         ("picks.csv", pk),
-        ("hypervolume.csv", super::hypervolume::table(&gens)),
+        (
+            "hypervolume.csv",
+            super::hypervolume::table(&gens, hv.as_ref()),
+        ),
     ] {
         let p = dir.join(name);
         std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;

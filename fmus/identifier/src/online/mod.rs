@@ -215,20 +215,17 @@ impl Online {
             }
             _ => {}
         }
-        if s.bias_compensation
-            && !(s.algorithm == Algorithm::Amff
+        if s.bias_compensation {
+            if !(s.algorithm == Algorithm::Amff
                 && s.structure == Structure::Linear
                 && s.excitation_aware)
-        {
-            return Err("bias compensation needs AMFF-RLS (6) on linear storeys with the excitation-aware update (update = 1)".into());
-        }
-        if s.bias_compensation
-            && !(s.sigma_a > 0.0
-                && s.sigma_ag >= 0.0
-                && s.sigma_a.is_finite()
-                && s.sigma_ag.is_finite())
-        {
-            return Err(format!("bias compensation needs the channels' noise sd: sigma_a > 0 and sigma_ag >= 0, got {} and {}", s.sigma_a, s.sigma_ag));
+            {
+                return Err("bias compensation needs AMFF-RLS (6) on linear storeys with the excitation-aware update (update = 1)".into());
+            }
+            let (a, g) = (s.sigma_a, s.sigma_ag);
+            if !(a.is_finite() && a > 0.0 && g.is_finite() && g >= 0.0) {
+                return Err(format!("bias compensation needs the channels' noise sd: sigma_a > 0 and sigma_ag >= 0, got {} and {}", s.sigma_a, s.sigma_ag));
+            }
         }
         if s.algorithm == Algorithm::AmffUi && (s.unknown_floor > n || n < 2) {
             return Err("AMFF-RLS-UI needs n_storeys >= 2 (more measurements than unknown inputs) and unknown_floor <= n_storeys".into());
