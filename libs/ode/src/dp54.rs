@@ -163,19 +163,29 @@ impl<S: AsRef<[f64]> + AsMut<[f64]> + Clone> Dp54<S> {
                 d = t1 - t;
                 cut = true;
             }
-            for s in 1..7 {
-                let (done, rest) = self.k.split_at_mut(s);
-                let stage = self.stage.as_mut();
-                for i in 0..n {
-                    let mut acc = 0.0;
-                    for &(j, a) in A[s] {
-                        acc += a * done[j].as_ref()[i];
+            // Stages 1…6, written out so that each one's coefficients are constants of
+            // the code (its sums unrolled); the same sums in the same order.
+            macro_rules! stage {
+                ($s:literal) => {{
+                    let (done, rest) = self.k.split_at_mut($s);
+                    let stage = self.stage.as_mut();
+                    for i in 0..n {
+                        let mut acc = 0.0;
+                        for &(j, a) in A[$s] {
+                            acc += a * done[j].as_ref()[i];
+                        }
+                        stage[i] = y[i] + d * acc;
                     }
-                    stage[i] = y[i] + d * acc;
-                }
-                let tau = if s >= 5 && last { t1 } else { t + C[s] * d };
-                sys.rhs(tau, stage, rest[0].as_mut());
+                    let tau = if $s >= 5 && last { t1 } else { t + C[$s] * d };
+                    sys.rhs(tau, stage, rest[0].as_mut());
+                }};
             }
+            stage!(1);
+            stage!(2);
+            stage!(3);
+            stage!(4);
+            stage!(5);
+            stage!(6);
             stats.evaluations += 6;
             // Stage 7 was evaluated at the fifth-order solution (FSAL).
             let y_new = self.stage.as_ref();
