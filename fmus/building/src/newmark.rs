@@ -214,6 +214,11 @@ crate::clone_by_fields!(Simulator {
     f_int,
     p_ground,
     p_dev,
+    cv,
+};
+// Overwritten by every step before they are read: the next loads, the trial element
+// states and the step's vectors (`s_u1[n]` stays 0: no step writes it).
+scratch {
     p_ground_next,
     p_dev_next,
     trial,
@@ -226,7 +231,6 @@ crate::clone_by_fields!(Simulator {
     s_cv,
     s_u1,
     s_p,
-    cv,
 });
 
 impl Simulator {
