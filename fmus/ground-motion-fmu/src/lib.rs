@@ -14,6 +14,7 @@ use fmi2_export::{
     Experiment, Fmi2Model, InstantiateContext, ModelError, ModelResult, ValueRef, VariableSpec,
 };
 use ground_motion::{GroundMotion, Synthetic, Units};
+use std::cell::OnceCell;
 use variables as vr;
 
 /// Parameters as set by the importer, the current time and the loaded motion.
@@ -27,6 +28,11 @@ pub struct GroundMotionFmu {
     units: String,
     t: f64,
     motion: Option<GroundMotion>,
+    /// The motion of the current parameters, built at the first read during
+    /// initialization (a master reads the outputs many times before it exits
+    /// initialization) and dropped by every set.
+    #[serde(skip)]
+    provisional: OnceCell<GroundMotion>,
 }
 
 fn one() -> i32 {
@@ -76,12 +82,21 @@ impl GroundMotionFmu {
             .map_err(ModelError::new)
     }
 
-    /// The built motion, or during initialization a provisional one.
+    /// The built motion, or during initialization a provisional one (built once per
+    /// parameter set; a failed build is not kept, so its error is reported at every read).
     fn with_motion<T>(&self, f: impl FnOnce(&GroundMotion) -> T) -> ModelResult<T> {
-        match &self.motion {
-            Some(m) => Ok(f(m)),
-            None => Ok(f(&self.build()?)),
+        if let Some(m) = self.motion.as_ref().or_else(|| self.provisional.get()) {
+            return Ok(f(m));
         }
+        let m = self.build()?;
+        let out = f(&m);
+        let _ = self.provisional.set(m);
+        Ok(out)
+    }
+
+    /// A parameter changed: the provisional motion is out of date.
+    fn changed(&mut self) {
+        self.provisional = OnceCell::new();
     }
 
     fn param_index(r: ValueRef) -> Option<usize> {
@@ -124,6 +139,7 @@ impl Fmi2Model for GroundMotionFmu {
             units: "auto".into(),
             t: 0.0,
             motion: None,
+            provisional: OnceCell::new(),
         })
     }
 
@@ -133,7 +149,10 @@ impl Fmi2Model for GroundMotionFmu {
     }
 
     fn exit_initialization(&mut self) -> ModelResult<()> {
-        self.motion = Some(self.build()?);
+        self.motion = Some(match self.provisional.take() {
+            Some(m) => m,
+            None => self.build()?,
+        });
         Ok(())
     }
 
@@ -156,6 +175,7 @@ impl Fmi2Model for GroundMotionFmu {
     fn set_real(&mut self, r: ValueRef, value: f64) -> ModelResult<()> {
         let i = Self::param_index(r).ok_or_else(|| no("settable Real", r))?;
         self.fixed()?;
+        self.changed();
         self.reals[i] = value;
         Ok(())
     }
@@ -173,6 +193,7 @@ impl Fmi2Model for GroundMotionFmu {
             return Err(no("Integer", r));
         }
         self.fixed()?;
+        self.changed();
         if r == vr::SEED {
             self.seed = value;
         } else {
@@ -191,6 +212,7 @@ impl Fmi2Model for GroundMotionFmu {
 
     fn set_string(&mut self, r: ValueRef, value: &str) -> ModelResult<()> {
         self.fixed()?;
+        self.changed();
         match r {
             vr::RECORD => self.record = value.to_owned(),
             vr::UNITS => self.units = value.to_owned(),

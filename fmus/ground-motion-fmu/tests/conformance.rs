@@ -83,3 +83,54 @@ fn record_file_and_errors() {
     bad.set_string(vr::UNITS, "furlongs").unwrap();
     assert!(bad.exit_initialization().is_err());
 }
+
+/// Reads during initialization see the parameters set so far: the motion built for a read
+/// is dropped by every later set (scale, seed, record, units), and the motion kept at exit
+/// is that of the final parameters.
+#[test]
+fn initialization_reads_follow_every_set() {
+    let mut m = GroundMotionFmu::instantiate(&ctx()).unwrap();
+    m.enter_initialization().unwrap();
+    let pga1 = m.get_real(vr::PGA).unwrap();
+    assert_eq!(m.get_real(vr::PGA).unwrap(), pga1, "a repeated read");
+    m.set_real(vr::SCALE, 3.0).unwrap();
+    let pga3 = m.get_real(vr::PGA).unwrap();
+    assert!(
+        (pga3 - 3.0 * pga1).abs() < 1e-12 * pga3,
+        "{pga3} vs 3 × {pga1}"
+    );
+    m.set_integer(vr::SEED, 5).unwrap();
+    let seed5 = Synthetic {
+        seed: 5,
+        ..Synthetic::default()
+    }
+    .generate()
+    .unwrap();
+    let want_t = 2.0;
+    m.setup_experiment(&Experiment {
+        start_time: want_t,
+        stop_time: None,
+        tolerance: None,
+    })
+    .unwrap();
+    assert!((m.get_real(vr::AG).unwrap() - 3.0 * seed5.at(want_t)).abs() < 1e-12);
+    let dir = std::env::temp_dir().join(format!("gm-fmu-init-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("r.txt");
+    std::fs::write(&p, "0 0\n0.02 100\n0.04 -50\n").unwrap();
+    m.set_string(vr::RECORD, p.to_str().unwrap()).unwrap();
+    m.set_string(vr::UNITS, "gal").unwrap();
+    assert!(
+        (m.get_real(vr::PGA).unwrap() - 3.0).abs() < 1e-12,
+        "3 × 100 gal"
+    );
+    m.set_string(vr::UNITS, "m/s2").unwrap();
+    assert!(
+        (m.get_real(vr::PGA).unwrap() - 300.0).abs() < 1e-9,
+        "3 × 100 m/s²"
+    );
+    m.exit_initialization().unwrap();
+    assert!((m.get_real(vr::PGA).unwrap() - 300.0).abs() < 1e-9);
+    assert_eq!(m.get_real(vr::END_TIME).unwrap(), 0.04);
+    std::fs::remove_dir_all(&dir).ok();
+}
