@@ -37,6 +37,9 @@ pub struct HingeProps {
     pub length: f64,
     /// EI [N·m²].
     pub ei: f64,
+    /// Yield curvature φ_y = M_y / EI \[1/m\] (kept: the ductility of every end is read at
+    /// every step).
+    pub phi_y: f64,
 }
 
 /// State of the two hinges after a (trial or committed) step.
@@ -59,6 +62,7 @@ impl HingeProps {
             hardening: r / (1.0 - r) * 6.0 * ei / l,
             length: hinge_length,
             ei,
+            phi_y: my / ei,
         }
     }
 
@@ -197,9 +201,20 @@ impl HingeProps {
         }
     }
 
-    /// Curvature ductility |φ|/φ_y at an end with moment `m` and plastic rotation `tp`.
+    /// Curvature ductility |φ|/φ_y at an end with moment `m` and plastic rotation `tp`,
+    /// φ = M/EI + θ_p/L_p.
+    ///
+    /// At an end without plastic rotation (θ_p = ±0, nearly every end of the frame at nearly
+    /// every step) θ_p/L_p = ±0 and M/EI ± 0 equals M/EI up to the sign of a zero, which the
+    /// absolute value removes: that division is skipped, the result is the same bit for bit.
+    #[inline]
     pub fn ductility(&self, m: f64, tp: f64) -> f64 {
-        (m / self.ei + tp / self.length).abs() / (self.my / self.ei)
+        let phi = if tp == 0.0 {
+            m / self.ei
+        } else {
+            m / self.ei + tp / self.length
+        };
+        phi.abs() / self.phi_y
     }
 }
 
@@ -209,6 +224,23 @@ mod tests {
 
     fn props() -> HingeProps {
         HingeProps::new(2e8, 6.0, 1e6, 0.02, 0.4)
+    }
+
+    #[test]
+    fn ductility_is_the_curvature_over_the_yield_curvature_bit_for_bit() {
+        let p = props();
+        let full = |m: f64, tp: f64| (m / p.ei + tp / p.length).abs() / (p.my / p.ei);
+        for &m in &[0.0, -0.0, 3.7e5, -1.2e6, 1e-300, f64::MIN_POSITIVE] {
+            for &tp in &[0.0, -0.0, 1e-4, -3e-3] {
+                assert_eq!(
+                    p.ductility(m, tp).to_bits(),
+                    full(m, tp).to_bits(),
+                    "{m} {tp}"
+                );
+            }
+        }
+        assert!(p.ductility(f64::NAN, 0.0).is_nan());
+        assert_eq!(p.ductility(p.my, 0.0), 1.0);
     }
 
     #[test]
