@@ -48,6 +48,11 @@ impl FloorResponse {
     }
 }
 
+/// The drift ratios d_i / h_i of the storeys.
+fn drift_ratios(r: &FloorResponse) -> [f64; N_FLOORS] {
+    std::array::from_fn(|i| r.d[i] / storey_i_height(i + 1))
+}
+
 /// Height of storey i (1…20) \[m\].
 pub fn storey_i_height(i: usize) -> f64 {
     storey_height(GROUND + i - 1)
@@ -122,7 +127,7 @@ impl Tracker {
     /// one jump per control step).
     pub fn jump(&mut self, before: &FloorResponse, after: &FloorResponse, dt_next: f64) {
         // the displacements do not jump, so the drift sums need no correction
-        self.take_peaks(after);
+        self.take_peaks(after, &drift_ratios(after));
         let w = 0.5 * dt_next;
         for (s, (a1, a0)) in self
             .sum_accel2
@@ -138,9 +143,9 @@ impl Tracker {
     /// Account for the step just taken (of length `dt`) with its end-of-step response.
     pub fn update(&mut self, sim: &Simulator, r: &FloorResponse, dt: f64) {
         self.duration += dt;
-        self.take_peaks(r);
-        for i in 0..N_FLOORS {
-            let dr = r.d[i] / storey_i_height(i + 1);
+        let drift = drift_ratios(r);
+        self.take_peaks(r, &drift);
+        for (i, &dr) in drift.iter().enumerate() {
             self.sum_drift2[i] += dr * dr * dt;
             self.sum_accel2[i] += r.a[i] * r.a[i] * dt;
         }
@@ -155,9 +160,8 @@ impl Tracker {
     }
 
     /// The running peaks and envelopes with the response `r`.
-    fn take_peaks(&mut self, r: &FloorResponse) {
-        for i in 0..N_FLOORS {
-            let dr = r.d[i] / storey_i_height(i + 1);
+    fn take_peaks(&mut self, r: &FloorResponse, drift: &[f64; N_FLOORS]) {
+        for (i, &dr) in drift.iter().enumerate() {
             self.drift_envelope[i] = self.drift_envelope[i].max(dr.abs());
             self.accel_envelope[i] = self.accel_envelope[i].max(r.a[i].abs());
             self.peak_disp = self.peak_disp.max(r.x[i].abs());
