@@ -728,6 +728,9 @@
     <!-- 224 --><ScalarVariable name="q_velocity" valueReference="1012" causality="parameter" variability="fixed" initial="exact"
       description="LQG weight on each storey drift velocity (SI, s2/m2)">
       <Real min="0" start="0"/></ScalarVariable>
+    <!-- 225 --><ScalarVariable name="forward_tolerance" valueReference="1013" causality="parameter" variability="fixed" initial="exact"
+      description="MaxMin: relative tolerance of the forward damper model's integrator, in (0, 0.01] (the damper FMUs keep their own tolerance)">
+      <Real min="0" max="0.01" start="1e-06"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

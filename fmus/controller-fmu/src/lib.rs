@@ -141,6 +141,7 @@ impl ControllerFmu {
             signum_k: self.r(vr::SIGNUM_K),
             estimator_force: self.ints[vr::ESTIMATOR_FORCE as usize],
             damper: mr_damper_params(),
+            forward_tolerance: self.r(vr::FORWARD_TOLERANCE),
             tsk,
         };
         Controller::new(cfg, gains).map_err(|e| err(format!("controller: {e}")))

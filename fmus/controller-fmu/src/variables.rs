@@ -43,7 +43,8 @@ pub const MHF_GAIN: ValueRef = 1009;
 pub const SIGNUM_K: ValueRef = 1010;
 pub const Q_DRIFT: ValueRef = 1011;
 pub const Q_VELOCITY: ValueRef = 1012;
-pub const LAST_REAL_PARAM: ValueRef = Q_VELOCITY;
+pub const FORWARD_TOLERANCE: ValueRef = 1013;
+pub const LAST_REAL_PARAM: ValueRef = FORWARD_TOLERANCE;
 
 /// Integer value references.
 pub const LAW: ValueRef = 0;
@@ -285,6 +286,16 @@ const WEIGHT_PARAMS: [VariableSpec; 2] = [
     .with_min(0.0),
 ];
 
+const FORWARD_PARAMS: [VariableSpec; 1] = [VariableSpec::real_parameter(
+    "forward_tolerance",
+    FORWARD_TOLERANCE,
+    controller::runtime::DEFAULT_FORWARD_TOLERANCE,
+    "",
+    "MaxMin: relative tolerance of the forward damper model's integrator, in (0, 0.01] (the damper FMUs keep their own tolerance)",
+)
+.with_min(0.0)
+.with_max(0.01)];
+
 const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] {
     let mut out = [IN_AG[0]; N];
     let (mut k, mut p) = (0, 0);
@@ -301,7 +312,7 @@ const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] 
     out
 }
 
-const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3 + 1 + 2;
+const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3 + 1 + 2 + 1;
 
 /// All variables, in the order of the XML.
 pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
@@ -321,4 +332,5 @@ pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
     &DESIGN_PARAM,
     &TIMING_PARAM,
     &WEIGHT_PARAMS,
+    &FORWARD_PARAMS,
 ]);

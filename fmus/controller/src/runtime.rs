@@ -38,6 +38,17 @@ use std::sync::Arc;
 /// Parameters of the MaxMin forward damper model.
 pub type DamperParams = mr_damper::Params;
 
+/// Relative tolerance of the MaxMin forward model's integrator. The forward model predicts
+/// the force one control step ahead from inputs held over that step, an error of order
+/// ẍ·T² in the stroke, far above any integrator error; at 1e-6 instead of the damper FMUs'
+/// 1e-9 the ten benchmark cases' criteria of MaxMin move by at most 5e-5 (relative) and
+/// its run takes about a fifth less time (docs/controller.md).
+pub const DEFAULT_FORWARD_TOLERANCE: f64 = 1e-6;
+
+fn default_forward_tolerance() -> f64 {
+    DEFAULT_FORWARD_TOLERANCE
+}
+
 /// Controller settings (see the FMU variable table for units and defaults).
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Config {
@@ -55,6 +66,10 @@ pub struct Config {
     pub estimator_force: i32,
     /// Damper model of the MaxMin forward model.
     pub damper: mr_damper::Params,
+    /// Relative tolerance of the MaxMin forward model's integrator
+    /// ([`DEFAULT_FORWARD_TOLERANCE`]).
+    #[serde(default = "default_forward_tolerance")]
+    pub forward_tolerance: f64,
     /// TSKInv's inverse (and optional forward) TSK models ([`crate::tsk`]); required by law 5.
     pub tsk: Option<Arc<TskInv>>,
 }
@@ -72,6 +87,7 @@ impl Default for Config {
             signum_k: -0.1,
             estimator_force: 0,
             damper: mr_damper::Params::default(),
+            forward_tolerance: DEFAULT_FORWARD_TOLERANCE,
             tsk: None,
         }
     }
@@ -175,6 +191,7 @@ impl Controller {
                 let mut p = cfg.damper;
                 p.v_max = cfg.v_max;
                 let d = MrDamper::new(ModelKind::ModifiedBoucWen, p, gains.n_dev[i])
+                    .and_then(|d| d.with_tolerance(cfg.forward_tolerance))
                     .map_err(|e| format!("MaxMin forward model: {e}"))?;
                 forward[i] = Some(d);
             }
