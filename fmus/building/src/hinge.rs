@@ -202,19 +202,17 @@ impl HingeProps {
     }
 
     /// Curvature ductility |φ|/φ_y at an end with moment `m` and plastic rotation `tp`,
-    /// φ = M/EI + θ_p/L_p.
-    ///
-    /// At an end without plastic rotation (θ_p = ±0, nearly every end of the frame at nearly
-    /// every step) θ_p/L_p = ±0 and M/EI ± 0 equals M/EI up to the sign of a zero, which the
-    /// absolute value removes: that division is skipped, the result is the same bit for bit.
+    /// φ = M/EI + θ_p/L_p (φ_y kept: the same bits as dividing by M_y/EI each time).
     #[inline]
     pub fn ductility(&self, m: f64, tp: f64) -> f64 {
-        let phi = if tp == 0.0 {
-            m / self.ei
-        } else {
-            m / self.ei + tp / self.length
-        };
-        phi.abs() / self.phi_y
+        (m / self.ei + tp / self.length).abs() / self.phi_y
+    }
+
+    /// [`HingeProps::ductility`] of both ends at once (written so that the two ends share
+    /// the vector divisions: the tracker reads every end at every step).
+    #[inline]
+    pub fn ductilities(&self, m: [f64; 2], tp: [f64; 2]) -> [f64; 2] {
+        [0, 1].map(|a| (m[a] / self.ei + tp[a] / self.length).abs() / self.phi_y)
     }
 }
 
@@ -227,7 +225,7 @@ mod tests {
     }
 
     #[test]
-    fn ductility_is_the_curvature_over_the_yield_curvature_bit_for_bit() {
+    fn ductility_is_the_curvature_over_the_yield_curvature_bit_for_bit_at_every_end() {
         let p = props();
         let full = |m: f64, tp: f64| (m / p.ei + tp / p.length).abs() / (p.my / p.ei);
         for &m in &[0.0, -0.0, 3.7e5, -1.2e6, 1e-300, f64::MIN_POSITIVE] {
@@ -237,6 +235,12 @@ mod tests {
                     full(m, tp).to_bits(),
                     "{m} {tp}"
                 );
+            }
+        }
+        for (m, tp) in [([3.7e5, -1.2e6], [0.0, 1e-4]), ([-0.0, 2e5], [-3e-3, -0.0])] {
+            let both = p.ductilities(m, tp);
+            for a in 0..2 {
+                assert_eq!(both[a].to_bits(), full(m[a], tp[a]).to_bits());
             }
         }
         assert!(p.ductility(f64::NAN, 0.0).is_nan());

@@ -151,10 +151,11 @@ impl Tracker {
         }
         self.sum_shear2 += r.base_shear * r.base_shear * dt;
         for (k, (e, s)) in sim.frame.elements.iter().zip(&sim.elements).enumerate() {
-            for a in 0..2 {
-                let mu = e.hinge.ductility(s.hinge.moment[a], s.hinge.theta_p[a]);
-                self.hinge_peak[k][a] = self.hinge_peak[k][a].max(mu);
-                self.hinge_sum2[k][a] += mu * mu * dt;
+            let mu = e.hinge.ductilities(s.hinge.moment, s.hinge.theta_p);
+            let ends = self.hinge_peak[k].iter_mut().zip(&mut self.hinge_sum2[k]);
+            for ((peak, sum2), mu) in ends.zip(mu) {
+                *peak = peak.max(mu);
+                *sum2 += mu * mu * dt;
             }
         }
     }
