@@ -1,6 +1,6 @@
 //! The adapter through the plain `Fmi2Model` trait: sampling and hold, equality with the
 //! controller crate driven directly, the design file parameter, TSKInv with the model
-//! shipped in the resources folder (and refused without it).
+//! shipped in the resources folder (and refused without it), MaxMin's forward-model tolerance.
 
 use controller::design::{compute_gains, default_gains, DesignFile};
 use controller::{
@@ -302,4 +302,58 @@ fn input_timing_uses_the_inputs_one_step_later() {
     bad.set_integer(vr::INPUT_TIMING, 2).unwrap();
     let e = bad.exit_initialization().unwrap_err();
     assert!(format!("{e:?}").contains("input_timing = 2"), "{e:?}");
+}
+
+/// MaxMin's forward model integrates at `forward_tolerance`: the FMU passes it to the
+/// controller (its voltages equal the crate's with the same tolerance), the default is the
+/// crate's, and a tolerance outside (0, 0.01] is refused at initialization, naming it.
+#[test]
+fn maxmin_forward_tolerance_reaches_the_forward_model_and_is_checked() {
+    let g = default_gains(
+        DEFAULT_MODES,
+        &DEFAULT_LAYOUT,
+        &DEFAULT_SENSORS,
+        &Weights::default(),
+        0.005,
+    )
+    .unwrap();
+    assert_eq!(
+        Config::default().forward_tolerance,
+        controller::runtime::DEFAULT_FORWARD_TOLERANCE
+    );
+    for tol in [None, Some(1e-9)] {
+        let mut f = fmu();
+        f.set_integer(vr::LAW, Law::MaxMin as i32).unwrap();
+        if let Some(t) = tol {
+            f.set_real(vr::FORWARD_TOLERANCE, t).unwrap();
+        }
+        f.exit_initialization().unwrap();
+        let mut c = Controller::new(
+            Config {
+                law: Law::MaxMin,
+                forward_tolerance: tol.unwrap_or(Config::default().forward_tolerance),
+                ..Config::default()
+            },
+            g.clone(),
+        )
+        .unwrap();
+        drive(&mut f, &mut c, 400, 0.005);
+        for i in 0..20u32 {
+            assert_eq!(
+                f.get_real(vr::VOLTAGE0 + 1 + i).unwrap().to_bits(),
+                c.outputs().voltage[i as usize].to_bits(),
+                "tolerance {tol:?}, storey {}",
+                i + 1
+            );
+        }
+    }
+    for bad in [0.0, 0.02] {
+        let mut f = fmu();
+        f.set_integer(vr::LAW, Law::MaxMin as i32).unwrap();
+        let refused_at_set = f.set_real(vr::FORWARD_TOLERANCE, bad).is_err();
+        if !refused_at_set {
+            let e = f.exit_initialization().unwrap_err().to_string();
+            assert!(e.contains("tolerance"), "{bad}: {e}");
+        }
+    }
 }
