@@ -208,11 +208,12 @@ impl HingeProps {
         (m / self.ei + tp / self.length).abs() / self.phi_y
     }
 
-    /// [`HingeProps::ductility`] of both ends at once (written so that the two ends share
-    /// the vector divisions: the tracker reads every end at every step).
+    /// [`HingeProps::ductility`] of both ends at once (one straight-line expression for the
+    /// two ends, so that they share the vector divisions: the tracker reads every end at
+    /// every step).
     #[inline]
     pub fn ductilities(&self, m: [f64; 2], tp: [f64; 2]) -> [f64; 2] {
-        [0, 1].map(|a| (m[a] / self.ei + tp[a] / self.length).abs() / self.phi_y)
+        [0, 1].map(|a| self.ductility(m[a], tp[a]))
     }
 }
 

@@ -6,7 +6,7 @@
 
 mod common;
 
-use building::{response, FloorResponse, Frame, Params, Settings, Simulator, Tracker};
+use building::{response, FloorResponse, Tracker};
 use nalgebra::DVector;
 
 #[test]
@@ -14,14 +14,7 @@ fn energy_balances_through_el_centro_1_5() {
     let rec = common::record("elcentro_1940_ns.txt");
     let h = 0.005;
     let ag = rec.resample(h, 1.5);
-    let mut sim = Simulator::new(
-        Frame::benchmark(Params::default()),
-        Settings {
-            dt: h,
-            ..Settings::default()
-        },
-    )
-    .unwrap();
+    let mut sim = common::benchmark_simulator(h);
     sim.initialize_mut(ag[0], &[0.0; 20]);
     let lin = sim.frame.linear_model(sim.rayleigh);
     let mr = &lin.m * &lin.r;

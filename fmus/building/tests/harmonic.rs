@@ -2,7 +2,9 @@
 //! independently here (own static condensation and eigen-solution of the dense M, K of
 //! the linear model, exact damped SDOF responses from rest).
 
-use building::{FloorResponse, Frame, Params, Settings, Simulator};
+mod common;
+
+use building::FloorResponse;
 use nalgebra::{DMatrix, DVector};
 
 /// Exact response from rest of x'' + 2ζω x' + ω² x = p sin(Ωt).
@@ -22,14 +24,7 @@ fn sdof(p: f64, w: f64, zeta: f64, big_w: f64, t: f64) -> f64 {
 #[test]
 fn harmonic_roof_storey_load_matches_modal_superposition() {
     let h = 0.0025;
-    let mut sim = Simulator::new(
-        Frame::benchmark(Params::default()),
-        Settings {
-            dt: h,
-            ..Settings::default()
-        },
-    )
-    .unwrap();
+    let mut sim = common::benchmark_simulator(h);
     let (alpha, beta) = sim.rayleigh;
     let lin = sim.frame.linear_model(sim.rayleigh);
     let n = lin.m.nrows();

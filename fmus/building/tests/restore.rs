@@ -7,7 +7,9 @@
 //! forces, other ground motion, hinges yielding), so stale scratch of another step is in the
 //! restored instance when it steps again.
 
-use building::{Frame, Params, Settings, Simulator};
+mod common;
+
+use building::Simulator;
 
 fn ground(t: f64) -> f64 {
     // strong enough to yield hinges within a few seconds
@@ -29,14 +31,7 @@ fn fingerprint(s: &Simulator) -> String {
 #[test]
 fn a_restored_simulator_steps_as_a_fresh_copy_of_the_saved_one() {
     let h = 0.005;
-    let mut sim = Simulator::new(
-        Frame::benchmark(Params::default()),
-        Settings {
-            dt: h,
-            ..Settings::default()
-        },
-    )
-    .unwrap();
+    let mut sim = common::benchmark_simulator(h);
     let mut k = 0;
     let step = |sim: &mut Simulator, k: usize, gain: f64, scale: f64| {
         sim.step_mut(scale * ground(k as f64 * h), &forces(k, gain))

@@ -18,6 +18,18 @@ fn fmu() -> ControllerFmu {
     .unwrap()
 }
 
+/// The design the FMU computes with its defaults (default layout, sensors, weights, 5 ms).
+fn default_design() -> std::sync::Arc<controller::Gains> {
+    default_gains(
+        DEFAULT_MODES,
+        &DEFAULT_LAYOUT,
+        &DEFAULT_SENSORS,
+        &Weights::default(),
+        0.005,
+    )
+    .unwrap()
+}
+
 fn drive(f: &mut ControllerFmu, c: &mut Controller, steps: usize, h: f64) {
     for k in 0..steps {
         let t = k as f64 * h;
@@ -61,14 +73,7 @@ fn the_fmu_equals_the_crate_and_holds_between_samples() {
     let mut f = fmu();
     f.set_integer(vr::LAW, Law::Mcoc as i32).unwrap();
     f.exit_initialization().unwrap();
-    let g = default_gains(
-        DEFAULT_MODES,
-        &DEFAULT_LAYOUT,
-        &DEFAULT_SENSORS,
-        &Weights::default(),
-        0.005,
-    )
-    .unwrap();
+    let g = default_design();
     let mut c = Controller::new(
         Config {
             law: Law::Mcoc,
@@ -231,14 +236,7 @@ fn tskinv_reads_its_model_from_the_resources_folder_and_equals_the_crate() {
             .unwrap(),
         forward: None,
     });
-    let g = default_gains(
-        DEFAULT_MODES,
-        &DEFAULT_LAYOUT,
-        &DEFAULT_SENSORS,
-        &Weights::default(),
-        0.005,
-    )
-    .unwrap();
+    let g = default_design();
     let mut c = Controller::new(
         Config {
             law: Law::TskInv,
@@ -309,14 +307,7 @@ fn input_timing_uses_the_inputs_one_step_later() {
 /// crate's, and a tolerance outside (0, 0.01] is refused at initialization, naming it.
 #[test]
 fn maxmin_forward_tolerance_reaches_the_forward_model_and_is_checked() {
-    let g = default_gains(
-        DEFAULT_MODES,
-        &DEFAULT_LAYOUT,
-        &DEFAULT_SENSORS,
-        &Weights::default(),
-        0.005,
-    )
-    .unwrap();
+    let g = default_design();
     assert_eq!(
         Config::default().forward_tolerance,
         controller::runtime::DEFAULT_FORWARD_TOLERANCE

@@ -1,7 +1,9 @@
-//! Shared test helpers: the benchmark records beside the repository.
+//! Shared test helpers: the benchmark records beside the repository, the benchmark frame's
+//! simulator.
 
 #![allow(dead_code)]
 
+use building::{Frame, Params, Settings, Simulator};
 use ground_motion::{Record, Units};
 use std::path::PathBuf;
 
@@ -14,4 +16,17 @@ pub fn records_dir() -> PathBuf {
 pub fn record(name: &str) -> Record {
     let p = records_dir().join(name);
     Record::read(&p, Units::Auto).unwrap_or_else(|e| panic!("ground motion record required: {e}"))
+}
+
+/// The benchmark frame (default parameters) at rest, stepped at `h` with the default
+/// settings otherwise.
+pub fn benchmark_simulator(h: f64) -> Simulator {
+    Simulator::new(
+        Frame::benchmark(Params::default()),
+        Settings {
+            dt: h,
+            ..Settings::default()
+        },
+    )
+    .unwrap()
 }
