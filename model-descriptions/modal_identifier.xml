@@ -331,45 +331,45 @@
       <Integer/></ScalarVariable>
     <!-- 137 --><ScalarVariable name="sensors_excluded" valueReference="31" causality="output" variability="discrete" initial="calculated" description="Bad sensors: channels excluded now (floors and ag; a readmitted channel no longer counts)">
       <Integer/></ScalarVariable>
-    <!-- 138 --><ScalarVariable name="f_dev[1]" valueReference="701" causality="input" variability="continuous" description="Device forces: measured total device force of storey 1 (positive resisting positive drift velocity; read only when force_group[1] &gt; 0)">
+    <!-- 138 --><ScalarVariable name="f_dev[1]" valueReference="701" causality="input" variability="continuous" description="Device forces: measured total device force of storey 1 (positive resisting positive drift velocity; read only when force_group[1] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 139 --><ScalarVariable name="f_dev[2]" valueReference="702" causality="input" variability="continuous" description="Device forces: measured total device force of storey 2 (positive resisting positive drift velocity; read only when force_group[2] &gt; 0)">
+    <!-- 139 --><ScalarVariable name="f_dev[2]" valueReference="702" causality="input" variability="continuous" description="Device forces: measured total device force of storey 2 (positive resisting positive drift velocity; read only when force_group[2] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 140 --><ScalarVariable name="f_dev[3]" valueReference="703" causality="input" variability="continuous" description="Device forces: measured total device force of storey 3 (positive resisting positive drift velocity; read only when force_group[3] &gt; 0)">
+    <!-- 140 --><ScalarVariable name="f_dev[3]" valueReference="703" causality="input" variability="continuous" description="Device forces: measured total device force of storey 3 (positive resisting positive drift velocity; read only when force_group[3] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 141 --><ScalarVariable name="f_dev[4]" valueReference="704" causality="input" variability="continuous" description="Device forces: measured total device force of storey 4 (positive resisting positive drift velocity; read only when force_group[4] &gt; 0)">
+    <!-- 141 --><ScalarVariable name="f_dev[4]" valueReference="704" causality="input" variability="continuous" description="Device forces: measured total device force of storey 4 (positive resisting positive drift velocity; read only when force_group[4] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 142 --><ScalarVariable name="f_dev[5]" valueReference="705" causality="input" variability="continuous" description="Device forces: measured total device force of storey 5 (positive resisting positive drift velocity; read only when force_group[5] &gt; 0)">
+    <!-- 142 --><ScalarVariable name="f_dev[5]" valueReference="705" causality="input" variability="continuous" description="Device forces: measured total device force of storey 5 (positive resisting positive drift velocity; read only when force_group[5] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 143 --><ScalarVariable name="f_dev[6]" valueReference="706" causality="input" variability="continuous" description="Device forces: measured total device force of storey 6 (positive resisting positive drift velocity; read only when force_group[6] &gt; 0)">
+    <!-- 143 --><ScalarVariable name="f_dev[6]" valueReference="706" causality="input" variability="continuous" description="Device forces: measured total device force of storey 6 (positive resisting positive drift velocity; read only when force_group[6] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 144 --><ScalarVariable name="f_dev[7]" valueReference="707" causality="input" variability="continuous" description="Device forces: measured total device force of storey 7 (positive resisting positive drift velocity; read only when force_group[7] &gt; 0)">
+    <!-- 144 --><ScalarVariable name="f_dev[7]" valueReference="707" causality="input" variability="continuous" description="Device forces: measured total device force of storey 7 (positive resisting positive drift velocity; read only when force_group[7] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 145 --><ScalarVariable name="f_dev[8]" valueReference="708" causality="input" variability="continuous" description="Device forces: measured total device force of storey 8 (positive resisting positive drift velocity; read only when force_group[8] &gt; 0)">
+    <!-- 145 --><ScalarVariable name="f_dev[8]" valueReference="708" causality="input" variability="continuous" description="Device forces: measured total device force of storey 8 (positive resisting positive drift velocity; read only when force_group[8] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 146 --><ScalarVariable name="f_dev[9]" valueReference="709" causality="input" variability="continuous" description="Device forces: measured total device force of storey 9 (positive resisting positive drift velocity; read only when force_group[9] &gt; 0)">
+    <!-- 146 --><ScalarVariable name="f_dev[9]" valueReference="709" causality="input" variability="continuous" description="Device forces: measured total device force of storey 9 (positive resisting positive drift velocity; read only when force_group[9] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 147 --><ScalarVariable name="f_dev[10]" valueReference="710" causality="input" variability="continuous" description="Device forces: measured total device force of storey 10 (positive resisting positive drift velocity; read only when force_group[10] &gt; 0)">
+    <!-- 147 --><ScalarVariable name="f_dev[10]" valueReference="710" causality="input" variability="continuous" description="Device forces: measured total device force of storey 10 (positive resisting positive drift velocity; read only when force_group[10] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 148 --><ScalarVariable name="f_dev[11]" valueReference="711" causality="input" variability="continuous" description="Device forces: measured total device force of storey 11 (positive resisting positive drift velocity; read only when force_group[11] &gt; 0)">
+    <!-- 148 --><ScalarVariable name="f_dev[11]" valueReference="711" causality="input" variability="continuous" description="Device forces: measured total device force of storey 11 (positive resisting positive drift velocity; read only when force_group[11] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 149 --><ScalarVariable name="f_dev[12]" valueReference="712" causality="input" variability="continuous" description="Device forces: measured total device force of storey 12 (positive resisting positive drift velocity; read only when force_group[12] &gt; 0)">
+    <!-- 149 --><ScalarVariable name="f_dev[12]" valueReference="712" causality="input" variability="continuous" description="Device forces: measured total device force of storey 12 (positive resisting positive drift velocity; read only when force_group[12] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 150 --><ScalarVariable name="f_dev[13]" valueReference="713" causality="input" variability="continuous" description="Device forces: measured total device force of storey 13 (positive resisting positive drift velocity; read only when force_group[13] &gt; 0)">
+    <!-- 150 --><ScalarVariable name="f_dev[13]" valueReference="713" causality="input" variability="continuous" description="Device forces: measured total device force of storey 13 (positive resisting positive drift velocity; read only when force_group[13] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 151 --><ScalarVariable name="f_dev[14]" valueReference="714" causality="input" variability="continuous" description="Device forces: measured total device force of storey 14 (positive resisting positive drift velocity; read only when force_group[14] &gt; 0)">
+    <!-- 151 --><ScalarVariable name="f_dev[14]" valueReference="714" causality="input" variability="continuous" description="Device forces: measured total device force of storey 14 (positive resisting positive drift velocity; read only when force_group[14] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 152 --><ScalarVariable name="f_dev[15]" valueReference="715" causality="input" variability="continuous" description="Device forces: measured total device force of storey 15 (positive resisting positive drift velocity; read only when force_group[15] &gt; 0)">
+    <!-- 152 --><ScalarVariable name="f_dev[15]" valueReference="715" causality="input" variability="continuous" description="Device forces: measured total device force of storey 15 (positive resisting positive drift velocity; read only when force_group[15] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 153 --><ScalarVariable name="f_dev[16]" valueReference="716" causality="input" variability="continuous" description="Device forces: measured total device force of storey 16 (positive resisting positive drift velocity; read only when force_group[16] &gt; 0)">
+    <!-- 153 --><ScalarVariable name="f_dev[16]" valueReference="716" causality="input" variability="continuous" description="Device forces: measured total device force of storey 16 (positive resisting positive drift velocity; read only when force_group[16] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 154 --><ScalarVariable name="f_dev[17]" valueReference="717" causality="input" variability="continuous" description="Device forces: measured total device force of storey 17 (positive resisting positive drift velocity; read only when force_group[17] &gt; 0)">
+    <!-- 154 --><ScalarVariable name="f_dev[17]" valueReference="717" causality="input" variability="continuous" description="Device forces: measured total device force of storey 17 (positive resisting positive drift velocity; read only when force_group[17] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 155 --><ScalarVariable name="f_dev[18]" valueReference="718" causality="input" variability="continuous" description="Device forces: measured total device force of storey 18 (positive resisting positive drift velocity; read only when force_group[18] &gt; 0)">
+    <!-- 155 --><ScalarVariable name="f_dev[18]" valueReference="718" causality="input" variability="continuous" description="Device forces: measured total device force of storey 18 (positive resisting positive drift velocity; read only when force_group[18] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 156 --><ScalarVariable name="f_dev[19]" valueReference="719" causality="input" variability="continuous" description="Device forces: measured total device force of storey 19 (positive resisting positive drift velocity; read only when force_group[19] &gt; 0)">
+    <!-- 156 --><ScalarVariable name="f_dev[19]" valueReference="719" causality="input" variability="continuous" description="Device forces: measured total device force of storey 19 (positive resisting positive drift velocity; read only when force_group[19] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
-    <!-- 157 --><ScalarVariable name="f_dev[20]" valueReference="720" causality="input" variability="continuous" description="Device forces: measured total device force of storey 20 (positive resisting positive drift velocity; read only when force_group[20] &gt; 0)">
+    <!-- 157 --><ScalarVariable name="f_dev[20]" valueReference="720" causality="input" variability="continuous" description="Device forces: measured total device force of storey 20 (positive resisting positive drift velocity; read only when force_group[20] &gt; 0 or remove_device_response)">
       <Real unit="N" start="0.0"/></ScalarVariable>
     <!-- 158 --><ScalarVariable name="force_group[1]" valueReference="41" causality="parameter" variability="fixed" initial="exact" description="Device forces: the ARX input channel g = 1, 2, ... that f_dev[1] is summed into (0: not read). The groups used must be 1...G without gaps; with G &gt; 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation">
       <Integer start="0" min="0" max="20"/></ScalarVariable>
@@ -423,6 +423,9 @@
       <Real/></ScalarVariable>
     <!-- 183 --><ScalarVariable name="alarm_ready_time" valueReference="608" causality="output" variability="discrete" initial="calculated" description="Damage alarm: time the baseline completed and the alarm armed (-1 before)">
       <Real unit="s"/></ScalarVariable>
+    <!-- 184 --><ScalarVariable name="remove_device_response" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Device forces: subtract from every read floor acceleration the response of the intact elastic benchmark frame (its 20-mode floor model, as in the controller design model) to the measured storey forces f_dev[1...20], all read; the identified model is then that of the bare frame, not of the frame stiffened by its devices. Not with force_group">
+      <Boolean start="false"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -71,9 +71,18 @@
 //! force-free identifier's bit for bit. A group outside 0…20 or a gap is an fmi2Error at
 //! `fmi2ExitInitializationMode`.
 //!
+//! Device response removed: with `remove_device_response` every `f_dev[j]` (j = 1…20) is
+//! read, drives the intact benchmark frame's floor model ([`device_model`]) and its
+//! force-driven absolute accelerations at the read floors are subtracted from the read
+//! channels (after the bad-sensor check, which sees the channels as received, and after the
+//! internal noise), so the identified model is the bare frame's whatever the devices do
+//! ([`modal_identifier::device_response`]; the forces are taken linear between samples). It
+//! excludes `force_group` (an fmi2Error at `fmi2ExitInitializationMode`).
+//!
 //! FMU state: get/set by `Clone` (the model holds its whole state by value), serialisation
 //! by serde (`canSerializeFMUstate` true; postcard, every f64 bit for bit).
 
+pub mod device_model;
 mod params;
 pub mod variables;
 
@@ -81,7 +90,7 @@ use fmi2_export::{
     Experiment, Fmi2Model, InstantiateContext, ModelError, ModelResult, ScalarType, Start,
     ValueRef, VariableSpec,
 };
-use modal_identifier::{FrequencyAlarm, Guarded, Identifier};
+use modal_identifier::{DeviceResponse, FrequencyAlarm, Guarded, Identifier};
 use params::Params;
 use params::N_REAL;
 use rng::{NormalPairs, SplitMix64};
@@ -110,6 +119,9 @@ struct Running {
     groups: Vec<Vec<usize>>,
     /// The force channels of this step (reused buffer).
     fsum: Vec<f64>,
+    /// `remove_device_response`: the intact frame's response to `f_dev` at the read floors.
+    #[serde(default)]
+    device: Option<DeviceResponse>,
     noise: NormalPairs<SplitMix64>,
     /// Index n of the next sample time t0 + n·sample_period.
     next: u64,
@@ -213,6 +225,11 @@ impl Running {
         if ag_noise_rms > 0.0 {
             ag += ag_noise_rms * self.noise.normal();
         }
+        if let Some(d) = self.device.as_mut() {
+            for (y, a) in self.y.iter_mut().zip(d.push(&s.f)) {
+                *y -= a;
+            }
+        }
         let stepped = if self.groups.is_empty() {
             self.guard.push(ag, &self.y)
         } else {
@@ -261,6 +278,7 @@ impl Fmi2Model for ModalIdentifierFmu {
                 alarm_ints: [0; 2],
                 sensor_check: true,
                 force_group: [0; N_FLOORS],
+                remove_device_response: false,
             },
             inputs: zero,
             held: zero,
@@ -287,6 +305,9 @@ impl Fmi2Model for ModalIdentifierFmu {
                     if v == vr::SENSOR_CHECK {
                         m.par.sensor_check = b;
                     }
+                    if v == vr::REMOVE_DEVICE_RESPONSE {
+                        m.par.remove_device_response = b;
+                    }
                 }
                 _ => {}
             }
@@ -303,7 +324,15 @@ impl Fmi2Model for ModalIdentifierFmu {
         let alarm = FrequencyAlarm::new(alarm, &[baseline]).map_err(err)?;
         let floors: Vec<usize> = (0..N_FLOORS).filter(|&i| self.par.sensor[i]).collect();
         let groups = self.par.force_groups()?;
+        let device = if self.par.remove_device_response {
+            let model = device_model::benchmark_force_model().map_err(err)?;
+            let h = self.par.real(vr::SAMPLE_PERIOD);
+            Some(DeviceResponse::new(model, &floors, h).map_err(err)?)
+        } else {
+            None
+        };
         self.run = Some(Running {
+            device,
             guard,
             alarm,
             y: vec![0.0; floors.len()],
@@ -480,6 +509,9 @@ impl Fmi2Model for ModalIdentifierFmu {
         if v == vr::SENSOR_CHECK {
             return Ok(self.par.sensor_check);
         }
+        if v == vr::REMOVE_DEVICE_RESPONSE {
+            return Ok(self.par.remove_device_response);
+        }
         if let Some(i) = index(v, vr::SENSOR_EXCLUDED, N_FLOORS) {
             let r = self.run.as_ref();
             return Ok(
@@ -495,6 +527,10 @@ impl Fmi2Model for ModalIdentifierFmu {
         self.fixed_after_init(v)?;
         if v == vr::SENSOR_CHECK {
             self.par.sensor_check = value;
+            return Ok(());
+        }
+        if v == vr::REMOVE_DEVICE_RESPONSE {
+            self.par.remove_device_response = value;
             return Ok(());
         }
         let i = index(v, vr::SENSOR, N_FLOORS)

@@ -27,6 +27,9 @@ pub(crate) struct Params {
     pub sensor_check: bool,
     /// `force_group[j]`.
     pub force_group: [i32; N_FLOORS],
+    /// `remove_device_response`.
+    #[serde(default)]
+    pub remove_device_response: bool,
 }
 
 impl Params {
@@ -96,6 +99,14 @@ impl Params {
             return Err(err(format!("zeta_max = {zeta_max} must be > 0")));
         }
         let groups = self.force_groups()?.len();
+        if groups > 0 && self.remove_device_response {
+            return Err(err(
+                "remove_device_response and force_group > 0 exclude each other: the device \
+                 forces are either removed through the intact frame's model or fitted as ARX \
+                 inputs"
+                    .to_string(),
+            ));
+        }
         let scale = self.real(vr::FORCE_SCALE);
         if groups > 0 && !(scale.is_finite() && scale > 0.0) {
             return Err(err(format!(
@@ -133,7 +144,8 @@ impl Params {
             .collect();
         if let Some(k) = groups.iter().position(|s| s.is_empty()) {
             return Err(err(format!(
-                "force_group: group {} is empty but group {n} is used (the groups must be                  1…G without gaps)",
+                "force_group: group {} is empty but group {n} is used (the groups must be \
+                 1…G without gaps)",
                 k + 1
             )));
         }

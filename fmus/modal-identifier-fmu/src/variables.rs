@@ -27,7 +27,8 @@
 //!   `sensor_excluded[i]` 500+i.
 //! - Device forces as inputs ([`modal_identifier::identifier`]): Real inputs `f_dev[j]`
 //!   700+j (storeys j = 1…20); Integer parameters `force_group[j]` 40+j; Real parameter
-//!   `force_scale` 13.
+//!   `force_scale` 13; Boolean parameter `remove_device_response` 2 (the intact frame's
+//!   response to `f_dev[1…20]` removed from the read floors, [`modal_identifier::device_response`]).
 //!
 //! No output depends directly on an input: the estimates change only in `fmi2DoStep`.
 
@@ -120,8 +121,10 @@ pub const SENSOR_STATUS: ValueRef = 100;
 pub const AG_STATUS: ValueRef = 30;
 pub const SENSORS_EXCLUDED: ValueRef = 31;
 
-// Device forces: Integer parameters `force_group[j]` 40+j
+// Device forces: Integer parameters `force_group[j]` 40+j, Boolean parameter
+// `remove_device_response` 2
 pub const FORCE_GROUP: ValueRef = 40;
+pub const REMOVE_DEVICE_RESPONSE: ValueRef = 2;
 
 /// The default accelerometer floors: 2, 4, …, 20 (the controller's).
 pub const fn default_sensor(floor: usize) -> bool {
@@ -186,7 +189,7 @@ macro_rules! table {
             $(VariableSpec::real_discrete_output(concat!("sensor_excluded[", $i, "]"), SENSOR_EXCLUDED + $i, "", concat!("Bad sensors: a_meas[", $i, "] is excluded from the identification now (until readmitted, see sensor_readmit)")).with_type(ScalarType::Boolean),)*
             VariableSpec::real_discrete_output("ag_status", AG_STATUS, "", "Bad sensors: status of ag now (0 ok, 1 stuck, 2 saturated, 3 non-finite); while ag is excluded the identification stops").with_type(ScalarType::Integer),
             VariableSpec::real_discrete_output("sensors_excluded", SENSORS_EXCLUDED, "", "Bad sensors: channels excluded now (floors and ag; a readmitted channel no longer counts)").with_type(ScalarType::Integer),
-            $(VariableSpec::real_input(concat!("f_dev[", $i, "]"), F_DEV + $i, "N", concat!("Device forces: measured total device force of storey ", $i, " (positive resisting positive drift velocity; read only when force_group[", $i, "] > 0)")),)*
+            $(VariableSpec::real_input(concat!("f_dev[", $i, "]"), F_DEV + $i, "N", concat!("Device forces: measured total device force of storey ", $i, " (positive resisting positive drift velocity; read only when force_group[", $i, "] > 0 or remove_device_response)")),)*
             $(VariableSpec::integer_parameter(concat!("force_group[", $i, "]"), FORCE_GROUP + $i, 0, concat!("Device forces: the ARX input channel g = 1, 2, ... that f_dev[", $i, "] is summed into (0: not read). The groups used must be 1...G without gaps; with G > 0 the model has the G force sums as inputs besides ag, with the same prefilter and decimation")).with_min(0.0).with_max(20.0),)*
             VariableSpec::real_parameter("force_scale", FORCE_SCALE, 1e6, "N", "Device forces: every force channel is divided by this before the prefilter (keeps the regressor's entries of the order of the accelerations)").with_min(0.0),
             VariableSpec::real_parameter("sensor_readmit", SENSOR_READMIT, 10.0, "s", "Bad sensors: an excluded channel whose samples have all passed the check for this long (doubled at each further readmission of that channel) is readmitted and the identifier restarted with it (the modes then resettle for sensor_resettle); 0: an excluded channel is never readmitted").with_min(0.0),
@@ -194,6 +197,7 @@ macro_rules! table {
             VariableSpec::real_discrete_output("alarm_baseline", ALARM_BASELINE, "Hz", "Damage alarm: the baseline f_ref of the monitored mode in use (given or learnt; 0 until the baseline is complete)"),
             VariableSpec::real_discrete_output("alarm_baseline_sd", ALARM_BASELINE_SD, "", "Damage alarm: scatter s_k (standard deviation of the size) of the last complete baseline window tested: the accepted one once alarm_ready, before that the last one rejected for exceeding alarm_sd_max (0 before the first complete window)"),
             VariableSpec::real_discrete_output("alarm_ready_time", ALARM_READY_TIME, "s", "Damage alarm: time the baseline completed and the alarm armed (-1 before)"),
+            VariableSpec::boolean_parameter("remove_device_response", REMOVE_DEVICE_RESPONSE, false, "Device forces: subtract from every read floor acceleration the response of the intact elastic benchmark frame (its 20-mode floor model, as in the controller design model) to the measured storey forces f_dev[1...20], all read; the identified model is then that of the bare frame, not of the frame stiffened by its devices. Not with force_group"),
         ]
     };
 }

@@ -54,6 +54,16 @@
 //! docs/monitoring.md). Without force channels (the default) every result is bit for bit
 //! the single-input model's.
 //!
+//! **Device response removed** (optional, [`DeviceResponse`]): the measured device forces
+//! drive a modal model of the intact structure ([`ForceModel`]: its frequencies, damping, mode
+//! shapes, the forces' input path and feedthrough), and its force-driven absolute floor
+//! accelerations are subtracted from the measured ones before the prefilter. What is left is
+//! the structure's response to the ground acceleration alone, so the identified poles are the
+//! bare structure's even when the device forces are a linear function of its state (where
+//! fitting them as inputs fails, above). Needs every device force and a model of the intact
+//! structure; a loss of stiffness shows in the ground-driven part, the removed part being the
+//! intact model's.
+//!
 //! **Bad sensors** ([`guard`]): [`Guarded`] checks every received sample with the detector
 //! shared with chapter 5's identifier ([`sensor_health`]); a stuck, saturated or non-finite
 //! floor channel is excluded and the identifier restarted on the others (the modes reported
@@ -62,6 +72,7 @@
 //! way.
 
 pub mod alarm;
+pub mod device_response;
 pub mod filter;
 pub mod guard;
 pub mod identifier;
@@ -69,6 +80,7 @@ pub mod modes;
 pub mod rls;
 
 pub use alarm::{AlarmConfig, AlarmState, FrequencyAlarm};
+pub use device_response::{DeviceResponse, ForceModel};
 pub use guard::{GuardConfig, Guarded};
 pub use identifier::{Config, Identifier};
 pub use sensor_health::Status as SensorStatus;
