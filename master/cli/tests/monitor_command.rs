@@ -226,18 +226,16 @@ fn the_alarm_table_runs_the_seeds_from_first_seed() {
     assert!(!o.status.success());
 }
 
-/// The COC loop with the measured device forces wired into the identifier (`coc-monitored`,
-/// the lowest three storeys with devices): on El Centro 0.5, an intact case, the alarm
-/// raises nothing (without the forces it raised a false alarm in every run, the dampers'
-/// loss of pre-yield stiffness read as damage), and the identified f2 in the ambient prelude
-/// is below the force-free 0.92 Hz (the dampers of those storeys are known inputs, no longer
-/// part of the identified stiffness). That f2 wanders: the scatter of the size over the
-/// prelude's last 30 s, √var(f̂2²)/mean(f̂2²) from the file, is above the alarm's bound
-/// `alarm_sd_max` (0.02), so the alarm, excited and with f2 identified, does not arm on it
-/// (not ready at any step of this run). Needs the records in `../shared/data/ground-motions`
-/// (fails, never skips, without them).
+/// The COC loop with the measured device forces of every storey with devices wired into the
+/// identifier and their response through the intact frame's model removed (`coc-monitored`,
+/// `remove_device_response`): on El Centro 0.5, an intact case, the identified f2 in the
+/// ambient prelude is the bare frame's (0.7554 Hz; the design model's 0.7575 Hz; the
+/// dampers' pre-yield stiffness gave 0.92 Hz without the forces, and 0.77–0.90 Hz with the
+/// forces fitted as ARX inputs), it scatters as little as the bare frame's, so the alarm arms
+/// *in the prelude* on it (the fitted forces never let it arm there), and it raises nothing.
+/// Needs the records in `../shared/data/ground-motions` (fails, never skips, without them).
 #[test]
-fn the_coc_loop_with_the_device_forces_raises_no_alarm_on_el_centro_half() {
+fn the_coc_loop_with_the_device_response_removed_arms_in_the_prelude_and_stays_quiet() {
     let records = common::root().join("../shared/data/ground-motions");
     assert!(
         records.join("elcentro_1940_ns.txt").is_file(),
@@ -266,61 +264,60 @@ fn the_coc_loop_with_the_device_forces_raises_no_alarm_on_el_centro_half() {
             .position(|h| *h == n)
             .unwrap_or_else(|| panic!("{n}: {header:?}"))
     };
-    let (t, f2, id2, alarm, ready, excited) = (
+    let (t, f2, id2, alarm, ready) = (
         col("time_from_record_start"),
         col("modal_id.f_est[2]"),
         col("modal_id.identified[2]"),
         col("modal_id.alarm"),
         col("modal_id.alarm_ready"),
-        col("modal_id.alarm_excited"),
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
     assert!(rows.iter().all(|r| r[alarm] == 0.0), "alarm raised");
-    assert!(rows.iter().all(|r| r[ready] == 0.0), "the alarm armed");
-    let window: Vec<f64> = rows
+    // armed before the record starts, on a baseline within 1 % of the bare frame's f2 and
+    // within the scatter bound
+    let first_ready = rows
         .iter()
-        .filter(|r| (-30.0..0.0).contains(&r[t]) && r[id2] == 1.0 && r[excited] == 1.0)
-        .map(|r| r[f2] * r[f2])
-        .collect();
-    assert!(window.len() > 200, "{} prelude updates", window.len());
-    let n = window.len() as f64;
-    let m = window.iter().sum::<f64>() / n;
-    let sd = (window.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt() / m;
-    assert!(sd > 0.02, "prelude scatter {sd}");
-    // the FMU says why it did not arm: every baseline window it completed (the first one
-    // after the record's start: f2 is identified in too little of the prelude for settle +
-    // window) scattered above alarm_sd_max
-    let (tested, armed_at, f_ref) = (
+        .find(|r| r[ready] == 1.0)
+        .map(|r| r[t])
+        .expect("the alarm never armed");
+    assert!(
+        first_ready < 0.0,
+        "armed at {first_ready} s from the record's start"
+    );
+    let (tested, f_ref) = (
         col("modal_id.alarm_baseline_sd"),
-        col("modal_id.alarm_ready_time"),
         col("modal_id.alarm_baseline"),
     );
-    let rejected: Vec<f64> = rows
-        .iter()
-        .map(|r| r[tested])
-        .filter(|&s| s > 0.0)
-        .collect();
-    assert!(!rejected.is_empty(), "no baseline window completed");
+    let last = rows.last().unwrap();
     assert!(
-        rejected.iter().all(|&s| s > 0.02),
-        "a window within the bound was rejected: {rejected:?}"
+        (last[f_ref] / 0.7554 - 1.0).abs() < 0.01,
+        "baseline {} Hz",
+        last[f_ref]
     );
-    assert!(rows.iter().all(|r| r[armed_at] == -1.0 && r[f_ref] == 0.0));
-    let mut pre: Vec<f64> = rows
-        .iter()
-        .filter(|r| (-40.0..0.0).contains(&r[t]) && r[id2] == 1.0)
-        .map(|r| r[f2])
-        .collect();
     assert!(
-        pre.len() > 300,
-        "f2 identified in {} prelude updates",
+        last[tested] > 0.0 && last[tested] <= 0.02,
+        "{}",
+        last[tested]
+    );
+    // f2 identified in nearly every update of the prelude's last 40 s, at the bare frame's
+    let pre: Vec<f64> = rows
+        .iter()
+        .filter(|r| (-40.0..0.0).contains(&r[t]))
+        .map(|r| if r[id2] == 1.0 { r[f2] } else { f64::NAN })
+        .collect();
+    let identified: Vec<f64> = pre.iter().copied().filter(|f| f.is_finite()).collect();
+    assert!(
+        identified.len() as f64 > 0.95 * pre.len() as f64,
+        "f2 identified in {} of {} prelude updates",
+        identified.len(),
         pre.len()
     );
-    pre.sort_by(f64::total_cmp);
-    let med = pre[pre.len() / 2];
-    assert!((0.76..0.87).contains(&med), "prelude f2 median {med} Hz");
+    let (lo, hi) = identified
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &f| (a.min(f), b.max(f)));
+    assert!(lo > 0.74 && hi < 0.78, "prelude f2 {lo}–{hi} Hz");
     let score = std::fs::read_to_string(out.join("alarm_score.csv")).unwrap();
     assert!(
         score.contains(",intact,") && score.contains(",quiet,"),

@@ -106,6 +106,47 @@ pub fn select(cases: Vec<Case>, which: &str) -> Result<Vec<Case>, String> {
         .collect())
 }
 
+/// [`select`], where an id `RECORD-SCALE` that is not one of `cases` but names the record of
+/// one of them at another intensity (a finite SCALE > 0, e.g. `northridge-1.5`) is that
+/// record at that intensity: for the commands that need no normalisers of the case (the
+/// benchmark's J1–J17 are normalised by the uncontrolled responses of the ten cases).
+pub fn select_scaled(cases: Vec<Case>, which: &str) -> Result<Vec<Case>, String> {
+    if which == "all" {
+        return Ok(cases);
+    }
+    let mut out = Vec::new();
+    for id in which.split(',').map(str::trim) {
+        if let Some(c) = cases.iter().find(|c| c.id == id) {
+            out.push(c.clone());
+            continue;
+        }
+        let scaled = id.rsplit_once('-').and_then(|(rec, sc)| {
+            let scale: f64 = sc
+                .parse()
+                .ok()
+                .filter(|s: &f64| s.is_finite() && *s > 0.0)?;
+            let base = cases
+                .iter()
+                .find(|c| c.id.rsplit_once('-').map(|p| p.0) == Some(rec))?;
+            Some(Case {
+                id: id.to_string(),
+                scale,
+                ..base.clone()
+            })
+        });
+        match scaled {
+            Some(c) => out.push(c),
+            // the error of the plain selection (unknown record, hint on the records folder)
+            None => {
+                return Err(select(cases, id)
+                    .err()
+                    .unwrap_or_else(|| format!("--cases: unknown case {id}")))
+            }
+        }
+    }
+    Ok(out)
+}
+
 /// What to run.
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -512,5 +553,35 @@ pub fn normalisers(
              runs as normalisers"
                 .into(),
         ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_record_at_another_intensity_is_a_case_where_scaled_cases_are_allowed() {
+        let c = select_scaled(ten_cases(), "northridge-1.5,elcentro-0.5").unwrap();
+        assert_eq!(c.len(), 2);
+        assert_eq!(c[0].id, "northridge-1.5");
+        assert_eq!(c[0].scale, 1.5);
+        assert_eq!(c[0].file, "northridge_1994_sylmar_360.txt");
+        assert_eq!(c[1], ten_cases()[0]);
+        assert_eq!(select_scaled(ten_cases(), "all").unwrap(), ten_cases());
+        for bad in [
+            "northridge-0",
+            "northridge--1",
+            "northridge-nan",
+            "mars-1.0",
+            "kobe",
+        ] {
+            let e = select_scaled(ten_cases(), bad).unwrap_err();
+            assert!(e.contains("unknown case"), "{bad}: {e}");
+        }
+        // the plain selection keeps to the ten
+        assert!(select(ten_cases(), "northridge-1.5").is_err());
+        let s = select_scaled(synthetic_cases(), "synthetic-2.0").unwrap();
+        assert_eq!((s[0].scale, s[0].file.as_str()), (2.0, ""));
     }
 }

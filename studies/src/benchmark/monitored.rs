@@ -10,8 +10,8 @@
 //! -monitored (a controlled system: the controller's accelerometers and force sensors)
 //!   ctrl.a_meas[j] → modal_id.a_meas[j]   (j = 2, 4, …, 20: the identifier's default sensor mask)
 //!   gm.ag → modal_id.ag                   ag_noise_rms = σ_ctrl, noise_rms = 0
-//!   damper_i.force → modal_id.f_dev[i]    (i: the lowest 3 storeys with devices, 1, 2, 4 by
-//!   default; the active law: ctrl.f_act[i])  force_group[i] = 1, 2, 3 ([`force_groups`])
+//!   damper_i.force → modal_id.f_dev[i]    (i: every storey with devices; the active law:
+//!   ctrl.f_act[i])                        remove_device_response = true
 //! -monitored-all-floors (any system: the frame's 20 floors, the identifier's own sensors)
 //!   bldg.a[i] → modal_id.a_meas[i]        (i = 1…20, sensor[i] = true)
 //!   gm.ag → modal_id.ag                   noise_rms = ag_noise_rms = σ_ctrl
@@ -24,10 +24,12 @@
 //! all-floors variant gives every channel that grade.
 //!
 //! The device forces are the ones the controller measures (`f_meas`, the dampers' `force`):
-//! as inputs of the identifier's ARX model they make the devices known inputs instead of a
-//! part of the identified dynamics, so that the identified frequencies are the bare frame's
-//! and the dampers' stiffness, large pre-yield in ambient motion and lost as they yield in
-//! strong motion, is not read as a change of the frame (docs/monitoring.md).
+//! the identifier removes their response through the intact frame's model from the
+//! accelerations it reads (`remove_device_response`), so that the identified frequencies are
+//! the bare frame's and the dampers' stiffness, large pre-yield in ambient motion and lost as
+//! they yield in strong motion, is not read as a change of the frame (docs/monitoring.md,
+//! "The device response removed"; fitting the forces as ARX inputs, the earlier wiring, left
+//! the baseline wandering and the alarm unarmed).
 //!
 //! Timing: under the systems' (iterated) Gauss–Seidel exchange the identifier is stepped
 //! after the ground motion, the frame and the controller (it reads them all), so before its
@@ -188,33 +190,13 @@ pub fn add_identifier(s: &mut SystemSpec, sensors: Sensors, fmu_dir: &Path, h: f
     }
 }
 
-/// How many storeys with devices, from the ground up, the identifier reads the forces of.
-///
-/// Measured (docs/monitoring.md, "Device forces as inputs"): the forces of every storey with
-/// devices (16 with the default layout) leave no physical pole for f2 in the ambient prelude
-/// — the MR dampers' pre-yield forces are nearly a linear function of the frame's state, so
-/// the force regressors explain the floor accelerations without the AR part — and the alarm
-/// never learns a baseline; 4 already lose f2 in the prelude, the lowest 3 keep it.
-pub const FORCE_STOREYS: usize = 3;
-
-/// The identifier's force channel of each storey it reads (1-based storeys): the lowest
-/// [`FORCE_STOREYS`] storeys with devices, one channel each.
-pub fn force_groups(layout: &Layout) -> Vec<(usize, i32)> {
-    let storeys = layout.iter().enumerate().filter(|(_, &n)| n > 0);
-    storeys
-        .take(FORCE_STOREYS)
-        .enumerate()
-        .map(|(g, (k, _))| (k + 1, g as i32 + 1))
-        .collect()
-}
-
 /// Wire the measured storey device forces of a controlled `variant` into the identifier
-/// (`f_dev[i]`, `force_group[i]`, see the module docs).
+/// (`f_dev[i]` of every storey with devices, `remove_device_response`, see the module docs).
 pub fn add_forces(s: &mut SystemSpec, variant: Variant, layout: &Layout) {
     let Variant::Controlled(law) = variant else {
         return;
     };
-    for (i, g) in force_groups(layout) {
+    for i in (1..=20).filter(|&i| layout[i - 1] > 0) {
         let from = if law == systems::ACTIVE {
             format!("{}.f_act[{i}]", systems::CONTROLLER)
         } else {
@@ -222,8 +204,8 @@ pub fn add_forces(s: &mut SystemSpec, variant: Variant, layout: &Layout) {
         };
         s.connect(&from, &format!("{IDENTIFIER}.f_dev[{i}]"))
             .expect("instances exist");
-        s.param(IDENTIFIER, &format!("force_group[{i}]"), Value::Integer(g));
     }
+    s.param(IDENTIFIER, "remove_device_response", Value::Boolean(true));
 }
 
 #[cfg(test)]
@@ -259,13 +241,16 @@ mod tests {
             .filter(|c| c.to.instance == IDENTIFIER)
             .map(|c| format!("{}.{}", c.from.instance, c.from.variable))
             .collect();
-        // ag, 10 accelerometers, the forces of the lowest 3 storeys with devices: 1, 2, 4
-        let storeys = FORCE_STOREYS;
-        assert_eq!(
-            force_groups(&systems::DEFAULT_LAYOUT),
-            [(1, 1), (2, 2), (4, 3)]
-        );
+        // ag, 10 accelerometers, the forces of the 16 storeys with devices
+        let storeys = systems::DEFAULT_LAYOUT.iter().filter(|&&n| n > 0).count();
+        assert_eq!(storeys, 16);
         assert_eq!(into.len(), 11 + storeys);
+        let id = s.components.iter().find(|c| c.name == IDENTIFIER).unwrap();
+        assert!(id
+            .params
+            .iter()
+            .any(|(n, v)| n == "remove_device_response" && *v == Value::Boolean(true)));
+        assert!(!id.params.iter().any(|(n, _)| n.starts_with("force_group")));
         assert!(into.contains(&"gm.ag".to_string()));
         assert!(into.contains(&"ctrl.a_meas[20]".to_string()));
         assert!(into.contains(&"damper_04.force".to_string()));

@@ -5,7 +5,7 @@ use super::closed_loop::{run_pair, MonitorCase};
 use super::loop_table::TableSpec;
 use crate::benchmark::monitored::{Builtin, Sensors};
 use crate::benchmark::sources::{self, Records};
-use crate::benchmark::{select, synthetic_cases, systems, ten_cases};
+use crate::benchmark::{select_scaled, synthetic_cases, systems, ten_cases};
 use std::path::PathBuf;
 
 /// The default prelude of `cosim monitor` \[s\]: the damage alarm learns its baseline from
@@ -80,10 +80,10 @@ pub fn monitor(a: &MonitorArgs) -> Result<Vec<PathBuf>, String> {
     eprintln!("FMUs: {dist}");
     eprintln!("records: {found}");
     if let Some(which) = &a.cases {
-        return table(a, system, select(cases, which)?, records, &dist.path);
+        return table(a, system, select_scaled(cases, which)?, records, &dist.path);
     }
     let id = a.case.as_deref().unwrap_or(default);
-    let case = select(cases, id)?.remove(0);
+    let case = select_scaled(cases, id)?.remove(0);
     let mc = MonitorCase {
         system,
         case,

@@ -11,12 +11,13 @@ pub struct MonitorArgs {
     /// system; uncontrolled, passive-off, passive-on with --all-floors).
     #[arg(long, default_value = "coc")]
     pub law: String,
-    /// The case, e.g. northridge-1.0 (default: elcentro-1.0 with records, synthetic-1.0
-    /// without).
+    /// The case, e.g. northridge-1.0, or a record at another intensity, e.g. northridge-1.5
+    /// (default: elcentro-1.0 with records, synthetic-1.0 without).
     #[arg(long, conflicts_with = "cases")]
     pub case: Option<String>,
     /// The loop's alarm table instead of one case: these cases (`all`: the ten benchmark
-    /// cases with records, or a comma list) × seeds 1…N (--seeds), the monitored system only;
+    /// cases with records, or a comma list, which may hold records at other intensities,
+    /// e.g. kobe-1.5) × seeds 1…N (--seeds), the monitored system only;
     /// writes runs.csv (the columns of alarm_score.csv, one row per run) and table.md
     /// (detections, delay median / max from the first active hinge, missed and false
     /// alarms per case); progress on stderr.
