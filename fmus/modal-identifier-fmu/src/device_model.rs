@@ -13,7 +13,7 @@
 //! 9.20 and 10.18 Hz), so the condensed frequencies are kept there. Its storey forces follow the interface contract's sign (storey j's force
 //! acts −f_j on floor j and +f_j on floor j − 1), its feedthrough is the complete `M*⁻¹G`.
 
-use controller::design_model::{condensed, DesignModel, N};
+use controller::design_model::{DesignModel, N};
 use modal_identifier::ForceModel;
 use std::f64::consts::TAU;
 use std::sync::OnceLock;
@@ -25,7 +25,12 @@ pub fn benchmark_force_model() -> Result<&'static ForceModel, String> {
         .get_or_init(|| {
             let params = building::Params::default();
             let dm = DesignModel::new(&params, N)?;
-            let (_, _, (alpha, beta), _) = condensed(&params);
+            // the Rayleigh coefficients back from the model's modal damping, 2ζω = α + βω²
+            // at its first and last mode (recomputing them would repeat the condensation)
+            let (w0, wn) = (dm.omega[0], dm.omega[N - 1]);
+            let (c0, cn) = (2.0 * dm.zeta[0] * w0, 2.0 * dm.zeta[N - 1] * wn);
+            let beta = (cn - c0) / (wn * wn - w0 * w0);
+            let alpha = c0 - beta * w0 * w0;
             // the frame's own lateral frequencies where they pair with the condensed
             // model's (within 1 %: modes 1–13; the condensed model's are up to 0.3 % high,
             // the vertical and rotational inertia left out), Rayleigh damping at them

@@ -169,3 +169,17 @@ fn the_fmu_removes_the_crates_device_response_from_the_read_floors() {
         "{e}"
     );
 }
+
+/// The model's damping is the frame's Rayleigh damping at the model's frequencies:
+/// `2ζω = α + βω²` with the coefficients of the frame (`controller::design_model::condensed`).
+#[test]
+fn the_models_damping_is_the_frames_rayleigh_damping() {
+    let (_, _, (alpha, beta), _) = controller::design_model::condensed(&Params::default());
+    let m = benchmark_force_model().unwrap();
+    for (w, z) in m.omega.iter().zip(&m.zeta) {
+        let want = (alpha + beta * w * w) / (2.0 * w);
+        assert!((z / want - 1.0).abs() < 1e-9, "ω {w}: ζ {z} against {want}");
+    }
+    // and its frequencies are the frame's own where they pair (mode 2: 0.75543 Hz)
+    assert!((m.omega[1] / TAU / vr::BASELINE_DEFAULT[1] - 1.0).abs() < 1e-4);
+}
