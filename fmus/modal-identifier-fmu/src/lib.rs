@@ -299,14 +299,8 @@ impl Fmi2Model for ModalIdentifierFmu {
                     }
                 }
                 (ScalarType::Boolean, Start::Boolean(b)) => {
-                    if let Some(i) = index(v, vr::SENSOR, N_FLOORS) {
-                        m.par.sensor[i] = b;
-                    }
-                    if v == vr::SENSOR_CHECK {
-                        m.par.sensor_check = b;
-                    }
-                    if v == vr::REMOVE_DEVICE_RESPONSE {
-                        m.par.remove_device_response = b;
+                    if let Some(slot) = m.par.bool_mut(v) {
+                        *slot = b;
                     }
                 }
                 _ => {}
@@ -506,36 +500,23 @@ impl Fmi2Model for ModalIdentifierFmu {
                 _ => a.active,
             }));
         }
-        if v == vr::SENSOR_CHECK {
-            return Ok(self.par.sensor_check);
-        }
-        if v == vr::REMOVE_DEVICE_RESPONSE {
-            return Ok(self.par.remove_device_response);
-        }
         if let Some(i) = index(v, vr::SENSOR_EXCLUDED, N_FLOORS) {
             let r = self.run.as_ref();
             return Ok(
                 r.is_some_and(|r| r.channel(i).is_some_and(|j| r.guard.excluded(j).is_some()))
             );
         }
-        index(v, vr::SENSOR, N_FLOORS)
-            .map(|i| self.par.sensor[i])
+        let mut par = self.par; // a copy: the slot is read, not written
+        par.bool_mut(v)
+            .map(|b| *b)
             .ok_or_else(|| err(format!("no Boolean variable with value reference {v}")))
     }
 
     fn set_boolean(&mut self, v: ValueRef, value: bool) -> ModelResult<()> {
         self.fixed_after_init(v)?;
-        if v == vr::SENSOR_CHECK {
-            self.par.sensor_check = value;
-            return Ok(());
-        }
-        if v == vr::REMOVE_DEVICE_RESPONSE {
-            self.par.remove_device_response = value;
-            return Ok(());
-        }
-        let i = index(v, vr::SENSOR, N_FLOORS)
+        let slot = (self.par.bool_mut(v))
             .ok_or_else(|| err(format!("value reference {v} is not a settable Boolean")))?;
-        self.par.sensor[i] = value;
+        *slot = value;
         Ok(())
     }
 }

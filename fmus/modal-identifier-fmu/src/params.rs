@@ -36,6 +36,16 @@ impl Params {
     pub fn real(&self, v: ValueRef) -> f64 {
         self.reals[(v - vr::SAMPLE_PERIOD) as usize]
     }
+    /// The slot of a Boolean parameter: `sensor_check`, `remove_device_response`,
+    /// `sensor[i]`.
+    pub fn bool_mut(&mut self, v: ValueRef) -> Option<&mut bool> {
+        match v {
+            vr::SENSOR_CHECK => Some(&mut self.sensor_check),
+            vr::REMOVE_DEVICE_RESPONSE => Some(&mut self.remove_device_response),
+            _ => crate::index(v, vr::SENSOR, N_FLOORS).map(|i| &mut self.sensor[i]),
+        }
+    }
+
     pub fn int(&self, v: ValueRef) -> i32 {
         self.ints[v as usize]
     }

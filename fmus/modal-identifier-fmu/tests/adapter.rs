@@ -3,41 +3,14 @@
 //! gives the outputs of `input_timing` 0; the sampling, noise, `rms_a` and the defaults
 //! against independent references; and a synthetic two-mode structure is identified.
 
-use fmi2_export::{Experiment, Fmi2Model, InstantiateContext, ScalarType};
+mod common;
+use common::new_fmu;
+use fmi2_export::Fmi2Model;
 use modal_identifier::{Config, Identifier};
 use modal_identifier_fmu::{variables as vr, ModalIdentifierFmu};
 use rng::{NormalPairs, SplitMix64};
 
 const DT: f64 = 0.005;
-
-fn new_fmu(params: &[(&str, f64)]) -> ModalIdentifierFmu {
-    let ctx = InstantiateContext {
-        instance_name: "mi".into(),
-        resource_dir: None,
-        logging_on: false,
-    };
-    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
-    for (name, x) in params {
-        let s = vr::VARIABLES
-            .iter()
-            .find(|s| s.name == *name)
-            .unwrap_or_else(|| panic!("{name}"));
-        let v = s.value_reference;
-        match s.scalar_type {
-            ScalarType::Real => m.set_real(v, *x).unwrap(),
-            ScalarType::Integer => m.set_integer(v, *x as i32).unwrap(),
-            _ => m.set_boolean(v, *x != 0.0).unwrap(),
-        }
-    }
-    m.setup_experiment(&Experiment {
-        start_time: 0.0,
-        stop_time: None,
-        tolerance: None,
-    })
-    .unwrap();
-    m.enter_initialization().unwrap();
-    m
-}
 
 fn set_sample(m: &mut ModalIdentifierFmu, s: &Sample) {
     m.set_real(vr::AG, s.ag).unwrap();

@@ -8,8 +8,9 @@
 //! 0.7364 Hz 30 s after the loss, 0.6715 Hz after 115 s), far slower than its nominal 10 s
 //! memory, so the alarm comes ≈ 35 s after the loss and its size lags the true loss.
 
+mod common;
 use fmi2_export::state_codec::ModelCodec;
-use fmi2_export::{Experiment, Fmi2Model, InstantiateContext, ScalarType};
+use fmi2_export::{Experiment, Fmi2Model, InstantiateContext};
 use modal_identifier::{AlarmConfig, Config, FrequencyAlarm, Identifier};
 use modal_identifier_fmu::{variables as vr, ModalIdentifierFmu};
 use rng::{NormalPairs, SplitMix64};
@@ -21,30 +22,7 @@ const F2_DAMAGED: f64 = 0.6;
 const T_LOSS: f64 = 80.0;
 
 fn new_fmu(params: &[(&str, f64)]) -> ModalIdentifierFmu {
-    let ctx = InstantiateContext {
-        instance_name: "mi".into(),
-        resource_dir: None,
-        logging_on: false,
-    };
-    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
-    for (name, x) in params {
-        let s = vr::VARIABLES
-            .iter()
-            .find(|s| s.name == *name)
-            .unwrap_or_else(|| panic!("{name}"));
-        match s.scalar_type {
-            ScalarType::Real => m.set_real(s.value_reference, *x).unwrap(),
-            ScalarType::Integer => m.set_integer(s.value_reference, *x as i32).unwrap(),
-            _ => m.set_boolean(s.value_reference, *x != 0.0).unwrap(),
-        }
-    }
-    m.setup_experiment(&Experiment {
-        start_time: 0.0,
-        stop_time: None,
-        tolerance: None,
-    })
-    .unwrap();
-    m.enter_initialization().unwrap();
+    let mut m = common::new_fmu(params);
     m.exit_initialization().unwrap();
     m
 }

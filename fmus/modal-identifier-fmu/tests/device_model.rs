@@ -3,11 +3,13 @@
 //! fifth of the sample period, no ground motion) driven by the same storey forces; the
 //! adapter against the physics crate (bit for bit) and its refusals.
 
+mod common;
 use building::{Frame, Params, Settings, Simulator};
-use fmi2_export::{Experiment, Fmi2Model, InstantiateContext, ScalarType};
+use common::new_fmu;
+use fmi2_export::Fmi2Model;
 use modal_identifier::{Config, DeviceResponse, Identifier};
 use modal_identifier_fmu::device_model::benchmark_force_model;
-use modal_identifier_fmu::{variables as vr, ModalIdentifierFmu};
+use modal_identifier_fmu::variables as vr;
 use std::f64::consts::TAU;
 
 const DT: f64 = 0.005;
@@ -80,35 +82,6 @@ fn the_intact_frame_model_matches_the_frame_driven_by_the_same_forces() {
     assert!(slow < 0.015, "model vs frame, 0.25–1.7 Hz: {slow}");
     let (all, _) = model_against_frame(true);
     assert!(all < 0.03, "model vs frame, with 3–8 Hz: {all}");
-}
-
-fn new_fmu(params: &[(&str, f64)]) -> ModalIdentifierFmu {
-    let ctx = InstantiateContext {
-        instance_name: "mi".into(),
-        resource_dir: None,
-        logging_on: false,
-    };
-    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
-    for (name, x) in params {
-        let s = vr::VARIABLES
-            .iter()
-            .find(|s| s.name == *name)
-            .unwrap_or_else(|| panic!("{name}"));
-        let v = s.value_reference;
-        match s.scalar_type {
-            ScalarType::Real => m.set_real(v, *x).unwrap(),
-            ScalarType::Integer => m.set_integer(v, *x as i32).unwrap(),
-            _ => m.set_boolean(v, *x != 0.0).unwrap(),
-        }
-    }
-    m.setup_experiment(&Experiment {
-        start_time: 0.0,
-        stop_time: None,
-        tolerance: None,
-    })
-    .unwrap();
-    m.enter_initialization().unwrap();
-    m
 }
 
 /// With `remove_device_response` the FMU's estimates are, bit for bit, the physics crate's
