@@ -15,6 +15,8 @@
 //! -monitored-all-floors (any system: the frame's 20 floors, the identifier's own sensors)
 //!   bldg.a[i] → modal_id.a_meas[i]        (i = 1…20, sensor[i] = true)
 //!   gm.ag → modal_id.ag                   noise_rms = ag_noise_rms = σ_ctrl
+//!   the device forces as in -monitored    (every system with devices: passive, semi-active,
+//!                                          active; not the uncontrolled frame)
 //! ```
 //!
 //! σ_ctrl = `noise_rms` / `sensitivity` of the controller's default accelerometers
@@ -117,9 +119,7 @@ impl Builtin {
         let mut s = systems::build_steps(self.variant, layout, fmu_dir, steps);
         if let Some(m) = self.monitor {
             add_identifier(&mut s, m, fmu_dir, steps.coupling);
-            if m == Sensors::Controller {
-                add_forces(&mut s, self.variant, layout);
-            }
+            add_forces(&mut s, self.variant, layout);
             s.name = self.name();
         }
         s
@@ -190,14 +190,15 @@ pub fn add_identifier(s: &mut SystemSpec, sensors: Sensors, fmu_dir: &Path, h: f
     }
 }
 
-/// Wire the measured storey device forces of a controlled `variant` into the identifier
-/// (`f_dev[i]` of every storey with devices, `remove_device_response`, see the module docs).
+/// Wire the storey device forces of a `variant` with devices into the identifier (`f_dev[i]`
+/// of every storey with devices, `remove_device_response`, see the module docs); the
+/// uncontrolled frame has none.
 pub fn add_forces(s: &mut SystemSpec, variant: Variant, layout: &Layout) {
-    let Variant::Controlled(law) = variant else {
+    if variant == Variant::Uncontrolled {
         return;
-    };
+    }
     for i in (1..=20).filter(|&i| layout[i - 1] > 0) {
-        let from = if law == systems::ACTIVE {
+        let from = if variant == Variant::Controlled(systems::ACTIVE) {
             format!("{}.f_act[{i}]", systems::CONTROLLER)
         } else {
             format!("{}.force", systems::damper_instance(i))
@@ -273,6 +274,24 @@ mod tests {
             .filter(|c| c.to.instance == IDENTIFIER && c.from.instance == "bldg")
             .count();
         assert_eq!(n, 20);
+        // the device forces of every system with devices, none for the bare frame
+        let forces = |name: &str| {
+            let s = Builtin::parse(name).unwrap().build(
+                &systems::DEFAULT_LAYOUT,
+                Path::new(""),
+                Steps::default(),
+            );
+            let n = (s.connections.iter())
+                .filter(|c| c.to.instance == IDENTIFIER && c.to.variable.starts_with("f_dev"))
+                .count();
+            let id = s.components.iter().find(|c| c.name == IDENTIFIER).unwrap();
+            let on = (id.params.iter()).any(|(n, _)| n == "remove_device_response");
+            (n, on)
+        };
+        assert_eq!(forces("coc-monitored-all-floors"), (16, true));
+        assert_eq!(forces("passive-on-monitored-all-floors"), (16, true));
+        assert_eq!(forces("active-monitored-all-floors"), (16, true));
+        assert_eq!(forces("uncontrolled-monitored-all-floors"), (0, false));
     }
 
     #[test]
