@@ -10,7 +10,7 @@
 
 mod common;
 use fmi2_export::state_codec::ModelCodec;
-use fmi2_export::{Experiment, Fmi2Model, InstantiateContext};
+use fmi2_export::Fmi2Model;
 use modal_identifier::{AlarmConfig, Config, FrequencyAlarm, Identifier};
 use modal_identifier_fmu::{variables as vr, ModalIdentifierFmu};
 use rng::{NormalPairs, SplitMix64};
@@ -233,20 +233,7 @@ fn a_baseline_scattering_more_than_alarm_sd_max_never_arms() {
     );
     assert_eq!(tight.state().ready_time, -1.0);
     // below the floor: refused
-    let ctx = InstantiateContext {
-        instance_name: "mi".into(),
-        resource_dir: None,
-        logging_on: false,
-    };
-    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
-    m.set_real(vr::ALARM_SD_MAX, 0.001).unwrap();
-    m.setup_experiment(&Experiment {
-        start_time: 0.0,
-        stop_time: None,
-        tolerance: None,
-    })
-    .unwrap();
-    m.enter_initialization().unwrap();
+    let mut m = common::new_fmu(&[("alarm_sd_max", 0.001)]);
     let e = m.exit_initialization().unwrap_err();
     assert!(format!("{e:?}").contains("alarm_sd_max"), "{e:?}");
 }
@@ -481,20 +468,7 @@ fn a_recovered_floor_sensor_is_readmitted_after_the_window() {
         let f2 = m.get_real(vr::F_EST + 2).unwrap();
         assert!((f2 / F2 - 1.0).abs() < 0.05, "f2 {f2}");
     }
-    let ctx = InstantiateContext {
-        instance_name: "mi".into(),
-        resource_dir: None,
-        logging_on: false,
-    };
-    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
-    m.set_real(vr::SENSOR_READMIT, -1.0).unwrap();
-    m.setup_experiment(&Experiment {
-        start_time: 0.0,
-        stop_time: None,
-        tolerance: None,
-    })
-    .unwrap();
-    m.enter_initialization().unwrap();
+    let mut m = common::new_fmu(&[("sensor_readmit", -1.0)]);
     let e = m.exit_initialization().unwrap_err();
     assert!(format!("{e:?}").contains("sensor_readmit"), "{e:?}");
 }

@@ -394,15 +394,10 @@ mod tests {
 #[cfg(test)]
 mod identification {
     use super::*;
+    use crate::test_frame::{shear2_hz, ShearWithDevice};
     use crate::{Config, Identifier};
     use rng::{NormalPairs, SplitMix64};
     use std::f64::consts::PI;
-
-    fn shear2_hz(k1: f64, k2: f64) -> [f64; 2] {
-        let (tr, det) = (k1 + 2.0 * k2, k1 * k2);
-        let s = (tr * tr - 4.0 * det).sqrt();
-        [(tr - s) / 2.0, (tr + s) / 2.0].map(|l| l.sqrt() / (2.0 * PI))
-    }
 
     /// A 2-storey shear frame (unit masses, storey stiffness k, stiffness-proportional
     /// damping) with a linear spring device k_d = 0.6 k in storey 1 whose force is exactly
@@ -445,34 +440,11 @@ mod identification {
         let mut fitted = Identifier::new(cfg.clone().with_forces(1)).unwrap();
         let mut plain = Identifier::new(cfg).unwrap();
         let mut rng: NormalPairs<SplitMix64> = NormalPairs::new(5);
-        let accel = |s: &[f64; 4], ag: f64| {
-            let (d1, d2) = (s[0], s[1] - s[0]);
-            let (dv1, dv2) = (s[2], s[3] - s[2]);
-            let q1 = k * d1 + beta * k * dv1 + kd * d1;
-            let q2 = k * d2 + beta * k * dv2;
-            [-ag - q1 + q2, -ag - q2]
-        };
-        let mut s = [0.0; 4];
+        let mut frame = ShearWithDevice::new(k, kd, beta, dt);
         let mut y_clean = [0.0; 2];
         for _ in 0..120_000 {
             let ag = rng.normal();
-            let deriv = |s: &[f64; 4]| {
-                let a = accel(s, ag);
-                [s[2], s[3], a[0], a[1]]
-            };
-            let add = |s: &[f64; 4], d: &[f64; 4], h: f64| -> [f64; 4] {
-                std::array::from_fn(|i| s[i] + h * d[i])
-            };
-            let k1 = deriv(&s);
-            let k2 = deriv(&add(&s, &k1, dt / 2.0));
-            let k3 = deriv(&add(&s, &k2, dt / 2.0));
-            let k4 = deriv(&add(&s, &k3, dt));
-            s = std::array::from_fn(|i| {
-                s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-            });
-            let a = accel(&s, ag);
-            let y = [a[0] + ag, a[1] + ag];
-            let f = kd * s[0];
+            let (y, f) = frame.step(ag, 0.0);
             let af = removed.push(&[f]);
             y_clean = [y[0] - af[0], y[1] - af[1]];
             plain.push(ag, &y_clean);

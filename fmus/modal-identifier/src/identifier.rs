@@ -220,16 +220,9 @@ impl Identifier {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_frame::{shear2_hz as shear2, ShearWithDevice};
     use rng::{NormalPairs, SplitMix64};
     use std::f64::consts::PI;
-
-    /// Frequencies \[Hz\] of the undamped 2-storey shear frame (unit masses) with storey
-    /// stiffnesses `k1`, `k2`: the eigenvalues of `[[k1 + k2, −k2], [−k2, k2]]`.
-    fn shear2(k1: f64, k2: f64) -> [f64; 2] {
-        let (tr, det) = (k1 + 2.0 * k2, k1 * k2);
-        let s = (tr * tr - 4.0 * det).sqrt();
-        [(tr - s) / 2.0, (tr + s) / 2.0].map(|l| l.sqrt() / (2.0 * PI))
-    }
 
     /// A 2-storey shear frame (unit masses, storey stiffness k, 1 % stiffness-proportional
     /// damping at the first mode) with a spring device k_d = 0.6 k in storey 1, whose
@@ -255,35 +248,11 @@ mod tests {
         };
         let mut plain = Identifier::new(cfg.clone()).unwrap();
         let mut with = Identifier::new(cfg.with_forces(1)).unwrap();
-        // state (x1, x2, v1, v2), relative to the ground
-        let accel = |s: &[f64; 4], ag: f64, w: f64| {
-            let (d1, d2) = (s[0], s[1] - s[0]);
-            let (dv1, dv2) = (s[2], s[3] - s[2]);
-            let f = kd * d1 + w;
-            let q1 = k * d1 + c * k * dv1 + f;
-            let q2 = k * d2 + c * k * dv2;
-            [-ag - q1 + q2, -ag - q2]
-        };
-        let mut s = [0.0; 4];
+        let mut frame = ShearWithDevice::new(k, kd, c, dt);
         for _ in 0..120_000 {
             let ag = rng.normal();
             let w = 0.3 * k * 0.05 * rng.normal();
-            let deriv = |s: &[f64; 4]| {
-                let a = accel(s, ag, w);
-                [s[2], s[3], a[0], a[1]]
-            };
-            let add = |s: &[f64; 4], d: &[f64; 4], h: f64| std::array::from_fn(|i| s[i] + h * d[i]);
-            let k1 = deriv(&s);
-            let k2 = deriv(&add(&s, &k1, dt / 2.0));
-            let k3 = deriv(&add(&s, &k2, dt / 2.0));
-            let k4 = deriv(&add(&s, &k3, dt));
-            s = std::array::from_fn(|i| {
-                s[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-            });
-            // measured after the step: absolute accelerations and the device force
-            let a = accel(&s, ag, w);
-            let y = [a[0] + ag, a[1] + ag];
-            let f = kd * s[0] + w;
+            let (y, f) = frame.step(ag, w);
             plain.push(ag, &y);
             with.push_forces(ag, &[f], &y);
         }

@@ -78,6 +78,8 @@ pub mod guard;
 pub mod identifier;
 pub mod modes;
 pub mod rls;
+#[cfg(test)]
+mod test_frame;
 
 pub use alarm::{AlarmConfig, AlarmState, FrequencyAlarm};
 pub use device_response::{DeviceResponse, ForceModel};
