@@ -218,38 +218,53 @@ pub struct BandCholesky {
 
 impl BandCholesky {
     /// Factor `a`; `Err` if it is not positive definite.
+    ///
+    /// Each row works on its profile only: left of row i's first nonzero entry A has zeros,
+    /// and so has L (no fill-in outside the profile), so the sum for `L[i][j]` starts at
+    /// `k0 = max(first[i], first[j])`. The terms it leaves out are products with a ±0 factor
+    /// at the start of the sum; subtracting them from a nonzero value changes nothing, so
+    /// the entries of L are those of the sums over the whole band (up to the sign of an
+    /// exact zero), in the same order.
     pub fn new(a: BandMatrix) -> Result<Self, NotPositiveDefinite> {
         let mut l = a;
         let (n, b) = (l.n, l.b);
         let w = b + 1;
-        for i in 0..n {
-            let lo = i.saturating_sub(b);
-            for j in lo..=i {
-                let k0 = lo.max(j.saturating_sub(b));
-                // Row i columns k0..j and row j columns k0..j are contiguous.
-                let ri = i * w + b - i;
-                let rj = j * w + b - j;
-                let mut s = l.data[ri + j];
-                for k in k0..j {
-                    s -= l.data[ri + k] * l.data[rj + k];
-                }
-                if i == j {
-                    if s <= 0.0 || !s.is_finite() {
-                        return Err(NotPositiveDefinite { row: i });
-                    }
-                    l.data[ri + i] = s.sqrt();
-                } else {
-                    l.data[ri + j] = s / l.data[rj + j];
-                }
-            }
-        }
-        let first = (0..n)
+        let first: Vec<usize> = (0..n)
             .map(|i| {
                 let lo = i.saturating_sub(b);
                 let row = &l.data[i * w + b - (i - lo)..(i + 1) * w];
                 lo + row.iter().position(|&x| x != 0.0).unwrap_or(i - lo)
             })
             .collect();
+        let data = &mut l.data[..n * w];
+        for i in 0..n {
+            // rows before i (read) and row i (read and written)
+            let (done, rest) = data.split_at_mut(i * w);
+            let row_i = &mut rest[..w];
+            // L[i][k] = row_i[b - i + k], L[j][k] = done[j w + b - j + k] (j < i)
+            let at = |k: usize| b + k - i;
+            let fi = first[i];
+            for j in fi..i {
+                let k0 = fi.max(first[j]);
+                let rj = j * w + b - j;
+                let lj = &done[rj + k0..rj + j + 1];
+                let li = &row_i[at(k0)..at(j) + 1];
+                let mut s = li[j - k0];
+                for (x, y) in li[..j - k0].iter().zip(&lj[..j - k0]) {
+                    s -= x * y;
+                }
+                row_i[at(j)] = s / lj[j - k0];
+            }
+            let li = &row_i[at(fi)..at(i) + 1];
+            let mut s = li[i - fi];
+            for x in &li[..i - fi] {
+                s -= x * x;
+            }
+            if s <= 0.0 || !s.is_finite() {
+                return Err(NotPositiveDefinite { row: i });
+            }
+            row_i[at(i)] = s.sqrt();
+        }
         Ok(Self { l, first })
     }
 
@@ -436,6 +451,59 @@ mod tests {
             reference_solve(&f, &mut y);
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&x), bits(&y), "n={n} b={b}");
+        }
+    }
+
+    /// The plain row-oriented band Cholesky (sums over the whole band).
+    fn reference_factor(a: &BandMatrix) -> Vec<f64> {
+        let (n, b) = (a.n, a.b);
+        let w = b + 1;
+        let mut d = a.data.clone();
+        for i in 0..n {
+            let lo = i.saturating_sub(b);
+            for j in lo..=i {
+                let k0 = lo.max(j.saturating_sub(b));
+                let (ri, rj) = (i * w + b - i, j * w + b - j);
+                let mut s = d[ri + j];
+                for k in k0..j {
+                    s -= d[ri + k] * d[rj + k];
+                }
+                d[ri + j] = if i == j { s.sqrt() } else { s / d[rj + j] };
+            }
+        }
+        d
+    }
+
+    /// The profile factorisation gives the entries of the whole-band one: the same bits
+    /// where they are nonzero, zeros (of either sign) where they are zero.
+    #[test]
+    fn profile_factor_gives_the_entries_of_the_band_factor() {
+        let mut st = 0x853c_49e6_748f_ea9b;
+        for (n, b) in [(1, 0), (5, 1), (9, 3), (60, 7), (291, 25)] {
+            let mut a = BandMatrix::zeros(n, b);
+            for i in 0..n {
+                let lo = match i % 5 {
+                    1 => i.saturating_sub(b / 3),
+                    2 => i,
+                    4 => i.saturating_sub(b.min(2)),
+                    _ => i.saturating_sub(b),
+                };
+                for j in lo..i {
+                    // an exact zero inside some profiles
+                    let v = if (i + j) % 11 == 0 { 0.0 } else { rng(&mut st) };
+                    a.add(i, j, v);
+                }
+                a.add(i, i, 2.0 * b as f64 + 1.0 + rng(&mut st));
+            }
+            let want = reference_factor(&a);
+            let got = BandCholesky::new(a).unwrap();
+            for (g, w) in got.l.data.iter().zip(&want) {
+                if *w == 0.0 {
+                    assert_eq!(*g, 0.0, "n={n} b={b}");
+                } else {
+                    assert_eq!(g.to_bits(), w.to_bits(), "n={n} b={b}");
+                }
+            }
         }
     }
 

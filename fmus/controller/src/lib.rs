@@ -23,6 +23,7 @@ pub mod laws;
 pub mod layout;
 pub mod linalg;
 pub mod lqg;
+pub mod matvec;
 pub mod profile;
 pub mod riccati;
 pub mod runtime;

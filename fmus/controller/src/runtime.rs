@@ -29,6 +29,7 @@ use crate::design::Gains;
 use crate::design_model::N;
 use crate::laws::{self, Law};
 use crate::linalg::zoh;
+use crate::matvec::mul_by_columns;
 use crate::sensors::{Rng, SensorSpec};
 use crate::tsk::{TskInv, TskState};
 use mr_damper::{Inputs as DamperInputs, ModelKind, MrDamper};
@@ -250,8 +251,9 @@ impl Controller {
         }
     }
 
-    /// One sample (module docs). Allocation-free: the products go through `gemv` into
-    /// preallocated buffers and are summed in the order `(Φx̂ + Γ_y y) + Γ_f f`.
+    /// One sample (module docs). Allocation-free: the products (`matvec`, the bits of
+    /// nalgebra's `gemv`) go into preallocated buffers and are summed in the order
+    /// `(Φx̂ + Γ_y y) + Γ_f f`.
     pub fn sample_mut(&mut self, inp: &Inputs) {
         let g = &*self.gains;
         let dt = g.dt_control;
@@ -279,9 +281,9 @@ impl Controller {
             &inp.f_meas
         };
         w.f.as_mut_slice().copy_from_slice(f_used);
-        w.px.gemv(1.0, &g.phi_d, &self.xhat, 0.0);
-        w.gy.gemv(1.0, &g.gamma_y, &w.y, 0.0);
-        w.gf.gemv(1.0, &g.gamma_f, &w.f, 0.0);
+        mul_by_columns(w.px.as_mut_slice(), &g.phi_d, self.xhat.as_slice());
+        mul_by_columns(w.gy.as_mut_slice(), &g.gamma_y, w.y.as_slice());
+        mul_by_columns(w.gf.as_mut_slice(), &g.gamma_f, w.f.as_slice());
         for (((x, a), b), c) in self
             .xhat
             .iter_mut()
@@ -291,7 +293,7 @@ impl Controller {
         {
             *x = (a + b) + c;
         }
-        w.kx.gemv(1.0, &g.k, &self.xhat, 0.0);
+        mul_by_columns(w.kx.as_mut_slice(), &g.k, self.xhat.as_slice());
         out.f_des = [0.0; N];
         for (j, &i) in self.storeys.iter().enumerate() {
             out.f_des[i] = f64::from(g.n_dev[i]) * -w.kx[j];

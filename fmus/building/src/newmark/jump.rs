@@ -27,11 +27,17 @@ impl Simulator {
         for (d, (new, old)) in delta.iter_mut().zip(forces.iter().zip(&self.forces)) {
             *d = new - old;
         }
-        let n = self.frame.n_dofs();
-        let mut dp = vec![0.0; n];
-        self.frame.add_device_forces(&delta, &mut dp);
-        for (k, &x) in dp.iter().enumerate() {
+        // The load increment G ΔF lives on the floor DOFs only (distinct DOFs, one per
+        // floor): floor i takes −ΔF_i and, below the roof, +ΔF_{i+1}, summed from +0 in the
+        // order of `Frame::add_device_forces` — the same bits as scattering into a zeroed
+        // vector, without one.
+        for i in 0..N_FLOORS {
+            let mut x = 0.0 - delta[i];
+            if i + 1 < N_FLOORS {
+                x += delta[i + 1];
+            }
             if x != 0.0 {
+                let k = self.frame.floor_dofs[i];
                 let m = self.frame.mass[k];
                 if m > 0.0 {
                     self.a[k] += x / m;
