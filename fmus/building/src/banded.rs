@@ -9,7 +9,9 @@
 //! L[i][i] = sqrt(A[i][i] - Σ_{k=i-b}^{i-1} L[i][k]²)
 //! ```
 //!
-//! Cost: about n b² / 2 multiply-adds to factor and 2 n b per solve (n = 291, b ≈ 26 here).
+//! Both the factorisation and the solves run over each row's profile (its first nonzero
+//! column onwards), which Cholesky does not fill in: cost about Σ_i p_i² / 2 multiply-adds to
+//! factor and 2 Σ_i p_i per solve, p_i ≤ b the row's profile length (n = 291, b = 26 here).
 
 use nalgebra::DMatrix;
 
