@@ -37,13 +37,15 @@ impl Default for Design {
 }
 
 /// The controller with law `law` (code of [`controller::Law`]) for `layout` and the LQG
-/// `design`, sampling every `dt_control` seconds; `tsk_inverse` is read for TSKInv only.
+/// `design`, sampling every `dt_control` seconds, its sensor noise seeded with `seed`;
+/// `tsk_inverse` is read for TSKInv only.
 pub fn build(
     law: i32,
     layout: &Layout,
     design: &Design,
     dt_control: f64,
     tsk_inverse: &Path,
+    seed: u64,
 ) -> Result<Controller, String> {
     let law = Law::from_code(law).ok_or_else(|| format!("law {law} is not 0…11"))?;
     let mut n_dev = [0u32; N];
@@ -69,6 +71,7 @@ pub fn build(
     let cfg = Config {
         law,
         tsk,
+        seed,
         ..Config::default()
     };
     Controller::new(cfg, gains).map_err(|e| format!("controller: {e}"))

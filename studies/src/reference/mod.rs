@@ -29,6 +29,7 @@
 pub mod control;
 pub mod coupled;
 pub mod diagnose;
+pub mod ensemble;
 mod run;
 pub mod study;
 pub mod switching;

@@ -33,6 +33,8 @@ pub struct Settings {
     pub newmark: Option<(f64, f64)>,
     /// The primary controller's LQG design.
     pub design: control::Design,
+    /// Seed of the accelerometers' noise (the controller FMU's `seed`; default 1).
+    pub seed: u64,
 }
 
 impl Settings {
@@ -48,6 +50,7 @@ impl Settings {
             layout: systems::DEFAULT_LAYOUT,
             newmark: None,
             design: control::Design::default(),
+            seed: controller::Config::default().seed,
         }
     }
 
@@ -138,6 +141,7 @@ pub fn run_observed(
             &s.design,
             s.dt_control,
             &s.tsk_inverse,
+            s.seed,
         )?),
         None => None,
     };

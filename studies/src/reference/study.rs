@@ -92,15 +92,15 @@ impl Table {
     }
 }
 
-fn criteria(r: &[CaseResult], n: &[Normalisers]) -> Vec<Criteria> {
+pub(super) fn criteria(r: &[CaseResult], n: &[Normalisers]) -> Vec<Criteria> {
     r.iter().zip(n).map(|(r, n)| r.criteria(n)).collect()
 }
 
-fn worst(c: &[Criteria], j: usize) -> f64 {
+pub(super) fn worst(c: &[Criteria], j: usize) -> f64 {
     c.iter().map(|c| c[j]).fold(f64::NEG_INFINITY, f64::max)
 }
 
-fn rel(a: f64, b: f64) -> f64 {
+pub(super) fn rel(a: f64, b: f64) -> f64 {
     if a == b {
         0.0
     } else {
@@ -168,11 +168,28 @@ fn cosim(
     Ok(r)
 }
 
-fn f4(x: f64) -> String {
+/// A short name of an exchange scheme for the tables (no commas).
+pub(super) fn scheme_label(a: Algorithm) -> String {
+    match a {
+        Algorithm::Jacobi => "Jacobi".to_string(),
+        Algorithm::GaussSeidel => "Gauss-Seidel".to_string(),
+        Algorithm::IteratedGaussSeidel(it) => format!(
+            "iterated GS rtol={:e} max={}{}",
+            it.rel_tol,
+            it.max_iterations,
+            match it.predictor {
+                cosim_master::algorithm::Predictor::Linear => "",
+                cosim_master::algorithm::Predictor::Hold => " hold",
+            }
+        ),
+    }
+}
+
+pub(super) fn f4(x: f64) -> String {
     format!("{x:.4}")
 }
 
-fn pct(x: f64) -> String {
+pub(super) fn pct(x: f64) -> String {
     format!("{:.3}", 100.0 * x)
 }
 
@@ -340,21 +357,7 @@ pub fn coupling(
             for &h in coupling_steps {
                 let steps = Steps::new(h, t)?;
                 let c = cosim(v, steps, a, i)?;
-                let name = match a {
-                    Algorithm::Jacobi => "Jacobi".to_string(),
-                    Algorithm::GaussSeidel => "Gauss-Seidel".to_string(),
-                    Algorithm::IteratedGaussSeidel(it) => {
-                        format!(
-                            "iterated GS rtol={:e} max={}{}",
-                            it.rel_tol,
-                            it.max_iterations,
-                            match it.predictor {
-                                cosim_master::algorithm::Predictor::Linear => "",
-                                cosim_master::algorithm::Predictor::Hold => " hold",
-                            }
-                        )
-                    }
-                };
+                let name = scheme_label(a);
                 let its: Vec<_> = c.iter().map(|c| c.iteration).collect();
                 push(
                     name,

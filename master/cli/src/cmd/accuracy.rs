@@ -19,7 +19,10 @@ pub struct AccuracyArgs {
     /// (the reference at --reference-step: the peak floor acceleration split into its
     /// device-force and frame terms, force jumps per control step, force delivered against
     /// the demand, time series and plots around the peak) or modes (the frame's modes and
-    /// their Rayleigh damping ratios).
+    /// their Rayleigh damping ratios) or ensemble (J1-J6 over --seeds realisations of the
+    /// accelerometers' noise: the reference at every --steps h and, with --coupling-step > 0,
+    /// the co-simulation at that step with every --algorithms scheme; median, range and the
+    /// median's change against the finest reference h).
     pub study: String,
     /// Systems, comma-separated: passive-off, passive-on, coc, mcoc, maxmin, tskinv, active, ...
     #[arg(long, default_value = "passive-on,coc")]
@@ -70,6 +73,9 @@ pub struct AccuracyArgs {
     /// Half width [s] of the time series written around the peak (switching).
     #[arg(long, default_value_t = 0.15)]
     pub window: f64,
+    /// Noise realisations of the ensemble: seeds 1..=N of the accelerometers' noise.
+    #[arg(long, default_value_t = 10)]
+    pub seeds: u64,
     /// Cases run in parallel.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
@@ -105,7 +111,8 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
                 .ok_or_else(|| format!("{}: no row for {} x{}", file.display(), c.file, c.scale))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let needs_fmus = a.study == "coupling" || (a.study == "rate" && a.coupling_step > 0.0);
+    let needs_fmus = a.study == "coupling"
+        || (matches!(a.study.as_str(), "rate" | "ensemble") && a.coupling_step > 0.0);
     let fmus = if needs_fmus {
         let f = cosim_master::io::locate::fmus(a.fmus.as_deref())?;
         eprintln!("fmus: {f}");
@@ -222,6 +229,24 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
             t.append(&mut files);
             t
         }
+        "ensemble" => {
+            use cosim_studies::reference::ensemble::{ensemble, Run};
+            let mut runs: Vec<Run> = number_list(&a.steps, "steps")?
+                .into_iter()
+                .map(Run::Reference)
+                .collect();
+            if a.coupling_step > 0.0 {
+                for s in a.algorithms.split(',') {
+                    runs.push(Run::Cosim(a.coupling_step, scheme(s.trim())?));
+                }
+            }
+            ensemble(&systems, &runs, a.control_step, a.seeds, &inputs)?.write(
+                &a.out,
+                "noise-ensemble",
+                "J1–J6 over realisations of the sensor noise",
+                &note,
+            )?
+        }
         "modes" => cosim_studies::reference::diagnose::frame_modes().write(
             &a.out,
             "frame-modes",
@@ -231,7 +256,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
         other => {
             return Err(format!(
                 "unknown study {other}; known: convergence, rate, coupling, diagnose, \
-                 switching, modes"
+                 switching, modes, ensemble"
             ))
         }
     };
