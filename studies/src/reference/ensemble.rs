@@ -2,7 +2,7 @@
 //! accelerometers' noise.
 //!
 //! The benchmark defines the measurement noise as a random process (RMS 0.03 V per
-//! accelerometer, [`controller::SensorSpec`]); a run draws one realisation of it, set by the
+//! accelerometer, [`controller::sensors::SensorSpec`]); a run draws one realisation of it, set by the
 //! controller's `seed`. For the smooth systems (passive, active, MaxMin) the criteria hardly
 //! depend on the realisation. COC switches every storey between 0 and V_max on the sign of
 //! (f_des − f)·f, and a decision near that threshold flips with any perturbation — another
