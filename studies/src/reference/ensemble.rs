@@ -16,10 +16,12 @@
 //! median (%) against the reference at the finest h. With N seeds the median's own sampling
 //! scatter is about 1.25 σ/√N (σ the seeds' standard deviation), reported as `J_j_median_se_pct`.
 
-use super::study::{criteria, f4, pct, rel, scheme_label, worst, Inputs, Table};
+use super::study::{
+    cosim_spec, criteria, f4, pct, rel, run_spec, scheme_label, worst, Inputs, Table,
+};
 use super::{run_cases, Settings};
 use crate::benchmark::systems::{self, Steps, Variant};
-use crate::benchmark::{self as bm, CaseResult, Options};
+use crate::benchmark::CaseResult;
 use crate::evaluation::Criteria;
 use cosim_master::algorithm::Algorithm;
 use cosim_master::system::Value;
@@ -89,28 +91,16 @@ fn one_seed(
             run_cases(v, &i.cases, &s, i.jobs)
         }
         Run::Cosim(h, algorithm) => {
-            let dir = i
-                .fmus
-                .as_ref()
-                .ok_or("the co-simulation runs need the packed FMUs (--fmus DIR)")?;
             let steps = Steps {
                 coupling: h,
                 control: t,
             };
-            let mut spec = systems::build_steps(v, &systems::DEFAULT_LAYOUT, dir, steps);
+            let mut spec = cosim_spec(v, steps, i)?;
             if spec.find(systems::CONTROLLER).is_some() {
                 let seed = i32::try_from(seed).map_err(|_| format!("seed {seed} beyond i32"))?;
                 spec.param(systems::CONTROLLER, "seed", Value::Integer(seed));
             }
-            let o = Options {
-                records: Some(i.records.clone()),
-                cases: i.cases.clone(),
-                jobs: i.jobs,
-                normalisers: Some(i.normalisers_file.clone()),
-                algorithm,
-                progress: false,
-            };
-            bm::run_cases(&spec, &o)
+            run_spec(&spec, algorithm, i)
         }
     }
 }

@@ -17,6 +17,7 @@ use crate::benchmark::systems::{self, Steps, Variant};
 use crate::benchmark::{self as bm, Case, CaseResult, Options};
 use crate::evaluation::{Criteria, Normalisers};
 use cosim_master::algorithm::Algorithm;
+use cosim_master::system::SystemSpec;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -137,17 +138,26 @@ fn reference(v: Variant, h: f64, t: f64, i: &Inputs) -> Result<Vec<CaseResult>, 
     Ok(r)
 }
 
-fn cosim(
-    v: Variant,
-    steps: Steps,
-    algorithm: Algorithm,
-    i: &Inputs,
-) -> Result<Vec<CaseResult>, String> {
+/// The benchmark system `v` of the packed FMUs of `i` at `steps` (default layout).
+pub(super) fn cosim_spec(v: Variant, steps: Steps, i: &Inputs) -> Result<SystemSpec, String> {
     let dir = i
         .fmus
         .as_ref()
         .ok_or("the co-simulation runs need the packed FMUs (--fmus DIR)")?;
-    let spec = systems::build_steps(v, &systems::DEFAULT_LAYOUT, dir, steps);
+    Ok(systems::build_steps(
+        v,
+        &systems::DEFAULT_LAYOUT,
+        dir,
+        steps,
+    ))
+}
+
+/// `spec` through the cases of `i` with `algorithm`.
+pub(super) fn run_spec(
+    spec: &SystemSpec,
+    algorithm: Algorithm,
+    i: &Inputs,
+) -> Result<Vec<CaseResult>, String> {
     let o = Options {
         records: Some(i.records.clone()),
         cases: i.cases.clone(),
@@ -156,7 +166,16 @@ fn cosim(
         algorithm,
         progress: false,
     };
-    let r = bm::run_cases(&spec, &o)?;
+    bm::run_cases(spec, &o)
+}
+
+fn cosim(
+    v: Variant,
+    steps: Steps,
+    algorithm: Algorithm,
+    i: &Inputs,
+) -> Result<Vec<CaseResult>, String> {
+    let r = run_spec(&cosim_spec(v, steps, i)?, algorithm, i)?;
     eprintln!(
         "co-simulation {} {} h = {} s, T = {} s: {:.1} s wall",
         v.name(),
