@@ -6,12 +6,15 @@
 //! sample, 100 ms per update) over the cost. `cargo bench -p modal-identifier-fmu --bench step`
 //! (`-- 10` or `-- 20`: one configuration).
 
-use fmi2_export::{Experiment, Fmi2Model, InstantiateContext};
+use fmi2_export::Fmi2Model;
 use modal_identifier::{Config, Identifier};
-use modal_identifier_fmu::{variables as vr, ModalIdentifierFmu};
+use modal_identifier_fmu::variables as vr;
 use rng::{NormalPairs, SplitMix64};
 use std::hint::black_box;
 use std::time::Instant;
+
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 const N: usize = 40_000;
 
@@ -27,24 +30,13 @@ fn inputs(n: usize) -> Vec<[f64; 21]> {
 }
 
 fn fmu(sensors: usize, data: &[[f64; 21]]) {
-    let ctx = InstantiateContext {
-        instance_name: "bench".into(),
-        resource_dir: None,
-        logging_on: false,
+    let all: Vec<(String, f64)> = (1..=20).map(|i| (format!("sensor[{i}]"), 1.0)).collect();
+    let params: Vec<(&str, f64)> = if sensors == 20 {
+        all.iter().map(|(n, x)| (n.as_str(), *x)).collect()
+    } else {
+        Vec::new()
     };
-    let mut m = ModalIdentifierFmu::instantiate(&ctx).unwrap();
-    if sensors == 20 {
-        for i in 1..=20 {
-            m.set_boolean(vr::SENSOR + i, true).unwrap();
-        }
-    }
-    m.setup_experiment(&Experiment {
-        start_time: 0.0,
-        stop_time: None,
-        tolerance: None,
-    })
-    .unwrap();
-    m.enter_initialization().unwrap();
+    let mut m = common::new_fmu(&params);
     m.exit_initialization().unwrap();
     let t0 = Instant::now();
     for (k, s) in data.iter().enumerate() {
