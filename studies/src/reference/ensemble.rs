@@ -16,10 +16,11 @@
 //! median (%) against the reference at the finest h. With N seeds the median's own sampling
 //! scatter is about 1.25 σ/√N (σ the seeds' standard deviation), reported as `J_j_median_se_pct`.
 
+use super::run_cases;
 use super::study::{
-    cosim_spec, criteria, f4, pct, rel, run_spec, scheme_label, worst, Inputs, Table,
+    cosim_spec, criteria, f4, pct, reference_settings, rel, run_spec, scheme_label, worst, Inputs,
+    Table,
 };
-use super::{run_cases, Settings};
 use crate::benchmark::systems::{self, Steps, Variant};
 use crate::benchmark::CaseResult;
 use crate::evaluation::Criteria;
@@ -84,9 +85,7 @@ fn one_seed(
 ) -> Result<Vec<CaseResult>, String> {
     match *run {
         Run::Reference(h) => {
-            let mut s = Settings::new(h, t, Some(i.records.clone()), &i.root);
-            s.newmark = i.newmark;
-            s.layout = systems::DEFAULT_LAYOUT;
+            let mut s = reference_settings(h, t, i);
             s.seed = seed;
             run_cases(v, &i.cases, &s, i.jobs)
         }

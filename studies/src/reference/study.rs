@@ -124,11 +124,17 @@ fn max_abs(a: &[Criteria], b: &[Criteria], j: usize) -> f64 {
         .fold(0.0, f64::max)
 }
 
-fn reference(v: Variant, h: f64, t: f64, i: &Inputs) -> Result<Vec<CaseResult>, String> {
+/// The reference's settings at step `h`, control step `t` for the inputs `i` (default
+/// layout, the inputs' Newmark scheme).
+pub(super) fn reference_settings(h: f64, t: f64, i: &Inputs) -> Settings {
     let mut s = Settings::new(h, t, Some(i.records.clone()), &i.root);
     s.newmark = i.newmark;
     s.layout = systems::DEFAULT_LAYOUT;
-    let r = run_cases(v, &i.cases, &s, i.jobs)?;
+    s
+}
+
+fn reference(v: Variant, h: f64, t: f64, i: &Inputs) -> Result<Vec<CaseResult>, String> {
+    let r = run_cases(v, &i.cases, &reference_settings(h, t, i), i.jobs)?;
     eprintln!(
         "reference {} h = {h} s, T = {t} s: {:.1} s wall over {} case(s)",
         v.name(),
