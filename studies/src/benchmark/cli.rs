@@ -6,6 +6,7 @@ use super::{
 };
 use cosim_master::algorithm::Algorithm;
 use cosim_master::io::locate;
+use cosim_master::system::Value;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -41,6 +42,9 @@ pub struct BenchmarkArgs {
     /// `--design FILE`: the controlled built-in systems use this LQG design file
     /// ([`super::with_design`]).
     pub design: Option<PathBuf>,
+    /// `--seeds N`: the systems with a controller run every case with the sensor-noise seeds
+    /// 1…N and report the medians ([`super::seeds`]); 1: one run with seed 1.
+    pub seeds: u64,
 }
 
 /// The semi-active laws of the study, in the order of thesis Table 4-1 (TSKInv is left out
@@ -77,6 +81,7 @@ pub fn semi_active_demo(
         step: steps.coupling,
         control_step: steps.control,
         design: None,
+        seeds: 1,
     };
     benchmark(&a)
 }
@@ -116,6 +121,10 @@ fn fmu_files(systems: &[String], uncontrolled: bool, layout: &systems::Layout) -
 /// normalisers come from ([`locate`]) before anything runs.
 pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let start = Instant::now();
+    if a.seeds == 0 {
+        return Err("--seeds: at least one seed".into());
+    }
+    let seeds = i32::try_from(a.seeds).map_err(|_| format!("--seeds {} beyond i32", a.seeds))?;
     let steps = systems::Steps::new(a.step, a.control_step)?;
     let found = sources::records(a.records.as_deref())?;
     let layout = match &a.layout {
@@ -205,18 +214,34 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         None
     };
     let norms = normalisers(&opts, uncontrolled.as_deref())?;
-    let mut results = Vec::new();
+    let mut runs: Vec<(String, super::seeds::SeedRuns)> = Vec::new();
     for (s, (spec, _keep)) in &loaded {
         let name = match super::monitored::Builtin::parse(s) {
             Some(v) => v.name(),
             None => spec.name.clone(),
         };
-        results.push((name, run_cases(spec, &opts)?));
+        let per_seed = if seeds > 1 && spec.find(systems::CONTROLLER).is_some() {
+            (1..=seeds)
+                .map(|seed| {
+                    eprintln!("benchmark: {name}, seed {seed} of {seeds}");
+                    let mut spec = spec.clone();
+                    spec.param(systems::CONTROLLER, "seed", Value::Integer(seed));
+                    run_cases(&spec, &opts)
+                })
+                .collect::<Result<Vec<_>, _>>()?
+        } else {
+            vec![run_cases(spec, &opts)?]
+        };
+        runs.push((name, per_seed));
     }
+    let results = runs
+        .iter()
+        .map(|(n, r)| Ok((n.clone(), super::seeds::medians(r)?)))
+        .collect::<Result<Vec<_>, String>>()?;
     let wall = start.elapsed().as_secs_f64();
     let header = format!(
-        "# J1–J17 of the 20-storey benchmark\n\nMade by `cosim benchmark {}{}{} --records {} --cases {} --jobs {} --coupling-step {} --control-step {}` \
-         ({} exchange, coupling step h = {} s, control step T = {} s (built-in systems); records: {}; normalisers: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
+        "# J1–J17 of the 20-storey benchmark\n\nMade by `cosim benchmark {}{}{} --records {} --cases {} --jobs {} --coupling-step {} --control-step {}{}` \
+         ({}{} exchange, coupling step h = {} s, control step T = {} s (built-in systems); records: {}; normalisers: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
         a.systems.join(" "),
         a.layout.as_ref().map(|l| format!(" --layout {l}")).unwrap_or_default(),
         a.design
@@ -229,6 +254,16 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         opts.jobs,
         a.step,
         a.control_step,
+        if seeds > 1 { format!(" --seeds {seeds}") } else { String::new() },
+        if seeds > 1 {
+            format!(
+                "each case's criteria of the systems with a controller: medians over the \
+                 sensor-noise seeds 1…{seeds} (seeds.csv: every seed; spread.md: the per-seed \
+                 worst case); "
+            )
+        } else {
+            String::new()
+        },
         match a.algorithm {
             Algorithm::Jacobi => "Jacobi".to_string(),
             Algorithm::GaussSeidel => "Gauss–Seidel".to_string(),
@@ -251,6 +286,16 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         opts.jobs,
     );
     let mut files = write_outputs(&a.out, &results, &norms, &header)?;
+    if seeds > 1 {
+        for (name, text) in [
+            ("seeds.csv", super::seeds::seeds_csv(&runs, &norms)),
+            ("spread.md", super::seeds::spread_md(&runs, &norms)),
+        ] {
+            let p = a.out.join(name);
+            std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+            files.push(p);
+        }
+    }
     files.extend(super::plots::write_plots(&a.out, &results)?);
     println!(
         "worst case over {} case(s) (J1-J10 normalised by the uncontrolled responses):\n{}",

@@ -23,6 +23,7 @@ pub mod export;
 pub mod monitored;
 mod plots;
 mod report;
+pub mod seeds;
 pub mod sources;
 pub mod systems;
 pub mod with_design;

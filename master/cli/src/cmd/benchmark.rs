@@ -58,6 +58,11 @@ pub struct BenchmarkArgs {
     /// ground accelerometer included) are the controller's.
     #[arg(long)]
     pub design: Option<PathBuf>,
+    /// Sensor-noise realisations: the systems with a controller run every case with the
+    /// controller seeds 1…N, and the tables give each criterion's median over them
+    /// (seeds.csv: every run; spread.md: the per-seed worst case of J1–J6).
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pub seeds: u64,
 }
 
 /// Run the benchmark and print the files written.
@@ -66,6 +71,7 @@ pub fn run(a: BenchmarkArgs) -> Result<(), String> {
         step: a.step,
         control_step: a.control_step,
         design: a.design,
+        seeds: a.seeds,
         systems: a.systems,
         records: a.records,
         out: a.out,
