@@ -731,6 +731,9 @@
     <!-- 225 --><ScalarVariable name="forward_tolerance" valueReference="1013" causality="parameter" variability="fixed" initial="exact"
       description="MaxMin: relative tolerance of the forward damper model's integrator, in (0, 0.01] (the damper FMUs keep their own tolerance)">
       <Real min="0" max="0.01" start="1e-06"/></ScalarVariable>
+    <!-- 226 --><ScalarVariable name="saturation" valueReference="7" causality="parameter" variability="fixed" initial="exact"
+      description="Active law: 0 each storey's demand clipped to its capacity n_dev*f_capacity; 1 every storey's demand scaled by one factor, so that the most loaded storey is at its capacity and the LQG's force pattern is kept">
+      <Integer start="0" min="0" max="1"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

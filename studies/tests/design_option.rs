@@ -35,6 +35,7 @@ fn design(out: PathBuf, layout: Option<&str>, accel: Option<&str>, dt: f64) -> P
         weights: None,
         accel_profile: accel.map(str::to_string),
         drift_profile: None,
+        force_profile: None,
         modes: controller::DEFAULT_MODES,
         dt,
     })

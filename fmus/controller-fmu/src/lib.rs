@@ -35,7 +35,7 @@ use std::sync::Arc;
 use variables as vr;
 
 const N_REAL: usize = (vr::LAST_REAL_PARAM - vr::V_MAX + 1) as usize;
-const N_INT: usize = (vr::INPUT_TIMING + 1) as usize;
+const N_INT: usize = (vr::SATURATION + 1) as usize;
 
 /// The FMU's model.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
@@ -140,6 +140,7 @@ impl ControllerFmu {
             signum_n: u32::try_from(self.ints[vr::SIGNUM_N as usize]).unwrap_or(0),
             signum_k: self.r(vr::SIGNUM_K),
             estimator_force: self.ints[vr::ESTIMATOR_FORCE as usize],
+            saturation: self.ints[vr::SATURATION as usize],
             damper: mr_damper_params(),
             forward_tolerance: self.r(vr::FORWARD_TOLERANCE),
             tsk,

@@ -8,7 +8,8 @@
 //! - Real parameters 1000–1012 (`q_drift` 1011 and `q_velocity` 1012 last in
 //!   `<ModelVariables>`);
 //! - Integer parameters: `law` 0, `seed` 1, `n_modes` 2, `adc_bits` 3, `signum_n` 4,
-//!   `estimator_force` 5, `input_timing` 6 (last in `<ModelVariables>`), `n_dev[i]` 100 + i;
+//!   `estimator_force` 5, `input_timing` 6, `saturation` 7 (last in `<ModelVariables>`),
+//!   `n_dev[i]` 100 + i;
 //! - Boolean parameters `sensor[i]` 100 + i; String parameters `design` 0, `tsk_inverse` 1,
 //!   `tsk_forward` 2.
 //!
@@ -54,6 +55,7 @@ pub const ADC_BITS: ValueRef = 3;
 pub const SIGNUM_N: ValueRef = 4;
 pub const ESTIMATOR_FORCE: ValueRef = 5;
 pub const INPUT_TIMING: ValueRef = 6;
+pub const SATURATION: ValueRef = 7;
 pub const N_DEV0: ValueRef = 100;
 /// Boolean value references.
 pub const SENSOR0: ValueRef = 100;
@@ -312,7 +314,16 @@ const fn concat<const N: usize>(parts: &[&[VariableSpec]]) -> [VariableSpec; N] 
     out
 }
 
-const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3 + 1 + 2 + 1;
+const SATURATION_PARAM: [VariableSpec; 1] = [VariableSpec::integer_parameter(
+    "saturation",
+    SATURATION,
+    0,
+    "Active law: 0 each storey's demand clipped to its capacity n_dev*f_capacity; 1 every storey's demand scaled by one factor, so that the most loaded storey is at its capacity and the LQG's force pattern is kept",
+)
+.with_min(0.0)
+.with_max(1.0)];
+
+const COUNT: usize = 1 + 20 * 8 + 11 + 6 + 20 + 20 + 3 + 1 + 2 + 1 + 1;
 
 /// All variables, in the order of the XML.
 pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
@@ -333,4 +344,5 @@ pub static VARIABLES: &[VariableSpec] = &concat::<COUNT>(&[
     &TIMING_PARAM,
     &WEIGHT_PARAMS,
     &FORWARD_PARAMS,
+    &SATURATION_PARAM,
 ]);

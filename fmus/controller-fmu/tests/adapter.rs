@@ -1,6 +1,7 @@
 //! The adapter through the plain `Fmi2Model` trait: sampling and hold, equality with the
 //! controller crate driven directly, the design file parameter, TSKInv with the model
-//! shipped in the resources folder (and refused without it), MaxMin's forward-model tolerance.
+//! shipped in the resources folder (and refused without it), MaxMin's forward-model tolerance,
+//! the active law's saturation.
 
 use controller::design::{compute_gains, default_gains, DesignFile};
 use controller::{
@@ -346,5 +347,51 @@ fn maxmin_forward_tolerance_reaches_the_forward_model_and_is_checked() {
             let e = f.exit_initialization().unwrap_err().to_string();
             assert!(e.contains("tolerance"), "{bad}: {e}");
         }
+    }
+}
+
+#[test]
+fn the_saturation_parameter_reaches_the_active_law_and_is_checked() {
+    // A capacity of 20 kN per device, far below the demand of `drive`'s inputs: the FMU with
+    // `saturation` 0 and 1 equals the crate with the same setting bit for bit, and the two
+    // settings give different forces.
+    let g = default_design();
+    let mut forces = Vec::new();
+    for sat in [0, 1] {
+        let mut f = fmu();
+        f.set_integer(vr::LAW, Law::Active as i32).unwrap();
+        f.set_real(vr::F_CAPACITY, 2e4).unwrap();
+        f.set_integer(vr::SATURATION, sat).unwrap();
+        f.exit_initialization().unwrap();
+        let mut c = Controller::new(
+            Config {
+                law: Law::Active,
+                f_capacity: 2e4,
+                saturation: sat,
+                ..Config::default()
+            },
+            g.clone(),
+        )
+        .unwrap();
+        drive(&mut f, &mut c, 200, 0.005);
+        let fa: Vec<f64> = (0..20u32)
+            .map(|i| f.get_real(vr::F_ACT0 + 1 + i).unwrap())
+            .collect();
+        for (i, x) in fa.iter().enumerate() {
+            assert_eq!(
+                x.to_bits(),
+                c.outputs().f_act[i].to_bits(),
+                "storey {}",
+                i + 1
+            );
+        }
+        forces.push(fa);
+    }
+    assert_ne!(forces[0], forces[1]);
+    let mut f = fmu();
+    f.set_integer(vr::LAW, Law::Active as i32).unwrap();
+    if f.set_integer(vr::SATURATION, 2).is_ok() {
+        let e = f.exit_initialization().unwrap_err().to_string();
+        assert!(e.contains("saturation"), "{e}");
     }
 }

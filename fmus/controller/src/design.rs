@@ -243,13 +243,14 @@ impl DesignFile {
     }
 
     /// `w` with the weights that have no FMU parameter taken from the file's gains: the
-    /// acceleration and drift profiles and the ground accelerometer's noise (`w` unchanged
+    /// acceleration, drift and force profiles and the ground accelerometer's noise (`w` unchanged
     /// for a file without gains).
     pub fn weights_with_file_options(&self, w: &Weights) -> Weights {
         match &self.gains {
             Some(g) => Weights {
                 accel_profile: g.weights.accel_profile,
                 drift_profile: g.weights.drift_profile,
+                force_profile: g.weights.force_profile,
                 ground_noise: g.weights.ground_noise,
                 ..*w
             },
@@ -339,6 +340,7 @@ pub fn default_gains(
         .iter()
         .chain(&w.accel_profile)
         .chain(&w.drift_profile)
+        .chain(&w.force_profile)
         .map(|x| x.to_bits())
         .collect(),
     );

@@ -35,6 +35,8 @@ pub struct DesignArgs {
     pub accel_profile: Option<String>,
     /// Multipliers of q_drift and q_velocity over the storeys; default flat.
     pub drift_profile: Option<String>,
+    /// Multipliers of r over the storeys' devices; default flat.
+    pub force_profile: Option<String>,
     /// Modes of the design model.
     pub modes: usize,
     /// Control period \[s\].
@@ -103,6 +105,9 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
     if let Some(p) = &args.drift_profile {
         w.drift_profile = parse_profile(p).map_err(|e| format!("--drift-profile: {e}"))?;
     }
+    if let Some(p) = &args.force_profile {
+        w.force_profile = parse_profile(p).map_err(|e| format!("--force-profile: {e}"))?;
+    }
     let params = building::Params::default();
     let dm = DesignModel::new(&params, args.modes)?;
     let g = compute_gains(&dm, &layout, &sensors, &w, args.dt)?;
@@ -115,7 +120,7 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
     Ok(format!(
         "design model: {} modes (state dimension {}), frequencies [Hz] {}\n\
          devices {} in {} storeys, {} sensors, weights q={} r={} gamma={} drift={} velocity={} ground={}, \
-         accel profile {}, drift profile {}, dt={} s\n\
+         accel profile {}, drift profile {}, force profile {}, dt={} s\n\
          regulator CARE residual {:.2e}, closed-loop abscissa {:.4} 1/s\n\
          estimator CARE residual {:.2e}, observer abscissa {:.4} 1/s\n\
          wrote {}",
@@ -133,6 +138,7 @@ pub fn run(args: &DesignArgs) -> Result<String, String> {
         w.ground_noise,
         profile_text(&w.accel_profile),
         profile_text(&w.drift_profile),
+        profile_text(&w.force_profile),
         args.dt,
         g.checks.regulator_residual,
         g.checks.regulator_abscissa,

@@ -169,3 +169,21 @@ pub fn signum(v_max: f64, n: u32, k: f64, f_c: f64, f: f64, f_dot: f64) -> f64 {
 pub fn active(f_c: f64, f_cap: f64) -> f64 {
     f_c.clamp(-f_cap, f_cap)
 }
+
+/// The one factor `s = min(1, min_i n_i f_cap / |f_c,i|)` over the storeys with devices that
+/// brings the most loaded storey's demand `f_c,i` to its capacity `n_i f_cap` and keeps the
+/// ratios of the others (1 when no storey is over its capacity).
+pub fn active_scale(f_c: &[f64], n_dev: &[u32], f_cap: f64) -> f64 {
+    f_c.iter()
+        .zip(n_dev)
+        .filter(|(_, &n)| n > 0)
+        .map(|(f, &n)| {
+            let cap = f64::from(n) * f_cap;
+            if f.abs() > cap {
+                cap / f.abs()
+            } else {
+                1.0
+            }
+        })
+        .fold(1.0, f64::min)
+}

@@ -15,7 +15,10 @@
 //! `q_d C_dᵀC_d + q_v C_vᵀC_v` to `C_eᵀQC_e` and nothing to `Ñ`, `R̃`. With both 0 (the
 //! thesis) the design is the acceleration-only one. Per-floor and per-storey multipliers
 //! (`accel_profile`, `drift_profile`, default all 1) turn `q I₂₀`, `q_d I₂₀`, `q_v I₂₀` into
-//! `q diag(p_a)`, `q_d Tᵀdiag(p_d)T`, `q_v Tᵀdiag(p_d)T` (in modal form as above).
+//! `q diag(p_a)`, `q_d Tᵀdiag(p_d)T`, `q_v Tᵀdiag(p_d)T` (in modal form as above), and a
+//! per-storey multiplier of r (`force_profile` p_f, default all 1) turns `R = r I_m` into
+//! `R = r diag(p_f,s(j))`, s(j) the storey of device group j: a larger p_f asks less force
+//! of that storey's devices.
 //!
 //! **Kalman estimator** (eq. 4.34–4.40): ẍ_g white with intensity γ_g (relative to a unit
 //! measurement-noise intensity), measurement `y = C_m x + D_m f + F_m ẍ_g + v`:
@@ -74,6 +77,10 @@ pub struct Weights {
     /// weight on every storey.
     #[serde(default = "ones")]
     pub drift_profile: [f64; N],
+    /// Multiplier of `r_force` on the devices of storey i (index i − 1); all 1: the same
+    /// weight on every device.
+    #[serde(default = "ones")]
+    pub force_profile: [f64; N],
     /// Measurement-noise intensity of a ground accelerometer relative to a floor
     /// accelerometer's; 0: ẍ_g is not measured (the estimator sees it as process noise only),
     /// > 0: the estimator also measures ẍ_g (module docs, "ground measurement").
@@ -96,6 +103,7 @@ impl Weights {
         q_velocity: 0.0,
         accel_profile: [1.0; N],
         drift_profile: [1.0; N],
+        force_profile: [1.0; N],
         ground_noise: 0.0,
     };
 
@@ -110,6 +118,7 @@ impl Weights {
         q_velocity: 0.0,
         accel_profile: [1.0; N],
         drift_profile: [1.0; N],
+        force_profile: [1.0; N],
         ground_noise: 0.0,
     };
 
@@ -196,11 +205,12 @@ pub fn design(
         && q.iter().any(|&q| q > 0.0)
         && profile_ok(&w.accel_profile)
         && profile_ok(&w.drift_profile)
+        && w.force_profile.iter().all(|x| x.is_finite() && *x > 0.0)
         && w.ground_noise.is_finite()
         && w.ground_noise >= 0.0;
     if !valid {
         return Err(format!(
-            "weights: r and gamma must be > 0, the q's, profiles and ground noise >= 0 and one q > 0: {w:?}"
+            "weights: r, gamma and the force profile must be > 0, the q's, the other profiles and ground noise >= 0 and one q > 0: {w:?}"
         ));
     }
     if !(dt.is_finite() && dt > 0.0) {
@@ -214,7 +224,11 @@ pub fn design(
         N,
         w.accel_profile.iter().map(|p| p * w.q_accel),
     ));
-    let r = DMatrix::identity(m, m) * w.r_force;
+    let mut r = DMatrix::identity(m, m) * w.r_force;
+    for (j, i) in (0..N).filter(|&i| n_dev[i] > 0).enumerate() {
+        // × 1.0 keeps the flat profile's numbers bit for bit
+        r[(j, j)] *= w.force_profile[i];
+    }
     let nt = dm.ce.transpose() * &q * &de;
     let rt = &r + de.transpose() * &q * &de;
     let rti = rt.clone().try_inverse().ok_or("R̃ is singular")?;

@@ -16,6 +16,10 @@
 //!    (`estimator_force` = 0, default), or the desired forces in effect (= 1, thesis 4.34);
 //!    for `active` always the applied `f_act`;
 //! 3. `f_des,i = n_i u_j = −n_i (K x̂)_j` for the j-th storey with devices;
+//!    `active` applies `f_act,i = clip(f_des,i, ±n_i f_cap)` (`saturation` = 0, default), or
+//!    (`saturation` = 1) `f_act,i = s f_des,i` with one `s = min(1, min_i n_i f_cap / |f_des,i|)`
+//!    for every storey, so that the most loaded storey is at its capacity and the others keep
+//!    the regulator's ratios;
 //! 4. the voltage law ([`crate::laws`]) per storey with devices; storeys without devices get
 //!    0 V and 0 N.
 //!
@@ -65,6 +69,10 @@ pub struct Config {
     pub signum_k: f64,
     /// 0: measured storey forces in the estimator; 1: desired forces (thesis 4.34).
     pub estimator_force: i32,
+    /// Active force saturation: 0 each storey clipped to its capacity; 1 every storey's
+    /// demand scaled by one factor (module docs, step 3).
+    #[serde(default)]
+    pub saturation: i32,
     /// Damper model of the MaxMin forward model.
     pub damper: mr_damper::Params,
     /// Relative tolerance of the MaxMin forward model's integrator
@@ -87,6 +95,7 @@ impl Default for Config {
             signum_n: 6,
             signum_k: -0.1,
             estimator_force: 0,
+            saturation: 0,
             damper: mr_damper::Params::default(),
             forward_tolerance: DEFAULT_FORWARD_TOLERANCE,
             tsk: None,
@@ -178,6 +187,9 @@ impl Controller {
                 "estimator_force = {} must be 0 or 1",
                 cfg.estimator_force
             ));
+        }
+        if !(0..=1).contains(&cfg.saturation) {
+            return Err(format!("saturation = {} must be 0 or 1", cfg.saturation));
         }
         cfg.sensor.validate()?;
         let dt = gains.dt_control;
@@ -298,6 +310,11 @@ impl Controller {
         for (j, &i) in self.storeys.iter().enumerate() {
             out.f_des[i] = f64::from(g.n_dev[i]) * -w.kx[j];
         }
+        let scale = if self.cfg.law == Law::Active && self.cfg.saturation == 1 {
+            laws::active_scale(&out.f_des, &g.n_dev, self.cfg.f_capacity)
+        } else {
+            1.0
+        };
         let vg = self.vg_state[1];
         self.vg_state = self.vg_phi * self.vg_state + self.vg_gamma * inp.ag;
         let v_max = self.cfg.v_max;
@@ -346,7 +363,8 @@ impl Controller {
                     laws::signum(v_max, self.cfg.signum_n, self.cfg.signum_k, fc, f, f_dot)
                 }
                 Law::Active => {
-                    out.f_act[i] = laws::active(fc, cap);
+                    // scale = 1.0 (saturation 0) keeps the clipped demand bit for bit
+                    out.f_act[i] = laws::active(scale * fc, cap);
                     0.0
                 }
             };

@@ -78,6 +78,25 @@ fn active_clips_and_codes_round_trip() {
 }
 
 #[test]
+fn active_scale_brings_the_most_loaded_storey_to_capacity() {
+    // capacities 2e6 (2 devices), 1e6, none; demands 3e6 (1.5×), 1.2e6 (1.2×), 9e9 (no device)
+    let f = [3e6, -1.2e6, 9e9];
+    let n = [2, 1, 0];
+    let s = laws::active_scale(&f, &n, 1e6);
+    assert!((s - 2.0 / 3.0).abs() < 1e-15, "{s}");
+    let scaled: Vec<f64> = f[..2]
+        .iter()
+        .zip(&n)
+        .map(|(f, &k)| laws::active(s * f, f64::from(k) * 1e6))
+        .collect();
+    assert!((scaled[0] - 2e6).abs() < 1e-6, "{scaled:?}");
+    assert!((scaled[1] + 0.8e6).abs() < 1e-6, "ratio kept: {scaled:?}");
+    // nothing over capacity (or no devices at all): 1
+    assert_eq!(laws::active_scale(&[1e6, -5e5], &[1, 1], 1e6), 1.0);
+    assert_eq!(laws::active_scale(&[1e9], &[0], 1e6), 1.0);
+}
+
+#[test]
 fn sensor_noise_rms_and_quantisation() {
     let s = SensorSpec::default();
     let mut rng = Rng::new(7);

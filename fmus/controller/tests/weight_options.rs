@@ -1,5 +1,5 @@
-//! The design options beyond the thesis' three weights: per-floor acceleration and
-//! per-storey drift weight profiles, and the ground accelerometer of the estimator. Checked
+//! The design options beyond the thesis' three weights: per-floor acceleration, per-storey
+//! drift and per-storey force weight profiles, and the ground accelerometer of the estimator. Checked
 //! against the Riccati equations in their unreduced form (built here floor by floor), a long
 //! discrete Kalman recursion, exact power-of-two rescalings and the runtime's first sample.
 
@@ -104,6 +104,75 @@ fn profiles_enter_the_regulator_riccati_equation_floor_by_floor() {
     )
     .unwrap();
     assert!((&flat.k - &l.k).norm() > 1e-3 * flat.k.norm());
+}
+
+#[test]
+fn the_force_profile_weights_each_device_group() {
+    // R = diag(r p_f,s(j)) for device group j in storey s(j): a uniform ×4 with r/4 is the
+    // flat design bit for bit; a profile solves the regulator CARE with that R; more weight
+    // on a storey's devices asks less force of them.
+    let dm = model(6);
+    let flat = Weights::default();
+    let uniform = Weights {
+        r_force: flat.r_force / 4.0,
+        force_profile: [4.0; N],
+        ..flat
+    };
+    let a = lqg::design(&dm, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &flat, DEFAULT_DT).unwrap();
+    let b = lqg::design(&dm, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &uniform, DEFAULT_DT).unwrap();
+    assert_eq!(a.k, b.k);
+    let mut pf = [1.0; N];
+    pf[1] = 8.0; // storey 2
+    pf[3] = 0.5; // storey 4
+    let w = Weights {
+        force_profile: pf,
+        ..flat
+    };
+    let l = lqg::design(&dm, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &w, DEFAULT_DT).unwrap();
+    let kf = DesignModel::kf(&DEFAULT_LAYOUT);
+    let storeys: Vec<usize> = (0..N).filter(|&i| DEFAULT_LAYOUT[i] > 0).collect();
+    let bm = &dm.bf * &kf;
+    let de = &dm.def * &kf;
+    let m = bm.ncols();
+    let q = DMatrix::identity(N, N) * w.q_accel;
+    let mut rr = DMatrix::zeros(m, m);
+    for (j, &i) in storeys.iter().enumerate() {
+        rr[(j, j)] = w.r_force * pf[i];
+    }
+    let td = lqg::drift_operator() * &dm.phi;
+    let r = dm.omega.len();
+    let mut qd = DMatrix::zeros(2 * r, 2 * r);
+    qd.view_mut((0, 0), (r, r))
+        .copy_from(&(td.transpose() * &td * w.q_drift));
+    let nt = dm.ce.transpose() * &q * &de;
+    let rti = (rr + de.transpose() * &q * &de).try_inverse().unwrap();
+    let p = &l.regulator.x;
+    let pbn = p * &bm + &nt;
+    let cost = dm.ce.transpose() * &q * &dm.ce + &qd;
+    let res = dm.a.transpose() * p + p * &dm.a - &pbn * &rti * pbn.transpose() + &cost;
+    let rel = res.norm() / cost.norm();
+    assert!(rel < 1e-8, "force-profiled CARE residual {rel}");
+    assert!((&rti * pbn.transpose() - &l.k).norm() <= 1e-9 * l.k.norm());
+    let row = |k: &DMatrix<f64>, storey: usize| {
+        let j = storeys.iter().position(|&i| i == storey).unwrap();
+        k.row(j).norm()
+    };
+    assert!(
+        row(&l.k, 1) < 0.7 * row(&a.k, 1),
+        "storey 2: {} against {}",
+        row(&l.k, 1),
+        row(&a.k, 1)
+    );
+    assert!(row(&l.k, 3) > row(&a.k, 3), "storey 4 asks more");
+    for bad in [0.0, -1.0, f64::NAN] {
+        let mut p = [1.0; N];
+        p[5] = bad;
+        let w = Weights {
+            force_profile: p,
+            ..flat
+        };
+        assert!(lqg::design(&dm, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &w, DEFAULT_DT).is_err());
+    }
 }
 
 #[test]
@@ -288,6 +357,11 @@ fn design_file_and_cache_keep_the_new_options() {
             p[19] = 3.0;
             p
         },
+        force_profile: {
+            let mut p = [1.0; N];
+            p[1] = 4.0;
+            p
+        },
         ..Weights::default()
     };
     let g = compute_gains(&dm, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &w, DEFAULT_DT).unwrap();
@@ -337,6 +411,18 @@ fn design_file_and_cache_keep_the_new_options() {
     let with_ground = default_gains(6, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &w, DEFAULT_DT).unwrap();
     assert_ne!(base.k, with_prof.k);
     assert_eq!(with_prof.weights, prof);
+    let force = Weights {
+        force_profile: {
+            let mut p = [1.0; N];
+            p[1] = 4.0;
+            p
+        },
+        ..Weights::default()
+    };
+    let with_force =
+        default_gains(6, &DEFAULT_LAYOUT, &DEFAULT_SENSORS, &force, DEFAULT_DT).unwrap();
+    assert_ne!(base.k, with_force.k);
+    assert_eq!(with_force.weights, force);
     assert_eq!(with_ground.weights, w);
     assert_eq!(with_ground.gamma_y.ncols(), n_sensors(&DEFAULT_SENSORS) + 1);
 }

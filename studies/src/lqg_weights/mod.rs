@@ -93,6 +93,10 @@ pub struct Grid {
     /// Ground accelerometer noise intensities relative to a floor accelerometer's (0: ẍ_g not
     /// measured).
     pub ground_noise: Vec<f64>,
+    /// Multipliers of r on the storeys' devices.
+    pub force_profile: Vec<Profile>,
+    /// Active saturations (the controller's `saturation`: 0 clip per storey, 1 one scale).
+    pub saturation: Vec<i32>,
 }
 
 /// One candidate design.
@@ -108,54 +112,70 @@ pub struct Candidate {
     pub accel_profile: String,
     /// Name of its drift profile.
     pub drift_profile: String,
+    /// Name of its force profile.
+    pub force_profile: String,
 }
 
 impl Grid {
-    /// The candidates in grid order (ground noise, drift profiles, acceleration profiles,
-    /// sensor sets outermost, q_accel innermost).
+    /// The candidates in grid order (saturations, force profiles, ground noise, drift
+    /// profiles, acceleration profiles, sensor sets outermost, q_accel innermost).
     pub fn candidates(&self) -> Vec<Candidate> {
-        let mut out = Vec::new();
-        for &ground_noise in &self.ground_noise {
-            for dp in &self.drift_profile {
-                for ap in &self.accel_profile {
-                    for s in &self.sensors {
-                        for &n_modes in &self.modes {
-                            for &gamma_g in &self.gamma_g {
-                                for &r_force in &self.r_force {
-                                    for &q_velocity in &self.q_velocity {
-                                        for &q_drift in &self.q_drift {
-                                            for &q_accel in &self.q_accel {
-                                                out.push(Candidate {
-                                                    index: out.len(),
-                                                    design: Design {
-                                                        weights: Weights {
-                                                            q_accel,
-                                                            r_force,
-                                                            gamma_g,
-                                                            q_drift,
-                                                            q_velocity,
-                                                            accel_profile: ap.values,
-                                                            drift_profile: dp.values,
-                                                            ground_noise,
-                                                        },
-                                                        n_modes,
-                                                        sensors: s.mask,
-                                                    },
-                                                    sensors: s.name.clone(),
-                                                    accel_profile: ap.name.clone(),
-                                                    drift_profile: dp.name.clone(),
-                                                });
-                                            }
-                                        }
-                                    }
-                                }
-                            }
-                        }
-                    }
+        // lengths of the dimensions, outermost first; the index of each in a candidate is
+        // the mixed-radix digit of its position
+        let dims = [
+            self.saturation.len(),
+            self.force_profile.len(),
+            self.ground_noise.len(),
+            self.drift_profile.len(),
+            self.accel_profile.len(),
+            self.sensors.len(),
+            self.modes.len(),
+            self.gamma_g.len(),
+            self.r_force.len(),
+            self.q_velocity.len(),
+            self.q_drift.len(),
+            self.q_accel.len(),
+        ];
+        let total: usize = dims.iter().product();
+        (0..total)
+            .map(|index| {
+                let mut d = [0usize; 12];
+                let mut rest = index;
+                for (k, &n) in dims.iter().enumerate().rev() {
+                    d[k] = rest % n;
+                    rest /= n;
                 }
-            }
-        }
-        out
+                let (fp, dp, ap, s) = (
+                    &self.force_profile[d[1]],
+                    &self.drift_profile[d[3]],
+                    &self.accel_profile[d[4]],
+                    &self.sensors[d[5]],
+                );
+                Candidate {
+                    index,
+                    design: Design {
+                        weights: Weights {
+                            q_accel: self.q_accel[d[11]],
+                            r_force: self.r_force[d[8]],
+                            gamma_g: self.gamma_g[d[7]],
+                            q_drift: self.q_drift[d[10]],
+                            q_velocity: self.q_velocity[d[9]],
+                            accel_profile: ap.values,
+                            drift_profile: dp.values,
+                            force_profile: fp.values,
+                            ground_noise: self.ground_noise[d[2]],
+                        },
+                        n_modes: self.modes[d[6]],
+                        sensors: s.mask,
+                        saturation: self.saturation[d[0]],
+                    },
+                    sensors: s.name.clone(),
+                    accel_profile: ap.name.clone(),
+                    drift_profile: dp.name.clone(),
+                    force_profile: fp.name.clone(),
+                }
+            })
+            .collect()
     }
 }
 
@@ -348,8 +368,14 @@ pub fn label(c: &Candidate) -> String {
     if c.drift_profile != "flat" {
         s += &format!(" drift-profile={}", c.drift_profile);
     }
+    if c.force_profile != "flat" {
+        s += &format!(" force-profile={}", c.force_profile);
+    }
     if w.ground_noise > 0.0 {
         s += &format!(" ground-noise={}", w.ground_noise);
+    }
+    if c.design.saturation != 0 {
+        s += " saturation=scale";
     }
     s
 }

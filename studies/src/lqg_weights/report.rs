@@ -39,15 +39,15 @@ pub fn write(o: &Outcome, out: &Path, note: &str) -> Result<Files, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     let mut files = Vec::new();
     let mut csv = String::from(
-        "candidate,q_accel,q_drift,q_velocity,r_force,gamma_g,modes,sensors,accel_profile,drift_profile,ground_noise,case,J1,J2,J3,J4,J5,J6\n",
+        "candidate,q_accel,q_drift,q_velocity,r_force,gamma_g,modes,sensors,accel_profile,drift_profile,ground_noise,force_profile,saturation,case,J1,J2,J3,J4,J5,J6\n",
     );
     let mut md = format!(
         "# LQG weight study: the active system's worst case over {} cases\n\n{note}\n\n\
          Admissible: J1, J2, J4 and J5 below 1 in every case. Excess: the sum over the cases \
          of max(0, J − 1) for J1, J2, J4, J5 (0 when admissible); margin: their largest value \
          over the cases. The chosen candidate has the smallest excess, then margin.\n\n\
-         | # | q | q_drift | q_velocity | r | γ_g | modes | sensors | accel profile | drift profile | ground noise | {} | excess | margin | admissible |\n\
-         |---|---|---|---|---|---|---|---|---|---|---|{}---|---|---|\n",
+         | # | q | q_drift | q_velocity | r | γ_g | modes | sensors | accel profile | drift profile | ground noise | force profile | saturation | {} | excess | margin | admissible |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|{}---|---|---|\n",
         o.cases.len(),
         J.join(" | "),
         "---|".repeat(6)
@@ -66,6 +66,13 @@ pub fn write(o: &Outcome, out: &Path, note: &str) -> Result<Files, String> {
             c.accel_profile.clone(),
             c.drift_profile.clone(),
             w.ground_noise.to_string(),
+            c.force_profile.clone(),
+            if c.design.saturation == 1 {
+                "scale"
+            } else {
+                "clip"
+            }
+            .to_string(),
         ];
         per_case_rows(&prefix, e, o, &mut csv);
         let chosen = o.chosen == Some(k);

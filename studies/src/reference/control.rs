@@ -4,7 +4,8 @@
 //! noise, 12-bit A/D, seed 1: [`controller::Config::default`]), measured forces in the
 //! estimator, the MaxMin forward model on the mr-damper defaults and TSKInv's inverse model
 //! from the controller FMU's resources (`tskinv-inverse.json`). A [`Design`] other than the
-//! default (weights, design order, sensors) is what the LQG weight study varies.
+//! default (weights, design order, sensors, the active saturation) is what the LQG weight
+//! study varies.
 
 use super::super::benchmark::systems::{Layout, STUDY_MODES};
 use controller::design::default_gains;
@@ -23,6 +24,9 @@ pub struct Design {
     pub n_modes: usize,
     /// Accelerometers on floor i (index i − 1).
     pub sensors: [bool; N],
+    /// The active law's saturation ([`controller::Config::saturation`]: 0 each storey
+    /// clipped, 1 one scale for all).
+    pub saturation: i32,
 }
 
 impl Default for Design {
@@ -32,6 +36,7 @@ impl Default for Design {
             weights: Weights::default(),
             n_modes: STUDY_MODES as usize,
             sensors: DEFAULT_SENSORS,
+            saturation: 0,
         }
     }
 }
@@ -72,6 +77,7 @@ pub fn build(
         law,
         tsk,
         seed,
+        saturation: design.saturation,
         ..Config::default()
     };
     Controller::new(cfg, gains).map_err(|e| format!("controller: {e}"))

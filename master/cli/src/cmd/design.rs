@@ -28,6 +28,10 @@ pub struct DesignArgs {
     /// Multipliers of q-drift and q-velocity over the storeys, as --accel-profile.
     #[arg(long = "drift-profile")]
     pub drift_profile: Option<String>,
+    /// Multipliers of r over the storeys' devices, as --accel-profile (factors > 0): a
+    /// larger factor asks less force of that storey's devices.
+    #[arg(long = "force-profile")]
+    pub force_profile: Option<String>,
     /// Modes of the design model.
     #[arg(long, default_value_t = controller::DEFAULT_MODES)]
     pub modes: usize,
@@ -45,6 +49,7 @@ pub fn run(a: DesignArgs) -> Result<(), String> {
         weights: a.weights,
         accel_profile: a.accel_profile,
         drift_profile: a.drift_profile,
+        force_profile: a.force_profile,
         modes: a.modes,
         dt: a.dt,
     })?;

@@ -50,6 +50,15 @@ pub struct LqgWeightsArgs {
     /// Multipliers of q-drift and q-velocity over the storeys, profiles as --accel-profile.
     #[arg(long = "drift-profile", default_value = "flat")]
     pub drift_profile: String,
+    /// Multipliers of r over the storeys' devices, profiles as --accel-profile (factors > 0);
+    /// a larger factor asks less force of that storey's devices.
+    #[arg(long = "force-profile", default_value = "flat")]
+    pub force_profile: String,
+    /// Active saturations, comma-separated: clip (each storey clipped to its capacity, the
+    /// default) or scale (every storey's demand scaled by one factor, so that the most
+    /// loaded storey is at its capacity and the LQG's force pattern is kept).
+    #[arg(long, default_value = "clip")]
+    pub saturation: String,
     /// Ground accelerometer noise intensities relative to a floor accelerometer's,
     /// comma-separated; 0: the estimator does not measure the ground acceleration.
     #[arg(long = "ground-noise", default_value = "0")]
@@ -98,6 +107,20 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
             .map(|s| Profile::parse(s.trim()))
             .collect::<Result<_, _>>()?,
         ground_noise: number_list(&a.ground_noise, "ground-noise")?,
+        force_profile: a
+            .force_profile
+            .split(',')
+            .map(|s| Profile::parse(s.trim()))
+            .collect::<Result<_, _>>()?,
+        saturation: a
+            .saturation
+            .split(',')
+            .map(|s| match s.trim() {
+                "clip" => Ok(0),
+                "scale" => Ok(1),
+                other => Err(format!("--saturation: {other:?} is not clip or scale")),
+            })
+            .collect::<Result<_, _>>()?,
     };
     let laws = a
         .laws
