@@ -230,6 +230,13 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
                 })
                 .collect::<Result<Vec<_>, _>>()?
         } else {
+            if seeds > 1 {
+                eprintln!(
+                    "benchmark: {name} has no component `{}` (the controller): one run, no \
+                     noise seeds",
+                    systems::CONTROLLER
+                );
+            }
             vec![run_cases(spec, &opts)?]
         };
         runs.push((name, per_seed));
