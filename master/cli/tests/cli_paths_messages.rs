@@ -366,3 +366,38 @@ fn system_messages_name_the_instance_once_and_the_reason() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(out.is_file());
 }
+
+#[test]
+fn bad_weight_study_options_fail_before_any_run() {
+    // A force factor of 0, an unknown saturation and a --seeds 0 are refused with the option
+    // named, before any record is read (no records folder is given at all).
+    let tmp = TempDir::new("cli-weights").unwrap();
+    let out = tmp.path().join("out");
+    let o_str = out.display().to_string();
+    for (args, needle) in [
+        (
+            vec![
+                "lqg-weights",
+                "--force-profile",
+                "flat,1-2x0",
+                "--out",
+                &o_str,
+            ],
+            "--force-profile 1-2x0",
+        ),
+        (
+            vec!["lqg-weights", "--saturation", "clip,soft", "--out", &o_str],
+            "--saturation",
+        ),
+        (
+            vec!["benchmark", "active", "--seeds", "0", "--out", &o_str],
+            "--seeds",
+        ),
+    ] {
+        let o = cosim(tmp.path(), &args, &[]);
+        assert!(!o.status.success(), "{args:?} must fail");
+        let e = stderr(&o);
+        assert!(e.contains(needle), "{args:?}: {e}");
+        assert!(!out.exists(), "{args:?} left {}", out.display());
+    }
+}

@@ -82,6 +82,11 @@ pub struct LqgWeightsArgs {
     pub out: PathBuf,
 }
 
+/// A comma-separated list of weight profiles ([`Profile::parse`]).
+fn profiles(list: &str) -> Result<Vec<Profile>, String> {
+    list.split(',').map(|s| Profile::parse(s.trim())).collect()
+}
+
 /// Run the study and print the files written.
 pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
     let grid = Grid {
@@ -96,22 +101,19 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
             .split(',')
             .map(|s| SensorSet::parse(s.trim()))
             .collect::<Result<_, _>>()?,
-        accel_profile: a
-            .accel_profile
-            .split(',')
-            .map(|s| Profile::parse(s.trim()))
-            .collect::<Result<_, _>>()?,
-        drift_profile: a
-            .drift_profile
-            .split(',')
-            .map(|s| Profile::parse(s.trim()))
-            .collect::<Result<_, _>>()?,
+        accel_profile: profiles(&a.accel_profile)?,
+        drift_profile: profiles(&a.drift_profile)?,
         ground_noise: number_list(&a.ground_noise, "ground-noise")?,
-        force_profile: a
-            .force_profile
-            .split(',')
-            .map(|s| Profile::parse(s.trim()))
-            .collect::<Result<_, _>>()?,
+        force_profile: {
+            let p = profiles(&a.force_profile)?;
+            if let Some(z) = p.iter().find(|p| p.values.iter().any(|&x| x <= 0.0)) {
+                return Err(format!(
+                    "--force-profile {}: the factors of r must be > 0",
+                    z.name
+                ));
+            }
+            p
+        },
         saturation: a
             .saturation
             .split(',')
