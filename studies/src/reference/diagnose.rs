@@ -4,6 +4,10 @@
 //! - J2 read every integration step against J2 read at a fixed output rate (every m-th
 //!   sample, for each of the m offsets: the spread is what the choice of sampling instants
 //!   alone does to the criterion);
+//! - the RMS floor acceleration (J5's numerator, the largest over the floors of
+//!   `sqrt(mean_k a_k²)`) read every step and every m-th sample in the same way: whether a
+//!   coarse step's J5 error is in the signal's sampling or in the solution itself (also
+//!   read at offset 0 alone, the instants t0 + k·r where a run at step r reads);
 //! - the share of the signal energy above 20 Hz, `Σ_{f > 20 Hz} |A(f)|² / Σ_f |A(f)|²`
 //!   (one-sided periodogram of the zero-padded record, radix-2 FFT), for the roof and for
 //!   the floor where the peak occurs.
@@ -75,8 +79,33 @@ fn peak_every(a: &[Vec<f64>], m: usize, offset: usize) -> f64 {
         .fold(0.0f64, |p, x| p.max(x.abs()))
 }
 
-/// One row per system and case: J2 (raw, m/s²) read every step and at the output steps
-/// `rates` (min–max over the offsets), and the energy shares above 20 Hz.
+/// max over the floors of the RMS of every m-th sample from `offset`.
+fn rms_every(a: &[Vec<f64>], m: usize, offset: usize) -> f64 {
+    a.iter()
+        .map(|f| {
+            let (sum, n) = f
+                .iter()
+                .skip(offset)
+                .step_by(m)
+                .fold((0.0, 0usize), |(s, n), x| (s + x * x, n + 1));
+            if n == 0 {
+                0.0
+            } else {
+                (sum / n as f64).sqrt()
+            }
+        })
+        .fold(0.0f64, f64::max)
+}
+
+/// Minimum and maximum of `f(offset)` over the offsets 0…m − 1.
+fn over_offsets(m: usize, f: impl Fn(usize) -> f64) -> (f64, f64) {
+    (0..m)
+        .map(f)
+        .fold((f64::INFINITY, 0.0f64), |(l, u), x| (l.min(x), u.max(x)))
+}
+
+/// One row per system and case: J2's and J5's numerators (raw, m/s²) read every step and at
+/// the output steps `rates` (min–max over the offsets), and the energy shares above 20 Hz.
 pub fn diagnose(
     systems: &[Variant],
     cases: &[Case],
@@ -90,6 +119,12 @@ pub fn diagnose(
     for r in rates {
         header.push(format!("peak_accel_every_{r}s_min"));
         header.push(format!("peak_accel_every_{r}s_max"));
+    }
+    header.push("rms_accel_every_step".into());
+    for r in rates {
+        header.push(format!("rms_accel_every_{r}s_min"));
+        header.push(format!("rms_accel_every_{r}s_max"));
+        header.push(format!("rms_accel_every_{r}s_at_t0"));
     }
     header.extend([
         "roof_energy_above_20Hz_pct".into(),
@@ -110,14 +145,20 @@ pub fn diagnose(
                 s.h.to_string(),
                 format!("{full:.3}"),
             ];
+            let every = |r: f64| ((r / s.h).round() as usize).max(1);
             for &r in rates {
-                let m = ((r / s.h).round() as usize).max(1);
-                let p: Vec<f64> = (0..m).map(|o| peak_every(&a, m, o)).collect();
-                let (lo, hi) = p
-                    .iter()
-                    .fold((f64::INFINITY, 0.0f64), |(l, u), &x| (l.min(x), u.max(x)));
+                let (lo, hi) = over_offsets(every(r), |o| peak_every(&a, every(r), o));
                 row.push(format!("{lo:.3}"));
                 row.push(format!("{hi:.3}"));
+            }
+            row.push(format!("{:.4}", rms_every(&a, 1, 0)));
+            for &r in rates {
+                let (lo, hi) = over_offsets(every(r), |o| rms_every(&a, every(r), o));
+                row.push(format!("{lo:.4}"));
+                row.push(format!("{hi:.4}"));
+                // the instants t0 + k r: where a run at step r (and the controller, sampling
+                // at its control step) reads
+                row.push(format!("{:.4}", rms_every(&a, every(r), 0)));
             }
             let floor = (0..a.len())
                 .max_by(|&i, &j| {
@@ -172,6 +213,31 @@ pub fn frame_modes() -> Table {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A sine sampled at 64 points per period has RMS 1/√2 read every sample and every 4th
+    /// sample at any offset; a spike on one sample is seen by the offset that holds it.
+    #[test]
+    fn rms_and_peak_read_every_m_th_sample() {
+        let x: Vec<f64> = (0..6400)
+            .map(|k| (2.0 * std::f64::consts::PI * k as f64 / 64.0).sin())
+            .collect();
+        let a = vec![x.clone(), x.iter().map(|v| 0.5 * v).collect()];
+        let r = std::f64::consts::FRAC_1_SQRT_2;
+        assert!((rms_every(&a, 1, 0) - r).abs() < 1e-12);
+        let (lo, hi) = over_offsets(4, |o| rms_every(&a, 4, o));
+        assert!(
+            (lo - r).abs() < 1e-12 && (hi - r).abs() < 1e-12,
+            "{lo} {hi}"
+        );
+        let mut spiky = a.clone();
+        spiky[1][401] = 9.0;
+        let (lo, hi) = over_offsets(4, |o| peak_every(&spiky, 4, o));
+        assert_eq!(hi, 9.0);
+        assert!(
+            lo <= 1.0,
+            "the offsets without the spike see the sine: {lo}"
+        );
+    }
 
     /// A 5 Hz plus a 40 Hz sine of equal amplitude: half the energy above 20 Hz.
     #[test]
