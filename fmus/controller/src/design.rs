@@ -111,7 +111,7 @@ impl Gains {
 
     /// Storeys (0-based) with devices, in the order of u.
     pub fn storeys(&self) -> Vec<usize> {
-        (0..N).filter(|&i| self.n_dev[i] > 0).collect()
+        DesignModel::device_storeys(&self.n_dev)
     }
 
     fn matches(&self, n_dev: &[u32; N], sensors: &[bool; N], w: &Weights, dt: f64) -> bool {

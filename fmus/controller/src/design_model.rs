@@ -184,9 +184,15 @@ impl DesignModel {
             .collect()
     }
 
+    /// The storeys (0-based) with devices, in the order of the device groups: the columns of
+    /// [`Self::kf`], the entries of u.
+    pub fn device_storeys(n_dev: &[u32; N]) -> Vec<usize> {
+        (0..N).filter(|&i| n_dev[i] > 0).collect()
+    }
+
     /// K_f (20 × m): column j carries the device count of the j-th storey with devices.
     pub fn kf(n_dev: &[u32; N]) -> DMatrix<f64> {
-        let storeys: Vec<usize> = (0..N).filter(|&i| n_dev[i] > 0).collect();
+        let storeys = Self::device_storeys(n_dev);
         let mut kf = DMatrix::zeros(N, storeys.len());
         for (j, &i) in storeys.iter().enumerate() {
             kf[(i, j)] = f64::from(n_dev[i]);

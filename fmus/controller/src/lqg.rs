@@ -225,7 +225,7 @@ pub fn design(
         w.accel_profile.iter().map(|p| p * w.q_accel),
     ));
     let mut r = DMatrix::identity(m, m) * w.r_force;
-    for (j, i) in (0..N).filter(|&i| n_dev[i] > 0).enumerate() {
+    for (j, i) in DesignModel::device_storeys(n_dev).into_iter().enumerate() {
         // × 1.0 keeps the flat profile's numbers bit for bit
         r[(j, j)] *= w.force_profile[i];
     }
