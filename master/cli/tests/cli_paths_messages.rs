@@ -369,11 +369,15 @@ fn system_messages_name_the_instance_once_and_the_reason() {
 
 #[test]
 fn bad_weight_study_options_fail_before_any_run() {
-    // A force factor of 0, an unknown saturation and a --seeds 0 are refused with the option
-    // named, before any record is read (no records folder is given at all).
+    // A force factor of 0, an unknown saturation, a --seeds 0, a layout of 3 storeys, a
+    // criterion J11 in the condition of `place assess` and a missing campaign folder are
+    // refused with the option named, before any record is read (no records folder is given
+    // at all).
     let tmp = TempDir::new("cli-weights").unwrap();
     let out = tmp.path().join("out");
     let o_str = out.display().to_string();
+    let one = format!("1{}", ",0".repeat(19));
+    let missing = tmp.path().join("no-campaign").display().to_string();
     for (args, needle) in [
         (
             vec![
@@ -392,6 +396,27 @@ fn bad_weight_study_options_fail_before_any_run() {
         (
             vec!["benchmark", "active", "--seeds", "0", "--out", &o_str],
             "--seeds",
+        ),
+        (
+            vec!["lqg-weights", "--layout", "1,2,3", "--out", &o_str],
+            "--layout",
+        ),
+        (
+            vec![
+                "place",
+                "assess",
+                "--layouts",
+                &one,
+                "--below",
+                "J1,J11",
+                "--out",
+                &o_str,
+            ],
+            "--below \"J11\"",
+        ),
+        (
+            vec!["place", "assess", "--front", &missing, "--out", &o_str],
+            "front.csv",
         ),
     ] {
         let o = cosim(tmp.path(), &args, &[]);

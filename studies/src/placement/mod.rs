@@ -15,10 +15,12 @@
 //! - [`picks`]: trade-off point and the minimum of each objective;
 //! - [`hypervolume`]: the fronts' hypervolume per generation (convergence);
 //! - [`report`], [`plots`]: the front files, figures and J1–J17 of the picks;
-//! - [`count`]: the loop over the number of devices against a reference performance.
+//! - [`count`]: the loop over the number of devices against a reference performance;
+//! - [`assess`]: J1–J17 of every layout of a front, and which keep chosen criteria below 1.
 //!
 //! The user guide is docs/placement.md.
 
+pub mod assess;
 pub mod backend;
 pub mod campaign;
 pub mod chromosome;

@@ -63,6 +63,10 @@ pub struct LqgWeightsArgs {
     /// comma-separated; 0: the estimator does not measure the ground acceleration.
     #[arg(long = "ground-noise", default_value = "0")]
     pub ground_noise: String,
+    /// Devices per storey 1..20, e.g. a layout of a `cosim place` front (default: the
+    /// benchmark's layout of 25 devices).
+    #[arg(long)]
+    pub layout: Option<String>,
     /// Semi-active laws run with the first and the chosen design, comma-separated
     /// (coc, mcoc, maxmin, …); empty: none.
     #[arg(long, default_value = "")]
@@ -89,6 +93,11 @@ fn profiles(list: &str) -> Result<Vec<Profile>, String> {
 
 /// Run the study and print the files written.
 pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
+    let layout = a
+        .layout
+        .as_deref()
+        .map(|l| systems::parse_layout(l).map_err(|e| format!("--layout: {e}")))
+        .transpose()?;
     let grid = Grid {
         q_accel: number_list(&a.q, "q")?,
         q_drift: number_list(&a.q_drift, "q-drift")?,
@@ -158,8 +167,11 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let root = bm::repo_root();
-    let settings = Settings::new(a.step, a.control_step, Some(records), &root);
+    let mut settings = Settings::new(a.step, a.control_step, Some(records), &root);
     settings.control_multiple()?;
+    if let Some(l) = layout {
+        settings.layout = l;
+    }
     let synthetic: Vec<f64> = number_list(&a.synthetic, "synthetic")?;
     if let Some(x) = synthetic.iter().find(|&&x| {
         !bm::synthetic_cases()
@@ -183,9 +195,15 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
         cases.extend(synthetic);
     }
     eprintln!(
-        "{} candidate(s) x {} case(s), reference h = {} s, T = {} s; normalisers: {}",
+        "{} candidate(s) x {} case(s), layout {}, reference h = {} s, T = {} s; normalisers: {}",
         grid.candidates().len(),
         cases.len(),
+        settings
+            .layout
+            .iter()
+            .map(|n| n.to_string())
+            .collect::<Vec<_>>()
+            .join(","),
         a.step,
         a.control_step,
         file.display()

@@ -30,6 +30,10 @@ pub enum PlaceCommand {
     /// Evaluate layouts (the shard a Dask worker runs): one line per layout on stdout,
     /// `<layout> ok <J1> <J2> <J3>` (hex bits of the f64) or `<layout> failed <message>`.
     Eval(EvalArgs),
+    /// J1-J17 (worst case over the cases) of every layout of a campaign's front, or of
+    /// given layouts, each with its own LQG design, and which keep chosen criteria below 1:
+    /// assess.csv and assess.md in --out.
+    Assess(AssessArgs),
 }
 
 /// Where the evaluation's inputs come from.
@@ -208,6 +212,28 @@ pub struct EvalArgs {
     pub src: SourceArgs,
     /// Threads.
     #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+}
+
+#[derive(Args)]
+pub struct AssessArgs {
+    /// A finished campaign's folder (its front.csv) or a front file (columns status,
+    /// s1…s20); the kind defaults to the campaign's.
+    #[arg(long, required_unless_present = "layouts", conflicts_with = "layouts")]
+    pub front: Option<PathBuf>,
+    /// Layouts separated by `;`, each 20 counts separated by commas, instead of a front.
+    #[arg(long)]
+    pub layouts: Option<String>,
+    /// Criteria J1…J10 that must all stay below 1 (worst case over the cases).
+    #[arg(long, default_value = "J1,J2,J4,J5")]
+    pub below: String,
+    /// Output folder.
+    #[arg(long)]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub src: SourceArgs,
+    /// Threads (the cases of one layout).
+    #[arg(long, default_value_t = 2)]
     pub jobs: usize,
 }
 
@@ -395,17 +421,10 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
             }
             Ok(())
         }
+        PlaceCommand::Assess(a) => assess(a),
         PlaceCommand::Eval(a) => {
             let ev = evaluator(&a.src, Kind::Active)?;
-            let layouts = a
-                .layouts
-                .split(';')
-                .filter(|s| !s.trim().is_empty())
-                .enumerate()
-                .map(|(k, l)| {
-                    parse_layout(l).map_err(|e| format!("--layouts, layout {}: {e}", k + 1))
-                })
-                .collect::<Result<Vec<_>, _>>()?;
+            let layouts = parse_layouts(&a.layouts)?;
             let out = cosim_studies::placement::backend::evaluate_threads(
                 &ev,
                 &layouts,
@@ -419,4 +438,58 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
             Ok(())
         }
     }
+}
+
+fn assess(a: AssessArgs) -> Result<(), String> {
+    use cosim_studies::placement::assess as pa;
+    let chosen = pa::parse_criteria(&a.below)?;
+    let (layouts, default_kind, what) = match (&a.front, &a.layouts) {
+        (Some(f), _) => {
+            let kind = if f.is_dir() && f.join("state.txt").is_file() {
+                Campaign::kind_of(f)?
+            } else {
+                Kind::Active
+            };
+            (pa::read_front(f)?, kind, format!("front `{}`", f.display()))
+        }
+        (None, Some(l)) => (
+            parse_layouts(l)?,
+            Kind::Active,
+            "the layouts of --layouts".to_string(),
+        ),
+        (None, None) => return Err("give --front or --layouts".into()),
+    };
+    let ev = evaluator(&a.src, default_kind)?;
+    let cases: Vec<&str> = ev.cases.iter().map(|c| c.id.as_str()).collect();
+    let motion = if ev.records.is_some() {
+        "records"
+    } else {
+        "synthetic motion"
+    };
+    eprintln!(
+        "place assess: {} layouts, {} system, {} cases ({motion}), condition {} below 1",
+        layouts.len(),
+        ev.kind.name(),
+        cases.len(),
+        a.below
+    );
+    let rows = pa::assess(&ev, &layouts, a.jobs, &|k, n| {
+        eprintln!("place assess: layout {k}/{n}")
+    });
+    let what = format!("{what}, {} system ({motion})", ev.kind.name());
+    let met = rows.iter().filter(|r| r.meets(&chosen)).count();
+    for f in pa::write(&a.out, &rows, &chosen, &what, &cases.join(", "))? {
+        println!("wrote {}", f.display());
+    }
+    println!("{met} of {} layouts keep {} below 1", rows.len(), a.below);
+    Ok(())
+}
+
+/// Layouts separated by `;`, each 20 counts.
+fn parse_layouts(s: &str) -> Result<Vec<Layout>, String> {
+    s.split(';')
+        .filter(|s| !s.trim().is_empty())
+        .enumerate()
+        .map(|(k, l)| parse_layout(l).map_err(|e| format!("--layouts, layout {}: {e}", k + 1)))
+        .collect()
 }
