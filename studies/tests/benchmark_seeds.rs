@@ -29,6 +29,7 @@ fn args(fmus: &Path, out: PathBuf, seeds: u64) -> BenchmarkArgs {
         jobs: 1,
         fmus: Some(fmus.to_path_buf()),
         layout: None,
+        sensors: None,
         normalisers: Some(root.join("results/uncontrolled/normalisers.csv")),
         algorithm: systems::DEFAULT_EXCHANGE,
         step: systems::DEFAULT_COUPLING_STEP,

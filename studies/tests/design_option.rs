@@ -1,8 +1,10 @@
 //! `cosim benchmark --design FILE` (module `benchmark::with_design`) end to end on El Centro
 //! 1.0, active system: a design file with the controller's default weights gives the run of
 //! the FMU's own design bit for bit (its gains pass through the file exactly); a design with
-//! weight profiles changes the run; a file for another layout, control step or without gains
-//! is refused with what differs.
+//! weight profiles changes the run; a file for another layout, control step, accelerometer set
+//! or without gains is refused with what differs. With the accelerometers moved
+//! (`cosim benchmark --sensors`, `systems::set_accelerometers`), a file designed for them gives
+//! the FMU's own design of the moved sensors bit for bit, and another run than the default's.
 //!
 //! Needs the records in `../shared/data/ground-motions` (fails, never skips, without them).
 
@@ -28,10 +30,20 @@ fn options() -> Options {
 }
 
 fn design(out: PathBuf, layout: Option<&str>, accel: Option<&str>, dt: f64) -> PathBuf {
+    design_with(out, layout, None, accel, dt)
+}
+
+fn design_with(
+    out: PathBuf,
+    layout: Option<&str>,
+    sensors: Option<&str>,
+    accel: Option<&str>,
+    dt: f64,
+) -> PathBuf {
     design_cmd::run(&DesignArgs {
         out: out.clone(),
         layout: layout.map(str::to_string),
-        sensors: None,
+        sensors: sensors.map(str::to_string),
         weights: None,
         accel_profile: accel.map(str::to_string),
         drift_profile: None,
@@ -45,6 +57,11 @@ fn design(out: PathBuf, layout: Option<&str>, accel: Option<&str>, dt: f64) -> P
 
 /// J1–J10 of the active system on El Centro 1.0, with the design file `file` if given.
 fn criteria(fmus: &Path, file: Option<&Path>) -> Vec<u64> {
+    criteria_with(fmus, file, &controller::DEFAULT_SENSORS)
+}
+
+/// [`criteria`] with the controller's accelerometers on the floors of `sensors`.
+fn criteria_with(fmus: &Path, file: Option<&Path>, sensors: &[bool; 20]) -> Vec<u64> {
     let steps = systems::Steps::default();
     let layout = systems::DEFAULT_LAYOUT;
     let mut spec = systems::build_steps(
@@ -53,8 +70,11 @@ fn criteria(fmus: &Path, file: Option<&Path>) -> Vec<u64> {
         fmus,
         steps,
     );
+    if *sensors != controller::DEFAULT_SENSORS {
+        systems::set_accelerometers(&mut spec, sensors).unwrap();
+    }
     if let Some(f) = file {
-        let d = with_design::read_checked(f, &layout, steps).unwrap();
+        let d = with_design::read_checked(f, &layout, sensors, steps).unwrap();
         with_design::apply(&mut spec, f, &d).unwrap();
     }
     let o = options();
@@ -92,18 +112,45 @@ fn a_design_file_drives_the_controller_and_a_foreign_one_is_refused() {
         None,
         0.005,
     );
-    let e = with_design::read_checked(&other, &layout, steps).unwrap_err();
+    let e = with_design::read_checked(&other, &layout, &DEFAULT, steps).unwrap_err();
     assert!(e.contains("layout") && e.contains("--layout"), "{e}");
     let slow = design(dir.path().join("slow.json"), None, None, 0.01);
-    let e = with_design::read_checked(&slow, &layout, steps).unwrap_err();
+    let e = with_design::read_checked(&slow, &layout, &DEFAULT, steps).unwrap_err();
     assert!(e.contains("control step") && e.contains("0.01"), "{e}");
     let mut no_gains = controller::DesignFile::read(&default_file).unwrap();
     no_gains.gains = None;
     let bare = dir.path().join("model-only.json");
     no_gains.write(&bare).unwrap();
-    let e = with_design::read_checked(&bare, &layout, steps).unwrap_err();
+    let e = with_design::read_checked(&bare, &layout, &DEFAULT, steps).unwrap_err();
     assert!(e.contains("no gains"), "{e}");
-    let e =
-        with_design::read_checked(&dir.path().join("missing.json"), &layout, steps).unwrap_err();
+    let e = with_design::read_checked(&dir.path().join("missing.json"), &layout, &DEFAULT, steps)
+        .unwrap_err();
     assert!(e.contains("missing.json"), "{e}");
+
+    // the placement study's accelerometers, floors 4, 8, 12, 16, 20
+    let quarters = controller::design_cmd::parse_sensors("4,8,12,16,20").unwrap();
+    let moved = design_with(
+        dir.path().join("quarters.json"),
+        None,
+        Some("4,8,12,16,20"),
+        None,
+        0.005,
+    );
+    let e = with_design::read_checked(&moved, &layout, &DEFAULT, steps).unwrap_err();
+    assert!(
+        e.contains("floors 4,8,12,16,20") && e.contains("--sensors"),
+        "{e}"
+    );
+    let own_moved = criteria_with(&fmus, None, &quarters);
+    assert_ne!(
+        own_moved, own,
+        "five accelerometers instead of ten change the run"
+    );
+    assert_eq!(
+        criteria_with(&fmus, Some(&moved), &quarters),
+        own_moved,
+        "the design of the moved accelerometers through its file"
+    );
 }
+
+const DEFAULT: [bool; 20] = controller::DEFAULT_SENSORS;

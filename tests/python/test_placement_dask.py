@@ -327,3 +327,34 @@ def test_hypervolume_file_matches_an_independent_computation(reference):
                     vol *= max(0.0, r[k] - max(p[k] for p in sub))
                 want += vol if m % 2 else -vol
         assert abs(float(hv) - want) <= 1e-12 * max(1.0, want), (g, hv, want)
+
+
+def test_the_normalisers_are_a_campaign_setting(cosim, dist_dir, records, reference, tmp_path):
+    """The state records a fingerprint of the normalisers: a resume that would normalise by
+    other values (here a normalisers file with El Centro 1.0's peak drift 1 % larger; in
+    practice a file found from another working directory, or none) is refused, naming them.
+    A state written before the setting existed is resumed, with a message."""
+    lines = [l for l in (reference / "state.txt").read_text().splitlines() if l.startswith("setting normalisers ")]
+    assert len(lines) == 1 and lines[0].startswith("setting normalisers fnv64:"), lines
+    src = (helpers.REPO_ROOT / "results/uncontrolled/normalisers.csv").read_text().splitlines()
+    row = next(k for k, l in enumerate(src) if l.startswith("El_Centro,elcentro_1940_ns.txt,1,"))
+    cells = src[row].split(",")
+    cells[4] = repr(float(cells[4]) * 1.01)
+    src[row] = ",".join(cells)
+    other = tmp_path / "normalisers.csv"
+    other.write_text("\n".join(src) + "\n")
+    err = refused_resume(cosim, reference, ["--normalisers", str(other)], records, dist_dir)
+    assert "normalisers = fnv64:" in err, err
+    # an older state without the setting: resumed (one more generation), and from then on
+    # the state records it
+    old = tmp_path / "old"
+    old.mkdir()
+    text = (reference / "state.txt").read_text()
+    (old / "state.txt").write_text(text.replace(lines[0] + "\n", ""))
+    (old / "fronts").mkdir()
+    for f in (reference / "fronts").iterdir():
+        (old / "fronts" / f.name).write_bytes(f.read_bytes())
+    p = place(cosim, ["resume", "--out", str(old), "--generations", "4", "--jobs", "2", "--no-criteria",
+                      *common(records, dist_dir)])
+    assert "does not record its normalisers" in p.stderr, p.stderr
+    assert lines[0] in (old / "state.txt").read_text().splitlines()

@@ -369,10 +369,10 @@ fn system_messages_name_the_instance_once_and_the_reason() {
 
 #[test]
 fn bad_weight_study_options_fail_before_any_run() {
-    // A force factor of 0, an unknown saturation, a --seeds 0, a layout of 3 storeys, a
-    // criterion J11 in the condition of `place assess` and a missing campaign folder are
-    // refused with the option named, before any record is read (no records folder is given
-    // at all).
+    // A force factor of 0, an unknown saturation, a --seeds 0, a layout of 3 storeys, an
+    // accelerometer on floor 21, a criterion J11 in the condition of `place assess` and a
+    // missing campaign folder are refused with the option named, before any record is read
+    // (no records folder is given at all).
     let tmp = TempDir::new("cli-weights").unwrap();
     let out = tmp.path().join("out");
     let o_str = out.display().to_string();
@@ -400,6 +400,10 @@ fn bad_weight_study_options_fail_before_any_run() {
         (
             vec!["lqg-weights", "--layout", "1,2,3", "--out", &o_str],
             "--layout",
+        ),
+        (
+            vec!["benchmark", "active", "--sensors", "4,21", "--out", &o_str],
+            "--sensors",
         ),
         (
             vec![

@@ -29,6 +29,9 @@ pub struct BenchmarkArgs {
     pub fmus: Option<PathBuf>,
     /// Devices per storey (built-in systems).
     pub layout: Option<String>,
+    /// `--sensors 4,8,12,16,20`: the floors of the controller's accelerometers (built-in
+    /// systems; None: the benchmark's 2, 4, …, 20).
+    pub sensors: Option<String>,
     /// `--normalisers FILE` (None: [`sources::normalisers`]; if none is found the uncontrolled
     /// system is co-simulated on the same cases).
     pub normalisers: Option<PathBuf>,
@@ -76,6 +79,7 @@ pub fn semi_active_demo(
         jobs,
         fmus,
         layout: None,
+        sensors: None,
         normalisers: None,
         algorithm: systems::DEFAULT_EXCHANGE,
         step: steps.coupling,
@@ -130,6 +134,12 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let layout = match &a.layout {
         Some(l) => systems::parse_layout(l)?,
         None => systems::DEFAULT_LAYOUT,
+    };
+    let sensors = match &a.sensors {
+        Some(f) => {
+            controller::design_cmd::parse_sensors(f).map_err(|e| format!("--sensors: {e}"))?
+        }
+        None => controller::DEFAULT_SENSORS,
     };
     let (records, cases) = match &found {
         Records::Folder(d) => {
@@ -187,7 +197,10 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         progress: true,
     };
     let design = match &a.design {
-        Some(p) => Some((p, super::with_design::read_checked(p, &layout, steps)?)),
+        Some(p) => Some((
+            p,
+            super::with_design::read_checked(p, &layout, &sensors, steps)?,
+        )),
         None => None,
     };
     // every system read before anything runs: a bad file fails at once
@@ -196,6 +209,17 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         .iter()
         .map(|s| super::load_system(s, &fmu_dir, &layout, steps).map(|l| (s, l)))
         .collect::<Result<Vec<_>, _>>()?;
+    if a.sensors.is_some() {
+        for (s, (spec, _)) in &mut loaded {
+            if super::monitored::Builtin::parse(s).is_none() {
+                return Err(format!(
+                    "--sensors applies to the built-in systems; {s} is an SSP system (connect \
+                     its controller's accelerometers in the system instead)"
+                ));
+            }
+            systems::set_accelerometers(spec, &sensors)?;
+        }
+    }
     if let Some((path, file)) = &design {
         for (s, (spec, _)) in &mut loaded {
             if super::monitored::Builtin::parse(s).is_none() {
@@ -250,7 +274,8 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         "# J1–J17 of the 20-storey benchmark\n\nMade by `cosim benchmark {}{}{} --records {} --cases {} --jobs {} --coupling-step {} --control-step {}{}` \
          ({}{} exchange, coupling step h = {} s, control step T = {} s (built-in systems); records: {}; normalisers: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
         a.systems.join(" "),
-        a.layout.as_ref().map(|l| format!(" --layout {l}")).unwrap_or_default(),
+        a.layout.as_ref().map(|l| format!(" --layout {l}")).unwrap_or_default()
+            + &a.sensors.as_ref().map(|f| format!(" --sensors {f}")).unwrap_or_default(),
         a.design
             .as_ref()
             .and_then(|p| p.file_name())

@@ -305,6 +305,35 @@ pub const CONTROLLER: &str = "ctrl";
 /// The accelerometer floors (the controller's default `sensor[i]` mask, thesis ch. 4).
 pub const SENSOR_FLOORS: [usize; 10] = [2, 4, 6, 8, 10, 12, 14, 16, 18, 20];
 
+/// Wire the controller of `spec` to the accelerometers of `mask` (floor i at index i − 1):
+/// `bldg.a[j]` → `ctrl.a[j]` for exactly the floors of the mask (other accelerometer
+/// connections removed, missing ones added in floor order) and the controller's `sensor[j]`
+/// parameters set to the mask. A spec without the controller is left as it is.
+pub fn set_accelerometers(spec: &mut SystemSpec, mask: &[bool; 20]) -> Result<(), String> {
+    if spec.find(CONTROLLER).is_none() {
+        return Ok(());
+    }
+    let on = |j: usize| (1..=20).contains(&j) && mask[j - 1];
+    let sensor_of =
+        |v: &str| -> Option<usize> { v.strip_prefix("a[")?.strip_suffix(']')?.parse().ok() };
+    spec.connections
+        .retain(|c| c.to.instance != CONTROLLER || sensor_of(&c.to.variable).is_none_or(on));
+    for j in (1..=20).filter(|&j| on(j)) {
+        if !spec
+            .connections
+            .iter()
+            .any(|c| c.to.instance == CONTROLLER && sensor_of(&c.to.variable) == Some(j))
+        {
+            spec.connect(&format!("bldg.a[{j}]"), &format!("{CONTROLLER}.a[{j}]"))
+                .map_err(|e| format!("accelerometer on floor {j}: {e}"))?;
+        }
+    }
+    for j in 1..=20 {
+        spec.param(CONTROLLER, &format!("sensor[{j}]"), Value::Boolean(on(j)));
+    }
+    Ok(())
+}
+
 /// The damper instances of a system: (storey, instance, n_devices) for every instance named
 /// `damper_<i>` (`damper_01`, or unpadded `damper_1` in older SSD files) (the convention of [`build`]; SSD files under `examples/benchmark/` keep it).
 pub fn dampers(s: &SystemSpec) -> Vec<(usize, String, u32)> {

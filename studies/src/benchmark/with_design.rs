@@ -15,8 +15,14 @@ use cosim_master::system::{SystemSpec, Value};
 use std::path::Path;
 
 /// The design file `path`, checked against the built-in systems' layout, their controller's
-/// sensors (`controller::DEFAULT_SENSORS`) and the control step.
-pub fn read_checked(path: &Path, layout: &Layout, steps: Steps) -> Result<DesignFile, String> {
+/// accelerometers `sensors` (floor i at index i − 1; `controller::DEFAULT_SENSORS` unless
+/// `--sensors`) and the control step.
+pub fn read_checked(
+    path: &Path,
+    layout: &Layout,
+    sensors: &[bool; controller::N],
+    steps: Steps,
+) -> Result<DesignFile, String> {
     let file = DesignFile::read(path).map_err(|e| format!("--design {}: {e}", path.display()))?;
     let Some(g) = &file.gains else {
         return Err(format!(
@@ -47,13 +53,13 @@ pub fn read_checked(path: &Path, layout: &Layout, steps: Steps) -> Result<Design
             counts(layout)
         ));
     }
-    if g.sensors != controller::DEFAULT_SENSORS {
+    if g.sensors != *sensors {
         return Err(format!(
-            "--design {}: designed for accelerometers on floors {}, the benchmark systems \
-             measure floors {}",
+            "--design {}: designed for accelerometers on floors {}, the systems measure \
+             floors {} (--sensors, or cosim design --sensors)",
             path.display(),
             floors(&g.sensors),
-            floors(&controller::DEFAULT_SENSORS)
+            floors(sensors)
         ));
     }
     if g.dt_control != steps.control {

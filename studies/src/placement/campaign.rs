@@ -107,6 +107,7 @@ impl Settings {
         v.push(("cases".into(), cases.join(",")));
         v.push(("step".into(), format!("{}", ev.step)));
         v.push(("exchange".into(), ev.algorithm.describe()));
+        v.push(("normalisers".into(), ev.normalisers_key()));
         v
     }
 
@@ -285,6 +286,16 @@ impl<'a> Campaign<'a> {
         }
         for (k, v) in settings.pairs(ev) {
             if k == "generations" {
+                continue;
+            }
+            // a state written before the normalisers were a setting: not checked (its
+            // objectives may have been made with other normalisers; the next state written
+            // records this run's)
+            if k == "normalisers" && state.setting(&k).is_none() {
+                eprintln!(
+                    "place: {} does not record its normalisers; resumed with {v}",
+                    files.state().display()
+                );
                 continue;
             }
             // a state written before the exchange was a setting ran plain Gauss–Seidel

@@ -98,29 +98,7 @@ pub fn sensor_mask() -> [bool; controller::N] {
 /// accelerometers, LQG weights and device capacity.
 pub fn system(kind: Kind, layout: &Layout, fmu_dir: &std::path::Path, h: f64) -> SystemSpec {
     let mut s = systems::build(systems::Variant::Controlled(kind.law()), layout, fmu_dir, h);
-    let sensor_of =
-        |v: &str| -> Option<usize> { v.strip_prefix("a[")?.strip_suffix(']')?.parse().ok() };
-    s.connections.retain(|c| {
-        c.to.instance != systems::CONTROLLER
-            || sensor_of(&c.to.variable).is_none_or(|j| SENSORS.contains(&j))
-    });
-    for j in SENSORS {
-        if !s
-            .connections
-            .iter()
-            .any(|c| c.to.instance == systems::CONTROLLER && sensor_of(&c.to.variable) == Some(j))
-        {
-            s.connect(&format!("bldg.a[{j}]"), &format!("ctrl.a[{j}]"))
-                .expect("instances exist");
-        }
-    }
-    for j in 1..=20 {
-        s.param(
-            systems::CONTROLLER,
-            &format!("sensor[{j}]"),
-            Value::Boolean(SENSORS.contains(&j)),
-        );
-    }
+    systems::set_accelerometers(&mut s, &sensor_mask()).expect("the controlled system has a frame");
     s.param(systems::CONTROLLER, "f_capacity", Value::Real(CAPACITY));
     for (name, v) in [
         ("q_weight", WEIGHTS.q_accel),
@@ -280,6 +258,20 @@ impl Evaluator {
             algorithm: self.algorithm,
             progress: false,
         }
+    }
+
+    /// A fingerprint of the normalisers (FNV-1a 64 of their exact values, the `Debug` text
+    /// of the f64s, which round-trips): a campaign's state records it, so that a resume with
+    /// other normalisers (a normalisers file found from another working directory, or none
+    /// and the uncontrolled runs instead) is refused instead of mixing objectives.
+    pub fn normalisers_key(&self) -> String {
+        let text = format!("{:?}", self.normalisers);
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in text.bytes() {
+            h ^= u64::from(b);
+            h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        format!("fnv64:{h:016x}")
     }
 
     /// The arguments of `cosim place eval` that reproduce this evaluator in another process.

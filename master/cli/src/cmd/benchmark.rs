@@ -31,6 +31,10 @@ pub struct BenchmarkArgs {
     /// Devices per storey 1..20 (built-in systems), e.g. 2,3,0,...
     #[arg(long)]
     pub layout: Option<String>,
+    /// Floors of the controller's accelerometers (built-in systems), comma separated, e.g.
+    /// 4,8,12,16,20 (default: 2,4,…,20, the benchmark's).
+    #[arg(long)]
+    pub sensors: Option<String>,
     /// Uncontrolled normalisers with records (default: COSIM_NORMALISERS, else
     /// results/uncontrolled/normalisers.csv of the working directory or of the
     /// repository the executable was built in, else the uncontrolled system is
@@ -54,7 +58,7 @@ pub struct BenchmarkArgs {
     pub control_step: f64,
     /// LQG design file (from `cosim design`) for the controlled built-in systems, instead of
     /// the controller's default design; it must be made for the systems' layout, their
-    /// accelerometers (floors 2,4,…,20) and the control step. Its weights (profiles and
+    /// accelerometers (--sensors) and the control step. Its weights (profiles and
     /// ground accelerometer included) are the controller's.
     #[arg(long)]
     pub design: Option<PathBuf>,
@@ -79,6 +83,7 @@ pub fn run(a: BenchmarkArgs) -> Result<(), String> {
         jobs: a.jobs,
         fmus: a.fmus,
         layout: a.layout,
+        sensors: a.sensors,
         normalisers: a.normalisers,
         algorithm: a
             .algorithm
