@@ -62,6 +62,16 @@ pub const STUDY: [&str; 7] = [
     "passive-off",
 ];
 
+/// Where the devices and the controller's accelerometers of `cosim demo semi-active` are
+/// (None: the benchmark's layout and floors 2, 4, …, 20).
+#[derive(Debug, Clone, Default)]
+pub struct Placement {
+    /// `--layout`: devices per storey 1…20.
+    pub layout: Option<String>,
+    /// `--sensors`: accelerometer floors.
+    pub sensors: Option<String>,
+}
+
 /// `cosim demo semi-active`: the study on the synthetic motion (or `records`), the worst-case
 /// table printed; returns the files written.
 pub fn semi_active_demo(
@@ -70,6 +80,7 @@ pub fn semi_active_demo(
     fmus: Option<PathBuf>,
     jobs: usize,
     steps: systems::Steps,
+    placement: Placement,
 ) -> Result<Vec<PathBuf>, String> {
     let a = BenchmarkArgs {
         systems: STUDY.iter().map(|s| s.to_string()).collect(),
@@ -78,8 +89,8 @@ pub fn semi_active_demo(
         cases: "all".into(),
         jobs,
         fmus,
-        layout: None,
-        sensors: None,
+        layout: placement.layout,
+        sensors: placement.sensors,
         normalisers: None,
         algorithm: systems::DEFAULT_EXCHANGE,
         step: steps.coupling,

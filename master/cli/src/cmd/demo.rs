@@ -31,6 +31,14 @@ pub struct DemoArgs {
     /// multiple of the coupling step.
     #[arg(long = "control-step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_CONTROL_STEP)]
     pub control_step: f64,
+    /// semi-active: devices per storey 1..20 (default: the benchmark's 25), e.g. a layout
+    /// of a `cosim place` front.
+    #[arg(long)]
+    pub layout: Option<String>,
+    /// semi-active: floors of the controller's accelerometers, comma separated (default:
+    /// 2,4,…,20), e.g. 4,8,12,16,20 (the placement campaigns').
+    #[arg(long)]
+    pub sensors: Option<String>,
 }
 
 /// Run the demo named `a.name`.
@@ -52,8 +60,13 @@ pub fn run(a: DemoArgs) -> Result<(), String> {
             });
             let steps =
                 cosim_studies::benchmark::systems::Steps::new(a.coupling_step, a.control_step)?;
-            let files =
-                cosim_studies::benchmark::semi_active_demo(a.records, &out, dir, a.jobs, steps)?;
+            let placement = cosim_studies::benchmark::Placement {
+                layout: a.layout,
+                sensors: a.sensors,
+            };
+            let files = cosim_studies::benchmark::semi_active_demo(
+                a.records, &out, dir, a.jobs, steps, placement,
+            )?;
             for f in files {
                 super::say(format_args!("wrote {}", f.display()))?;
             }
