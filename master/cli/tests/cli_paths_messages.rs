@@ -430,3 +430,57 @@ fn bad_weight_study_options_fail_before_any_run() {
         assert!(!out.exists(), "{args:?} left {}", out.display());
     }
 }
+
+#[test]
+fn the_semi_active_demo_takes_a_layout_and_accelerometers() {
+    // `cosim demo semi-active --layout … --sensors …` on the synthetic motion: the seven
+    // systems run with the 7 given devices (J15) and the active controller reads the five
+    // accelerometers (J16; COC: five plus a force sensor in each of the six storeys with
+    // devices), and the table's header names both options.
+    let tmp = TempDir::new("cli-demo-placed").unwrap();
+    let fmus = tmp.path().join("fmus");
+    pack(
+        &fmus,
+        &["ground_motion", "building", "mr_damper", "controller"],
+    );
+    let out = tmp.path().join("out");
+    let layout = "0,0,1,2,0,0,1,0,0,0,1,1,0,0,0,1,0,0,0,0";
+    let o = cosim(
+        tmp.path(),
+        &[
+            "demo",
+            "semi-active",
+            "--records",
+            "synthetic",
+            "--layout",
+            layout,
+            "--sensors",
+            "4,8,12,16,20",
+            "--fmus",
+            &fmus.display().to_string(),
+            "--out",
+            &out.display().to_string(),
+        ],
+        &[],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = std::fs::read_to_string(out.join("table.csv")).unwrap();
+    let max = |j: &str, system: &str| -> f64 {
+        let row = table
+            .lines()
+            .find(|l| l.starts_with(&format!("{j},{system},")))
+            .unwrap_or_else(|| panic!("no row {j} {system}"));
+        row.rsplit(',').next().unwrap().parse().unwrap()
+    };
+    for system in ["active", "coc", "mcoc", "passive-on"] {
+        assert_eq!(max("J15", system), 7.0, "{system}");
+    }
+    assert_eq!(max("J16", "active"), 5.0);
+    assert_eq!(max("J16", "coc"), 11.0);
+    let md = std::fs::read_to_string(out.join("table.md")).unwrap();
+    assert!(
+        md.contains(&format!("--layout {layout} --sensors 4,8,12,16,20")),
+        "{}",
+        md.lines().nth(2).unwrap_or("")
+    );
+}
