@@ -126,3 +126,84 @@ fn cosim_run_of_the_examples_equals_the_builtin_systems() {
         }
     }
 }
+
+#[test]
+fn an_exported_placed_system_equals_the_builtin_one() {
+    // `cosim export mcoc --layout … --sensors …` writes a self-contained .ssp whose J1–J17
+    // through `cosim benchmark FILE` are, bit for bit, those of the built-in system with the
+    // same --layout and --sensors (the 7 placed devices, five accelerometers); a system file
+    // with --layout, or --ssd-only with --sensors, is refused.
+    let records = root().join("../shared/data/ground-motions");
+    assert!(records.is_dir(), "{} is missing", records.display());
+    let tmp = TempDir::new("bench-ssp-placed").unwrap();
+    let layout = "0,0,1,2,0,0,1,0,0,0,1,1,0,0,0,1,0,0,0,0";
+    let placed = ["--layout", layout, "--sensors", "4,8,12,16,20"];
+    let cosim = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+            .current_dir(tmp.path())
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            o.status.success(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let dist = dist().display().to_string();
+    let ssp = tmp.path().join("mcoc.ssp").display().to_string();
+    let (ok, e) = cosim(
+        &[
+            &["export", "mcoc", "--fmus", &dist, "--out", &ssp],
+            &placed[..],
+        ]
+        .concat(),
+    );
+    assert!(ok, "{e}");
+    let r = records.display().to_string();
+    let common = ["--records", &r, "--cases", "elcentro-1.0", "--fmus", &dist];
+    let (ok, e) = cosim(&[&["benchmark", &ssp, "--out", "from-ssp"], &common[..]].concat());
+    assert!(ok, "{e}");
+    let (ok, e) = cosim(
+        &[
+            &["benchmark", "mcoc", "--out", "builtin"],
+            &common[..],
+            &placed[..],
+        ]
+        .concat(),
+    );
+    assert!(ok, "{e}");
+    let values = |dir: &str| -> Vec<String> {
+        std::fs::read_to_string(tmp.path().join(dir).join("table.csv"))
+            .unwrap()
+            .lines()
+            .map(|l| {
+                let mut c: Vec<&str> = l.split(',').collect();
+                c.remove(1); // the system's name
+                c.join(",")
+            })
+            .collect()
+    };
+    let (a, b) = (values("from-ssp"), values("builtin"));
+    assert_eq!(a, b);
+    let row = |j: &str| {
+        a.iter()
+            .find(|l| l.starts_with(&format!("{j},")))
+            .unwrap()
+            .clone()
+    };
+    assert!(row("J15").ends_with(",7.0"), "{}", row("J15"));
+    assert!(row("J16").ends_with(",11.0"), "{}", row("J16"));
+
+    let (ok, e) = cosim(&[&["export", &ssp, "--out", "again.ssp"], &placed[..2]].concat());
+    assert!(!ok && e.contains("built-in systems"), "{e}");
+    let (ok, e) = cosim(&[
+        "export",
+        "mcoc",
+        "--ssd-only",
+        "--sensors",
+        "4,8",
+        "--out",
+        "d",
+    ]);
+    assert!(!ok && e.contains("--ssd-only"), "{e}");
+}

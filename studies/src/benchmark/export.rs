@@ -40,6 +40,19 @@ pub fn builtin_spec_steps(
     fmu_dir: &Path,
     steps: systems::Steps,
 ) -> Result<SystemSpec, String> {
+    builtin_spec_placed(name, fmu_dir, steps, &systems::DEFAULT_LAYOUT, None)
+}
+
+/// [`builtin_spec_steps`] with the devices of `layout` and, if given, the controller's
+/// accelerometers on the floors of `sensors` ([`systems::set_accelerometers`]): `cosim export
+/// NAME --layout … --sensors …`.
+pub fn builtin_spec_placed(
+    name: &str,
+    fmu_dir: &Path,
+    steps: systems::Steps,
+    layout: &systems::Layout,
+    sensors: Option<&[bool; 20]>,
+) -> Result<SystemSpec, String> {
     let steps = systems::Steps::new(steps.coupling, steps.control)?;
     let b = Builtin::parse(name).ok_or_else(|| {
         format!(
@@ -47,7 +60,10 @@ pub fn builtin_spec_steps(
             monitored::known_names()
         )
     })?;
-    let mut spec = b.build(&systems::DEFAULT_LAYOUT, fmu_dir, steps);
+    let mut spec = b.build(layout, fmu_dir, steps);
+    if let Some(m) = sensors {
+        systems::set_accelerometers(&mut spec, m)?;
+    }
     if let Some(b) = spec.find_mut("bldg") {
         for i in 1..=20 {
             for q in ["a", "d"] {

@@ -27,6 +27,14 @@ pub struct ExportArgs {
     /// multiple of the coupling step (not with --ssd-only).
     #[arg(long = "control-step", default_value_t = cosim_studies::benchmark::systems::DEFAULT_CONTROL_STEP)]
     pub control_step: f64,
+    /// Built-in systems: devices per storey 1..20 (default: the benchmark's 25; not with
+    /// --ssd-only).
+    #[arg(long)]
+    pub layout: Option<String>,
+    /// Built-in systems: floors of the controller's accelerometers, comma separated
+    /// (default: 2,4,…,20; not with --ssd-only).
+    #[arg(long)]
+    pub sensors: Option<String>,
 }
 
 /// Export the system (a file, or a built-in benchmark system name).
@@ -37,6 +45,13 @@ pub fn run(a: ExportArgs) -> Result<(), String> {
             return Err(
                 "--ssd-only writes the default coupling and control steps (0.005 s); \
                  --coupling-step / --control-step need the self-contained export (without --ssd-only)"
+                    .into(),
+            );
+        }
+        if a.layout.is_some() || a.sensors.is_some() {
+            return Err(
+                "--ssd-only writes the benchmark's layout and accelerometers; --layout / \
+                 --sensors need the self-contained export (without --ssd-only)"
                     .into(),
             );
         }
@@ -54,7 +69,31 @@ pub fn run(a: ExportArgs) -> Result<(), String> {
             eprintln!("FMUs: {dist}");
             let steps =
                 cosim_studies::benchmark::systems::Steps::new(a.coupling_step, a.control_step)?;
-            cosim_studies::benchmark::export::builtin_spec_steps(&v.name(), &dist.path, steps)?
+            let layout = match &a.layout {
+                Some(l) => cosim_studies::benchmark::systems::parse_layout(l)
+                    .map_err(|e| format!("--layout: {e}"))?,
+                None => cosim_studies::benchmark::systems::DEFAULT_LAYOUT,
+            };
+            let sensors = a
+                .sensors
+                .as_deref()
+                .map(|f| {
+                    controller::design_cmd::parse_sensors(f).map_err(|e| format!("--sensors: {e}"))
+                })
+                .transpose()?;
+            cosim_studies::benchmark::export::builtin_spec_placed(
+                &v.name(),
+                &dist.path,
+                steps,
+                &layout,
+                sensors.as_ref(),
+            )?
+        }
+        None if a.layout.is_some() || a.sensors.is_some() => {
+            return Err(format!(
+                "--layout / --sensors apply to the built-in systems; {} is a system file",
+                a.system.display()
+            ))
         }
         None => cosim_master::ssp::read(&a.system)?.spec,
     };
