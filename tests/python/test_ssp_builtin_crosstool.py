@@ -94,3 +94,39 @@ def test_parameters_reach_fmpy(tmp_path, dist_dir, cosim):
         res, _ = ssp_tools.fmpy_ssp(ssp, 1.0, H)
         peaks[name] = float(np.max(np.abs(res["damper_01.force"])))
     assert peaks["passive-on"] > 2.0 * peaks["passive-off"], peaks
+
+
+def test_a_placed_system_runs_alike_in_fmpy_and_libcosim(tmp_path, work_dir, dist_dir, cosim, record_metric):
+    """`cosim export mcoc --layout … --sensors …` (7 devices of a placement front, the controller
+    reading the accelerometers of floors 4, 8, 12, 16, 20): fmpy and libcosim equal `cosim run`
+    of the same file, as for the default systems above; and the sensor choice reaches them (the
+    controller's voltages differ from those of the default export's ten accelerometers)."""
+    layout = "0,0,1,2,0,0,1,0,0,0,1,1,0,0,0,1,0,0,0,0"
+    placed = tmp_path / "mcoc-placed.ssp"
+    helpers.run_cosim(["export", "mcoc", "--layout", layout, "--sensors", "4,8,12,16,20",
+                       "--fmus", str(dist_dir), "--out", str(placed)])
+    with zipfile.ZipFile(placed) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    dampers = sorted(c.get("name") for c in root.iter(f"{SSD}Component") if c.get("name").startswith("damper_"))
+    assert dampers == ["damper_03", "damper_04", "damper_07", "damper_11", "damper_12", "damper_16"], dampers
+    cols = outputs(placed)
+    ours, _, _ = ssp_tools.cosim_ssp(placed, work_dir / "ours-zero.csv", cols, "zero",
+                                     ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
+    theirs, _ = ssp_tools.fmpy_ssp(placed, STOP, H)
+    worst = max(helpers.rel_peak_diff(ours[c][1:], theirs[c][:N]) for c in cols)
+    record_metric("mcoc, placed 7 devices: fmpy vs cosim --initial zero", worst)
+    assert worst <= FMPY_TOL, f"fmpy differs by {worst:.3e} of the peak"
+    lc_cols = [c for c in cols if not c.startswith("gm.")]
+    ours, _, _ = ssp_tools.cosim_ssp(placed, work_dir / "ours-prop.csv", lc_cols, "propagate",
+                                     ["--stop-time", repr(STOP), "--algorithm", "jacobi"])
+    lc = ssp_tools.libcosim_ssp_all(placed, STOP, H, lc_cols)
+    worst = max(helpers.rel_peak_diff(ours[c][1:], lc[c]) for c in lc_cols)
+    record_metric("mcoc, placed 7 devices: libcosim vs cosim", worst)
+    assert worst <= LIBCOSIM_TOL, f"libcosim differs by {worst:.3e} of the peak"
+    # the same layout with the benchmark's accelerometers: other commands
+    even = tmp_path / "mcoc-even.ssp"
+    helpers.run_cosim(["export", "mcoc", "--layout", layout, "--fmus", str(dist_dir), "--out", str(even)])
+    volts = [c for c in cols if c.startswith("ctrl.voltage[")]
+    assert len(volts) == 6, volts
+    other, _ = ssp_tools.fmpy_ssp(even, STOP, H)
+    assert any(np.max(np.abs(other[c][:N] - theirs[c][:N])) > 0 for c in volts), volts
