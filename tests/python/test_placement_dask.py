@@ -345,6 +345,17 @@ def test_the_normalisers_are_a_campaign_setting(cosim, dist_dir, records, refere
     other.write_text("\n".join(src) + "\n")
     err = refused_resume(cosim, reference, ["--normalisers", str(other)], records, dist_dir)
     assert "normalisers = fnv64:" in err, err
+    # an eval shard (what a Dask worker runs, given the driver's fingerprint) refuses to
+    # evaluate with other normalisers than the campaign's, and runs with its own
+    key = lines[0].split()[-1]
+    _, _, memo = parse_state(reference)
+    layout = next(iter(memo))
+    shard = place(cosim, ["eval", "--layouts", layout, "--expect-normalisers", key, *common(records, dist_dir)])
+    assert shard.stdout.splitlines() == [f"{layout} {memo[layout]}"]
+    p = subprocess.run([str(cosim), "place", "eval", "--layouts", layout, "--expect-normalisers", key,
+                        "--normalisers", str(other), *common(records, dist_dir)],
+                       cwd=helpers.REPO_ROOT, capture_output=True, text=True, timeout=300)
+    assert p.returncode != 0 and "--expect-normalisers" in p.stderr and not p.stdout, p.stderr
     # an older state without the setting: resumed (one more generation), and from then on
     # the state records it
     old = tmp_path / "old"

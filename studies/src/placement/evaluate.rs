@@ -310,6 +310,9 @@ impl Evaluator {
             a.push("--normalisers".into());
             a.push(f.display().to_string());
         }
+        // a worker that finds other normalisers (none given: its own search) refuses to run
+        a.push("--expect-normalisers".into());
+        a.push(self.normalisers_key());
         a
     }
 

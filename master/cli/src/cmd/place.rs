@@ -213,6 +213,10 @@ pub struct EvalArgs {
     /// Threads.
     #[arg(long, default_value_t = 1)]
     pub jobs: usize,
+    /// Refuse to run unless the normalisers found have this fingerprint (`fnv64:…`, the
+    /// campaign's `normalisers` setting; the Dask driver passes it to its workers).
+    #[arg(long, value_name = "KEY")]
+    pub expect_normalisers: Option<String>,
 }
 
 #[derive(Args)]
@@ -424,6 +428,15 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
         PlaceCommand::Assess(a) => assess(a),
         PlaceCommand::Eval(a) => {
             let ev = evaluator(&a.src, Kind::Active)?;
+            if let Some(k) = &a.expect_normalisers {
+                if *k != ev.normalisers_key() {
+                    return Err(format!(
+                        "--expect-normalisers {k}: the normalisers found here are {} (pass \
+                         the campaign's file with --normalisers)",
+                        ev.normalisers_key()
+                    ));
+                }
+            }
             let layouts = parse_layouts(&a.layouts)?;
             let out = cosim_studies::placement::backend::evaluate_threads(
                 &ev,
