@@ -131,7 +131,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
         newmark: (a.newmark_gamma != 0.5)
             .then(|| (a.newmark_gamma, (a.newmark_gamma + 0.5).powi(2) / 4.0)),
     };
-    let cmd = std::env::args().skip(1).collect::<Vec<_>>().join(" ");
+    let cmd = super::made_by_command();
     let note = format!(
         "Made by `cosim {cmd}` (cases {}; J normalised by the uncontrolled normalisers file).",
         a.cases

@@ -215,7 +215,7 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
         laws,
     };
     let outcome = lw::run(&grid, &inputs, |line| eprintln!("{line}"))?;
-    let cmd = std::env::args().skip(1).collect::<Vec<_>>().join(" ");
+    let cmd = super::made_by_command();
     let note = format!(
         "Made by `cosim {cmd}` (monolithic reference, h = {} s, T = {} s; J normalised by the \
          uncontrolled normalisers file for the records, by the uncontrolled reference for the \

@@ -69,6 +69,49 @@ pub fn say(line: impl std::fmt::Display) -> Result<(), String> {
     }
 }
 
+/// This run's command line for a "Made by" line of a results file, with the machine's paths
+/// left out: the values of the path options become placeholders (`--records DIR` unless
+/// `synthetic`, `--normalisers FILE`, `--fmus DIR`, `--out OUT` when absolute), so a committed
+/// table names the command, not the folder it ran in.
+pub fn made_by_command() -> String {
+    command_line_without_paths(std::env::args().skip(1))
+}
+
+fn command_line_without_paths(args: impl Iterator<Item = String>) -> String {
+    let placeholder = |opt: &str, value: &str| -> Option<&'static str> {
+        match opt {
+            "--records" if value != "synthetic" => Some("DIR"),
+            "--normalisers" => Some("FILE"),
+            "--fmus" => Some("DIR"),
+            "--out" if std::path::Path::new(value).is_absolute() => Some("OUT"),
+            _ => None,
+        }
+    };
+    let mut out: Vec<String> = Vec::new();
+    let mut pending: Option<String> = None;
+    for a in args {
+        if let Some(opt) = pending.take() {
+            out.push(placeholder(&opt, &a).map_or(a, str::to_string));
+            continue;
+        }
+        if let Some((opt, value)) = a.split_once('=').filter(|(o, _)| o.starts_with("--")) {
+            out.push(match placeholder(opt, value) {
+                Some(p) => format!("{opt}={p}"),
+                None => a.clone(),
+            });
+            continue;
+        }
+        if matches!(
+            a.as_str(),
+            "--records" | "--normalisers" | "--fmus" | "--out"
+        ) {
+            pending = Some(a.clone());
+        }
+        out.push(a);
+    }
+    out.join(" ")
+}
+
 /// `--fmu FILE`, else `NAME` in the FMU folder ([`cosim_master::io::locate::fmus`]).
 fn fmu_or_default(fmu: Option<PathBuf>, name: &str) -> Result<PathBuf, String> {
     use cosim_master::io::locate;
@@ -80,5 +123,33 @@ fn fmu_or_default(fmu: Option<PathBuf>, name: &str) -> Result<PathBuf, String> {
             eprintln!("fmu: {}", dir.path.join(name).display());
             Ok(dir.path.join(name))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn made_by_lines_hold_no_machine_path() {
+        let args = [
+            "lqg-weights",
+            "--records",
+            "/home/me/records",
+            "--normalisers=/x/n.csv",
+            "--fmus",
+            "dist",
+            "--out",
+            "/tmp/o",
+            "--q",
+            "3e9",
+        ];
+        assert_eq!(
+            super::command_line_without_paths(args.iter().map(|s| s.to_string())),
+            "lqg-weights --records DIR --normalisers=FILE --fmus DIR --out OUT --q 3e9"
+        );
+        let rel = ["accuracy", "--records", "synthetic", "--out", "results/x"];
+        assert_eq!(
+            super::command_line_without_paths(rel.iter().map(|s| s.to_string())),
+            "accuracy --records synthetic --out results/x"
+        );
     }
 }
