@@ -59,7 +59,7 @@ fn assessed_criteria_match_the_campaign_and_the_monolithic_reference() {
     let layouts = assess::read_front(&file).unwrap();
     assert_eq!(layouts.iter().map(key).collect::<Vec<_>>(), [placed, three]);
 
-    let rows = assess::assess(&ev, &layouts, 2, &|_, _| {});
+    let rows = assess::assess(&ev, &layouts, 2, 1, &|_, _| {});
     let chosen = assess::parse_criteria("J1,J2,J4,J5").unwrap();
     for r in &rows {
         let j = r.worst.as_ref().unwrap();
@@ -131,4 +131,41 @@ fn assessed_criteria_match_the_campaign_and_the_monolithic_reference() {
     let md = std::fs::read_to_string(out.join("assess.md")).unwrap();
     assert!(md.contains("met by **1 of 2** layouts"), "{md}");
     assert_eq!(parse_layout(placed).unwrap(), layouts[0]);
+
+    // three noise seeds: every criterion of the worst case is, per case, the median (the
+    // middle one) of the three seeded runs; seed 1 is the FMU's default seed
+    let three = assess::assess(&ev, &layouts[..1], 2, 3, &|_, _| {});
+    let j3 = three[0].worst.as_ref().unwrap();
+    let per_seed: Vec<Vec<[f64; 17]>> = (1..=3)
+        .map(|s| {
+            let e = ev.with_seed(s);
+            e.criteria(&layouts[0])
+                .unwrap()
+                .iter()
+                .zip(&e.normalisers)
+                .map(|(r, n)| r.criteria(n))
+                .collect()
+        })
+        .collect();
+    assert_eq!(
+        per_seed[0],
+        ev.criteria(&layouts[0])
+            .unwrap()
+            .iter()
+            .zip(&ev.normalisers)
+            .map(|(r, n)| r.criteria(n))
+            .collect::<Vec<_>>(),
+        "seed 1 is the default"
+    );
+    assert_ne!(per_seed[0], per_seed[1], "another seed, another noise");
+    for k in [0usize, 1, 3, 4] {
+        let worst_of_medians = (0..ev.cases.len())
+            .map(|c| {
+                let mut v: Vec<f64> = per_seed.iter().map(|s| s[c][k]).collect();
+                v.sort_by(f64::total_cmp);
+                v[1]
+            })
+            .fold(0.0, f64::max);
+        assert_eq!(j3[k], worst_of_medians, "J{}", k + 1);
+    }
 }

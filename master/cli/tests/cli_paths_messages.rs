@@ -422,6 +422,19 @@ fn bad_weight_study_options_fail_before_any_run() {
             vec!["place", "assess", "--front", &missing, "--out", &o_str],
             "front.csv",
         ),
+        (
+            vec![
+                "place",
+                "assess",
+                "--layouts",
+                &one,
+                "--seeds",
+                "0",
+                "--out",
+                &o_str,
+            ],
+            "--seeds",
+        ),
     ] {
         let o = cosim(tmp.path(), &args, &[]);
         assert!(!o.status.success(), "{args:?} must fail");

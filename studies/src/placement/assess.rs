@@ -9,6 +9,9 @@
 //! without control). The campaign optimised J1–J3 only; this tells which of its layouts also
 //! keep the other responses down.
 //!
+//! With `--seeds N` each case's responses are the medians over the controller's noise seeds
+//! 1…N (the switching laws' peak accelerations are random variables of the noise).
+//!
 //! Files (`--out`): `assess.csv` (one row per layout: the worst-case J1–J17, the devices of
 //! storeys 1…20 and whether the chosen criteria are all below 1) and `assess.md` (how it was
 //! made and the layouts that meet the condition, best first by the largest of the chosen
@@ -122,16 +125,31 @@ impl Assessed {
 }
 
 /// J1–J17 of every layout, layouts one after the other, each one's cases on `jobs` threads;
-/// `progress(done, total)` after each layout.
+/// `progress(done, total)` after each layout. With `seeds` > 1 every case runs with the
+/// controller's noise seeds 1…`seeds` and each response is the median over them
+/// ([`crate::benchmark::seeds::medians`], as `cosim benchmark --seeds`); with 1 it is the
+/// campaign's own run (the FMU's default seed), bit for bit.
 pub fn assess(
     ev: &Evaluator,
     layouts: &[Layout],
     jobs: usize,
+    seeds: u32,
     progress: &dyn Fn(usize, usize),
 ) -> Vec<Assessed> {
     let mut out = Vec::with_capacity(layouts.len());
     for (k, l) in layouts.iter().enumerate() {
-        let worst = criteria_parallel(ev, l, jobs).map(|r| worst(&r, &ev.normalisers));
+        let results = if seeds <= 1 {
+            criteria_parallel(ev, l, jobs)
+        } else {
+            (1..=seeds)
+                .map(|s| {
+                    let seed = i32::try_from(s).map_err(|_| format!("seed {s} beyond i32"))?;
+                    criteria_parallel(&ev.with_seed(seed), l, jobs)
+                })
+                .collect::<Result<Vec<_>, _>>()
+                .and_then(|runs| crate::benchmark::seeds::medians(&runs))
+        };
+        let worst = results.map(|r| worst(&r, &ev.normalisers));
         out.push(Assessed { layout: *l, worst });
         progress(k + 1, layouts.len());
     }

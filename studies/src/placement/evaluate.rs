@@ -170,6 +170,9 @@ pub struct Evaluator {
     pub algorithm: Algorithm,
     /// The LQG design of a layout (shared by clones).
     pub designer: Arc<Designer>,
+    /// The controller's sensor-noise seed (None: the FMU's default, seed 1; the campaigns
+    /// never set it).
+    pub seed: Option<i32>,
 }
 
 impl Evaluator {
@@ -223,6 +226,7 @@ impl Evaluator {
                 WEIGHTS,
                 src.step,
             )),
+            seed: None,
         };
         let opts = e.options();
         let uncontrolled = match &e.normaliser_file {
@@ -245,6 +249,14 @@ impl Evaluator {
     pub fn with_kind(&self, kind: Kind) -> Evaluator {
         Evaluator {
             kind,
+            ..self.clone()
+        }
+    }
+
+    /// The same inputs with the controller's noise seed `seed`.
+    pub fn with_seed(&self, seed: i32) -> Evaluator {
+        Evaluator {
+            seed: Some(seed),
             ..self.clone()
         }
     }
@@ -348,6 +360,9 @@ impl Evaluator {
             "design",
             Value::String(design.path().display().to_string()),
         );
+        if let Some(seed) = self.seed {
+            spec.param(systems::CONTROLLER, "seed", Value::Integer(seed));
+        }
         spec
     }
 

@@ -239,6 +239,10 @@ pub struct AssessArgs {
     /// Threads (the cases of one layout).
     #[arg(long, default_value_t = 2)]
     pub jobs: usize,
+    /// Sensor-noise realisations: each case's responses the median over the controller's
+    /// seeds 1…N (1: the campaign's own run).
+    #[arg(long, default_value_t = 1, value_name = "N")]
+    pub seeds: u32,
 }
 
 /// The evaluator of the sources; `default_kind` when no `--kind` is given.
@@ -456,6 +460,9 @@ pub fn run(a: PlaceArgs) -> Result<(), String> {
 fn assess(a: AssessArgs) -> Result<(), String> {
     use cosim_studies::placement::assess as pa;
     let chosen = pa::parse_criteria(&a.below)?;
+    if a.seeds == 0 {
+        return Err("--seeds: at least one seed".into());
+    }
     let (layouts, default_kind, what) = match (&a.front, &a.layouts) {
         (Some(f), _) => {
             let kind = if f.is_dir() && f.join("state.txt").is_file() {
@@ -486,10 +493,16 @@ fn assess(a: AssessArgs) -> Result<(), String> {
         cases.len(),
         a.below
     );
-    let rows = pa::assess(&ev, &layouts, a.jobs, &|k, n| {
+    let rows = pa::assess(&ev, &layouts, a.jobs, a.seeds, &|k, n| {
         eprintln!("place assess: layout {k}/{n}")
     });
-    let what = format!("{what}, {} system ({motion})", ev.kind.name());
+    let mut what = format!("{what}, {} system ({motion})", ev.kind.name());
+    if a.seeds > 1 {
+        what += &format!(
+            "; each case's responses the medians over the noise seeds 1…{}",
+            a.seeds
+        );
+    }
     let met = rows.iter().filter(|r| r.meets(&chosen)).count();
     for f in pa::write(&a.out, &rows, &chosen, &what, &cases.join(", "))? {
         println!("wrote {}", f.display());
