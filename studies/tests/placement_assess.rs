@@ -128,6 +128,8 @@ fn assessed_criteria_match_the_campaign_and_the_monolithic_reference() {
         lines[1]
     );
     assert!(lines[2].ends_with(&format!("{three},no,")), "{}", lines[2]);
+    let png = std::fs::metadata(out.join("assess.png")).unwrap();
+    assert!(png.len() > 1000, "assess.png of {} bytes", png.len());
     let md = std::fs::read_to_string(out.join("assess.md")).unwrap();
     assert!(md.contains("met by **1 of 2** layouts"), "{md}");
     assert_eq!(parse_layout(placed).unwrap(), layouts[0]);

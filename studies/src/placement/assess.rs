@@ -13,9 +13,10 @@
 //! 1…N (the switching laws' peak accelerations are random variables of the noise).
 //!
 //! Files (`--out`): `assess.csv` (one row per layout: the worst-case J1–J17, the devices of
-//! storeys 1…20 and whether the chosen criteria are all below 1) and `assess.md` (how it was
+//! storeys 1…20 and whether the chosen criteria are all below 1), `assess.md` (how it was
 //! made and the layouts that meet the condition, best first by the largest of the chosen
-//! criteria).
+//! criteria) and `assess.png` (J2 against J1 and J5 against J4, one point per layout, those
+//! that meet the condition in green).
 
 use super::chromosome::{key, parse_layout, Layout};
 use super::evaluate::{worst, Evaluator};
@@ -224,7 +225,8 @@ pub fn markdown(rows: &[Assessed], chosen: &[usize], what: &str, cases: &str) ->
     s
 }
 
-/// Write `assess.csv` and `assess.md` into `out`.
+/// Write `assess.csv`, `assess.md` and `assess.png` ([`super::plots::assess_png`]) into
+/// `out`.
 pub fn write(
     out: &Path,
     rows: &[Assessed],
@@ -242,6 +244,18 @@ pub fn write(
         std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
         files.push(p);
     }
+    let points: Vec<([f64; 17], bool)> = rows
+        .iter()
+        .filter_map(|r| r.worst.as_ref().ok().map(|j| (*j, r.meets(chosen))))
+        .collect();
+    let png = out.join("assess.png");
+    let title = format!(
+        "{} layouts, worst case over the cases: green = {} below 1",
+        rows.len(),
+        names(chosen).join(", ")
+    );
+    super::plots::assess_png(&png, &title, &points)?;
+    files.push(png);
     Ok(files)
 }
 

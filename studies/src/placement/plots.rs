@@ -191,3 +191,64 @@ pub fn layouts_png(
     }
     root.present().map_err(|x| e(&x))
 }
+
+/// `assess.png` of `cosim place assess`: peak drift J1 against peak acceleration J2 (left)
+/// and RMS drift J4 against RMS acceleration J5 (right), worst case over the cases, one
+/// point per layout; green where the layout meets its condition (`meets`), red where not;
+/// the lines J = 1 (the uncontrolled responses) drawn on both axes.
+pub fn assess_png(path: &Path, title: &str, points: &[([f64; 17], bool)]) -> Result<(), String> {
+    let text = register_font();
+    let e = |x: &dyn std::fmt::Display| format!("plotting {}: {x}", path.display());
+    let root = BitMapBackend::new(path, (1300, 620)).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let root = if text {
+        root.titled(title, ("sans-serif", 22)).map_err(|x| e(&x))?
+    } else {
+        root
+    };
+    let panels = root.split_evenly((1, 2));
+    let axes = [
+        (
+            0usize,
+            1usize,
+            "J1 (peak drift ratio)",
+            "J2 (peak floor acceleration)",
+        ),
+        (3, 4, "J4 (RMS drift ratio)", "J5 (RMS floor acceleration)"),
+    ];
+    for (panel, (kx, ky, xd, yd)) in panels.iter().zip(axes) {
+        let with_one = |k: usize| points.iter().map(move |p| p.0[k]).chain([1.0]);
+        let (x0, x1) = span(with_one(kx));
+        let (y0, y1) = span(with_one(ky));
+        let mut b = ChartBuilder::on(panel);
+        b.margin(15);
+        if text {
+            b.x_label_area_size(45).y_label_area_size(60);
+        }
+        let mut chart = b.build_cartesian_2d(x0..x1, y0..y1).map_err(|x| e(&x))?;
+        let mut mesh = chart.configure_mesh();
+        if text {
+            mesh.x_desc(xd)
+                .y_desc(yd)
+                .label_style(("sans-serif", 15))
+                .axis_desc_style(("sans-serif", 17));
+        } else {
+            mesh.x_labels(0).y_labels(0);
+        }
+        mesh.draw().map_err(|x| e(&x))?;
+        let grey = BLACK.mix(0.5).stroke_width(2);
+        chart
+            .draw_series(LineSeries::new([(1.0, y0), (1.0, y1)], grey))
+            .map_err(|x| e(&x))?;
+        chart
+            .draw_series(LineSeries::new([(x0, 1.0), (x1, 1.0)], grey))
+            .map_err(|x| e(&x))?;
+        for (j, meets) in points {
+            let c = if *meets { GREEN.mix(0.9) } else { RED.mix(0.7) };
+            chart
+                .draw_series(std::iter::once(Circle::new((j[kx], j[ky]), 5, c.filled())))
+                .map_err(|x| e(&x))?;
+        }
+    }
+    root.present().map_err(|x| e(&x))
+}
