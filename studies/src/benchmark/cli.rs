@@ -147,9 +147,7 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         None => systems::DEFAULT_LAYOUT,
     };
     let sensors = match &a.sensors {
-        Some(f) => {
-            controller::design_cmd::parse_sensors(f).map_err(|e| format!("--sensors: {e}"))?
-        }
+        Some(f) => systems::parse_sensors(f)?,
         None => controller::DEFAULT_SENSORS,
     };
     let (records, cases) = match &found {

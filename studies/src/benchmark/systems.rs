@@ -305,6 +305,12 @@ pub const CONTROLLER: &str = "ctrl";
 /// The accelerometer floors (the controller's default `sensor[i]` mask, thesis ch. 4).
 pub const SENSOR_FLOORS: [usize; 10] = [2, 4, 6, 8, 10, 12, 14, 16, 18, 20];
 
+/// The `--sensors` option of the built-in systems: accelerometer floors, comma separated, as
+/// a mask (floor i at index i − 1).
+pub fn parse_sensors(floors: &str) -> Result<[bool; 20], String> {
+    controller::design_cmd::parse_sensors(floors).map_err(|e| format!("--sensors: {e}"))
+}
+
 /// Wire the controller of `spec` to the accelerometers of `mask` (floor i at index i − 1):
 /// `bldg.a[j]` → `ctrl.a[j]` for exactly the floors of the mask (other accelerometer
 /// connections removed, missing ones added in floor order) and the controller's `sensor[j]`

@@ -24,6 +24,67 @@ fn span(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+
+/// A white figure of `size` pixels at `path` with `title` on top (when a font is available),
+/// and whether text can be drawn.
+fn titled_figure<'a>(
+    path: &'a Path,
+    size: (u32, u32),
+    title: &str,
+    title_px: u32,
+) -> Result<(Area<'a>, bool), String> {
+    let text = register_font();
+    let e = |x: &dyn std::fmt::Display| format!("plotting {}: {x}", path.display());
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(|x| e(&x))?;
+    let root = if text {
+        root.titled(title, ("sans-serif", title_px))
+            .map_err(|x| e(&x))?
+    } else {
+        root
+    };
+    Ok((root, text))
+}
+
+type Panel<'a> = ChartContext<
+    'a,
+    BitMapBackend<'a>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// One scatter panel on `area` over `x` × `y`, its mesh drawn with the axis descriptions
+/// `desc` (x, y) when text can be drawn (`text`), without labels otherwise.
+fn scatter_panel<'a>(
+    area: &Area<'a>,
+    x: (f64, f64),
+    y: (f64, f64),
+    desc: (&str, &str),
+    text: bool,
+    path: &Path,
+) -> Result<Panel<'a>, String> {
+    let e = |x: &dyn std::fmt::Display| format!("plotting {}: {x}", path.display());
+    let mut b = ChartBuilder::on(area);
+    b.margin(15);
+    if text {
+        b.x_label_area_size(45).y_label_area_size(60);
+    }
+    let mut chart = b
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(|x| e(&x))?;
+    let mut mesh = chart.configure_mesh();
+    if text {
+        mesh.x_desc(desc.0)
+            .y_desc(desc.1)
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17));
+    } else {
+        mesh.x_labels(0).y_labels(0);
+    }
+    mesh.draw().map_err(|x| e(&x))?;
+    Ok(chart)
+}
+
 /// J1 vs J3 (left) and J2 vs J3 (right). With one front, one colour per layout (the same in
 /// both panels); with several, one colour per front. Picks: squares; `reference`: a star.
 pub fn fronts_png(
@@ -33,15 +94,8 @@ pub fn fronts_png(
     picks: &[(String, Layout, [f64; 3])],
     reference: Option<[f64; 3]>,
 ) -> Result<(), String> {
-    let text = register_font();
     let e = |x: &dyn std::fmt::Display| format!("plotting {}: {x}", path.display());
-    let root = BitMapBackend::new(path, (1400, 650)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(&x))?;
-    let root = if text {
-        root.titled(title, ("sans-serif", 24)).map_err(|x| e(&x))?
-    } else {
-        root
-    };
+    let (root, text) = titled_figure(path, (1400, 650), title, 24)?;
     let panels = root.split_evenly((1, 2));
     let ok = |f: &[f64; 3]| f.iter().all(|v| *v < super::evaluate::PENALTY);
     let pts = || {
@@ -53,27 +107,19 @@ pub fn fronts_png(
     };
     let (x0, x1) = span(pts().map(|f| f[2]));
     for (panel, k) in panels.iter().zip([0usize, 1]) {
-        let (y0, y1) = span(pts().map(|f| f[k]));
-        let mut b = ChartBuilder::on(panel);
-        b.margin(15);
-        if text {
-            b.x_label_area_size(45).y_label_area_size(60);
-        }
-        let mut chart = b.build_cartesian_2d(x0..x1, y0..y1).map_err(|x| e(&x))?;
-        let mut mesh = chart.configure_mesh();
-        if text {
-            mesh.x_desc("J3 (peak base shear)")
-                .y_desc(if k == 0 {
-                    "J1 (peak drift ratio)"
-                } else {
-                    "J2 (peak floor acceleration)"
-                })
-                .label_style(("sans-serif", 15))
-                .axis_desc_style(("sans-serif", 17));
+        let y_desc = if k == 0 {
+            "J1 (peak drift ratio)"
         } else {
-            mesh.x_labels(0).y_labels(0);
-        }
-        mesh.draw().map_err(|x| e(&x))?;
+            "J2 (peak floor acceleration)"
+        };
+        let mut chart = scatter_panel(
+            panel,
+            (x0, x1),
+            span(pts().map(|f| f[k])),
+            ("J3 (peak base shear)", y_desc),
+            text,
+            path,
+        )?;
         for (si, s) in fronts.iter().enumerate() {
             for (pi, (_, f)) in s.points.iter().enumerate().filter(|(_, p)| ok(&p.1)) {
                 let c = if fronts.len() == 1 {
@@ -136,16 +182,9 @@ pub fn layouts_png(
     title: &str,
     picks: &[(String, Layout, [f64; 3])],
 ) -> Result<(), String> {
-    let text = register_font();
     let e = |x: &dyn std::fmt::Display| format!("plotting {}: {x}", path.display());
-    let root =
-        BitMapBackend::new(path, (300 * picks.len().max(1) as u32 + 100, 700)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(&x))?;
-    let root = if text {
-        root.titled(title, ("sans-serif", 22)).map_err(|x| e(&x))?
-    } else {
-        root
-    };
+    let size = (300 * picks.len().max(1) as u32 + 100, 700);
+    let (root, text) = titled_figure(path, size, title, 22)?;
     let max = picks
         .iter()
         .flat_map(|p| p.1.iter().copied())
@@ -197,15 +236,8 @@ pub fn layouts_png(
 /// point per layout; green where the layout meets its condition (`meets`), red where not;
 /// the lines J = 1 (the uncontrolled responses) drawn on both axes.
 pub fn assess_png(path: &Path, title: &str, points: &[([f64; 17], bool)]) -> Result<(), String> {
-    let text = register_font();
     let e = |x: &dyn std::fmt::Display| format!("plotting {}: {x}", path.display());
-    let root = BitMapBackend::new(path, (1300, 620)).into_drawing_area();
-    root.fill(&WHITE).map_err(|x| e(&x))?;
-    let root = if text {
-        root.titled(title, ("sans-serif", 22)).map_err(|x| e(&x))?
-    } else {
-        root
-    };
+    let (root, text) = titled_figure(path, (1300, 620), title, 22)?;
     let panels = root.split_evenly((1, 2));
     let axes = [
         (
@@ -220,22 +252,7 @@ pub fn assess_png(path: &Path, title: &str, points: &[([f64; 17], bool)]) -> Res
         let with_one = |k: usize| points.iter().map(move |p| p.0[k]).chain([1.0]);
         let (x0, x1) = span(with_one(kx));
         let (y0, y1) = span(with_one(ky));
-        let mut b = ChartBuilder::on(panel);
-        b.margin(15);
-        if text {
-            b.x_label_area_size(45).y_label_area_size(60);
-        }
-        let mut chart = b.build_cartesian_2d(x0..x1, y0..y1).map_err(|x| e(&x))?;
-        let mut mesh = chart.configure_mesh();
-        if text {
-            mesh.x_desc(xd)
-                .y_desc(yd)
-                .label_style(("sans-serif", 15))
-                .axis_desc_style(("sans-serif", 17));
-        } else {
-            mesh.x_labels(0).y_labels(0);
-        }
-        mesh.draw().map_err(|x| e(&x))?;
+        let mut chart = scatter_panel(panel, (x0, x1), (y0, y1), (xd, yd), text, path)?;
         let grey = BLACK.mix(0.5).stroke_width(2);
         chart
             .draw_series(LineSeries::new([(1.0, y0), (1.0, y1)], grey))

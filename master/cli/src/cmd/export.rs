@@ -77,9 +77,7 @@ pub fn run(a: ExportArgs) -> Result<(), String> {
             let sensors = a
                 .sensors
                 .as_deref()
-                .map(|f| {
-                    controller::design_cmd::parse_sensors(f).map_err(|e| format!("--sensors: {e}"))
-                })
+                .map(cosim_studies::benchmark::systems::parse_sensors)
                 .transpose()?;
             cosim_studies::benchmark::export::builtin_spec_placed(
                 &v.name(),

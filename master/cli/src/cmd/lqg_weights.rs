@@ -198,12 +198,7 @@ pub fn run(a: LqgWeightsArgs) -> Result<(), String> {
         "{} candidate(s) x {} case(s), layout {}, reference h = {} s, T = {} s; normalisers: {}",
         grid.candidates().len(),
         cases.len(),
-        settings
-            .layout
-            .iter()
-            .map(|n| n.to_string())
-            .collect::<Vec<_>>()
-            .join(","),
+        cosim_studies::placement::chromosome::key(&settings.layout),
         a.step,
         a.control_step,
         file.display()

@@ -130,20 +130,22 @@ fn fmu_or_default(fmu: Option<PathBuf>, name: &str) -> Result<PathBuf, String> {
 mod tests {
     #[test]
     fn made_by_lines_hold_no_machine_path() {
+        // absolute paths made at run time (none of this machine in the source)
+        let abs = |name: &str| std::env::temp_dir().join(name).display().to_string();
         let args = [
-            "lqg-weights",
-            "--records",
-            "/home/me/records",
-            "--normalisers=/x/n.csv",
-            "--fmus",
-            "dist",
-            "--out",
-            "/tmp/o",
-            "--q",
-            "3e9",
+            "lqg-weights".to_string(),
+            "--records".into(),
+            abs("records"),
+            format!("--normalisers={}", abs("n.csv")),
+            "--fmus".into(),
+            "dist".into(),
+            "--out".into(),
+            abs("o"),
+            "--q".into(),
+            "3e9".into(),
         ];
         assert_eq!(
-            super::command_line_without_paths(args.iter().map(|s| s.to_string())),
+            super::command_line_without_paths(args.into_iter()),
             "lqg-weights --records DIR --normalisers=FILE --fmus DIR --out OUT --q 3e9"
         );
         let rel = ["accuracy", "--records", "synthetic", "--out", "results/x"];
