@@ -36,6 +36,7 @@ fn args(fmus: &Path, out: PathBuf, seeds: u64) -> BenchmarkArgs {
         control_step: systems::DEFAULT_CONTROL_STEP,
         design: None,
         seeds,
+        yield_scale: 1.0,
     }
 }
 

@@ -48,6 +48,10 @@ pub struct BenchmarkArgs {
     /// `--seeds N`: the systems with a controller run every case with the sensor-noise seeds
     /// 1…N and report the medians ([`super::seeds`]); 1: one run with seed 1.
     pub seeds: u64,
+    /// `--yield-scale S`: the built-in systems' frame with its yield stresses × S
+    /// ([`systems::set_yield_scale`]); every system is then normalised by the uncontrolled
+    /// system of that frame, co-simulated on the same cases. 1: the benchmark frame.
+    pub yield_scale: f64,
 }
 
 /// The semi-active laws of the study, in the order of thesis Table 4-1 (TSKInv is left out
@@ -97,6 +101,7 @@ pub fn semi_active_demo(
         control_step: steps.control,
         design: None,
         seeds: 1,
+        yield_scale: 1.0,
     };
     benchmark(&a)
 }
@@ -170,9 +175,27 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         }
         Records::Synthetic { .. } => (None, select(synthetic_cases(), &a.cases)?),
     };
+    // another frame than the benchmark's needs the uncontrolled responses of that frame
+    let own_frame = a.yield_scale != 1.0;
+    if own_frame {
+        if !(a.yield_scale.is_finite() && a.yield_scale > 0.0) {
+            return Err(format!(
+                "--yield-scale {}: must be a number > 0",
+                a.yield_scale
+            ));
+        }
+        if a.normalisers.is_some() {
+            return Err(format!(
+                "--yield-scale {} normalises by the uncontrolled system of the same frame, \
+                 co-simulated on the same cases; --normalisers FILE holds the benchmark \
+                 frame's responses: leave it out",
+                a.yield_scale
+            ));
+        }
+    }
     let norm_file = match &records {
-        Some(_) => sources::normalisers(a.normalisers.as_deref())?,
-        None => None,
+        Some(_) if !own_frame => sources::normalisers(a.normalisers.as_deref())?,
+        _ => None,
     };
     let files = fmu_files(&a.systems, norm_file.is_none(), &layout);
     let fmus = if files.is_empty() {
@@ -187,6 +210,11 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let fmu_dir = fmus.as_ref().map_or_else(PathBuf::new, |f| f.path.clone());
     eprintln!("records: {found}");
     match (&records, &norm_file) {
+        _ if own_frame => eprintln!(
+            "normalisers: the uncontrolled system with yield stresses x {} co-simulated on \
+             the same cases",
+            a.yield_scale
+        ),
         (Some(_), Some(f)) => eprintln!("normalisers: {f}"),
         (Some(_), None) => eprintln!(
             "normalisers: no file (--normalisers FILE, {}, ./results/uncontrolled/normalisers.csv): \
@@ -229,6 +257,17 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
             systems::set_accelerometers(spec, &sensors)?;
         }
     }
+    if own_frame {
+        for (s, (spec, _)) in &mut loaded {
+            if super::monitored::Builtin::parse(s).is_none() {
+                return Err(format!(
+                    "--yield-scale applies to the built-in systems; {s} is an SSP system (set \
+                     its building's fy_column and fy_beam in the system instead)"
+                ));
+            }
+            systems::set_yield_scale(spec, a.yield_scale)?;
+        }
+    }
     if let Some((path, file)) = &design {
         for (s, (spec, _)) in &mut loaded {
             if super::monitored::Builtin::parse(s).is_none() {
@@ -241,7 +280,10 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         }
     }
     let uncontrolled = if opts.normalisers.is_none() {
-        let (spec, _) = super::load_system("uncontrolled", &fmu_dir, &layout, steps)?;
+        let (mut spec, _) = super::load_system("uncontrolled", &fmu_dir, &layout, steps)?;
+        if own_frame {
+            systems::set_yield_scale(&mut spec, a.yield_scale)?;
+        }
         Some(run_cases(&spec, &opts)?)
     } else {
         None
@@ -284,7 +326,8 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
          ({}{} exchange, coupling step h = {} s, control step T = {} s (built-in systems); records: {}; normalisers: {}; layout {:?}); wall time {wall:.1} s on {} thread(s).\n\n",
         a.systems.join(" "),
         a.layout.as_ref().map(|l| format!(" --layout {l}")).unwrap_or_default()
-            + &a.sensors.as_ref().map(|f| format!(" --sensors {f}")).unwrap_or_default(),
+            + &a.sensors.as_ref().map(|f| format!(" --sensors {f}")).unwrap_or_default()
+            + &if own_frame { format!(" --yield-scale {}", a.yield_scale) } else { String::new() },
         a.design
             .as_ref()
             .and_then(|p| p.file_name())
@@ -321,6 +364,11 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
             Some(f) => f
                 .file_name()
                 .map_or("a file".into(), |n| n.to_string_lossy().into_owned()),
+            None if own_frame => format!(
+                "the uncontrolled system with the frame's yield stresses x {} co-simulated on \
+                 the same cases",
+                a.yield_scale
+            ),
             None => "the uncontrolled system co-simulated on the same cases".to_string(),
         },
         layout,

@@ -269,6 +269,27 @@ pub fn build_steps(variant: Variant, layout: &Layout, fmu_dir: &Path, steps: Ste
     s
 }
 
+/// Scale the yield stresses of the system's building (`bldg`: `fy_column`, `fy_beam`) by
+/// `scale` against the benchmark's (345 and 248 MPa): the hinges' moment capacities
+/// M_y = f_y Z scale with them, the elastic frame (modes, damping, the LQG's design model)
+/// does not. 1.4 is the frame whose uncontrolled responses match the thesis's Table C.1
+/// (docs/benchmark-accuracy.md, "The frame's yield strength").
+pub fn set_yield_scale(spec: &mut SystemSpec, scale: f64) -> Result<(), String> {
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(format!("yield scale {scale}: must be a number > 0"));
+    }
+    if spec.find("bldg").is_none() {
+        return Err(format!(
+            "system {} has no building `bldg` whose yield stresses could be scaled",
+            spec.name
+        ));
+    }
+    let p = building::Params::default();
+    spec.param("bldg", "fy_column", Value::Real(scale * p.fy_column));
+    spec.param("bldg", "fy_beam", Value::Real(scale * p.fy_beam));
+    Ok(())
+}
+
 /// Whether the system's building (`bldg`) applies changed device forces as a jump
 /// (`force_jumps` true, as [`build`] sets it for the active system).
 pub fn building_force_jumps(s: &SystemSpec) -> bool {

@@ -33,5 +33,6 @@ pub mod ensemble;
 mod run;
 pub mod study;
 pub mod switching;
+pub mod yielding;
 
 pub use run::{run_case, run_cases, run_observed, run_with_accelerations, Settings};

@@ -35,6 +35,9 @@ pub struct Settings {
     pub design: control::Design,
     /// Seed of the accelerometers' noise (the controller FMU's `seed`; default 1).
     pub seed: u64,
+    /// The frame's parameters (default: the benchmark's; a frame that never yields is an
+    /// experiment of [`super::yielding`]).
+    pub frame: Params,
 }
 
 impl Settings {
@@ -51,6 +54,7 @@ impl Settings {
             newmark: None,
             design: control::Design::default(),
             seed: controller::Config::default().seed,
+            frame: Params::default(),
         }
     }
 
@@ -103,7 +107,7 @@ pub fn run_observed(
     let m = s.control_multiple()?;
     let gm = motion(case, s.records.as_deref())?;
     let stop = gm.record.end_time();
-    let frame = Frame::benchmark(Params::default());
+    let frame = Frame::benchmark(s.frame.clone());
     let settings = building::Settings {
         dt: s.h,
         ..building::Settings::default()

@@ -19,7 +19,9 @@ pub struct AccuracyArgs {
     /// (the reference at --reference-step: the peak floor acceleration split into its
     /// device-force and frame terms, force jumps per control step, force delivered against
     /// the demand, time series and plots around the peak) or modes (the frame's modes and
-    /// their Rayleigh damping ratios) or ensemble (J1-J6 over --seeds realisations of the
+    /// their Rayleigh damping ratios) or yielding (the reference at --reference-step with the
+    /// frame's yield stresses scaled by every --yield-scales factor, each system normalised by
+    /// the uncontrolled run of the same frame) or ensemble (J1-J6 over --seeds realisations of the
     /// accelerometers' noise: the reference at every --steps h and, with --coupling-step > 0,
     /// the co-simulation at that step with every --algorithms scheme; median, range and the
     /// median's change against the finest reference h).
@@ -30,7 +32,8 @@ pub struct AccuracyArgs {
     /// Folder of the ten benchmark records (default: COSIM_RECORDS).
     #[arg(long)]
     pub records: Option<String>,
-    /// all, or ids such as elcentro-1.0,northridge-1.0.
+    /// all, or ids such as elcentro-1.0,northridge-1.0 (yielding also takes synthetic-0.5,
+    /// synthetic-1.0, synthetic-1.5, the demo's synthetic motion; its all includes them).
     #[arg(long, default_value = "elcentro-1.0,northridge-1.0")]
     pub cases: String,
     /// Steps h [s], comma-separated (convergence: the reference's; coupling: the
@@ -70,6 +73,10 @@ pub struct AccuracyArgs {
     /// acceleration).
     #[arg(long = "newmark-gamma", default_value_t = 0.5)]
     pub newmark_gamma: f64,
+    /// Factors on the frame's yield stresses, comma-separated (yielding; 1: the benchmark
+    /// frame, 1e6: a frame that never yields).
+    #[arg(long = "yield-scales", default_value = "1,1e6")]
+    pub yield_scales: String,
     /// Half width [s] of the time series written around the peak (switching).
     #[arg(long, default_value_t = 0.15)]
     pub window: f64,
@@ -97,20 +104,31 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
             return Err("the accuracy studies need the record folder: --records DIR".into())
         }
     };
-    let cases = bm::select(bm::ten_cases(), &a.cases)?;
-    let file = sources::normalisers(a.normalisers.as_deref())?
-        .ok_or("no normalisers file found: --normalisers FILE")?
-        .path;
-    let table = cosim_studies::evaluation::NormaliserTable::read(&file)?;
-    let normalisers = cases
-        .iter()
-        .map(|c| {
-            table
-                .get(&c.file, c.scale)
-                .copied()
-                .ok_or_else(|| format!("{}: no row for {} x{}", file.display(), c.file, c.scale))
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+    // the yielding study normalises by its own uncontrolled runs, so it also takes the
+    // synthetic cases and needs no normalisers file
+    let yielding = a.study == "yielding";
+    let mut known = bm::ten_cases();
+    if yielding {
+        known.extend(bm::synthetic_cases());
+    }
+    let cases = bm::select(known, &a.cases)?;
+    let (normalisers, file) = if yielding {
+        (Vec::new(), PathBuf::new())
+    } else {
+        let file = sources::normalisers(a.normalisers.as_deref())?
+            .ok_or("no normalisers file found: --normalisers FILE")?
+            .path;
+        let table = cosim_studies::evaluation::NormaliserTable::read(&file)?;
+        let normalisers = cases
+            .iter()
+            .map(|c| {
+                table.get(&c.file, c.scale).copied().ok_or_else(|| {
+                    format!("{}: no row for {} x{}", file.display(), c.file, c.scale)
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        (normalisers, file)
+    };
     let needs_fmus = a.study == "coupling"
         || (matches!(a.study.as_str(), "rate" | "ensemble") && a.coupling_step > 0.0);
     let fmus = if needs_fmus {
@@ -247,6 +265,33 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
                 &note,
             )?
         }
+        "yielding" => {
+            let mut s = cosim_studies::reference::Settings::new(
+                a.reference_step,
+                a.control_step,
+                Some(inputs.records.clone()),
+                &inputs.root,
+            );
+            s.newmark = inputs.newmark;
+            cosim_studies::reference::yielding::yielding(
+                &systems,
+                &inputs.cases,
+                &number_list(&a.yield_scales, "yield-scales")?,
+                &s,
+                inputs.jobs,
+            )?
+            .write(
+                &a.out,
+                "yielding",
+                "What the frame's yielding does to the criteria",
+                &format!(
+                    "Made by `cosim {cmd}` (cases {}; every J normalised by the uncontrolled \
+                     run of the frame with the same yield scale; `worst`: the largest over the \
+                     cases).",
+                    a.cases
+                ),
+            )?
+        }
         "modes" => cosim_studies::reference::diagnose::frame_modes().write(
             &a.out,
             "frame-modes",
@@ -256,7 +301,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
         other => {
             return Err(format!(
                 "unknown study {other}; known: convergence, rate, coupling, diagnose, \
-                 switching, modes, ensemble"
+                 switching, modes, ensemble, yielding"
             ))
         }
     };

@@ -67,6 +67,12 @@ pub struct BenchmarkArgs {
     /// (seeds.csv: every run; spread.md: the per-seed worst case of J1–J6).
     #[arg(long, default_value_t = 1, value_name = "N")]
     pub seeds: u64,
+    /// Factor on the frame's yield stresses (built-in systems; the building's fy_column and
+    /// fy_beam): 1 is the benchmark frame, 1.4 the frame whose uncontrolled responses match
+    /// the thesis's uncontrolled table. Every system is then normalised by the uncontrolled
+    /// system of that frame, co-simulated on the same cases (no --normalisers).
+    #[arg(long = "yield-scale", default_value_t = 1.0, value_name = "S")]
+    pub yield_scale: f64,
 }
 
 /// Run the benchmark and print the files written.
@@ -76,6 +82,7 @@ pub fn run(a: BenchmarkArgs) -> Result<(), String> {
         control_step: a.control_step,
         design: a.design,
         seeds: a.seeds,
+        yield_scale: a.yield_scale,
         systems: a.systems,
         records: a.records,
         out: a.out,
