@@ -370,7 +370,7 @@ fn system_messages_name_the_instance_once_and_the_reason() {
 #[test]
 fn bad_weight_study_options_fail_before_any_run() {
     // A force factor of 0, an unknown saturation, a --seeds 0, a layout of 3 storeys, an
-    // accelerometer on floor 21, a criterion J11 in the condition of `place assess` and a
+    // accelerometer on floor 21, a yield scale of 0 or -1 (benchmark, demo), a criterion J11 in the condition of `place assess` and a
     // missing campaign folder are refused with the option named, before any record is read
     // (no records folder is given at all).
     let tmp = TempDir::new("cli-weights").unwrap();
@@ -404,6 +404,20 @@ fn bad_weight_study_options_fail_before_any_run() {
         (
             vec!["benchmark", "active", "--sensors", "4,21", "--out", &o_str],
             "--sensors",
+        ),
+        (
+            vec!["benchmark", "active", "--yield-scale", "0", "--out", &o_str],
+            "--yield-scale 0",
+        ),
+        (
+            vec![
+                "demo",
+                "semi-active",
+                "--yield-scale=-1",
+                "--out",
+                &o_str,
+            ],
+            "--yield-scale -1",
         ),
         (
             vec![

@@ -66,14 +66,27 @@ pub const STUDY: [&str; 7] = [
     "passive-off",
 ];
 
-/// Where the devices and the controller's accelerometers of `cosim demo semi-active` are
-/// (None: the benchmark's layout and floors 2, 4, …, 20).
-#[derive(Debug, Clone, Default)]
-pub struct Placement {
+/// The system of `cosim demo semi-active`: where its devices and the controller's
+/// accelerometers are (None: the benchmark's layout and floors 2, 4, …, 20) and the frame's
+/// yield scale.
+#[derive(Debug, Clone)]
+pub struct DemoSystem {
     /// `--layout`: devices per storey 1…20.
     pub layout: Option<String>,
     /// `--sensors`: accelerometer floors.
     pub sensors: Option<String>,
+    /// `--yield-scale`: factor on the frame's yield stresses (1: the benchmark frame).
+    pub yield_scale: f64,
+}
+
+impl Default for DemoSystem {
+    fn default() -> Self {
+        Self {
+            layout: None,
+            sensors: None,
+            yield_scale: 1.0,
+        }
+    }
 }
 
 /// `cosim demo semi-active`: the study on the synthetic motion (or `records`), the worst-case
@@ -84,7 +97,7 @@ pub fn semi_active_demo(
     fmus: Option<PathBuf>,
     jobs: usize,
     steps: systems::Steps,
-    placement: Placement,
+    system: DemoSystem,
 ) -> Result<Vec<PathBuf>, String> {
     let a = BenchmarkArgs {
         systems: STUDY.iter().map(|s| s.to_string()).collect(),
@@ -93,15 +106,15 @@ pub fn semi_active_demo(
         cases: "all".into(),
         jobs,
         fmus,
-        layout: placement.layout,
-        sensors: placement.sensors,
+        layout: system.layout,
+        sensors: system.sensors,
         normalisers: None,
         algorithm: systems::DEFAULT_EXCHANGE,
         step: steps.coupling,
         control_step: steps.control,
         design: None,
         seeds: 1,
-        yield_scale: 1.0,
+        yield_scale: system.yield_scale,
     };
     benchmark(&a)
 }
@@ -277,6 +290,24 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
                 ));
             }
             super::with_design::apply(spec, path, file)?;
+        }
+    }
+    if let Some(file) = &opts.normalisers {
+        // a frame other than the benchmark's, normalised by the benchmark frame's responses,
+        // would give wrong J's without a sign
+        for (s, (spec, _)) in &loaded {
+            let changed = systems::frame_changes(spec);
+            if !changed.is_empty() {
+                return Err(format!(
+                    "{s} sets its frame away from the benchmark's ({}), but the normalisers \
+                     {} are the benchmark frame's uncontrolled responses: give --normalisers \
+                     a file of that frame's uncontrolled responses (the format of \
+                     results/uncontrolled/normalisers.csv), or run the built-in systems with \
+                     --yield-scale",
+                    changed.join(", "),
+                    file.display()
+                ));
+            }
         }
     }
     let uncontrolled = if opts.normalisers.is_none() {

@@ -28,7 +28,7 @@ pub mod sources;
 pub mod systems;
 pub mod with_design;
 
-pub use cli::{benchmark, repo_root, semi_active_demo, BenchmarkArgs, Placement, STUDY};
+pub use cli::{benchmark, repo_root, semi_active_demo, BenchmarkArgs, DemoSystem, STUDY};
 pub use report::{columns, write_outputs, CaseResult, Envelopes, Trace};
 
 use crate::evaluation::{self as ev, CaseSignals, Damage, DeviceGroup};

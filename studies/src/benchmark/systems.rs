@@ -290,6 +290,41 @@ pub fn set_yield_scale(spec: &mut SystemSpec, scale: f64) -> Result<(), String> 
     Ok(())
 }
 
+/// The frame parameters that the building instances of `spec` (components whose source is
+/// `building.fmu`) set away from the benchmark frame's defaults, as `instance.name = value`
+/// (the uncontrolled normalisers of the benchmark frame do not hold for such a system).
+pub fn frame_changes(spec: &SystemSpec) -> Vec<String> {
+    let p = building::Params::default();
+    let defaults = [
+        ("E", p.e),
+        ("fy_column", p.fy_column),
+        ("fy_beam", p.fy_beam),
+        ("post_yield_ratio", p.post_yield_ratio),
+        ("hinge_length_factor", p.hinge_length_factor),
+        ("damping_ratio", p.damping_ratio),
+        ("damping_mode_i", p.damping_modes.0 as f64),
+        ("damping_mode_j", p.damping_modes.1 as f64),
+    ];
+    let mut out = Vec::new();
+    for c in spec
+        .components
+        .iter()
+        .filter(|c| c.source.file_name().is_some_and(|f| f == "building.fmu"))
+    {
+        for (name, v) in &c.params {
+            let text = v.to_text();
+            let changed = match defaults.iter().find(|(n, _)| n == name) {
+                Some((_, d)) => !text.trim().parse::<f64>().is_ok_and(|x| x == *d),
+                None => name == "p_delta" && !matches!(text.trim(), "false" | "0"),
+            };
+            if changed {
+                out.push(format!("{}.{name} = {text}", c.name));
+            }
+        }
+    }
+    out
+}
+
 /// Whether the system's building (`bldg`) applies changed device forces as a jump
 /// (`force_jumps` true, as [`build`] sets it for the active system).
 pub fn building_force_jumps(s: &SystemSpec) -> bool {
@@ -474,6 +509,46 @@ pub fn control_counts(s: &SystemSpec, devices: &[(usize, String, u32)]) -> Contr
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The built-in systems set no frame parameter; a yield scale sets both yield stresses
+    /// (and nothing else) and is what `frame_changes` reports; a building without `bldg`
+    /// or a scale <= 0 is refused.
+    #[test]
+    fn a_yield_scale_sets_both_yield_stresses() {
+        let dir = std::path::Path::new("dist");
+        let mut spec = build(Variant::Controlled(ACTIVE), &DEFAULT_LAYOUT, dir, 0.005);
+        assert!(frame_changes(&spec).is_empty());
+        set_yield_scale(&mut spec, 1.4).unwrap();
+        let changes = frame_changes(&spec);
+        assert_eq!(changes.len(), 2, "{changes:?}");
+        let value = |name: &str| {
+            spec.find("bldg")
+                .unwrap()
+                .params
+                .iter()
+                .rev()
+                .find(|(n, _)| n == name)
+                .map(|(_, v)| v.to_text())
+        };
+        let p = building::Params::default();
+        assert_eq!(
+            value("fy_column"),
+            Some(cosim_master::io::format_repr(1.4 * p.fy_column))
+        );
+        assert_eq!(
+            value("fy_beam"),
+            Some(cosim_master::io::format_repr(1.4 * p.fy_beam))
+        );
+        spec.param("bldg", "p_delta", Value::Boolean(true));
+        assert_eq!(frame_changes(&spec).len(), 3);
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(set_yield_scale(&mut spec, bad).is_err(), "{bad}");
+        }
+        let mut none = SystemSpec::new("no-building");
+        assert!(set_yield_scale(&mut none, 1.4)
+            .unwrap_err()
+            .contains("bldg"));
+    }
 
     #[test]
     fn control_step_must_be_a_multiple_of_the_coupling_step() {

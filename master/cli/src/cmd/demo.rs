@@ -39,6 +39,10 @@ pub struct DemoArgs {
     /// 2,4,…,20), e.g. 4,8,12,16,20 (the placement campaigns').
     #[arg(long)]
     pub sensors: Option<String>,
+    /// semi-active: factor on the frame's yield stresses (1: the benchmark frame; 1.4: the
+    /// frame whose uncontrolled responses match the thesis's uncontrolled table).
+    #[arg(long = "yield-scale", default_value_t = 1.0, value_name = "S")]
+    pub yield_scale: f64,
 }
 
 /// Run the demo named `a.name`.
@@ -60,12 +64,13 @@ pub fn run(a: DemoArgs) -> Result<(), String> {
             });
             let steps =
                 cosim_studies::benchmark::systems::Steps::new(a.coupling_step, a.control_step)?;
-            let placement = cosim_studies::benchmark::Placement {
+            let system = cosim_studies::benchmark::DemoSystem {
                 layout: a.layout,
                 sensors: a.sensors,
+                yield_scale: a.yield_scale,
             };
             let files = cosim_studies::benchmark::semi_active_demo(
-                a.records, &out, dir, a.jobs, steps, placement,
+                a.records, &out, dir, a.jobs, steps, system,
             )?;
             for f in files {
                 super::say(format_args!("wrote {}", f.display()))?;
