@@ -14,7 +14,8 @@
 //! run in release.
 
 use cosim_studies::benchmark::{self as bm, systems::Variant};
-use cosim_studies::reference::{run_case, yielding::yielding, Settings};
+use cosim_studies::reference::yielding::{yielding, YieldScale};
+use cosim_studies::reference::{run_case, Settings};
 use std::path::{Path, PathBuf};
 
 fn root() -> PathBuf {
@@ -61,7 +62,7 @@ fn the_active_j2_above_1_is_the_frame_s_yield_strength() {
     let tab = yielding(
         &[Variant::parse("active").unwrap()],
         &cases,
-        &[1.0, 1.4],
+        &[YieldScale::both(1.0), YieldScale::both(1.4)],
         &s,
         2,
     )

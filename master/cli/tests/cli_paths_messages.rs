@@ -410,13 +410,7 @@ fn bad_weight_study_options_fail_before_any_run() {
             "--yield-scale 0",
         ),
         (
-            vec![
-                "demo",
-                "semi-active",
-                "--yield-scale=-1",
-                "--out",
-                &o_str,
-            ],
+            vec!["demo", "semi-active", "--yield-scale=-1", "--out", &o_str],
             "--yield-scale -1",
         ),
         (

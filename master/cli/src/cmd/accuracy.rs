@@ -74,7 +74,8 @@ pub struct AccuracyArgs {
     #[arg(long = "newmark-gamma", default_value_t = 0.5)]
     pub newmark_gamma: f64,
     /// Factors on the frame's yield stresses, comma-separated (yielding; 1: the benchmark
-    /// frame, 1e6: a frame that never yields).
+    /// frame, 1e6: a frame that never yields; COLUMNSxBEAMS such as 1x1.4 scales the
+    /// columns' and the beams' apart).
     #[arg(long = "yield-scales", default_value = "1,1e6")]
     pub yield_scales: String,
     /// Half width [s] of the time series written around the peak (switching).
@@ -276,7 +277,11 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
             cosim_studies::reference::yielding::yielding(
                 &systems,
                 &inputs.cases,
-                &number_list(&a.yield_scales, "yield-scales")?,
+                &a.yield_scales
+                    .split(',')
+                    .map(cosim_studies::reference::yielding::YieldScale::parse)
+                    .collect::<Result<Vec<_>, _>>()
+                    .map_err(|e| format!("--yield-scales: {e}"))?,
                 &s,
                 inputs.jobs,
             )?
