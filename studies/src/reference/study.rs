@@ -126,7 +126,7 @@ fn max_abs(a: &[Criteria], b: &[Criteria], j: usize) -> f64 {
 
 /// The reference's settings at step `h`, control step `t` for the inputs `i` (default
 /// layout, the inputs' Newmark scheme).
-pub(super) fn reference_settings(h: f64, t: f64, i: &Inputs) -> Settings {
+pub fn reference_settings(h: f64, t: f64, i: &Inputs) -> Settings {
     let mut s = Settings::new(h, t, Some(i.records.clone()), &i.root);
     s.newmark = i.newmark;
     s.layout = systems::DEFAULT_LAYOUT;

@@ -203,14 +203,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
             )?
         }
         "diagnose" => {
-            let mut s = cosim_studies::reference::Settings::new(
-                a.reference_step,
-                a.control_step,
-                Some(inputs.records.clone()),
-                &inputs.root,
-            );
-            s.layout = cosim_studies::benchmark::systems::DEFAULT_LAYOUT;
-            s.newmark = inputs.newmark;
+            let s = study::reference_settings(a.reference_step, a.control_step, &inputs);
             cosim_studies::reference::diagnose::diagnose(
                 &systems,
                 &inputs.cases,
@@ -225,13 +218,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
             )?
         }
         "switching" => {
-            let mut s = cosim_studies::reference::Settings::new(
-                a.reference_step,
-                a.control_step,
-                Some(inputs.records.clone()),
-                &inputs.root,
-            );
-            s.newmark = inputs.newmark;
+            let s = study::reference_settings(a.reference_step, a.control_step, &inputs);
             let (table, mut files) = cosim_studies::reference::switching::switching(
                 &systems,
                 &inputs.cases,
@@ -267,13 +254,7 @@ pub fn run(a: AccuracyArgs) -> Result<(), String> {
             )?
         }
         "yielding" => {
-            let mut s = cosim_studies::reference::Settings::new(
-                a.reference_step,
-                a.control_step,
-                Some(inputs.records.clone()),
-                &inputs.root,
-            );
-            s.newmark = inputs.newmark;
+            let s = study::reference_settings(a.reference_step, a.control_step, &inputs);
             cosim_studies::reference::yielding::yielding(
                 &systems,
                 &inputs.cases,
