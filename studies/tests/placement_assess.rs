@@ -44,6 +44,7 @@ fn assessed_criteria_match_the_campaign_and_the_monolithic_reference() {
         normalisers: Some(root().join("results/uncontrolled/normalisers.csv")),
         step: 0.005,
         algorithm: systems::DEFAULT_EXCHANGE,
+        yield_scale: None,
     };
     let ev = Evaluator::new(Kind::Active, &src).unwrap();
 
@@ -170,4 +171,68 @@ fn assessed_criteria_match_the_campaign_and_the_monolithic_reference() {
             .fold(0.0, f64::max);
         assert_eq!(j3[k], worst_of_medians, "J{}", k + 1);
     }
+}
+
+/// `--yield-scale 1.4` (the frame of the thesis's Table C.1): the evaluator runs the frame
+/// with the building's yield stresses × 1.4 and normalises by that frame's uncontrolled
+/// co-simulation — J1–J3 of the benchmark's 25 devices on Northridge 1.0 within 1 % of the
+/// monolithic reference on the same frame, normalised by its own uncontrolled run; Dask
+/// workers get the scale; a normalisers file with a yield scale is refused.
+#[test]
+fn a_yield_scale_evaluates_the_frame_of_that_scale() {
+    let records = root().join("../shared/data/ground-motions");
+    assert!(records.is_dir(), "{} is missing", records.display());
+    let tmp = TempDir::new("placement-yield").unwrap();
+    let fmus = common::pack_fmus(
+        &tmp,
+        &["building", "ground_motion", "controller", "mr_damper"],
+    );
+    let mut src = Sources {
+        records: Some(records.display().to_string()),
+        cases: "northridge-1.0".into(),
+        fmus: Some(fmus),
+        normalisers: Some(root().join("results/uncontrolled/normalisers.csv")),
+        step: 0.005,
+        algorithm: systems::DEFAULT_EXCHANGE,
+        yield_scale: Some(1.4),
+    };
+    let e = Evaluator::new(Kind::Active, &src).unwrap_err();
+    assert!(
+        e.contains("--yield-scale") && e.contains("--normalisers"),
+        "{e}"
+    );
+    src.normalisers = None;
+    let ev = Evaluator::new(Kind::Active, &src).unwrap();
+    let args = ev.eval_args();
+    let at = args
+        .iter()
+        .position(|a| a == "--yield-scale")
+        .expect("--yield-scale passed on");
+    assert_eq!(args[at + 1], "1.4");
+    assert!(!args.iter().any(|a| a == "--normalisers"));
+
+    let layout = systems::DEFAULT_LAYOUT;
+    let j = ev.evaluate(&layout).objectives();
+    let mut s = Settings::new(0.005, 0.005, Some(records), &root());
+    s.frame.fy_column *= 1.4;
+    s.frame.fy_beam *= 1.4;
+    s.design = Design {
+        weights: WEIGHTS,
+        n_modes: systems::STUDY_MODES as usize,
+        sensors: sensor_mask(),
+        saturation: 0,
+    };
+    let case = &ev.cases[0];
+    let unc = reference::run_case(Variant::Uncontrolled, case, &s).unwrap();
+    let n = cosim_studies::evaluation::normalisers_from(&unc.responses);
+    let reference = reference::run_case(Variant::Controlled(ACTIVE), case, &s)
+        .unwrap()
+        .criteria(&n);
+    for k in 0..3 {
+        let rel = (j[k] - reference[k]).abs() / reference[k];
+        println!("J{}: {:.4} against {:.4}", k + 1, j[k], reference[k]);
+        assert!(rel < 0.01, "J{}: {} against {}", k + 1, j[k], reference[k]);
+    }
+    // the uncontrolled peak acceleration of that frame (Table C.1: 8.51 m/s²)
+    assert!((ev.normalisers[0].peak_accel - unc.responses.peak_accel).abs() < 1e-3 * 8.5);
 }

@@ -40,6 +40,7 @@ fn lean_objectives_are_the_full_criteria_bit_for_bit() {
         normalisers: Some(root().join("results/uncontrolled/normalisers.csv")),
         step: 0.005,
         algorithm: systems::DEFAULT_EXCHANGE,
+        yield_scale: None,
     };
     let mut seven: Layout = [0; 20];
     for s in [7, 8, 10, 18, 18, 20, 20] {

@@ -369,3 +369,26 @@ def test_the_normalisers_are_a_campaign_setting(cosim, dist_dir, records, refere
                       *common(records, dist_dir)])
     assert "does not record its normalisers" in p.stderr, p.stderr
     assert lines[0] in (old / "state.txt").read_text().splitlines()
+
+
+def test_the_yield_scale_is_a_campaign_setting(cosim, dist_dir, records, reference, tmp_path):
+    """`--yield-scale 1.4` (the frame of the thesis's uncontrolled table): the state records
+    it, a resume without it or with another scale is refused naming it, a resume with it
+    continues, and an eval shard with it (what a Dask worker runs) gives the campaign's own
+    outcome of a layout. (That the scale reaches the frame: studies/tests/placement_assess.rs.)"""
+    out = tmp_path / "yield"
+    args = ["--devices", "4", "--population", "6", "--generations", "1", "--seed", "5", "--no-criteria"]
+    place(cosim, ["run", "--out", str(out), "--jobs", "2", "--yield-scale", "1.4", *args, *common(records, dist_dir)])
+    settings = [l for l in (out / "state.txt").read_text().splitlines() if l.startswith("setting ")]
+    assert "setting yield_scale 1.4" in settings, settings
+    assert not any(l.startswith("setting yield_scale") for l in (reference / "state.txt").read_text().splitlines())
+    err = refused_resume(cosim, out, ["--generations", "2"], records, dist_dir)
+    assert "yield_scale = 1.4" in err and "--yield-scale 1.4" in err, err
+    err = refused_resume(cosim, out, ["--generations", "2", "--yield-scale", "1.5"], records, dist_dir)
+    assert "yield_scale" in err, err
+    place(cosim, ["resume", "--out", str(out), "--generations", "2", "--jobs", "2", "--yield-scale", "1.4",
+                  "--no-criteria", *common(records, dist_dir)])
+    _, _, memo = parse_state(out)
+    layout = next(iter(memo))
+    shard = place(cosim, ["eval", "--layouts", layout, "--yield-scale", "1.4", *common(records, dist_dir)])
+    assert shard.stdout.splitlines() == [f"{layout} {memo[layout]}"]

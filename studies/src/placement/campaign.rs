@@ -108,6 +108,10 @@ impl Settings {
         v.push(("step".into(), format!("{}", ev.step)));
         v.push(("exchange".into(), ev.algorithm.describe()));
         v.push(("normalisers".into(), ev.normalisers_key()));
+        if let Some(x) = ev.yield_scale {
+            // the benchmark frame records nothing: the states written before it was a setting
+            v.push(("yield_scale".into(), format!("{x}")));
+        }
         v
     }
 
@@ -283,6 +287,13 @@ impl<'a> Campaign<'a> {
             .map_err(|e| format!("{}: {e}", dir.join("fronts").display()))?;
         if let Some(g) = generations {
             settings.generations = g;
+        }
+        if let (Some(was), None) = (state.setting("yield_scale"), ev.yield_scale) {
+            return Err(format!(
+                "{}: the campaign was started with yield_scale = {was}, this run has the \
+                 benchmark frame (pass --yield-scale {was})",
+                files.state().display()
+            ));
         }
         for (k, v) in settings.pairs(ev) {
             if k == "generations" {

@@ -128,6 +128,9 @@ pub struct Sources {
     pub step: f64,
     /// The co-simulation exchange.
     pub algorithm: Algorithm,
+    /// `--yield-scale S`: the frame's yield stresses × S ([`systems::set_yield_scale`]),
+    /// normalised by the uncontrolled system of that frame (None: the benchmark frame).
+    pub yield_scale: Option<f64>,
 }
 
 /// The result of one layout.
@@ -173,6 +176,8 @@ pub struct Evaluator {
     /// The controller's sensor-noise seed (None: the FMU's default, seed 1; the campaigns
     /// never set it).
     pub seed: Option<i32>,
+    /// The frame's yield scale (None: the benchmark frame).
+    pub yield_scale: Option<f64>,
 }
 
 impl Evaluator {
@@ -205,11 +210,24 @@ impl Evaluator {
                 (None, bm::select(bm::synthetic_cases(), &src.cases)?)
             }
         };
+        // another frame than the benchmark's is normalised by its own uncontrolled runs
+        let yield_scale = src.yield_scale.filter(|&x| x != 1.0);
+        if let Some(x) = yield_scale {
+            if !(x.is_finite() && x > 0.0) {
+                return Err(format!("--yield-scale {x}: must be a number > 0"));
+            }
+            if src.normalisers.is_some() {
+                return Err(format!(
+                    "--yield-scale {x} normalises by the uncontrolled system of the same frame; \
+                     --normalisers FILE holds the benchmark frame's responses: leave it out"
+                ));
+            }
+        }
         let normaliser_file = match &records {
-            Some(_) => sources::normalisers(src.normalisers.as_deref())?
+            Some(_) if yield_scale.is_none() => sources::normalisers(src.normalisers.as_deref())?
                 .map(|f| std::path::absolute(f.path).map_err(|e| e.to_string()))
                 .transpose()?,
-            None => None,
+            _ => None,
         };
         let mut e = Evaluator {
             kind,
@@ -227,17 +245,21 @@ impl Evaluator {
                 src.step,
             )),
             seed: None,
+            yield_scale,
         };
         let opts = e.options();
         let uncontrolled = match &e.normaliser_file {
             Some(_) => None,
             None => {
-                let spec = systems::build(
+                let mut spec = systems::build(
                     systems::Variant::Uncontrolled,
                     &systems::DEFAULT_LAYOUT,
                     &e.fmu_dir,
                     e.step,
                 );
+                if let Some(x) = e.yield_scale {
+                    systems::set_yield_scale(&mut spec, x)?;
+                }
                 Some(bm::run_cases(&spec, &opts)?)
             }
         };
@@ -322,6 +344,10 @@ impl Evaluator {
             a.push("--normalisers".into());
             a.push(f.display().to_string());
         }
+        if let Some(x) = self.yield_scale {
+            a.push("--yield-scale".into());
+            a.push(format!("{x}"));
+        }
         // a worker that finds other normalisers (none given: its own search) refuses to run
         a.push("--expect-normalisers".into());
         a.push(self.normalisers_key());
@@ -362,6 +388,10 @@ impl Evaluator {
         );
         if let Some(seed) = self.seed {
             spec.param(systems::CONTROLLER, "seed", Value::Integer(seed));
+        }
+        if let Some(x) = self.yield_scale {
+            // checked > 0 when the evaluator was made
+            let _ = systems::set_yield_scale(&mut spec, x);
         }
         spec
     }

@@ -67,6 +67,12 @@ pub struct SourceArgs {
     pub algorithm: cosim_master::algorithm::Algorithm,
     #[command(flatten)]
     pub iteration: super::IterationArgs,
+    /// Factor on the frame's yield stresses (1: the benchmark frame; 1.4: the frame whose
+    /// uncontrolled responses match the thesis's uncontrolled table); the J are then
+    /// normalised by the uncontrolled system of that frame (no --normalisers). A campaign
+    /// records it.
+    #[arg(long = "yield-scale", value_name = "S")]
+    pub yield_scale: Option<f64>,
 }
 
 /// Where the evaluations run.
@@ -263,6 +269,7 @@ fn evaluator(s: &SourceArgs, default_kind: Kind) -> Result<Evaluator, String> {
                 .algorithm
                 .with_options(&s.iteration.options())
                 .map_err(|e| e.to_string())?,
+            yield_scale: s.yield_scale,
         },
     )
 }
