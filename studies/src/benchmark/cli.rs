@@ -189,23 +189,7 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         Records::Synthetic { .. } => (None, select(synthetic_cases(), &a.cases)?),
     };
     // another frame than the benchmark's needs the uncontrolled responses of that frame
-    let own_frame = a.yield_scale != 1.0;
-    if own_frame {
-        if !(a.yield_scale.is_finite() && a.yield_scale > 0.0) {
-            return Err(format!(
-                "--yield-scale {}: must be a number > 0",
-                a.yield_scale
-            ));
-        }
-        if a.normalisers.is_some() {
-            return Err(format!(
-                "--yield-scale {} normalises by the uncontrolled system of the same frame, \
-                 co-simulated on the same cases; --normalisers FILE holds the benchmark \
-                 frame's responses: leave it out",
-                a.yield_scale
-            ));
-        }
-    }
+    let own_frame = systems::yield_scale_option(a.yield_scale, a.normalisers.is_some())?.is_some();
     let norm_file = match &records {
         Some(_) if !own_frame => sources::normalisers(a.normalisers.as_deref())?,
         _ => None,

@@ -290,6 +290,27 @@ pub fn set_yield_scale(spec: &mut SystemSpec, scale: f64) -> Result<(), String> 
     Ok(())
 }
 
+/// The `--yield-scale` option of the commands that build the systems: None for the
+/// benchmark frame (1), else the scale; refused when it is not a number > 0, or together with
+/// a normalisers file (those are the benchmark frame's responses; another frame is normalised
+/// by its own uncontrolled system).
+pub fn yield_scale_option(scale: f64, normalisers_file: bool) -> Result<Option<f64>, String> {
+    if scale == 1.0 {
+        return Ok(None);
+    }
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(format!("--yield-scale {scale}: must be a number > 0"));
+    }
+    if normalisers_file {
+        return Err(format!(
+            "--yield-scale {scale} normalises by the uncontrolled system of the same frame, \
+             co-simulated on the same cases; --normalisers FILE holds the benchmark frame's \
+             responses: leave it out"
+        ));
+    }
+    Ok(Some(scale))
+}
+
 /// The frame parameters that the building instances of `spec` (components whose source is
 /// `building.fmu`) set away from the benchmark frame's defaults, as `instance.name = value`
 /// (the uncontrolled normalisers of the benchmark frame do not hold for such a system).

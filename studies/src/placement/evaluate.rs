@@ -211,18 +211,10 @@ impl Evaluator {
             }
         };
         // another frame than the benchmark's is normalised by its own uncontrolled runs
-        let yield_scale = src.yield_scale.filter(|&x| x != 1.0);
-        if let Some(x) = yield_scale {
-            if !(x.is_finite() && x > 0.0) {
-                return Err(format!("--yield-scale {x}: must be a number > 0"));
-            }
-            if src.normalisers.is_some() {
-                return Err(format!(
-                    "--yield-scale {x} normalises by the uncontrolled system of the same frame; \
-                     --normalisers FILE holds the benchmark frame's responses: leave it out"
-                ));
-            }
-        }
+        let yield_scale = match src.yield_scale {
+            Some(x) => systems::yield_scale_option(x, src.normalisers.is_some())?,
+            None => None,
+        };
         let normaliser_file = match &records {
             Some(_) if yield_scale.is_none() => sources::normalisers(src.normalisers.as_deref())?
                 .map(|f| std::path::absolute(f.path).map_err(|e| e.to_string()))
