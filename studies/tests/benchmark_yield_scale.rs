@@ -6,7 +6,11 @@
 //!   scale reaches the building FMU and the normalisers are of the same frame;
 //! - its J2 is below 1 there (0.82; 1.05 on the benchmark frame: docs/benchmark-accuracy.md,
 //!   "The frame's yield strength");
-//! - a normalisers file with a yield scale, and a scale ≤ 0, are refused before any run.
+//! - the uncontrolled responses it co-simulated are written as `normalisers.csv`, equal to
+//!   the reference's uncontrolled run of that frame;
+//! - a normalisers file with a yield scale, and a scale ≤ 0, are refused before any run;
+//! - an SSP system whose building sets `fy_beam` is refused with the benchmark frame's
+//!   normalisers found by the search, and runs with a normalisers file given.
 //!
 //! Needs the records in `../shared/data/ground-motions` (fails, never skips, without them).
 
@@ -83,6 +87,18 @@ fn a_yield_scale_runs_and_normalises_the_frame_of_that_scale() {
     }
     let j2 = cosim.iter().find(|(n, _)| n == "J2").unwrap().1;
     assert!(j2 < 1.0, "active J2 on the frame of yield scale 1.4: {j2}");
+    // the co-simulated uncontrolled responses are written as a normalisers file: they are
+    // the reference's uncontrolled run of the same frame
+    let t = cosim_studies::evaluation::NormaliserTable::read(&out.join("normalisers.csv")).unwrap();
+    let n = t.get(&case.file, case.scale).expect("the case's row");
+    let rel = (n.peak_accel - unc.responses.peak_accel).abs() / unc.responses.peak_accel;
+    assert!(
+        rel < 1e-3,
+        "uncontrolled peak {} against {}",
+        n.peak_accel,
+        unc.responses.peak_accel
+    );
+    assert!(n.plastic_connections > 100.0, "{}", n.plastic_connections);
 }
 
 #[test]
@@ -104,4 +120,42 @@ fn a_yield_scale_with_a_normalisers_file_or_not_positive_is_refused() {
         );
     }
     assert!(!out.exists(), "nothing is written");
+}
+
+/// An SSP system whose building sets its beams' yield stress (`fy_beam`) away from the
+/// benchmark's: with the normalisers file found by the search (the benchmark frame's) it is
+/// refused, naming the parameter; with a normalisers file given it runs.
+#[test]
+fn a_system_with_another_frame_needs_its_own_normalisers() {
+    let dir = TempDir::new("benchmark-other-frame").unwrap();
+    let fmus = common::pack_fmus(&dir, &["building", "ground_motion"]);
+    let mut spec = cosim_studies::benchmark::export::builtin_spec("uncontrolled", &fmus).unwrap();
+    spec.param(
+        "bldg",
+        "fy_beam",
+        cosim_master::system::Value::Real(1.4 * building::Params::default().fy_beam),
+    );
+    let ssp = dir.path().join("stronger-beams");
+    std::fs::create_dir_all(ssp.join("resources")).unwrap();
+    let sources: Vec<String> = spec
+        .components
+        .iter()
+        .map(|c| c.source.display().to_string())
+        .collect();
+    let ssd = cosim_master::ssp::write_ssd(&spec, &sources).unwrap();
+    std::fs::write(ssp.join("SystemStructure.ssd"), ssd).unwrap();
+    for (rel, text) in cosim_master::ssp::write_ssvs(&spec).unwrap() {
+        std::fs::write(ssp.join(rel), text).unwrap();
+    }
+    let mut a = args(&fmus, dir.path().join("out"), 1.0);
+    a.systems = vec![ssp.display().to_string()];
+    a.cases = "elcentro-0.5".into();
+    let e = bm::benchmark(&a).unwrap_err();
+    assert!(
+        e.contains("bldg.fy_beam") && e.contains("--normalisers"),
+        "{e}"
+    );
+    a.normalisers = Some(root().join("results/uncontrolled/normalisers.csv"));
+    bm::benchmark(&a).unwrap();
+    assert!(dir.path().join("out/table.csv").is_file());
 }

@@ -278,20 +278,31 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     }
     if let Some(file) = &opts.normalisers {
         // a frame other than the benchmark's, normalised by the benchmark frame's responses,
-        // would give wrong J's without a sign
+        // would give wrong J's without a sign: refused with the file found by the search,
+        // told with a file given
         for (s, (spec, _)) in &loaded {
             let changed = systems::frame_changes(spec);
-            if !changed.is_empty() {
-                return Err(format!(
-                    "{s} sets its frame away from the benchmark's ({}), but the normalisers \
-                     {} are the benchmark frame's uncontrolled responses: give --normalisers \
-                     a file of that frame's uncontrolled responses (the format of \
-                     results/uncontrolled/normalisers.csv), or run the built-in systems with \
-                     --yield-scale",
+            if changed.is_empty() {
+                continue;
+            }
+            if a.normalisers.is_some() {
+                eprintln!(
+                    "normalisers: {s} sets its frame away from the benchmark's ({}); its J are \
+                     normalised by the given {}",
                     changed.join(", "),
                     file.display()
-                ));
+                );
+                continue;
             }
+            return Err(format!(
+                "{s} sets its frame away from the benchmark's ({}), but the normalisers {} \
+                 found are the benchmark frame's uncontrolled responses: give --normalisers a \
+                 file of that frame's (`cosim benchmark uncontrolled --records DIR` with that \
+                 frame writes one, normalisers.csv), or run the built-in systems with \
+                 --yield-scale",
+                changed.join(", "),
+                file.display()
+            ));
         }
     }
     let uncontrolled = if opts.normalisers.is_none() {
@@ -390,6 +401,39 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
         opts.jobs,
     );
     let mut files = write_outputs(&a.out, &results, &norms, &header)?;
+    if uncontrolled.is_some() && records.is_some() {
+        // the co-simulated uncontrolled responses, as a normalisers file for later runs
+        let table = crate::evaluation::NormaliserTable {
+            rows: opts
+                .cases
+                .iter()
+                .zip(&norms)
+                .map(|(c, n)| (c.file.clone(), c.scale, *n))
+                .collect(),
+        };
+        let frame = if own_frame {
+            format!(
+                "the benchmark frame with its yield stresses x {}",
+                a.yield_scale
+            )
+        } else {
+            "the benchmark frame".to_string()
+        };
+        let text = table.to_csv(&[
+            format!(
+                "Uncontrolled responses of {frame} (the built-in uncontrolled system \
+                 co-simulated by cosim benchmark): the normalisers of J1-J17, for \
+                 --normalisers FILE."
+            ),
+            format!(
+                "coupling step {} s; the exchange of the table.md of this folder; cases {}",
+                a.step, a.cases
+            ),
+        ]);
+        let p = a.out.join("normalisers.csv");
+        std::fs::write(&p, text).map_err(|e| format!("{}: {e}", p.display()))?;
+        files.push(p);
+    }
     if seeds > 1 {
         for (name, text) in [
             ("seeds.csv", super::seeds::seeds_csv(&runs, &norms)),

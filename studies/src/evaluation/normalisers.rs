@@ -111,11 +111,83 @@ impl NormaliserTable {
         Self::parse(&text, &path.display().to_string())
     }
 
+    /// The CSV text that [`Self::parse`] reads back to the same values (`comment` lines
+    /// first, each prefixed with `# `; columns case, record, scale and the normalisers, every
+    /// number in Rust's shortest round-trip form).
+    pub fn to_csv(&self, comment: &[String]) -> String {
+        let mut s: String = comment.iter().map(|c| format!("# {c}\n")).collect();
+        s += &format!("case,record,scale,{}\n", COLUMNS.join(","));
+        for (record, scale, n) in &self.rows {
+            let v = [
+                n.peak_drift_ratio,
+                n.peak_accel,
+                n.peak_base_shear,
+                n.peak_disp,
+                n.peak_vel,
+                n.rms_drift_ratio,
+                n.rms_accel,
+                n.rms_base_shear,
+                n.peak_ductility,
+                n.rms_ductility,
+                n.energy_norm,
+                n.plastic_connections,
+            ];
+            let case = record.split(['_', '.']).next().unwrap_or_default();
+            s += &format!(
+                "{case},{record},{scale},{}\n",
+                v.iter()
+                    .map(|x| format!("{x:?}"))
+                    .collect::<Vec<_>>()
+                    .join(",")
+            );
+        }
+        s
+    }
+
     /// The row of `record` (file name) at `scale`.
     pub fn get(&self, record: &str, scale: f64) -> Option<&Normalisers> {
         self.rows
             .iter()
             .find(|(r, s, _)| r == record && (s - scale).abs() < 1e-9)
             .map(|(_, _, n)| n)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// to_csv and parse round-trip every value exactly (and the comment lines are skipped).
+    #[test]
+    fn a_written_table_reads_back_bit_for_bit() {
+        let n = Normalisers {
+            peak_drift_ratio: 6.921184e-3,
+            peak_accel: 5.228204123456789,
+            peak_base_shear: 3.338875e6,
+            peak_disp: 0.1 + 0.2,
+            peak_vel: 1.0 / 3.0,
+            rms_drift_ratio: 1.85e-3,
+            rms_accel: 1.032052,
+            rms_base_shear: 1.025198e6,
+            peak_ductility: 1.861029,
+            rms_ductility: 0.739923,
+            energy_norm: 0.0,
+            plastic_connections: 52.0,
+        };
+        let t = NormaliserTable {
+            rows: vec![
+                ("elcentro_1940_ns.txt".into(), 1.0, n),
+                ("kobe_1995_jma_ns.txt".into(), 0.5, Normalisers::default()),
+            ],
+        };
+        let text = t.to_csv(&["made by a test".into()]);
+        assert!(text.starts_with("# made by a test\n"), "{text}");
+        let back = NormaliserTable::parse(&text, "test").unwrap();
+        assert_eq!(back.rows.len(), 2);
+        assert_eq!(back.get("elcentro_1940_ns.txt", 1.0), Some(&n));
+        assert_eq!(
+            back.get("kobe_1995_jma_ns.txt", 0.5),
+            Some(&Normalisers::default())
+        );
     }
 }
