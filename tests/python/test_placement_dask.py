@@ -386,6 +386,9 @@ def test_the_yield_scale_is_a_campaign_setting(cosim, dist_dir, records, referen
     assert "yield_scale = 1.4" in err and "--yield-scale 1.4" in err, err
     err = refused_resume(cosim, out, ["--generations", "2", "--yield-scale", "1.5"], records, dist_dir)
     assert "yield_scale" in err, err
+    # and a campaign of the benchmark frame refuses a resume on another
+    err = refused_resume(cosim, reference, ["--yield-scale", "1.4"], records, dist_dir)
+    assert "yield_scale = 1, this run has yield_scale = 1.4" in err, err
     place(cosim, ["resume", "--out", str(out), "--generations", "2", "--jobs", "2", "--yield-scale", "1.4",
                   "--no-criteria", *common(records, dist_dir)])
     _, _, memo = parse_state(out)

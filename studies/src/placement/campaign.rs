@@ -288,11 +288,19 @@ impl<'a> Campaign<'a> {
         if let Some(g) = generations {
             settings.generations = g;
         }
-        if let (Some(was), None) = (state.setting("yield_scale"), ev.yield_scale) {
+        // the frame first: another one also changes the normalisers, but this names it
+        let was = state.setting("yield_scale").unwrap_or("1");
+        let now = ev.yield_scale.map_or("1".to_string(), |x| format!("{x}"));
+        if was != now {
             return Err(format!(
-                "{}: the campaign was started with yield_scale = {was}, this run has the \
-                 benchmark frame (pass --yield-scale {was})",
-                files.state().display()
+                "{}: the campaign was started with yield_scale = {was}, this run has \
+                 yield_scale = {now} ({})",
+                files.state().display(),
+                if was == "1" {
+                    "leave --yield-scale out".to_string()
+                } else {
+                    format!("pass --yield-scale {was}")
+                }
             ));
         }
         for (k, v) in settings.pairs(ev) {
@@ -310,8 +318,10 @@ impl<'a> Campaign<'a> {
                 continue;
             }
             // a state written before the exchange was a setting ran plain Gauss–Seidel
+            // and one without a yield scale the benchmark frame
             let was = state.setting(&k).unwrap_or(match k.as_str() {
                 "exchange" => "gauss-seidel",
+                "yield_scale" => "1",
                 _ => "",
             });
             if was != v {
