@@ -207,3 +207,108 @@ fn an_exported_placed_system_equals_the_builtin_one() {
     ]);
     assert!(!ok && e.contains("--ssd-only"), "{e}");
 }
+
+#[test]
+fn an_exported_system_on_another_frame_equals_the_builtin_one() {
+    // `cosim export active --yield-scale 1.4` writes the building's fy_column, fy_beam into
+    // the .ssp; through `cosim benchmark FILE --normalisers N` (N: the normalisers.csv that
+    // `cosim benchmark … --yield-scale 1.4` wrote from its uncontrolled run) its J1–J17 are
+    // the built-in system's with --yield-scale 1.4 bit for bit; without --normalisers the
+    // benchmark frame's file found by the search is refused, naming the parameters; and
+    // --ssd-only takes no yield scale.
+    let records = root().join("../shared/data/ground-motions");
+    assert!(records.is_dir(), "{} is missing", records.display());
+    let tmp = TempDir::new("bench-ssp-frame").unwrap();
+    let cosim = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+            .current_dir(tmp.path())
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            o.status.success(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let dist = dist().display().to_string();
+    let ssp = tmp.path().join("active-14.ssp").display().to_string();
+    let (ok, e) = cosim(&[
+        "export",
+        "active",
+        "--yield-scale",
+        "1.4",
+        "--fmus",
+        &dist,
+        "--out",
+        &ssp,
+    ]);
+    assert!(ok, "{e}");
+    let r = records.display().to_string();
+    let common = [
+        "--records",
+        &r,
+        "--cases",
+        "northridge-1.0",
+        "--fmus",
+        &dist,
+    ];
+    let (ok, e) = cosim(
+        &[
+            &[
+                "benchmark",
+                "active",
+                "--yield-scale",
+                "1.4",
+                "--out",
+                "builtin",
+            ],
+            &common[..],
+        ]
+        .concat(),
+    );
+    assert!(ok, "{e}");
+    let n = tmp
+        .path()
+        .join("builtin/normalisers.csv")
+        .display()
+        .to_string();
+    let (ok, e) = cosim(
+        &[
+            &["benchmark", &ssp, "--normalisers", &n, "--out", "from-ssp"],
+            &common[..],
+        ]
+        .concat(),
+    );
+    assert!(ok, "{e}");
+    assert!(
+        e.contains("bldg.fy_beam"),
+        "the run says which file normalises it: {e}"
+    );
+    let values = |dir: &str| -> Vec<String> {
+        std::fs::read_to_string(tmp.path().join(dir).join("table.csv"))
+            .unwrap()
+            .lines()
+            .map(|l| {
+                let mut c: Vec<&str> = l.split(',').collect();
+                c.remove(1);
+                c.join(",")
+            })
+            .collect()
+    };
+    assert_eq!(values("from-ssp"), values("builtin"));
+    let (ok, e) = cosim(&[&["benchmark", &ssp, "--out", "refused"], &common[..]].concat());
+    assert!(
+        !ok && e.contains("bldg.fy_column") && e.contains("--normalisers"),
+        "{e}"
+    );
+    let (ok, e) = cosim(&[
+        "export",
+        "active",
+        "--ssd-only",
+        "--yield-scale",
+        "1.4",
+        "--out",
+        "d",
+    ]);
+    assert!(!ok && e.contains("--ssd-only"), "{e}");
+}

@@ -35,6 +35,12 @@ pub struct ExportArgs {
     /// (default: 2,4,…,20; not with --ssd-only).
     #[arg(long)]
     pub sensors: Option<String>,
+    /// Built-in systems: factor on the frame's yield stresses (the building's fy_column and
+    /// fy_beam; 1: the benchmark frame; not with --ssd-only). `cosim benchmark` of the file
+    /// then needs --normalisers of that frame, e.g. the normalisers.csv of `cosim benchmark
+    /// uncontrolled --yield-scale S`.
+    #[arg(long = "yield-scale", default_value_t = 1.0, value_name = "S")]
+    pub yield_scale: f64,
 }
 
 /// Export the system (a file, or a built-in benchmark system name).
@@ -48,10 +54,11 @@ pub fn run(a: ExportArgs) -> Result<(), String> {
                     .into(),
             );
         }
-        if a.layout.is_some() || a.sensors.is_some() {
+        if a.layout.is_some() || a.sensors.is_some() || a.yield_scale != 1.0 {
             return Err(
-                "--ssd-only writes the benchmark's layout and accelerometers; --layout / \
-                 --sensors need the self-contained export (without --ssd-only)"
+                "--ssd-only writes the benchmark's layout, accelerometers and frame; --layout \
+                 / --sensors / --yield-scale need the self-contained export (without \
+                 --ssd-only)"
                     .into(),
             );
         }
@@ -79,17 +86,24 @@ pub fn run(a: ExportArgs) -> Result<(), String> {
                 .as_deref()
                 .map(cosim_studies::benchmark::systems::parse_sensors)
                 .transpose()?;
-            cosim_studies::benchmark::export::builtin_spec_placed(
+            let mut spec = cosim_studies::benchmark::export::builtin_spec_placed(
                 &v.name(),
                 &dist.path,
                 steps,
                 &layout,
                 sensors.as_ref(),
-            )?
+            )?;
+            if let Some(x) =
+                cosim_studies::benchmark::systems::yield_scale_option(a.yield_scale, false)?
+            {
+                cosim_studies::benchmark::systems::set_yield_scale(&mut spec, x)?;
+            }
+            spec
         }
-        None if a.layout.is_some() || a.sensors.is_some() => {
+        None if a.layout.is_some() || a.sensors.is_some() || a.yield_scale != 1.0 => {
             return Err(format!(
-                "--layout / --sensors apply to the built-in systems; {} is a system file",
+                "--layout / --sensors / --yield-scale apply to the built-in systems; {} is a \
+                 system file",
                 a.system.display()
             ))
         }
