@@ -130,3 +130,38 @@ def test_a_placed_system_runs_alike_in_fmpy_and_libcosim(tmp_path, work_dir, dis
     assert len(volts) == 6, volts
     other, _ = ssp_tools.fmpy_ssp(even, STOP, H)
     assert any(np.max(np.abs(other[c][:N] - theirs[c][:N])) > 0 for c in volts), volts
+
+
+def test_a_stronger_frame_runs_alike_in_fmpy_and_libcosim(tmp_path, work_dir, dist_dir, cosim, record_metric):
+    """`cosim export uncontrolled --yield-scale 1.4` (the building's fy_column, fy_beam in its
+    .ssv): fmpy and libcosim equal `cosim run` of the same file, and the yield stresses reach
+    them — on the synthetic motion the benchmark frame yields from 2.78 s on and the stronger
+    one not before 4 s, so their roof accelerations part in every tool."""
+    stop = 4.0
+    n = round(stop / H)
+    files = {}
+    for name, extra in [("benchmark", []), ("stronger", ["--yield-scale", "1.4"])]:
+        files[name] = tmp_path / f"uncontrolled-{name}.ssp"
+        helpers.run_cosim(["export", "uncontrolled", *extra, "--fmus", str(dist_dir), "--out", str(files[name])])
+    cols = ["bldg.a[20]", "bldg.d[1]"]
+    runs = {}
+    for name, ssp in files.items():
+        ours, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / f"ours-{name}.csv", cols, "zero",
+                                         ["--stop-time", repr(stop), "--algorithm", "jacobi"])
+        theirs, _ = ssp_tools.fmpy_ssp(ssp, stop, H)
+        worst = max(helpers.rel_peak_diff(ours[c][1:], theirs[c][:n]) for c in cols)
+        record_metric(f"uncontrolled, {name} frame: fmpy vs cosim --initial zero", worst)
+        assert worst <= FMPY_TOL, f"{name}: fmpy differs by {worst:.3e} of the peak"
+        prop, _, _ = ssp_tools.cosim_ssp(ssp, work_dir / f"ours-prop-{name}.csv", cols, "propagate",
+                                         ["--stop-time", repr(stop), "--algorithm", "jacobi"])
+        lc = ssp_tools.libcosim_ssp_all(ssp, stop, H, cols)
+        worst = max(helpers.rel_peak_diff(prop[c][1:], lc[c]) for c in cols)
+        record_metric(f"uncontrolled, {name} frame: libcosim vs cosim", worst)
+        assert worst <= LIBCOSIM_TOL, f"{name}: libcosim differs by {worst:.3e} of the peak"
+        runs[name] = (theirs, lc)
+    for k, tool in enumerate(["fmpy", "libcosim"]):
+        a = np.asarray(runs["benchmark"][k]["bldg.a[20]"][:n])
+        b = np.asarray(runs["stronger"][k]["bldg.a[20]"][:n])
+        early = round(2.5 / H)
+        assert np.max(np.abs(a[:early] - b[:early])) == 0.0, f"{tool}: the frames differ before any yield"
+        assert np.max(np.abs(a - b)) > 1e-3 * np.max(np.abs(a)), f"{tool}: the yield scale did not reach the frame"
