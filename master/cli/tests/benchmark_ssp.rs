@@ -127,6 +127,32 @@ fn cosim_run_of_the_examples_equals_the_builtin_systems() {
     }
 }
 
+/// `cosim ARGS` run in `dir`: (success, stderr).
+fn cosim_in(dir: &Path, args: &[&str]) -> (bool, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.success(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+/// The rows of `dir/table.csv` without the system's name column.
+fn table_values(dir: &Path) -> Vec<String> {
+    std::fs::read_to_string(dir.join("table.csv"))
+        .unwrap()
+        .lines()
+        .map(|l| {
+            let mut c: Vec<&str> = l.split(',').collect();
+            c.remove(1); // the system's name
+            c.join(",")
+        })
+        .collect()
+}
+
 #[test]
 fn an_exported_placed_system_equals_the_builtin_one() {
     // `cosim export mcoc --layout … --sensors …` writes a self-contained .ssp whose J1–J17
@@ -138,17 +164,7 @@ fn an_exported_placed_system_equals_the_builtin_one() {
     let tmp = TempDir::new("bench-ssp-placed").unwrap();
     let layout = "0,0,1,2,0,0,1,0,0,0,1,1,0,0,0,1,0,0,0,0";
     let placed = ["--layout", layout, "--sensors", "4,8,12,16,20"];
-    let cosim = |args: &[&str]| {
-        let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
-            .current_dir(tmp.path())
-            .args(args)
-            .output()
-            .unwrap();
-        (
-            o.status.success(),
-            String::from_utf8_lossy(&o.stderr).into_owned(),
-        )
-    };
+    let cosim = |args: &[&str]| cosim_in(tmp.path(), args);
     let dist = dist().display().to_string();
     let ssp = tmp.path().join("mcoc.ssp").display().to_string();
     let (ok, e) = cosim(
@@ -172,17 +188,7 @@ fn an_exported_placed_system_equals_the_builtin_one() {
         .concat(),
     );
     assert!(ok, "{e}");
-    let values = |dir: &str| -> Vec<String> {
-        std::fs::read_to_string(tmp.path().join(dir).join("table.csv"))
-            .unwrap()
-            .lines()
-            .map(|l| {
-                let mut c: Vec<&str> = l.split(',').collect();
-                c.remove(1); // the system's name
-                c.join(",")
-            })
-            .collect()
-    };
+    let values = |dir: &str| table_values(&tmp.path().join(dir));
     let (a, b) = (values("from-ssp"), values("builtin"));
     assert_eq!(a, b);
     let row = |j: &str| {
@@ -219,17 +225,7 @@ fn an_exported_system_on_another_frame_equals_the_builtin_one() {
     let records = root().join("../shared/data/ground-motions");
     assert!(records.is_dir(), "{} is missing", records.display());
     let tmp = TempDir::new("bench-ssp-frame").unwrap();
-    let cosim = |args: &[&str]| {
-        let o = Command::new(env!("CARGO_BIN_EXE_cosim"))
-            .current_dir(tmp.path())
-            .args(args)
-            .output()
-            .unwrap();
-        (
-            o.status.success(),
-            String::from_utf8_lossy(&o.stderr).into_owned(),
-        )
-    };
+    let cosim = |args: &[&str]| cosim_in(tmp.path(), args);
     let dist = dist().display().to_string();
     let ssp = tmp.path().join("active-14.ssp").display().to_string();
     let (ok, e) = cosim(&[
@@ -284,17 +280,7 @@ fn an_exported_system_on_another_frame_equals_the_builtin_one() {
         e.contains("bldg.fy_beam"),
         "the run says which file normalises it: {e}"
     );
-    let values = |dir: &str| -> Vec<String> {
-        std::fs::read_to_string(tmp.path().join(dir).join("table.csv"))
-            .unwrap()
-            .lines()
-            .map(|l| {
-                let mut c: Vec<&str> = l.split(',').collect();
-                c.remove(1);
-                c.join(",")
-            })
-            .collect()
-    };
+    let values = |dir: &str| table_values(&tmp.path().join(dir));
     assert_eq!(values("from-ssp"), values("builtin"));
     let (ok, e) = cosim(&[&["benchmark", &ssp, "--out", "refused"], &common[..]].concat());
     assert!(
