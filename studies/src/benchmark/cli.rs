@@ -190,6 +190,12 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     };
     // another frame than the benchmark's needs the uncontrolled responses of that frame
     let own_frame = systems::yield_scale_option(a.yield_scale, a.normalisers.is_some())?.is_some();
+    // where that frame's normalisers come from (printed, and in the table's header)
+    let own_normalisers = format!(
+        "the uncontrolled system with the frame's yield stresses x {} co-simulated on the \
+         same cases",
+        a.yield_scale
+    );
     let norm_file = match &records {
         Some(_) if !own_frame => sources::normalisers(a.normalisers.as_deref())?,
         _ => None,
@@ -207,11 +213,7 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
     let fmu_dir = fmus.as_ref().map_or_else(PathBuf::new, |f| f.path.clone());
     eprintln!("records: {found}");
     match (&records, &norm_file) {
-        _ if own_frame => eprintln!(
-            "normalisers: the uncontrolled system with yield stresses x {} co-simulated on \
-             the same cases",
-            a.yield_scale
-        ),
+        _ if own_frame => eprintln!("normalisers: {own_normalisers}"),
         (Some(_), Some(f)) => eprintln!("normalisers: {f}"),
         (Some(_), None) => eprintln!(
             "normalisers: no file (--normalisers FILE, {}, ./results/uncontrolled/normalisers.csv): \
@@ -390,11 +392,7 @@ pub fn benchmark(a: &BenchmarkArgs) -> Result<Vec<PathBuf>, String> {
             Some(f) => f
                 .file_name()
                 .map_or("a file".into(), |n| n.to_string_lossy().into_owned()),
-            None if own_frame => format!(
-                "the uncontrolled system with the frame's yield stresses x {} co-simulated on \
-                 the same cases",
-                a.yield_scale
-            ),
+            None if own_frame => own_normalisers.clone(),
             None => "the uncontrolled system co-simulated on the same cases".to_string(),
         },
         layout,
